@@ -12,6 +12,7 @@ endif()
 
 option(WEARLAB_BUILD_TESTS "build the GoogleTest suite" ON)
 option(WEARLAB_BUILD_BENCH "build the benchmarks in bench/" ON)
+option(WEARLAB_BUILD_MUJOCO_BENCH "build bench/mujoco_replay_bench when MuJoCo is installed" ON)
 
 # every dependency comes from Debian 12 packages (see README.md for why each is there)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

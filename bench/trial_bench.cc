@@ -1,45 +1,33 @@
 // The two-lap trial of thesis-gen002 on one core: simulated physics steps per CPU second, the
-// real-time factor (simulated time over CPU time), and the share of that CPU time spent in the
-// servo bank. The bank's share is measured by replaying the trial's own per-frame torques and
-// speeds through a fresh bank and timing its advance calls alone. Loading the robot (URDF and
-// meshes) is outside the timed loop: a study loads it once.
+// real-time factor (simulated time over CPU time), and how the trial's CPU time splits between
+// the physics, the servo model and the walk engine. Loading the robot (URDF and meshes) is
+// outside the timed loop: a study loads it once.
 //
 //   cmake --build build --target trial_bench && build/bench/trial_bench
+//
+// The split (BM_TrialSplit) times a traced trial as a whole, then replays its parts alone on
+// the same recorded inputs (bench/trial_replay.h): the walk engine producing every walking frame,
+// and the servo model (torque limits and servo law every step, the bank's CVODE advance every
+// frame). Physics is the rest of the trial: Bullet's step, plus the trial's own bookkeeping
+// (health check, lap gates, trace). As a check on that remainder, the same targets are also
+// replayed on Bullet alone with plain PD servos (bullet_replay_share), and the trial's per-frame
+// health check and paw-contact reads are timed on that world (checks_share).
 
 #include <benchmark/benchmark.h>
 
-#include <array>
-#include <cmath>
-#include <ctime>
 #include <filesystem>
-#include <vector>
 
 #include "aibo/simulated_robot.h"
 #include "aibo/trial.h"
-#include "aibo/walk_engine.h"
+#include "trial_replay.h"
 #include "wear/servo_bank.h"
 
 namespace {
 
 using namespace wearlab;
 
-const std::filesystem::path kRobotDir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
-
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-// CPU time of advancing a fresh bank through the trace's frames (mean torque and speed per
-// frame, |torque| as the peak), as the trial does once per joint frame [s]
-double bank_replay_cpu_s(const wear::ServoTable& table, const std::vector<aibo::TraceFrame>& trace) {
-  wear::ServoBank bank(table);
-  std::array<double, 12> peak{};
-  const double begin = cpu_seconds();
-  for (const aibo::TraceFrame& f : trace) {
-    for (int s = 0; s < 12; ++s) peak[s] = std::abs(f.torque_nm[s]);
-    bank.advance(aibo::kJointFrameS, f.torque_nm, f.joint_speed_rad_s, peak);
-  }
-  benchmark::DoNotOptimize(bank.life_used_max());
-  return cpu_seconds() - begin;
-}
+const std::filesystem::path kRobotDir =
+    std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
 
 // one iteration = one complete two-lap trial (stand, run-up, two laps) with a fresh bank
 void BM_TwoLapTrialThesisGen002(benchmark::State& state) {
@@ -60,29 +48,43 @@ void BM_TwoLapTrialThesisGen002(benchmark::State& state) {
   state.counters["x_real_time"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
   state.counters["sim_s"] = sim_s / static_cast<double>(state.iterations());
   state.counters["speed_cm_s"] = speed_cm_s;
-
-  // the bank's share: one more trial timed as a whole, and its frames replayed through a bank
-  std::vector<aibo::TraceFrame> trace;
-  wear::ServoBank bank(robot.servo_table());
-  const double begin = cpu_seconds();
-  aibo::run_trial(robot, genes, aibo::TrialProtocol{}, aibo::TrialConditions{}, bank, true, &trace);
-  const double trial_cpu_s = cpu_seconds() - begin;
-  state.counters["bank_share"] = bank_replay_cpu_s(robot.servo_table(), trace) / trial_cpu_s;
 }
 BENCHMARK(BM_TwoLapTrialThesisGen002)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-// the cost of one trial without the servo bank's account: the same frames, the bank replay
-// alone (what the bank costs per trial) [ms]
-void BM_ServoBankReplayOfTheTrial(benchmark::State& state) {
+// one iteration = one traced trial and the replays of its parts; shares of the trial's CPU
+// time, and each part's CPU time per physics step [µs]
+void BM_TrialSplit(benchmark::State& state) {
   const aibo::SimulatedRobotModel robot(kRobotDir / "aibo_ers7.urdf", kRobotDir / "servos.toml");
-  std::vector<aibo::TraceFrame> trace;
-  wear::ServoBank bank(robot.servo_table());
-  aibo::run_trial(robot, aibo::gait_preset("thesis-gen002"), aibo::TrialProtocol{},
-                  aibo::TrialConditions{}, bank, true, &trace);
-  for (auto _ : state) benchmark::DoNotOptimize(bank_replay_cpu_s(robot.servo_table(), trace));
-  state.counters["frames"] = static_cast<double>(trace.size());
+  const aibo::GaitGenes genes = aibo::gait_preset("thesis-gen002");
+  double trial_s = 0.0;
+  double walk_s = 0.0;
+  double servo_s = 0.0;
+  double bullet_s = 0.0;
+  double checks_s = 0.0;
+  long steps = 0;
+  for (auto _ : state) {
+    const bench::RecordedTrial trial = bench::record_trial(robot, genes);
+    trial_s += trial.cpu_s;
+    walk_s += bench::walk_replay_cpu_s(trial);
+    servo_s += bench::servo_model_replay_cpu_s(robot, trial);
+    const bench::ReplayOutcome bullet = bench::replay_on_bullet(robot, trial);
+    bullet_s += bullet.cpu_s;
+    checks_s += bullet.bookkeeping_cpu_s;
+    steps += trial.steps();
+  }
+  const double per_step_us = 1e6 / static_cast<double>(steps);
+  state.counters["physics_share"] = (trial_s - walk_s - servo_s) / trial_s;
+  state.counters["servo_share"] = servo_s / trial_s;
+  state.counters["walk_share"] = walk_s / trial_s;
+  state.counters["bullet_replay_share"] = bullet_s / trial_s;
+  state.counters["checks_share"] = checks_s / trial_s;
+  state.counters["trial_us_per_step"] = trial_s * per_step_us;
+  state.counters["physics_us_per_step"] = (trial_s - walk_s - servo_s) * per_step_us;
+  state.counters["servo_us_per_step"] = servo_s * per_step_us;
+  state.counters["walk_us_per_step"] = walk_s * per_step_us;
+  state.counters["trial_steps_per_s"] = static_cast<double>(steps) / trial_s;
 }
-BENCHMARK(BM_ServoBankReplayOfTheTrial)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrialSplit)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -315,24 +315,30 @@ void BM_BulletReplay(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// side by side: one iteration = one full trial and one MuJoCo replay of its targets, so that
-// both meet the same machine load; ratio = trial steps/s over MuJoCo steps/s
+// side by side: one iteration = one full trial, one MuJoCo replay of its targets and one Bullet
+// replay of them, so that all three meet the same machine load; ratio = trial steps/s over
+// MuJoCo steps/s (the target: >= 1), bullet_ratio = Bullet replay steps/s over MuJoCo steps/s
 void BM_TrialVersusMuJoCo(benchmark::State& state) {
   const Fixture f;
   bench::ReplayOutcome trial_sum;
   bench::ReplayOutcome mujoco_sum;
+  bench::ReplayOutcome bullet_sum;
   bench::ReplayOutcome trial_last;
   for (auto _ : state) {
     trial_last = run_full_trial(f.robot, f.genes);
     add(trial_sum, trial_last);
     add(mujoco_sum, replay_on_mujoco(f.mujoco.get(), f.robot, f.trial));
+    add(bullet_sum, bench::replay_on_bullet(f.robot, f.trial));
   }
-  const double trial_rate = static_cast<double>(trial_sum.steps) / trial_sum.cpu_s;
-  const double mujoco_rate = static_cast<double>(mujoco_sum.steps) / mujoco_sum.cpu_s;
-  state.counters["trial_steps_per_s"] = trial_rate;
-  state.counters["mujoco_steps_per_s"] = mujoco_rate;
-  state.counters["ratio"] = trial_rate / mujoco_rate;
-  state.counters["trial_x_real_time"] = trial_rate * f.trial.time_step_s;
+  const auto rate = [](const bench::ReplayOutcome& sum) {
+    return static_cast<double>(sum.steps) / sum.cpu_s;
+  };
+  state.counters["trial_steps_per_s"] = rate(trial_sum);
+  state.counters["mujoco_steps_per_s"] = rate(mujoco_sum);
+  state.counters["bullet_steps_per_s"] = rate(bullet_sum);
+  state.counters["ratio"] = rate(trial_sum) / rate(mujoco_sum);
+  state.counters["bullet_ratio"] = rate(bullet_sum) / rate(mujoco_sum);
+  state.counters["trial_x_real_time"] = rate(trial_sum) * f.trial.time_step_s;
   state.counters["trial_distance_m"] = trial_last.distance_m;
 }
 BENCHMARK(BM_TrialVersusMuJoCo)->Unit(benchmark::kMillisecond)->Iterations(5);

@@ -6,12 +6,13 @@
 //   cmake --build build --target trial_bench && build/bench/trial_bench
 //
 // The split (BM_TrialSplit) times a traced trial as a whole, then replays its parts alone on
-// the same recorded inputs (bench/trial_replay.h): the walk engine producing every walking frame,
-// and the servo model (torque limits and servo law every step, the bank's CVODE advance every
-// frame). Physics is the rest of the trial: Bullet's step, plus the trial's own bookkeeping
-// (health check, lap gates, trace). As a check on that remainder, the same targets are also
-// replayed on Bullet alone with plain PD servos (bullet_replay_share), and the trial's per-frame
-// health check and paw-contact reads are timed on that world (checks_share).
+// the same recorded inputs (bench/trial_replay.h): the walk engine producing every walking
+// frame, and the servo model (torque limits and servo law every step, the bank's CVODE advance
+// every frame; the bank alone is servo_bank_share). Physics is the rest of the trial: Bullet's
+// step plus the trial's own bookkeeping (health check, lap gates, trace). As a check on that
+// remainder, the same targets are also replayed on Bullet alone with plain PD servos
+// (bullet_replay_share), and the trial's per-frame health check and paw-contact reads are timed
+// on that world (checks_share).
 
 #include <benchmark/benchmark.h>
 
@@ -59,6 +60,7 @@ void BM_TrialSplit(benchmark::State& state) {
   double trial_s = 0.0;
   double walk_s = 0.0;
   double servo_s = 0.0;
+  double bank_s = 0.0;
   double bullet_s = 0.0;
   double checks_s = 0.0;
   long steps = 0;
@@ -66,7 +68,9 @@ void BM_TrialSplit(benchmark::State& state) {
     const bench::RecordedTrial trial = bench::record_trial(robot, genes);
     trial_s += trial.cpu_s;
     walk_s += bench::walk_replay_cpu_s(trial);
-    servo_s += bench::servo_model_replay_cpu_s(robot, trial);
+    const bench::ServoModelCpu servo = bench::servo_model_replay_cpu_s(robot, trial);
+    servo_s += servo.law_s + servo.bank_s;
+    bank_s += servo.bank_s;
     const bench::ReplayOutcome bullet = bench::replay_on_bullet(robot, trial);
     bullet_s += bullet.cpu_s;
     checks_s += bullet.bookkeeping_cpu_s;
@@ -75,6 +79,7 @@ void BM_TrialSplit(benchmark::State& state) {
   const double per_step_us = 1e6 / static_cast<double>(steps);
   state.counters["physics_share"] = (trial_s - walk_s - servo_s) / trial_s;
   state.counters["servo_share"] = servo_s / trial_s;
+  state.counters["servo_bank_share"] = bank_s / trial_s;
   state.counters["walk_share"] = walk_s / trial_s;
   state.counters["bullet_replay_share"] = bullet_s / trial_s;
   state.counters["checks_share"] = checks_s / trial_s;

@@ -55,18 +55,24 @@ struct ReplayOutcome {
 
 /// The recorded targets replayed on a fresh Bullet world of the trial's settings, each joint
 /// driven by a plain PD servo (the robot's kp and kd, the URDF effort limit, no velocity
-/// target, no motor model, no gear friction). Once per joint frame, outside the stepping
-/// loop's time, the trial's health check and paw-contact reads are run and timed.
+/// target, no motor model, no gear friction). After the stepping loop, the trial's per-frame
+/// health check and paw-contact reads are run once per frame of the trial and timed.
 ReplayOutcome replay_on_bullet(const aibo::SimulatedRobotModel& robot, const RecordedTrial& trial);
 
 /// CPU time of the walk engine producing the trial's walking frames, each steering turn taken
 /// from the recorded heading as the trial does [s].
 double walk_replay_cpu_s(const RecordedTrial& trial);
 
-/// CPU time of the servo model over the trial [s]: every physics step the available-torque
-/// limits and the servo law of each of the twelve servos, every joint frame the bank's
-/// advance (CVODE), fed the trial's recorded joint states and torques.
-double servo_model_replay_cpu_s(const aibo::SimulatedRobotModel& robot,
-                                const RecordedTrial& trial);
+/// CPU time of the servo model's two parts over a trial [s].
+struct ServoModelCpu {
+  double law_s = 0.0;   ///< available-torque limits and servo law, every step and servo [s]
+  double bank_s = 0.0;  ///< the bank's advance (CVODE), every joint frame [s]
+};
+
+/// The servo model over the trial, fed the trial's recorded joint states: every physics step
+/// the available-torque limits and the servo law of each of the twelve servos (limits of the
+/// fresh bank), then every joint frame's bank advance with the resulting motor torques.
+ServoModelCpu servo_model_replay_cpu_s(const aibo::SimulatedRobotModel& robot,
+                                       const RecordedTrial& trial);
 
 }  // namespace wearlab::bench

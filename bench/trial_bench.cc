@@ -14,9 +14,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "aibo/simulated_robot.h"
-#include "aibo/trial.h"
-#include "aibo/walk_engine.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
+#include "aibo/walk/walk_engine.h"
 #include "wear/servo_bank.h"
 
 namespace {

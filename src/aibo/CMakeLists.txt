@@ -1,19 +1,20 @@
 # wearlab_aibo: everything ERS-7 (see DESIGN.md); depends on physics, wear and deal.
+# One folder per concern; includes point one way: walk <- protocol <- sim, urbi <- validation.
 add_library(wearlab_aibo STATIC
-  leg_kinematics.cc
-  gait_genes.cc
-  foot_locus.cc
-  walk_engine.cc
-  lap_log.cc
-  simulated_robot.cc
-  trial.cc
-  live_simulation.cc
-  urbi_protocol.cc
-  urbi_client.cc
-  urbi_server.cc
-  robot_driver.cc
-  validation.cc
-  calibration.cc
+  walk/leg_kinematics.cc
+  walk/gait_genes.cc
+  walk/foot_locus.cc
+  walk/walk_engine.cc
+  validation/lap_log.cc
+  sim/simulated_robot.cc
+  sim/trial.cc
+  sim/live_simulation.cc
+  urbi/urbi_protocol.cc
+  urbi/urbi_client.cc
+  urbi/urbi_server.cc
+  urbi/robot_driver.cc
+  validation/validation.cc
+  validation/calibration.cc
 )
 target_include_directories(wearlab_aibo PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wearlab_aibo PUBLIC wearlab_physics wearlab_wear wearlab_deal Eigen3::Eigen

@@ -13,12 +13,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aibo/gait_genes.h"
-#include "aibo/lap_log.h"
-#include "aibo/robot_driver.h"
-#include "aibo/urbi_server.h"
-#include "aibo/live_simulation.h"
-#include "aibo/simulated_robot.h"
+#include "aibo/walk/gait_genes.h"
+#include "aibo/validation/lap_log.h"
+#include "aibo/urbi/robot_driver.h"
+#include "aibo/urbi/urbi_server.h"
+#include "aibo/sim/live_simulation.h"
+#include "aibo/sim/simulated_robot.h"
 #include "cli/commands.h"
 
 namespace wearlab::cli {

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aibo/calibration.h"
-#include "aibo/lap_log.h"
-#include "aibo/simulated_robot.h"
+#include "aibo/validation/calibration.h"
+#include "aibo/validation/lap_log.h"
+#include "aibo/sim/simulated_robot.h"
 #include "cli/commands.h"
 #include "study/output_files.h"
 

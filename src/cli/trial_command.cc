@@ -6,10 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aibo/gait_genes.h"
-#include "aibo/lap_log.h"
-#include "aibo/simulated_robot.h"
-#include "aibo/trial.h"
+#include "aibo/walk/gait_genes.h"
+#include "aibo/validation/lap_log.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
 #include "cli/commands.h"
 #include "wear/servo_bank.h"
 

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
-#include "aibo/lap_log.h"
-#include "aibo/simulated_robot.h"
-#include "aibo/validation.h"
+#include "aibo/validation/lap_log.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/validation/validation.h"
 #include "cli/commands.h"
 #include "study/output_files.h"
 

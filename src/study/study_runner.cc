@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aibo/gait_genes.h"
+#include "aibo/walk/gait_genes.h"
 #include "deal/deal_history.h"
 #include "deal/history_csv.h"
 #include "deal/learner_factory.h"

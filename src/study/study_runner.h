@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "aibo/simulated_robot.h"
-#include "aibo/trial.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
 #include "deal/deal_history.h"
 #include "deal/search_space.h"
 #include "study/study_spec.h"

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "aibo/trial.h"
+#include "aibo/sim/trial.h"
 
 namespace wearlab::study {
 

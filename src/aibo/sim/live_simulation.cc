@@ -1,0 +1,245 @@
+#include "aibo/sim/live_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "aibo/walk/walk_engine.h"
+#include "physics/health.h"
+#include "physics/world.h"
+#include "wear/servo_bank.h"
+
+namespace wearlab::aibo {
+namespace {
+
+// sensor placement (aibo-ers7.md §1.2, [TK-KIN]): the chest IR 109.136 mm forward and
+// 3.384 mm below the body origin; the head IR in the face, 81.06 mm forward of the head-tilt
+// axis (FACE_LENGTH), which is the URDF's head link origin. Both look along their link's
+// forward axis [assumption: Tekkotsu gives their frames' positions, not their aim].
+const Eigen::Vector3d kChestIrInBodyM(0.109136, 0.0, -0.003384);
+const Eigen::Vector3d kHeadIrInHeadM(0.08106, 0.0, 0.0);
+
+// sensor ranges [m] (aibo-ers7.md §2, [SONY-MI7 3.2.5])
+constexpr double kChestMinM = 0.1;
+constexpr double kChestMaxM = 0.9;
+constexpr double kHeadNearMinM = 0.05;
+constexpr double kHeadNearMaxM = 0.5;
+constexpr double kHeadFarMinM = 0.2;
+constexpr double kHeadFarMaxM = 1.5;
+
+// distance along a 2D ray to an axis-aligned rectangle [lo, hi] (slab test); +inf on a miss
+double ray_box_m(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                 const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  double enter = 0.0;
+  double leave = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 2; ++axis) {
+    if (std::abs(direction[axis]) < 1e-15) {
+      if (origin[axis] < lo[axis] || origin[axis] > hi[axis]) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double t0 = (lo[axis] - origin[axis]) / direction[axis];
+    double t1 = (hi[axis] - origin[axis]) / direction[axis];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+  }
+  return enter <= leave ? enter : std::numeric_limits<double>::infinity();
+}
+
+// a sensor's reading: the distance clipped to its range (nothing in range reads the maximum)
+double clip_reading(double distance_m, double min_m, double max_m) {
+  return std::clamp(distance_m, min_m, max_m);
+}
+
+}  // namespace
+
+double course_ray_distance_m(const Course& course, const Eigen::Vector2d& origin_m, double heading_rad) {
+  // the first end point is the origin; each box's facing side lies `margin` beyond its end point
+  const double margin_m = 0.5 * (course.box_gap_m - course.end_point_gap_m);
+  const double half_width_m = 0.5 * course.box_width_m;
+  const Eigen::Vector2d direction(std::cos(heading_rad), std::sin(heading_rad));
+  const double far_face_m = course.end_point_gap_m + margin_m;
+  const double near_face_m = -margin_m;
+  const double to_far = ray_box_m(origin_m, direction, {far_face_m, -half_width_m},
+                                  {far_face_m + course.box_length_m, half_width_m});
+  const double to_near = ray_box_m(origin_m, direction, {near_face_m - course.box_length_m, -half_width_m},
+                                   {near_face_m, half_width_m});
+  return std::min(to_far, to_near);
+}
+
+struct LiveSimulation::State {
+  State(const SimulatedRobotModel& model, const Course& c, const TrialConditions& conditions)
+      : robot(&model),
+        course(c),
+        engine(gait_preset("default")),
+        world(model.robot(), model.world_settings(conditions.friction_scale),
+              stand_start(model, engine, conditions)),
+        health(model.robot(), model.health_limits()),
+        bank(model.servo_table()),
+        pd(model.make_servos()) {
+    target = engine.stand_frame().targets.as_array();
+    for (int s = 0; s < 12; ++s) {
+      joint[s] = model.joint_of_servo(s);
+      const physics::Joint& j = model.robot().actuated_joint(joint[s]);
+      lower[s] = j.lower;
+      upper[s] = j.upper;
+      friction_nm[s] = bank.friction_nm(s);
+      pd[s].set_backlash_rad(bank.backlash_rad(s));
+    }
+    head_link = model.robot().find_link("head");
+    previous_velocity_m_s = world.base_linear_velocity_m_s();
+  }
+
+  void step();
+
+  const SimulatedRobotModel* robot;
+  Course course;
+  WalkEngine engine;
+  physics::World world;
+  physics::HealthMonitor health;
+  wear::ServoBank bank;
+  std::vector<physics::PdServo> pd;
+  std::array<int, 12> joint{};
+  std::array<double, 12> target{};
+  std::array<double, 12> lower{};
+  std::array<double, 12> upper{};
+  std::array<double, 12> friction_nm{};
+  std::array<double, 12> duty{};
+  bool motors_on = true;
+  int head_link = -1;
+
+  // the accelerometer: base velocity before the last step, and the acceleration over it
+  Eigen::Vector3d previous_velocity_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration_m_s2 = Eigen::Vector3d::Zero();
+
+  // the servo model's inputs over the running joint frame
+  int frame_steps = 0;
+  std::array<double, 12> frame_torque{};
+  std::array<double, 12> frame_speed{};
+  std::array<double, 12> frame_peak{};
+};
+
+void LiveSimulation::State::step() {
+  const std::span<const double> q = world.joint_positions();
+  const std::span<const double> qd = world.joint_velocities();
+  for (int s = 0; s < 12; ++s) {
+    const int j = joint[s];
+    double motor_nm = 0.0;
+    double joint_nm = 0.0;
+    if (motors_on) {
+      const wear::TorqueLimits limits = bank.torque_limits(s, qd[j]);
+      const ServoCommand c = servo_command(pd[s], limits, robot->params().torque_scale, friction_nm[s],
+                                           target[s], 0.0, q[j], qd[j]);
+      motor_nm = c.motor_nm;
+      joint_nm = c.joint_nm;
+      const double available_nm = robot->params().torque_scale * limits.drive_nm;
+      duty[s] = available_nm > 0.0 ? std::clamp(motor_nm / available_nm, -1.0, 1.0) : 0.0;
+    } else {
+      // an unpowered servo: only its gear friction acts
+      joint_nm = -friction_nm[s] * std::clamp(qd[j] / kFrictionSpeedRadS, -1.0, 1.0);
+      duty[s] = 0.0;
+    }
+    world.set_joint_torque(j, joint_nm);
+    frame_torque[s] += motor_nm;
+    frame_peak[s] = std::max(frame_peak[s], std::abs(motor_nm));
+  }
+  world.step();
+  for (int s = 0; s < 12; ++s) frame_speed[s] += qd[joint[s]];
+
+  // accelerometer: the base's acceleration over the step
+  const Eigen::Vector3d velocity = world.base_linear_velocity_m_s();
+  acceleration_m_s2 = (velocity - previous_velocity_m_s) / world.settings().time_step_s;
+  previous_velocity_m_s = velocity;
+
+  // the servo model every joint frame, with the frame's mean torques and speeds
+  const int steps_per_frame = static_cast<int>(std::lround(kJointFrameS / world.settings().time_step_s));
+  if (++frame_steps == steps_per_frame) {
+    for (int s = 0; s < 12; ++s) {
+      frame_torque[s] /= frame_steps;
+      frame_speed[s] /= frame_steps;
+    }
+    bank.advance(frame_steps * world.settings().time_step_s, frame_torque, frame_speed, frame_peak);
+    frame_steps = 0;
+    frame_torque.fill(0.0);
+    frame_speed.fill(0.0);
+    frame_peak.fill(0.0);
+  }
+}
+
+LiveSimulation::LiveSimulation(const SimulatedRobotModel& robot, const Course& course,
+                               const TrialConditions& conditions)
+    : state_(std::make_unique<State>(robot, course, conditions)) {
+  if (!(course.box_gap_m > course.end_point_gap_m && course.end_point_gap_m > 0.0 &&
+        course.box_width_m > 0.0 && course.box_length_m > 0.0)) {
+    throw std::invalid_argument("live simulation: the course needs positive box sizes and a box gap "
+                                "wider than the end points' gap, got box_gap_m " +
+                                std::to_string(course.box_gap_m) + ", end_point_gap_m " +
+                                std::to_string(course.end_point_gap_m));
+  }
+}
+
+LiveSimulation::~LiveSimulation() = default;
+LiveSimulation::LiveSimulation(LiveSimulation&&) noexcept = default;
+LiveSimulation& LiveSimulation::operator=(LiveSimulation&&) noexcept = default;
+
+void LiveSimulation::set_joint_target(int joint, double target_rad) {
+  if (joint < 0 || joint >= 12) {
+    throw std::invalid_argument("live simulation: joint " + std::to_string(joint) +
+                                " out of range (expected 0..11, URBI order legLF1 .. legRH3)");
+  }
+  if (!std::isfinite(target_rad)) {
+    throw std::invalid_argument("live simulation: target of joint " + std::to_string(joint) +
+                                " is not finite");
+  }
+  state_->target[joint] = std::clamp(target_rad, state_->lower[joint], state_->upper[joint]);
+}
+
+void LiveSimulation::set_motors(bool on) { state_->motors_on = on; }
+
+void LiveSimulation::advance(double dt_s) {
+  const double step_s = state_->world.settings().time_step_s;
+  const double steps = std::round(dt_s / step_s);
+  if (!std::isfinite(dt_s) || dt_s < 0.0 || std::abs(steps * step_s - dt_s) > 1e-9) {
+    throw std::invalid_argument("live simulation: advance by " + std::to_string(dt_s) +
+                                " s: expected a whole number of " + std::to_string(step_s) + " s steps");
+  }
+  for (long k = 0; k < static_cast<long>(steps); ++k) state_->step();
+}
+
+SensorReadings LiveSimulation::sensors() const {
+  const State& s = *state_;
+  SensorReadings r;
+  r.time_s = s.world.time_s();
+  const std::span<const double> q = s.world.joint_positions();
+  for (int i = 0; i < 12; ++i) {
+    r.joint_rad[i] = q[s.joint[i]];
+    r.pwm_duty[i] = s.duty[i];
+  }
+
+  // accelerometer: specific force (acceleration less gravity) in the body frame
+  const Eigen::Matrix3d body_to_world = s.world.base_rotation();
+  const Eigen::Vector3d specific = body_to_world.transpose() * (s.acceleration_m_s2 - s.world.settings().gravity_m_s2);
+  r.accel_m_s2 = {specific.x(), specific.y(), specific.z()};
+
+  for (int leg = 0; leg < 4; ++leg) r.paw_switch[leg] = s.world.link_in_ground_contact(s.robot->paw_link(leg));
+
+  // IR sensors: horizontal rays along each sensor link's heading to the boxes
+  const auto ray_from = [&](const Eigen::Isometry3d& link_pose, const Eigen::Vector3d& offset_m) {
+    const Eigen::Vector3d origin = link_pose * offset_m;
+    const Eigen::Vector3d forward = link_pose.linear().col(0);
+    return course_ray_distance_m(s.course, origin.head<2>(), std::atan2(forward.y(), forward.x()));
+  };
+  const double chest_m = ray_from(s.world.link_pose(s.robot->body_link()), kChestIrInBodyM);
+  const double head_m = ray_from(s.world.link_pose(s.head_link), kHeadIrInHeadM);
+  r.ir_chest_m = clip_reading(chest_m, kChestMinM, kChestMaxM);
+  r.ir_head_near_m = clip_reading(head_m, kHeadNearMinM, kHeadNearMaxM);
+  r.ir_head_far_m = clip_reading(head_m, kHeadFarMinM, kHeadFarMaxM);
+
+  r.fallen = !s.health.check(s.world).ok();
+  return r;
+}
+
+}  // namespace wearlab::aibo

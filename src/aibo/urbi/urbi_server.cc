@@ -1,0 +1,356 @@
+#include "aibo/urbi/urbi_server.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "aibo/urbi/urbi_client.h"
+
+namespace wearlab::aibo {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr double kCmPerM = 100.0;
+constexpr int kPollSliceMs = 20;
+constexpr std::size_t kMaxQueuedBytes = 4u << 20;  // a client that stops reading is dropped
+constexpr long kMaxCatchUpFrames = 25;             // wall clock: frames per loop, so stop is seen
+constexpr const char* kGarbageLine = "\x15\x03~~ line noise ~~[0000";
+
+int index_of(std::string_view name, const auto& names) {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+}  // namespace
+
+struct UrbiServer::Connection {
+  int fd = -1;
+  std::string input;  // bytes received, not yet a whole line
+  struct Pending {
+    Clock::time_point due;
+    std::string text;
+  };
+  std::deque<Pending> pending;  // replies held by the delay fault
+  std::string output;           // released bytes not yet written
+  long frames = 0;              // joint frames received on this connection
+  bool closing = false;
+};
+
+UrbiServer::UrbiServer(UrbiRobotBackend& robot, const UrbiServerOptions& options)
+    : robot_(robot), options_(options) {
+  if (options.port < 0 || options.port > 65535) {
+    throw std::invalid_argument("loopback robot: port " + std::to_string(options.port) +
+                                " is not in 0..65535");
+  }
+  if (!(options.frame_s > 0.0)) {
+    throw std::invalid_argument("loopback robot: frame_s must be > 0");
+  }
+  if (!(options.faults.reply_delay_s >= 0.0) || !std::isfinite(options.faults.reply_delay_s)) {
+    throw std::invalid_argument("loopback robot: reply delay must be a finite time >= 0 s");
+  }
+
+  // numeric address only
+  sockaddr_storage storage{};
+  socklen_t length = 0;
+  auto* v4 = reinterpret_cast<sockaddr_in*>(&storage);
+  auto* v6 = reinterpret_cast<sockaddr_in6*>(&storage);
+  const auto port = htons(static_cast<std::uint16_t>(options.port));
+  if (::inet_pton(AF_INET, options.bind_address.c_str(), &v4->sin_addr) == 1) {
+    v4->sin_family = AF_INET;
+    v4->sin_port = port;
+    length = sizeof(sockaddr_in);
+  } else if (::inet_pton(AF_INET6, options.bind_address.c_str(), &v6->sin6_addr) == 1) {
+    v6->sin6_family = AF_INET6;
+    v6->sin6_port = port;
+    length = sizeof(sockaddr_in6);
+  } else {
+    throw std::invalid_argument("loopback robot: bind address '" + options.bind_address +
+                                "' is not a numeric IPv4/IPv6 address");
+  }
+
+  listen_fd_ = ::socket(storage.ss_family, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (listen_fd_ < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
+  const int one = 1;
+  ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  const std::string where = options.bind_address + ":" + std::to_string(options.port);
+  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&storage), length) != 0 ||
+      ::listen(listen_fd_, 16) != 0) {
+    const int err = errno;
+    ::close(listen_fd_);
+    listen_fd_ = -1;
+    throw std::runtime_error("loopback robot: cannot listen on " + where + ": " +
+                             std::strerror(err));
+  }
+  socklen_t bound_length = sizeof storage;
+  ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&storage), &bound_length);
+  port_ = ntohs(storage.ss_family == AF_INET ? v4->sin_port : v6->sin6_port);
+}
+
+UrbiServer::~UrbiServer() {
+  if (listen_fd_ >= 0) ::close(listen_fd_);
+}
+
+UrbiServerStats UrbiServer::stats() const {
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  return stats_;
+}
+
+std::int64_t UrbiServer::timestamp_ms() const {
+  return std::llround(static_cast<double>(robot_frames_) * options_.frame_s * 1000.0);
+}
+
+void UrbiServer::queue_reply(Connection& c, const std::string& text, long frames_before) {
+  const auto& faults = options_.faults;
+  const double delay_s = frames_before >= faults.delay_after_frames ? faults.reply_delay_s : 0.0;
+  c.pending.push_back({Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(delay_s)),
+                       text});
+}
+
+std::string UrbiServer::evaluate_read(const UrbiStatement& st, std::string* error) const {
+  const SensorReadings s = robot_.sensors();
+  std::vector<double> values;
+  for (const UrbiRef& ref : st.reads) {
+    const bool val = ref.attribute == "val";
+    if (const int j = index_of(ref.device, kUrbiLegJoints); j >= 0) {
+      if (val) {
+        values.push_back(s.joint_rad[j] * kDegPerRad);
+        continue;
+      }
+      if (ref.attribute == options_.pwm_attribute) {
+        values.push_back(s.pwm_duty[j]);
+        continue;
+      }
+    } else if (const int a = index_of(ref.device, kUrbiAccelerometers); a >= 0 && val) {
+      values.push_back(s.accel_m_s2[a]);
+      continue;
+    } else if (const int p = index_of(ref.device, kUrbiPawSwitches); p >= 0 && val) {
+      values.push_back(s.paw_switch[p] ? 1.0 : 0.0);
+      continue;
+    } else if (const int d = index_of(ref.device, kUrbiDistanceSensors); d >= 0 && val) {
+      const double m[3] = {s.ir_chest_m, s.ir_head_near_m, s.ir_head_far_m};
+      values.push_back(m[d] * kCmPerM);
+      continue;
+    }
+    *error = "unknown device attribute " + ref.device + "." + ref.attribute;
+    return {};
+  }
+  return st.read_list ? format_urbi_list(values) : format_urbi_number(values.front());
+}
+
+void UrbiServer::handle_line(Connection& c, const std::string& line) {
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  ++stats_.lines;
+  const long frames_before = c.frames;
+  std::string error;
+  const auto statements = parse_urbi_commands(line, &error);
+  if (!statements) {
+    ++stats_.error_replies;
+    queue_reply(c, format_urbi_reply(timestamp_ms(), "notag", UrbiReplyKind::kError, error),
+                frames_before);
+    return;
+  }
+
+  // the drop fault: a frame past the limit closes the connection unprocessed
+  const auto& faults = options_.faults;
+  const bool has_frame = std::any_of(statements->begin(), statements->end(), [](const auto& st) {
+    return st.kind == UrbiStatementKind::kAssign;
+  });
+  if (has_frame && faults.drop_after_frames >= 0 && c.frames >= faults.drop_after_frames) {
+    c.closing = true;
+    ++stats_.dropped;
+    return;
+  }
+  const bool garbage =
+      faults.garbage_after_frames >= 0 && frames_before >= faults.garbage_after_frames;
+
+  // run the statements in order
+  std::string replies;
+  for (const UrbiStatement& st : *statements) {
+    const std::string tag = st.tag.empty() ? "notag" : st.tag;
+    switch (st.kind) {
+      case UrbiStatementKind::kMotors:
+        robot_.set_motors(st.motors_on);
+        stats_.motors_on = st.motors_on;
+        ++(st.motors_on ? stats_.motors_on_commands : stats_.motors_off_commands);
+        break;
+      case UrbiStatementKind::kStopAll:
+        break;
+      case UrbiStatementKind::kAssign: {
+        std::vector<std::pair<int, double>> targets;
+        for (const auto& [ref, value] : st.assigns) {
+          const int j = index_of(ref.device, kUrbiLegJoints);
+          if (j < 0 || ref.attribute != "val") {
+            error = "cannot assign " + ref.device + "." + ref.attribute +
+                    " (only leg joints legLF1..legRH3 .val)";
+            break;
+          }
+          targets.emplace_back(j, value / kDegPerRad);
+        }
+        if (targets.size() != st.assigns.size()) {
+          ++stats_.error_replies;
+          replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kError, error);
+          break;
+        }
+        for (const auto& [j, target_rad] : targets) robot_.set_joint_target(j, target_rad);
+        ++c.frames;
+        ++stats_.frames;
+        if (options_.clock == UrbiClockMode::kLockStep) {
+          robot_.advance(options_.frame_s);
+          ++robot_frames_;
+        }
+        break;
+      }
+      case UrbiStatementKind::kRead: {
+        error.clear();
+        const std::string payload = evaluate_read(st, &error);
+        if (!error.empty()) {
+          ++stats_.error_replies;
+          replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kError, error);
+        } else {
+          replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kValue, payload);
+        }
+        break;
+      }
+    }
+  }
+  stats_.robot_time_s = static_cast<double>(robot_frames_) * options_.frame_s;
+  if (garbage) {
+    ++stats_.garbage_lines;
+    queue_reply(c, std::string(kGarbageLine) + "\n", frames_before);
+  } else if (!replies.empty()) {
+    queue_reply(c, replies, frames_before);
+  }
+}
+
+void UrbiServer::serve(const std::atomic<bool>& stop) {
+  std::vector<std::unique_ptr<Connection>> connections;
+  const auto start = Clock::now();
+  const auto frame = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options_.frame_s));
+
+  while (!stop.load()) {
+    // the wall clock: advance the robot in whole frames
+    auto now = Clock::now();
+    if (options_.clock == UrbiClockMode::kWallClock) {
+      const long due = static_cast<long>((now - start) / frame);
+      for (long k = 0; k < kMaxCatchUpFrames && robot_frames_ < due; ++k) {
+        robot_.advance(options_.frame_s);
+        ++robot_frames_;
+      }
+      std::lock_guard<std::mutex> lock(stats_mutex_);
+      stats_.robot_time_s = static_cast<double>(robot_frames_) * options_.frame_s;
+    }
+
+    // release held replies that are due; note when the next one is
+    now = Clock::now();
+    auto wake = now + std::chrono::milliseconds(kPollSliceMs);
+    if (options_.clock == UrbiClockMode::kWallClock) {
+      wake = std::min(wake, start + (robot_frames_ + 1) * frame);
+    }
+    for (auto& c : connections) {
+      while (!c->pending.empty() && c->pending.front().due <= now) {
+        c->output += c->pending.front().text;
+        c->pending.pop_front();
+      }
+      if (!c->pending.empty()) wake = std::min(wake, c->pending.front().due);
+    }
+
+    // wait for the sockets
+    std::vector<pollfd> fds;
+    fds.push_back({listen_fd_, POLLIN, 0});
+    for (const auto& c : connections) {
+      fds.push_back({c->fd, static_cast<short>(POLLIN | (c->output.empty() ? 0 : POLLOUT)), 0});
+    }
+    const auto wait_ms = std::chrono::ceil<std::chrono::milliseconds>(wake - Clock::now());
+    const int timeout_ms =
+        static_cast<int>(std::clamp<long long>(wait_ms.count(), 0, kPollSliceMs));
+    if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) break;
+
+    // new connections, each greeted with a system message
+    if (fds[0].revents & POLLIN) {
+      while (true) {
+        const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+        if (fd < 0) break;
+        const int one = 1;
+        ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+        auto c = std::make_unique<Connection>();
+        c->fd = fd;
+        queue_reply(*c, format_urbi_reply(timestamp_ms(), "notag", UrbiReplyKind::kSystem,
+                                          "wearlab loopback ERS-7 (URBI subset, simulated)"),
+                    0);
+        {
+          std::lock_guard<std::mutex> lock(stats_mutex_);
+          ++stats_.connections;
+        }
+        connections.push_back(std::move(c));
+      }
+    }
+
+    // read and run whole lines; write what is released
+    for (std::size_t k = 0; k < connections.size(); ++k) {
+      Connection& c = *connections[k];
+      const short revents = fds.size() > k + 1 ? fds[k + 1].revents : 0;
+      if (revents & (POLLIN | POLLHUP | POLLERR)) {
+        char chunk[4096];
+        while (!c.closing) {
+          const ssize_t n = ::recv(c.fd, chunk, sizeof chunk, 0);
+          if (n > 0) {
+            c.input.append(chunk, static_cast<std::size_t>(n));
+            continue;
+          }
+          if (n < 0 && errno == EINTR) continue;
+          if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) c.closing = true;
+          break;
+        }
+        std::size_t nl;
+        while (!c.closing && (nl = c.input.find('\n')) != std::string::npos) {
+          const std::string line = c.input.substr(0, nl);
+          c.input.erase(0, nl + 1);
+          handle_line(c, line);
+        }
+        if (c.input.size() > kMaxUrbiLineBytes) c.closing = true;
+      }
+      while (!c.closing && !c.output.empty()) {
+        const ssize_t n = ::send(c.fd, c.output.data(), c.output.size(), MSG_NOSIGNAL);
+        if (n > 0) {
+          c.output.erase(0, static_cast<std::size_t>(n));
+          continue;
+        }
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) break;
+        c.closing = true;
+      }
+      if (c.output.size() > kMaxQueuedBytes) c.closing = true;
+    }
+
+    // forget closed connections
+    for (auto& c : connections) {
+      if (c->closing) {
+        ::close(c->fd);
+        c->fd = -1;
+      }
+    }
+    std::erase_if(connections, [](const auto& c) { return c->fd < 0; });
+  }
+  for (auto& c : connections) ::close(c->fd);
+}
+
+}  // namespace wearlab::aibo

@@ -1,0 +1,196 @@
+#include "aibo/sim/simulated_robot.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "aibo/sim/trial.h"
+#include "aibo/walk/walk_engine.h"
+#include "physics/world.h"
+#include "wear/servo_bank.h"
+
+namespace wearlab::aibo {
+namespace {
+
+const std::filesystem::path kRobotDir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+
+std::unique_ptr<SimulatedRobotModel> load(const SimulatorParams& params = {}) {
+  return std::make_unique<SimulatedRobotModel>(kRobotDir / "aibo_ers7.urdf", kRobotDir / "servos.toml",
+                                               params);
+}
+
+std::filesystem::path write_tmp(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir(WEARLAB_TEST_TMP);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// the message of the std::invalid_argument that `f` throws ("" if none)
+template <typename F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Standing 5 s in the stand pose with the trial's servos holding it: the robot never falls,
+// and its body-frame origin stays within 3 mm of the height the kinematics predict,
+// (g01 + g02) / 2 (the stand pose puts each paw ball on the ground below its hip).
+TEST(SimulatedRobot, StandsFiveSecondsAtTheKinematicHeight) {
+  const auto robot = load();
+  for (const char* preset : {"thesis-gen002", "default"}) {
+    const WalkEngine engine(gait_preset(preset));
+    const double predicted_m = engine.parameters().body_height_m;
+    physics::World world(robot->robot(), robot->world_settings(1.0),
+                         stand_start(*robot, engine, TrialConditions{}));
+    const physics::HealthMonitor health(robot->robot(), robot->health_limits());
+    wear::ServoBank bank(robot->servo_table());
+    std::vector<physics::PdServo> pd = robot->make_servos();
+    const std::array<double, 12> stand = engine.stand_frame().targets.as_array();
+    for (int step = 0; step < 5000; ++step) {
+      for (int s = 0; s < 12; ++s) {
+        const int j = robot->joint_of_servo(s);
+        const double qd = world.joint_velocity(j);
+        const ServoCommand c = servo_command(pd[s], bank.torque_limits(s, qd), 1.0, 0.04, stand[s],
+                                             0.0, world.joint_position(j), qd);
+        world.set_joint_torque(j, c.joint_nm);
+      }
+      world.step();
+      if (step % 100 == 99) {
+        ASSERT_TRUE(health.check(world).ok()) << preset << " t = " << world.time_s();
+        if (step >= 999) {
+          EXPECT_NEAR(world.base_position_m().z(), predicted_m, 0.003) << preset << " t = " << world.time_s();
+        }
+      }
+    }
+    const Eigen::Vector3d rpy = world.base_rpy_rad();
+    EXPECT_NEAR(rpy.y(), engine.parameters().body_pitch_rad, 0.03) << preset;
+    EXPECT_NEAR(rpy.x(), 0.0, 0.01) << preset;
+    for (int leg = 0; leg < 4; ++leg) {
+      EXPECT_TRUE(world.link_in_ground_contact(robot->paw_link(leg))) << preset << " leg " << leg;
+    }
+  }
+}
+
+// The servos carry the documented gains: J1/J3 kp 30 N·m/rad, J2 scaled by Sony's P ratio
+// 20/28, kd 0.05 N·m·s/rad; a stiffness scale s multiplies kp by s and kd by sqrt(s).
+TEST(SimulatedRobot, ServoGainsFollowTheStiffnessScale) {
+  const auto nominal = load();
+  EXPECT_DOUBLE_EQ(nominal->gains().kp_nm_rad[0], 30.0);
+  EXPECT_DOUBLE_EQ(nominal->gains().kp_nm_rad[1], 30.0 * 20.0 / 28.0);
+  EXPECT_DOUBLE_EQ(nominal->gains().kd_nm_s_rad[2], 0.05);
+  SimulatorParams params;
+  params.servo_stiffness_scale = 4.0;
+  const auto stiff = load(params);
+  EXPECT_DOUBLE_EQ(stiff->gains().kp_nm_rad[2], 120.0);
+  EXPECT_DOUBLE_EQ(stiff->gains().kd_nm_s_rad[0], 0.10);
+  const std::vector<physics::PdServo> servos = stiff->make_servos();
+  ASSERT_EQ(servos.size(), 12u);
+  EXPECT_DOUBLE_EQ(servos[4].stiffness_nm_rad(), 120.0 * 20.0 / 28.0);  // legRF2
+  EXPECT_DOUBLE_EQ(servos[0].speed_limit_rad_s(), 4.86510529);          // the URDF's J1 limit
+}
+
+// The servo law: the PD command is clipped to the motor's drive limit (and says so), and the
+// gear friction opposes the motion, in full above kFrictionSpeedRadS and in proportion below.
+TEST(SimulatedRobot, ServoCommandClipsToTheMotorAndSubtractsFriction) {
+  physics::PdServo pd(30.0, 0.05, 5.0, 10.0);
+  wear::TorqueLimits limits;
+  limits.drive_nm = 1.0;
+  limits.brake_nm = 2.0;
+  // moving forward at 2 rad/s, far behind the target: drive limit, full friction
+  ServoCommand c = servo_command(pd, limits, 1.0, 0.04, 1.0, 0.0, 0.0, 2.0);
+  EXPECT_TRUE(c.limited);
+  EXPECT_DOUBLE_EQ(c.motor_nm, 1.0);
+  EXPECT_DOUBLE_EQ(c.joint_nm, 1.0 - 0.04);
+  // moving forward, target behind: braking allowed up to the brake limit
+  c = servo_command(pd, limits, 1.0, 0.04, -1.0, 0.0, 0.0, 2.0);
+  EXPECT_DOUBLE_EQ(c.motor_nm, -2.0);
+  // slow, small error: unclipped PD, friction in proportion to speed
+  c = servo_command(pd, limits, 1.0, 0.04, 0.01, 0.0, 0.0, 0.25);
+  EXPECT_FALSE(c.limited);
+  EXPECT_NEAR(c.motor_nm, 30.0 * 0.01 - 0.05 * 0.25, 1e-12);
+  EXPECT_NEAR(c.joint_nm, c.motor_nm - 0.04 * 0.25 / kFrictionSpeedRadS, 1e-12);
+  // a torque scale multiplies both limits
+  c = servo_command(pd, limits, 0.5, 0.0, 1.0, 0.0, 0.0, 2.0);
+  EXPECT_DOUBLE_EQ(c.motor_nm, 0.5);
+}
+
+// Simulator parameters round-trip through their TOML text exactly.
+TEST(SimulatedRobot, SimulatorParamsRoundTripThroughToml) {
+  SimulatorParams params;
+  params.paw_friction = 0.8123456789012345;
+  params.servo_stiffness_scale = 1.25;
+  params.torque_scale = 0.9;
+  params.gait_timing_factor = 1.1;
+  const auto path = write_tmp("params_roundtrip.toml", simulator_params_toml(params, "fitted\nby hand"));
+  const SimulatorParams back = load_simulator_params(path);
+  EXPECT_EQ(back.paw_friction, params.paw_friction);
+  EXPECT_EQ(back.servo_stiffness_scale, params.servo_stiffness_scale);
+  EXPECT_EQ(back.torque_scale, params.torque_scale);
+  EXPECT_EQ(back.gait_timing_factor, params.gait_timing_factor);
+}
+
+// Malformed simulator parameters are rejected with messages naming the file, the line and the
+// key: an unknown key, a value out of range, a non-number, a syntax error, an unknown table.
+TEST(SimulatedRobot, MalformedParamsNameFileLineAndKey) {
+  auto path = write_tmp("params_unknown.toml", "[simulator]\npaw_friction = 0.8\nspeed_scale = 2.0\n");
+  std::string msg = error_of([&] { load_simulator_params(path); });
+  EXPECT_NE(msg.find(path.string() + ":3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("simulator.speed_scale"), std::string::npos) << msg;
+
+  path = write_tmp("params_range.toml", "[simulator]\n\ntorque_scale = 50.0\n");
+  msg = error_of([&] { load_simulator_params(path); });
+  EXPECT_NE(msg.find(":3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("torque_scale"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("50"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("0.1 to 10"), std::string::npos) << msg;
+
+  path = write_tmp("params_type.toml", "[simulator]\ngait_timing_factor = \"fast\"\n");
+  msg = error_of([&] { load_simulator_params(path); });
+  EXPECT_NE(msg.find(":2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("gait_timing_factor"), std::string::npos) << msg;
+
+  path = write_tmp("params_syntax.toml", "[simulator]\npaw_friction = = 0.8\n");
+  msg = error_of([&] { load_simulator_params(path); });
+  EXPECT_NE(msg.find(path.string() + ":2"), std::string::npos) << msg;
+
+  path = write_tmp("params_table.toml", "[simulator]\npaw_friction = 0.8\n[servo]\nkp = 3\n");
+  msg = error_of([&] { load_simulator_params(path); });
+  EXPECT_NE(msg.find(":3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("servo"), std::string::npos) << msg;
+
+  EXPECT_NE(error_of([&] { load_simulator_params(write_tmp("params_empty.toml", "")); }).find("[simulator]"),
+            std::string::npos);
+}
+
+// A URDF without the ERS-7's paw links is rejected, naming the file and the missing link.
+TEST(SimulatedRobot, UrdfWithoutPawLinksIsRejected) {
+  std::ifstream in(kRobotDir / "aibo_ers7.urdf");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = text.find("\"pawRH\""); at != std::string::npos; at = text.find("\"pawRH\"")) {
+    text.replace(at, 7, "\"footRH\"");
+  }
+  // the meshes are found relative to the URDF, so the copy lives beside the original
+  const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP) / "renamed_paw";
+  std::filesystem::create_directories(dir);
+  std::filesystem::remove_all(dir / "meshes");
+  std::filesystem::copy(kRobotDir / "meshes", dir / "meshes", std::filesystem::copy_options::recursive);
+  const std::filesystem::path urdf = dir / "aibo_ers7.urdf";
+  std::ofstream(urdf) << text;
+  const std::string msg = error_of([&] { SimulatedRobotModel(urdf, kRobotDir / "servos.toml"); });
+  EXPECT_NE(msg.find(urdf.string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find("pawRH"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace wearlab::aibo

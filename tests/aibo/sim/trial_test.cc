@@ -1,0 +1,211 @@
+#include "aibo/sim/trial.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "aibo/validation/lap_log.h"
+
+namespace wearlab::aibo {
+namespace {
+
+const std::filesystem::path kRobotDir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+
+// one robot for the whole suite: loading the URDF and its meshes is the slow part
+const SimulatedRobotModel& robot() {
+  static const auto model = std::make_unique<SimulatedRobotModel>(kRobotDir / "aibo_ers7.urdf",
+                                                                  kRobotDir / "servos.toml");
+  return *model;
+}
+
+GaitGenes genes_of(const LapLogRow& row) {
+  GeneVector values;
+  for (int g = 0; g < kGeneCount; ++g) values[g] = row.genes[g];
+  return GaitGenes(values);
+}
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// a short course (one lap of 0.5 m after 0.1 m) for tests that do not need the full trial
+TrialProtocol short_protocol() {
+  TrialProtocol p;
+  p.laps = 1;
+  p.lap_distance_m = 0.5;
+  p.run_up_m = 0.1;
+  return p;
+}
+
+// Every gait of the thesis's lap log walks both 1.8 m laps without falling, at a speed in the
+// 20-50 cm/s sanity band, forward: the lateral drift stays under 5 % of the distance walked.
+TEST(Trial, ThesisLogGaitsWalkBothLapsForwardWithinTheSanityBand) {
+  const LapLog log = read_lap_log(std::filesystem::path(WEARLAB_SHARED_DIR) / "data" / "thesis_laps.csv");
+  ASSERT_EQ(log.rows.size(), 4u);
+  for (const LapLogRow& row : log.rows) {
+    wear::ServoBank bank(robot().servo_table());
+    const TrialResult r = run_trial(robot(), genes_of(row), TrialProtocol{}, TrialConditions{}, bank);
+    EXPECT_EQ(r.end_reason, "completed") << row.trial_id;
+    EXPECT_FALSE(r.fell) << row.trial_id;
+    EXPECT_EQ(r.laps_completed, 2) << row.trial_id;
+    EXPECT_GT(r.speed_cm_s, 20.0) << row.trial_id;
+    EXPECT_LT(r.speed_cm_s, 50.0) << row.trial_id;
+    EXPECT_GT(r.distance_m, 0.25 + 1.8 + 0.5 + 1.8 - 0.01) << row.trial_id;
+    EXPECT_LT(r.lateral_drift_m, 0.05 * r.distance_m) << row.trial_id;
+    EXPECT_EQ(r.unreachable_targets, 0) << row.trial_id;
+  }
+}
+
+// Two runs of the same trial (fresh banks, same genes and conditions) write byte-identical
+// traces.
+TEST(Trial, SameTrialTwiceGivesIdenticalTraceBytes) {
+  const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP);
+  std::filesystem::create_directories(dir);
+  TrialConditions conditions;
+  conditions.start_yaw_rad = 0.01;
+  conditions.friction_scale = 0.97;
+  std::string bytes[2];
+  for (int run = 0; run < 2; ++run) {
+    wear::ServoBank bank(robot().servo_table());
+    std::vector<TraceFrame> trace;
+    run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), conditions, bank, true, &trace);
+    ASSERT_GT(trace.size(), 100u);
+    const std::filesystem::path path = dir / ("trial_determinism_" + std::to_string(run) + ".csv");
+    write_trace_csv(path, trace);
+    bytes[run] = file_bytes(path);
+  }
+  ASSERT_FALSE(bytes[0].empty());
+  EXPECT_TRUE(bytes[0] == bytes[1]);
+}
+
+// Lap timing by hand: a robot moving at 0.3 m/s from t = 1 s, sampled every 8 ms, crosses the
+// 0.25 m gate at 1.8333 s and the 2.05 m gate 6 s later; after 0.5 m untimed it times the
+// second lap, also 6 s. Linear motion makes the interpolated crossings exact.
+TEST(Trial, LapTimerMatchesHandComputedTimes) {
+  LapTimer timer(TrialProtocol{});
+  timer.start(1.0);
+  for (int k = 0; k <= 3000 && !timer.done(); ++k) {
+    const double t_s = 1.0 + 0.008 * k;
+    timer.update(t_s, 0.3 * (t_s - 1.0));
+    if (k == 62) {
+      EXPECT_FALSE(timer.timing());  // t = 1.496 s, x = 0.149 m: before the first gate
+    }
+    if (k == 250) {
+      EXPECT_TRUE(timer.timing());  // t = 3 s, x = 0.6 m: inside the first lap
+    }
+  }
+  ASSERT_TRUE(timer.done());
+  ASSERT_EQ(timer.lap_times_s().size(), 2u);
+  EXPECT_NEAR(timer.lap_times_s()[0], 6.0, 1e-9);
+  EXPECT_NEAR(timer.lap_times_s()[1], 6.0, 1e-9);
+}
+
+// A robot that stands still is stopped by the lap time limit, with no lap and speed 0.
+TEST(Trial, LapTimeLimitEndsATrialThatDoesNotAdvance) {
+  LapTimer timer(TrialProtocol{});
+  timer.start(0.0);
+  timer.update(31.0, 0.01);
+  EXPECT_GT(timer.segment_elapsed_s(31.0), TrialProtocol{}.lap_time_limit_s);
+  EXPECT_TRUE(timer.lap_times_s().empty());
+
+  GeneVector values = gait_preset("thesis-gen002").values();
+  values[gene_index(Gene::kMaximumForwardSpeed)] = 0.0;  // trotting on the spot
+  TrialProtocol protocol = short_protocol();
+  protocol.lap_time_limit_s = 2.0;
+  wear::ServoBank bank(robot().servo_table());
+  const TrialResult r = run_trial(robot(), GaitGenes(values), protocol, TrialConditions{}, bank);
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_EQ(r.end_reason, "timeout");
+  EXPECT_EQ(r.laps_completed, 0);
+  EXPECT_EQ(r.speed_cm_s, 0.0);
+}
+
+// The coupling runs both ways: a bank whose windings start hot (123 °C, inside the servo
+// table's 112.5-125 °C derating band) leaves the servos little torque, the trial
+// reports the lower holding torque and more clipped commands and walks slower (or falls);
+// and a fresh bank is heated and charged with energy by the walk.
+TEST(Trial, HotServosLimitTheWalkAndTheWalkHeatsTheServos) {
+  const GaitGenes genes = gait_preset("thesis-gen047");
+  wear::ServoBank fresh(robot().servo_table());
+  const double ambient_k = fresh.servo(0).winding_k;
+  const TrialResult cool = run_trial(robot(), genes, short_protocol(), TrialConditions{}, fresh);
+  for (int s = 0; s < wear::kServoCount; ++s) {
+    EXPECT_GT(fresh.servo(s).winding_k, ambient_k) << s;
+    EXPECT_GT(fresh.servo(s).electrical_energy_j, 0.0) << s;
+  }
+  EXPECT_GT(cool.energy_j, 0.0);
+
+  wear::ServoBankState state = wear::ServoBank(robot().servo_table()).snapshot();
+  for (wear::ServoState& s : state.servos) {
+    s.winding_k = 273.15 + 123.0;
+    s.housing_k = 273.15 + 110.0;
+  }
+  wear::ServoBank hot_bank(robot().servo_table(), state);
+  const TrialResult hot = run_trial(robot(), genes, short_protocol(), TrialConditions{}, hot_bank);
+  EXPECT_LT(hot.available_torque_min_nm, 0.5 * cool.available_torque_min_nm);
+  EXPECT_GT(hot.torque_limited_share, cool.torque_limited_share);
+  EXPECT_TRUE(hot.fell || hot.timed_out || hot.speed_cm_s < cool.speed_cm_s);
+}
+
+// A fall is a result, not an exception: a robot started on its side (80° roll) is reported as
+// fallen before any lap, with no speed.
+TEST(Trial, TippedStartIsReportedAsAFall) {
+  TrialConditions conditions;
+  conditions.start_roll_rad = 80.0 * 3.14159265358979323846 / 180.0;
+  wear::ServoBank bank(robot().servo_table());
+  TrialResult r;
+  ASSERT_NO_THROW(r = run_trial(robot(), gait_preset("thesis-gen002"), TrialProtocol{}, conditions, bank));
+  EXPECT_TRUE(r.fell);
+  EXPECT_FALSE(r.blew_up);
+  EXPECT_EQ(r.end_reason, "fell");
+  EXPECT_EQ(r.fell_in_lap, 0);
+  EXPECT_EQ(r.laps_completed, 0);
+  EXPECT_EQ(r.speed_cm_s, 0.0);
+  EXPECT_LT(r.sim_time_s, 1.0);
+}
+
+// Protocols that cannot be walked are rejected with the field's name.
+TEST(Trial, InvalidProtocolIsRejected) {
+  TrialProtocol p;
+  p.laps = 0;
+  try {
+    LapTimer timer(p);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("laps"), std::string::npos);
+  }
+  p = TrialProtocol{};
+  p.lap_distance_m = -1.0;
+  wear::ServoBank bank(robot().servo_table());
+  EXPECT_THROW(run_trial(robot(), gait_preset("default"), p, TrialConditions{}, bank),
+               std::invalid_argument);
+}
+
+// Trial conditions drawn from the same seed are equal, and their spreads are the noise's.
+TEST(Trial, DrawnConditionsAreSeededAndBounded) {
+  deal::Rng a(7);
+  deal::Rng b(7);
+  const TrialConditions x = draw_conditions(TrialNoise{}, 2, a);
+  const TrialConditions y = draw_conditions(TrialNoise{}, 2, b);
+  EXPECT_EQ(x.start_yaw_rad, y.start_yaw_rad);
+  EXPECT_EQ(x.friction_scale, y.friction_scale);
+  ASSERT_EQ(x.lap_time_noise_s.size(), 2u);
+  EXPECT_EQ(x.lap_time_noise_s[1], y.lap_time_noise_s[1]);
+  TrialNoise wide;
+  wide.friction_sd_fraction = 10.0;
+  for (int k = 0; k < 50; ++k) {
+    const TrialConditions c = draw_conditions(wide, 2, a);
+    EXPECT_GE(c.friction_scale, 0.5);
+    EXPECT_LE(c.friction_scale, 1.5);
+  }
+}
+
+}  // namespace
+}  // namespace wearlab::aibo

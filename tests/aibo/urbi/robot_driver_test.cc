@@ -1,0 +1,399 @@
+#include "aibo/urbi/robot_driver.h"
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "aibo/urbi/urbi_server.h"
+
+#include "aibo/sim/live_simulation.h"
+#include "aibo/sim/simulated_robot.h"
+
+namespace wearlab::aibo {
+namespace {
+
+constexpr double kFrameS = 0.008;
+
+// A scripted robot on a track: its servos follow their targets exactly, its chest IR sees a
+// box during given windows of its clock, it may tip over at a given time, and it may press
+// the operator's stop at a given time. Its clock counts whole 8 ms frames.
+class TrackRobot final : public UrbiRobotBackend {
+ public:
+  void set_joint_target(int joint, double target_rad) override { targets_[joint] = target_rad; }
+  void set_motors(bool on) override { motors.push_back(on); }
+  void advance(double dt_s) override {
+    frames_ += std::lround(dt_s / kFrameS);
+    if (stop_flag != nullptr && time_s() >= stop_at_s) *stop_flag = true;
+  }
+  SensorReadings sensors() const override {
+    SensorReadings s;
+    s.time_s = time_s();
+    s.joint_rad = targets_;
+    s.pwm_duty.fill(pwm_duty);
+    s.accel_m_s2 = time_s() >= fall_at_s ? std::array<double, 3>{9.81, 0.0, 0.0}
+                                         : std::array<double, 3>{0.0, 0.0, 9.81};
+    s.paw_switch = {true, true, true, true};
+    s.ir_chest_m = 0.9;
+    for (const auto& [from_s, to_s] : box_windows) {
+      if (time_s() >= from_s - 1e-9 && time_s() < to_s) s.ir_chest_m = 0.2;
+    }
+    return s;
+  }
+  double time_s() const { return static_cast<double>(frames_) * kFrameS; }
+
+  std::vector<std::pair<double, double>> box_windows;  // chest IR sees a box [s]
+  double fall_at_s = 1e9;                             // tips onto its side [s]
+  double pwm_duty = 0.1;
+  std::atomic<bool>* stop_flag = nullptr;             // pressed at stop_at_s
+  double stop_at_s = 1e9;
+  std::vector<bool> motors;
+
+ private:
+  std::array<double, 12> targets_{};
+  long frames_ = 0;
+};
+
+// Runs a server on its own thread for the life of the object.
+class Running {
+ public:
+  Running(UrbiRobotBackend& robot, const UrbiServerOptions& options)
+      : server(robot, options), thread([this] { server.serve(stop); }) {}
+  ~Running() {
+    stop = true;
+    thread.join();
+  }
+  std::atomic<bool> stop{false};
+  UrbiServer server;
+  std::thread thread;
+};
+
+// Options for a fast trial against a lock-step robot on this machine.
+RobotTrialOptions loopback_options(int port) {
+  RobotTrialOptions o;
+  o.host = "127.0.0.1";
+  o.port = port;
+  o.pace_s = 0.0;
+  o.reply_timeout_s = 2.0;
+  o.trial_time_limit_s = 60.0;
+  return o;
+}
+
+double event_time(const RobotTrialResult& r, const std::string& what, int occurrence = 1) {
+  for (const auto& e : r.events) {
+    if (e.what == what && --occurrence == 0) return e.time_s;
+  }
+  ADD_FAILURE() << "no event '" << what << "'";
+  return 0.0;
+}
+
+const GaitGenes& genes() {
+  static const GaitGenes g = gait_preset("thesis-gen002");
+  return g;
+}
+
+// Laps are timed on the robot's clock to the first box reading; the turn lasts until 180° of yaw.
+TEST(RobotDriver, TimesLapsOnRobotClockAndTurnsHalfCircle) {
+  TrackRobot robot;
+  robot.box_windows = {{5.0, 5.5}, {20.0, 1e9}};
+  Running running(robot, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.walk.start_ramp_s = 0.0;                // full stride and turn from the first frame
+  o.walk.turn_slew_rad_per_cycle_s = 1e4;   // the turn command applies at once
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_EQ(r.lap_times_s.size(), 2u);
+  // the stand phase ends at the first reply 1.5 s after the first one: frame 188 (1.504 s)
+  EXPECT_NEAR(event_time(r, "lap 1"), 1.504, 1e-9);
+  EXPECT_NEAR(r.lap_times_s[0], 5.0 - 1.504, 1e-9);
+  EXPECT_NEAR(r.lap_times_s[1], 20.0 - event_time(r, "lap 2"), 1e-9);
+  EXPECT_NEAR(*r.speed_cm_s, 2 * 180.0 / (r.lap_times_s[0] + r.lap_times_s[1]), 1e-9);
+  // yaw per frame = turn × frame / period; the turn ends on the frame reaching π
+  const double yaw_per_frame = 0.35 * kFrameS * genes().cycle_frequency_hz();
+  const double turn_frames = std::ceil(std::numbers::pi / yaw_per_frame);
+  EXPECT_NEAR(event_time(r, "settle", 2) - event_time(r, "turn"), turn_frames * kFrameS, 1e-9);
+  // lock-step: one exchange per 8 ms of robot time, every reply in the telemetry
+  EXPECT_NEAR(r.frame_rate_hz, 125.0, 1e-9);
+  EXPECT_EQ(static_cast<long>(r.telemetry.frames.size()), r.exchanges);
+  EXPECT_EQ(r.exchanges, r.frames + 1);
+  EXPECT_TRUE(r.stop_sent);
+  EXPECT_TRUE(r.stop_acknowledged);
+  EXPECT_EQ(robot.motors, (std::vector<bool>{true, false}));
+}
+
+// The walk streamed to the robot is the walk engine's, frame for frame.
+TEST(RobotDriver, StreamsWalkEngineTargets) {
+  TrackRobot robot;
+  robot.box_windows = {{4.0, 1e9}};
+  Running running(robot, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.laps = 1;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+
+  // the engine run by hand from the lap's start
+  const WalkEngine engine(genes(), o.walk);
+  WalkState state = engine.initial_state();
+  const double lap_start_s = event_time(r, "lap 1");
+  int checked = 0;
+  for (const TelemetryFrame& f : r.telemetry.frames) {
+    if (f.time_s <= lap_start_s + 1e-9 || f.time_s > event_time(r, "box") + 1e-9) continue;
+    const auto expected = engine.advance(state, 0.0).targets.as_array();
+    for (int j = 0; j < 12; ++j) ASSERT_NEAR(f.target_rad[j], expected[j], 1e-9) << j;
+    // the servos follow exactly, and angles travel in degrees with 6 decimals
+    for (int j = 0; j < 12; ++j) ASSERT_NEAR(f.joint_rad[j], expected[j], 1e-6) << j;
+    ++checked;
+  }
+  EXPECT_EQ(checked, std::lround((4.0 - lap_start_s) / kFrameS));
+}
+
+// A fall (the accelerometer turned 90° from standing) ends the trial as fell, motors off.
+TEST(RobotDriver, FallEndsTrialAndPowersDown) {
+  TrackRobot robot;
+  robot.fall_at_s = 3.0;
+  Running running(robot, {});
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  EXPECT_EQ(r.status, TrialStatus::kFell);
+  EXPECT_NE(r.abort_reason.find("fell in lap 1"), std::string::npos) << r.abort_reason;
+  EXPECT_TRUE(r.lap_times_s.empty());
+  EXPECT_FALSE(r.speed_cm_s);
+  // tilted from 3.0 s; a fall once tilted for fall_hold_s = 0.25 s
+  EXPECT_NEAR(r.telemetry.frames.back().time_s, 3.256, 1e-9);  // first frame >= 3.25 s
+  EXPECT_TRUE(r.stop_acknowledged);
+  EXPECT_EQ(robot.motors.back(), false);
+}
+
+// The operator's stop (Ctrl-C) aborts at the next frame and powers the robot down.
+TEST(RobotDriver, OperatorStopAborts) {
+  TrackRobot robot;
+  std::atomic<bool> stop{false};
+  robot.stop_flag = &stop;
+  robot.stop_at_s = 2.0;
+  Running running(robot, {});
+  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  EXPECT_EQ(r.status, TrialStatus::kAborted);
+  EXPECT_EQ(r.abort_reason, "interrupted by the operator");
+  EXPECT_NEAR(r.telemetry.frames.back().time_s, 2.0, 1e-9);
+  EXPECT_TRUE(r.stop_acknowledged);
+  EXPECT_EQ(robot.motors.back(), false);
+}
+
+// A connection dropped mid-lap aborts with the data so far; the driver reconnects to stop.
+TEST(RobotDriver, DroppedConnectionAbortsAndReconnectsToStop) {
+  TrackRobot robot;
+  UrbiServerOptions server_options;
+  server_options.faults.drop_after_frames = 300;  // lap 1 starts at frame 188
+  Running running(robot, server_options);
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  EXPECT_EQ(r.status, TrialStatus::kAborted);
+  EXPECT_EQ(r.abort_reason.rfind("closed:", 0), 0u) << r.abort_reason;
+  EXPECT_EQ(r.telemetry.frames.size(), 301u);  // the first read and 300 frames
+  EXPECT_TRUE(r.stop_sent);
+  EXPECT_TRUE(r.stop_acknowledged);
+  EXPECT_EQ(running.server.stats().connections, 2);
+  EXPECT_EQ(robot.motors, (std::vector<bool>{true, false}));
+}
+
+// Replies delayed past the timeout abort the trial; the stop still reaches the robot.
+TEST(RobotDriver, DelayedRepliesTimeOutAndStop) {
+  TrackRobot robot;
+  UrbiServerOptions server_options;
+  server_options.faults.reply_delay_s = 1.0;
+  server_options.faults.delay_after_frames = 300;
+  Running running(robot, server_options);
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.reply_timeout_s = 0.2;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  EXPECT_EQ(r.status, TrialStatus::kAborted);
+  EXPECT_EQ(r.abort_reason.rfind("timeout:", 0), 0u) << r.abort_reason;
+  EXPECT_EQ(r.telemetry.frames.size(), 301u);
+  EXPECT_TRUE(r.stop_sent);
+  EXPECT_FALSE(r.stop_acknowledged);  // its answer is delayed too
+  EXPECT_EQ(running.server.stats().motors_off_commands, 1);
+}
+
+// Garbage from the robot aborts the trial, naming the line; the stop is still sent.
+TEST(RobotDriver, GarbageReplyAbortsAndStops) {
+  TrackRobot robot;
+  UrbiServerOptions server_options;
+  server_options.faults.garbage_after_frames = 300;
+  Running running(robot, server_options);
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  EXPECT_EQ(r.status, TrialStatus::kAborted);
+  EXPECT_EQ(r.abort_reason.rfind("malformed: URBI reply \"", 0), 0u) << r.abort_reason;
+  EXPECT_NE(r.abort_reason.find("line noise"), std::string::npos) << r.abort_reason;
+  EXPECT_EQ(r.telemetry.frames.size(), 301u);
+  EXPECT_TRUE(r.stop_sent);
+  EXPECT_EQ(running.server.stats().motors_off_commands, 1);
+  EXPECT_EQ(robot.motors.back(), false);
+}
+
+// A reading outside its device's range is a malformed reply that names the device.
+TEST(RobotDriver, ImplausibleReadingAborts) {
+  TrackRobot robot;
+  robot.pwm_duty = 3.0;
+  Running running(robot, {});
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  EXPECT_EQ(r.status, TrialStatus::kAborted);
+  EXPECT_NE(r.abort_reason.find("legLF1.PWM = 3.000000, expected a duty in [-1, 1]"),
+            std::string::npos)
+      << r.abort_reason;
+  EXPECT_TRUE(r.stop_sent);
+}
+
+// A lap that never reaches a box ends at its time limit.
+TEST(RobotDriver, LapWithoutBoxHitsTimeLimit) {
+  TrackRobot robot;
+  Running running(robot, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.lap_time_limit_s = 2.0;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  EXPECT_EQ(r.status, TrialStatus::kAborted);
+  EXPECT_EQ(r.abort_reason, "lap 1: no box within 2 s");
+  EXPECT_EQ(robot.motors.back(), false);
+}
+
+// No robot at the address: aborted at once, nothing to stop.
+TEST(RobotDriver, UnreachableRobotAbortsWithoutStop) {
+  int port = 0;
+  {
+    TrackRobot robot;
+    UrbiServer gone(robot, {});
+    port = gone.port();
+  }
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(port), stop);
+  EXPECT_EQ(r.status, TrialStatus::kAborted);
+  EXPECT_EQ(r.abort_reason.rfind("connect: ", 0), 0u) << r.abort_reason;
+  EXPECT_FALSE(r.stop_sent);
+  EXPECT_EQ(r.exchanges, 0);
+}
+
+// Options that cannot make a trial are refused before connecting.
+TEST(RobotDriver, RejectsBadOptions) {
+  std::atomic<bool> stop{false};
+  RobotTrialOptions o;
+  o.laps = 0;
+  EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
+  o = {};
+  o.reply_timeout_s = 0.0;
+  EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
+  o = {};
+  o.stand_s = 0.5;  // shorter than its blend
+  EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
+  o = {};
+  o.host = "aibo.example";  // a name: its lookup could not be bounded by a timeout
+  EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
+}
+
+// A trial's row and telemetry go through the lap-log writer and read back as they were.
+TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
+  TrackRobot robot;
+  robot.box_windows = {{4.0, 4.5}, {14.0, 1e9}};
+  std::atomic<bool> stop{false};
+  RobotTrialResult ok;
+  RobotTrialResult aborted;
+  {
+    Running running(robot, {});
+    ok = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+    RobotTrialOptions short_lap = loopback_options(running.server.port());
+    short_lap.lap_time_limit_s = 1.0;
+    robot.box_windows.clear();
+    aborted = run_robot_trial(genes(), short_lap, stop);
+  }
+  ASSERT_EQ(ok.status, TrialStatus::kOk) << ok.abort_reason;
+  ASSERT_EQ(aborted.status, TrialStatus::kAborted);
+
+  const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP) / "robot_driver";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "telemetry");
+  write_telemetry(dir / "telemetry" / "t1.csv", ok.telemetry);
+  {
+    LapLogAppender log(dir / "laps.csv", 2);
+    log.append(robot_trial_row(ok, genes(), "t1", 2, 1.8, "telemetry/t1.csv"));
+    log.append(robot_trial_row(aborted, genes(), "t2", 2, 1.8, ""));
+  }
+  const LapLog log = read_lap_log(dir / "laps.csv");
+  ASSERT_EQ(log.rows.size(), 2u);
+  const LapLogRow& row = log.find("t1");
+  EXPECT_EQ(row.status, TrialStatus::kOk);
+  EXPECT_EQ(row.laps, 2);
+  ASSERT_EQ(row.lap_times_s.size(), 2u);
+  EXPECT_NEAR(row.lap_times_s[0], ok.lap_times_s[0], 1e-6);
+  EXPECT_NEAR(*row.speed_cm_s, *ok.speed_cm_s, 1e-6);
+  EXPECT_DOUBLE_EQ(row.genes[8], genes().value(8));
+  const LapLogRow& bad = log.find("t2");
+  EXPECT_EQ(bad.status, TrialStatus::kAborted);
+  EXPECT_EQ(bad.abort_reason, "lap 1: no box within 1 s");
+  EXPECT_EQ(bad.laps, 0);
+  const Telemetry t = read_telemetry(log.telemetry_path(row));
+  EXPECT_EQ(t.frames.size(), ok.telemetry.frames.size());
+  EXPECT_NEAR(t.frames.back().ir_chest_m, ok.telemetry.frames.back().ir_chest_m, 1e-9);
+}
+
+// The simulator as the loopback robot.
+class SimulationBackend final : public UrbiRobotBackend {
+ public:
+  explicit SimulationBackend(LiveSimulation& simulation) : simulation_(simulation) {}
+  void set_joint_target(int joint, double target_rad) override {
+    simulation_.set_joint_target(joint, target_rad);
+  }
+  void set_motors(bool on) override { simulation_.set_motors(on); }
+  void advance(double dt_s) override { simulation_.advance(dt_s); }
+  SensorReadings sensors() const override { return simulation_.sensors(); }
+
+ private:
+  LiveSimulation& simulation_;
+};
+
+// End to end on the simulated ERS-7: two equal laps at 125 Hz, logged with their telemetry.
+TEST(RobotDriver, WalksTrialOnSimulatedRobotAndLogsIt) {
+  const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
+  Course course;
+  course.box_width_m = 1.0;  // a wall: the open-loop turn need not aim at a 15 cm box
+  LiveSimulation simulation(model, course, TrialConditions{});
+  SimulationBackend backend(simulation);
+  Running running(backend, {});
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_EQ(r.lap_times_s.size(), 2u);
+  EXPECT_NEAR(r.frame_rate_hz, 125.0, 1e-9);
+  EXPECT_NEAR(r.lap_times_s[1] / r.lap_times_s[0], 1.0, 0.2);
+  EXPECT_TRUE(r.stop_acknowledged);
+
+  const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP) / "robot_driver_sim";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_telemetry(dir / "sim1.csv", r.telemetry);
+  {
+    LapLogAppender log(dir / "laps.csv", 2);
+    log.append(robot_trial_row(r, genes(), "sim1", 0, 1.8, "sim1.csv"));
+  }
+  const LapLog log = read_lap_log(dir / "laps.csv");
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_EQ(log.rows[0].status, TrialStatus::kOk);
+  EXPECT_NEAR(*log.rows[0].speed_cm_s, *r.speed_cm_s, 1e-9 * *r.speed_cm_s);
+  EXPECT_EQ(read_telemetry(log.telemetry_path(log.rows[0])).frames.size(),
+            r.telemetry.frames.size());
+}
+
+}  // namespace
+}  // namespace wearlab::aibo

@@ -5,8 +5,13 @@ add_library(wearlab_aibo STATIC
   walk/gait_genes.cc
   walk/foot_locus.cc
   walk/walk_engine.cc
+  protocol/course.cc
+  protocol/trial_protocol.cc
   validation/lap_log.cc
   sim/simulated_robot.cc
+  sim/course_scene.cc
+  sim/plausibility.cc
+  sim/simulated_trial_robot.cc
   sim/trial.cc
   sim/live_simulation.cc
   urbi/urbi_protocol.cc

@@ -17,6 +17,7 @@
 #include "aibo/validation/lap_log.h"
 #include "aibo/urbi/robot_driver.h"
 #include "aibo/urbi/urbi_server.h"
+#include "aibo/protocol/course.h"
 #include "aibo/sim/live_simulation.h"
 #include "aibo/sim/simulated_robot.h"
 #include "cli/commands.h"
@@ -82,7 +83,8 @@ struct TrialCommandOptions {
   double timeout_s = 0.5;
   double pace_s = aibo::kJointFrameS;
   int laps = 2;
-  double lap_distance_m = 1.8;
+  double box_gap_m = 2.2;
+  double start_gap_m = 0.2;
   double lap_time_limit_s = 30.0;
   double turn_rad_per_cycle = 0.35;
   double turn_efficiency = 1.0;
@@ -136,6 +138,7 @@ nlohmann::json to_json(const aibo::RobotTrialResult& r, const std::string& trial
           {"abort_reason", r.abort_reason},
           {"speed_cm_s", speed},
           {"lap_times_s", r.lap_times_s},
+          {"lap_distances_m", r.lap_distances_m},
           {"frames", r.frames},
           {"frame_rate_hz", r.frame_rate_hz},
           {"wall_frame_rate_hz", r.wall_frame_rate_hz},
@@ -181,7 +184,8 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--timeout-s", o->timeout_s, "timeout of every send and reply [s] (0.5)");
   cmd->add_option("--pace-s", o->pace_s, "least wall time between frames [s] (0.008; 0 for a lock-step loopback robot)");
   cmd->add_option("--laps", o->laps, "laps to walk (2)");
-  cmd->add_option("--lap-distance-m", o->lap_distance_m, "walking distance of one lap [m] (1.8)");
+  cmd->add_option("--box-gap-m", o->box_gap_m, "distance between the boxes' facing sides [m] (2.2)");
+  cmd->add_option("--start-gap-m", o->start_gap_m, "first box to the robot's body origin at the start [m] (0.2)");
   cmd->add_option("--lap-time-limit-s", o->lap_time_limit_s, "abort a lap without a box after this long [s] (30)");
   cmd->add_option("--turn-rad-per-cycle", o->turn_rad_per_cycle, "steering of the turn between laps [rad per trot cycle] (0.35)");
   cmd->add_option("--turn-efficiency", o->turn_efficiency, "achieved / commanded yaw of the turn, measured on your carpet (1)");
@@ -219,12 +223,13 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     aibo::RobotTrialOptions options;
     options.host = o->host;
     options.port = o->port;
-    options.laps = o->laps;
-    options.lap_distance_m = o->lap_distance_m;
-    options.lap_time_limit_s = o->lap_time_limit_s;
-    options.turn_rad_per_cycle = o->turn_rad_per_cycle;
-    options.turn_efficiency = o->turn_efficiency;
-    options.steering_trim_rad_per_cycle = o->steering_trim;
+    options.protocol.laps = o->laps;
+    options.protocol.course.box_gap_m = o->box_gap_m;
+    options.protocol.course.start_gap_m = o->start_gap_m;
+    options.protocol.lap_time_limit_s = o->lap_time_limit_s;
+    options.protocol.turn_rad_per_cycle = o->turn_rad_per_cycle;
+    options.protocol.turn_efficiency = o->turn_efficiency;
+    options.protocol.steering_trim_rad_per_cycle = o->steering_trim;
     options.reply_timeout_s = o->timeout_s;
     options.pace_s = o->pace_s;
     options.pwm_attribute = o->pwm_attribute;
@@ -247,7 +252,7 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
       telemetry = file.lexically_relative(out.parent_path()).generic_string();
     }
     log.append(aibo::robot_trial_row(result, clamp.genes, trial_id, source.generation,
-                                     o->lap_distance_m, telemetry));
+                                     aibo::lap_distance_m(options.protocol.course, 1), telemetry));
 
     if (o->json) {
       std::cout << to_json(result, trial_id, telemetry).dump(2) << "\n";
@@ -271,6 +276,7 @@ struct ServeOptions {
   std::string servos;
   double box_gap_m = 2.2;
   double box_width_m = 0.15;
+  double start_gap_m = 0.2;
 };
 
 // `drop-after:N`, `delay:SECONDS`, `delay-after:N`, `garbage-after:N`
@@ -314,6 +320,7 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--servos", o->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
   cmd->add_option("--box-gap-m", o->box_gap_m, "distance between the boxes' facing sides [m] (2.2)");
   cmd->add_option("--box-width-m", o->box_width_m, "width of each box [m] (0.15)");
+  cmd->add_option("--start-gap-m", o->start_gap_m, "first box to the robot's body origin at the start [m] (0.2)");
   cmd->callback([o, &status] {
     aibo::UrbiServerOptions options;
     options.bind_address = o->bind;
@@ -340,6 +347,7 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
     aibo::Course course;
     course.box_gap_m = o->box_gap_m;
     course.box_width_m = o->box_width_m;
+    course.start_gap_m = o->start_gap_m;
     aibo::LiveSimulation simulation(robot, course, aibo::TrialConditions{});
     SimulationBackend backend(simulation);
 

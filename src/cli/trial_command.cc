@@ -50,8 +50,11 @@ void print_text(const aibo::TrialResult& r) {
   std::cout << std::fixed << std::setprecision(2);
   std::cout << "speed: " << r.speed_cm_s << " cm/s (noise-free " << r.true_speed_cm_s << " cm/s), "
             << r.laps_completed << " laps, ended: " << r.end_reason << "\n";
-  std::cout << "lap times:";
-  for (double t : r.lap_times_s) std::cout << " " << std::setprecision(3) << t << " s";
+  std::cout << "laps:";
+  for (std::size_t i = 0; i < r.lap_times_s.size(); ++i) {
+    std::cout << " " << std::setprecision(3) << r.lap_distances_m[i] << " m in " << r.lap_times_s[i]
+              << " s;";
+  }
   std::cout << "\n" << std::setprecision(2);
   std::cout << "fell: " << (r.fell ? "yes (lap " + std::to_string(r.fell_in_lap) + ")" : "no")
             << ", distance " << r.distance_m << " m, lateral drift " << std::setprecision(3)
@@ -61,6 +64,15 @@ void print_text(const aibo::TrialResult& r) {
             << "; unreachable paw frames: " << r.unreachable_targets << "\n";
   std::cout << "torque-limited servo steps: " << 100.0 * r.torque_limited_share
             << " %; smallest holding torque: " << r.available_torque_min_nm << " N·m\n";
+  const aibo::Plausibility& p = r.plausibility;
+  std::cout << std::setprecision(3) << "plausibility: stance contact >= "
+            << p.stance_contact_fraction_min << ", double touchdowns " << p.double_touchdowns
+            << ", slip <= " << p.slip_per_stance_mm_max << " mm/stance, joint speed <= "
+            << p.joint_speed_max_rad_s << " rad/s (" << 100.0 * p.joint_speed_over_no_load_fraction
+            << " % over no-load), torque-limited " << 100.0 * p.torque_limited_fraction
+            << " %, stance sag " << p.stance_sag_mm << " mm, cost of transport "
+            << p.cost_of_transport << "; realtime x" << r.realtime_factor << "\n"
+            << std::setprecision(2);
   std::cout << "servo    type  winding_peak_c  housing_peak_c  energy_j  peak_torque_nm  life_used"
                "  (gear_wear gear_fatigue bearing brush insulation)\n";
   for (const auto& s : r.servos) {
@@ -76,6 +88,17 @@ void print_text(const aibo::TrialResult& r) {
             << ", sum " << r.life_used_sum << std::fixed << "\n";
 }
 
+nlohmann::json to_json(const aibo::Plausibility& p) {
+  return {{"stance_contact_fraction_min", p.stance_contact_fraction_min},
+          {"double_touchdowns", p.double_touchdowns},
+          {"slip_per_stance_mm_max", p.slip_per_stance_mm_max},
+          {"joint_speed_max_rad_s", p.joint_speed_max_rad_s},
+          {"joint_speed_over_no_load_fraction", p.joint_speed_over_no_load_fraction},
+          {"torque_limited_fraction", p.torque_limited_fraction},
+          {"stance_sag_mm", p.stance_sag_mm},
+          {"cost_of_transport", p.cost_of_transport}};
+}
+
 nlohmann::json to_json(const aibo::TrialResult& r) {
   nlohmann::json servos = nlohmann::json::array();
   for (const auto& s : r.servos) {
@@ -87,7 +110,8 @@ nlohmann::json to_json(const aibo::TrialResult& r) {
                       {"life_insulation", s.life_insulation}, {"life_used", s.life_used}});
   }
   return {{"speed_cm_s", r.speed_cm_s}, {"true_speed_cm_s", r.true_speed_cm_s},
-          {"lap_times_s", r.lap_times_s}, {"laps_completed", r.laps_completed},
+          {"lap_times_s", r.lap_times_s}, {"lap_distances_m", r.lap_distances_m},
+          {"laps_completed", r.laps_completed},
           {"fell", r.fell}, {"fell_in_lap", r.fell_in_lap}, {"timed_out", r.timed_out},
           {"blew_up", r.blew_up}, {"end_reason", r.end_reason}, {"distance_m", r.distance_m},
           {"sim_time_s", r.sim_time_s}, {"lateral_drift_m", r.lateral_drift_m},
@@ -96,7 +120,8 @@ nlohmann::json to_json(const aibo::TrialResult& r) {
           {"torque_limited_share", r.torque_limited_share},
           {"available_torque_min_nm", r.available_torque_min_nm},
           {"life_used_max", r.life_used_max}, {"life_used_sum", r.life_used_sum},
-          {"winding_peak_c", r.winding_peak_c}, {"servos", servos}};
+          {"winding_peak_c", r.winding_peak_c}, {"plausibility", to_json(r.plausibility)},
+          {"realtime_factor", r.realtime_factor}, {"servos", servos}};
 }
 
 }  // namespace

@@ -143,15 +143,20 @@ void parse_noise_table(const std::string& src, const toml::table& t, StudySpec& 
 
 void parse_protocol_table(const std::string& src, const toml::table& t, StudySpec& spec) {
   check_keys(src, t, "protocol.",
-             {"laps", "lap_distance_m", "run_up_m", "between_laps_m", "stand_s", "lap_time_limit_s"});
+             {"laps", "box_gap_m", "stand_s", "lap_time_limit_s"});
   auto& p = spec.protocol;
   if (const auto* v = t.get("laps")) p.laps = static_cast<int>(integer_in(src, *v, "protocol.laps", 1, 100));
-  if (const auto* v = t.get("lap_distance_m")) p.lap_distance_m = number_in(src, *v, "protocol.lap_distance_m", 0.05, 100.0);
-  if (const auto* v = t.get("run_up_m")) p.run_up_m = number_in(src, *v, "protocol.run_up_m", 0.0, 10.0);
-  if (const auto* v = t.get("between_laps_m")) p.between_laps_m = number_in(src, *v, "protocol.between_laps_m", 0.0, 10.0);
-  if (const auto* v = t.get("stand_s")) p.stand_s = number_in(src, *v, "protocol.stand_s", 0.0, 60.0);
+  if (const auto* v = t.get("box_gap_m")) p.course.box_gap_m = number_in(src, *v, "protocol.box_gap_m", 0.6, 100.0);
+  if (const auto* v = t.get("stand_s")) {
+    p.stand_s = number_in(src, *v, "protocol.stand_s", p.stand_blend_s, 60.0);
+  }
   if (const auto* v = t.get("lap_time_limit_s"))
     p.lap_time_limit_s = number_in(src, *v, "protocol.lap_time_limit_s", 0.1, 3600.0);
+  try {
+    aibo::validate_protocol(p);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(src + ": [protocol]: " + e.what());
+  }
 }
 
 void parse_robot_table(const std::string& src, const toml::table& t, StudySpec& spec,

@@ -5,6 +5,8 @@ wearlab_add_test_suite(aibo_tests
     walk/gait_genes_test.cc
     walk/foot_locus_test.cc
     walk/walk_engine_test.cc
+    protocol/course_test.cc
+    protocol/trial_protocol_test.cc
     validation/lap_log_test.cc
     urbi/urbi_protocol_test.cc
     urbi/urbi_client_test.cc
@@ -13,6 +15,8 @@ wearlab_add_test_suite(aibo_tests
     validation/validation_test.cc
     validation/calibration_test.cc
     sim/simulated_robot_test.cc
+    sim/course_scene_test.cc
+    sim/plausibility_test.cc
     sim/trial_test.cc
     sim/live_simulation_test.cc
   LIBS wearlab_aibo urdfdom::urdfdom_model)

@@ -32,8 +32,7 @@ population = 3
 rest_s = 5.0
 [protocol]
 laps = 1
-lap_distance_m = 0.3
-run_up_m = 0.1
+box_gap_m = 0.9
 [[learner]]
 name = "deal"
 [[learner]]

@@ -40,7 +40,7 @@ lap_time_sd_s = 0.1
 start_yaw_sd_deg = 2.0
 [protocol]
 laps = 1
-lap_distance_m = 0.9
+box_gap_m = 1.5
 [robot]
 urdf = "r/x.urdf"
 [history]
@@ -64,7 +64,7 @@ settings = { population_size = 20, mutation_probability = 0.5 }
   EXPECT_DOUBLE_EQ(spec.noise.lap_time_sd_s, 0.1);
   EXPECT_NEAR(spec.noise.start_yaw_sd_rad, 2.0 * 3.14159265358979 / 180.0, 1e-12);
   EXPECT_EQ(spec.protocol.laps, 1);
-  EXPECT_DOUBLE_EQ(spec.protocol.lap_distance_m, 0.9);
+  EXPECT_DOUBLE_EQ(spec.protocol.course.box_gap_m, 1.5);
   EXPECT_EQ(spec.urdf, std::filesystem::path("/base/r/x.urdf"));
   EXPECT_EQ(spec.servos, std::filesystem::path("/base/robots/aibo_ers7/servos.toml"));
   EXPECT_EQ(spec.history, HistoryMode::kFirstPhase);

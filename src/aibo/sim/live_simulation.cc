@@ -7,73 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "aibo/sim/course_scene.h"
 #include "aibo/walk/walk_engine.h"
 #include "physics/health.h"
 #include "physics/world.h"
 #include "wear/servo_bank.h"
 
 namespace wearlab::aibo {
-namespace {
-
-// sensor placement (aibo-ers7.md §1.2, [TK-KIN]): the chest IR 109.136 mm forward and
-// 3.384 mm below the body origin; the head IR in the face, 81.06 mm forward of the head-tilt
-// axis (FACE_LENGTH), which is the URDF's head link origin. Both look along their link's
-// forward axis [assumption: Tekkotsu gives their frames' positions, not their aim].
-const Eigen::Vector3d kChestIrInBodyM(0.109136, 0.0, -0.003384);
-const Eigen::Vector3d kHeadIrInHeadM(0.08106, 0.0, 0.0);
-
-// sensor ranges [m] (aibo-ers7.md §2, [SONY-MI7 3.2.5])
-constexpr double kChestMinM = 0.1;
-constexpr double kChestMaxM = 0.9;
-constexpr double kHeadNearMinM = 0.05;
-constexpr double kHeadNearMaxM = 0.5;
-constexpr double kHeadFarMinM = 0.2;
-constexpr double kHeadFarMaxM = 1.5;
-
-// distance along a 2D ray to an axis-aligned rectangle [lo, hi] (slab test); +inf on a miss
-double ray_box_m(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                 const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-  double enter = 0.0;
-  double leave = std::numeric_limits<double>::infinity();
-  for (int axis = 0; axis < 2; ++axis) {
-    if (std::abs(direction[axis]) < 1e-15) {
-      if (origin[axis] < lo[axis] || origin[axis] > hi[axis]) return std::numeric_limits<double>::infinity();
-      continue;
-    }
-    double t0 = (lo[axis] - origin[axis]) / direction[axis];
-    double t1 = (hi[axis] - origin[axis]) / direction[axis];
-    if (t0 > t1) std::swap(t0, t1);
-    enter = std::max(enter, t0);
-    leave = std::min(leave, t1);
-  }
-  return enter <= leave ? enter : std::numeric_limits<double>::infinity();
-}
-
-// a sensor's reading: the distance clipped to its range (nothing in range reads the maximum)
-double clip_reading(double distance_m, double min_m, double max_m) {
-  return std::clamp(distance_m, min_m, max_m);
-}
-
-}  // namespace
-
-double course_ray_distance_m(const Course& course, const Eigen::Vector2d& origin_m, double heading_rad) {
-  // the first end point is the origin; each box's facing side lies `margin` beyond its end point
-  const double margin_m = 0.5 * (course.box_gap_m - course.end_point_gap_m);
-  const double half_width_m = 0.5 * course.box_width_m;
-  const Eigen::Vector2d direction(std::cos(heading_rad), std::sin(heading_rad));
-  const double far_face_m = course.end_point_gap_m + margin_m;
-  const double near_face_m = -margin_m;
-  const double to_far = ray_box_m(origin_m, direction, {far_face_m, -half_width_m},
-                                  {far_face_m + course.box_length_m, half_width_m});
-  const double to_near = ray_box_m(origin_m, direction, {near_face_m - course.box_length_m, -half_width_m},
-                                   {near_face_m, half_width_m});
-  return std::min(to_far, to_near);
-}
 
 struct LiveSimulation::State {
   State(const SimulatedRobotModel& model, const Course& c, const TrialConditions& conditions)
       : robot(&model),
-        course(c),
+        scene(c),
         engine(gait_preset("default")),
         world(model.robot(), model.world_settings(conditions.friction_scale),
               stand_start(model, engine, conditions)),
@@ -96,7 +41,7 @@ struct LiveSimulation::State {
   void step();
 
   const SimulatedRobotModel* robot;
-  Course course;
+  CourseScene scene;
   WalkEngine engine;
   physics::World world;
   physics::HealthMonitor health;
@@ -171,15 +116,7 @@ void LiveSimulation::State::step() {
 
 LiveSimulation::LiveSimulation(const SimulatedRobotModel& robot, const Course& course,
                                const TrialConditions& conditions)
-    : state_(std::make_unique<State>(robot, course, conditions)) {
-  if (!(course.box_gap_m > course.end_point_gap_m && course.end_point_gap_m > 0.0 &&
-        course.box_width_m > 0.0 && course.box_length_m > 0.0)) {
-    throw std::invalid_argument("live simulation: the course needs positive box sizes and a box gap "
-                                "wider than the end points' gap, got box_gap_m " +
-                                std::to_string(course.box_gap_m) + ", end_point_gap_m " +
-                                std::to_string(course.end_point_gap_m));
-  }
-}
+    : state_(std::make_unique<State>(robot, course, conditions)) {}
 
 LiveSimulation::~LiveSimulation() = default;
 LiveSimulation::LiveSimulation(LiveSimulation&&) noexcept = default;
@@ -226,17 +163,12 @@ SensorReadings LiveSimulation::sensors() const {
 
   for (int leg = 0; leg < 4; ++leg) r.paw_switch[leg] = s.world.link_in_ground_contact(s.robot->paw_link(leg));
 
-  // IR sensors: horizontal rays along each sensor link's heading to the boxes
-  const auto ray_from = [&](const Eigen::Isometry3d& link_pose, const Eigen::Vector3d& offset_m) {
-    const Eigen::Vector3d origin = link_pose * offset_m;
-    const Eigen::Vector3d forward = link_pose.linear().col(0);
-    return course_ray_distance_m(s.course, origin.head<2>(), std::atan2(forward.y(), forward.x()));
-  };
-  const double chest_m = ray_from(s.world.link_pose(s.robot->body_link()), kChestIrInBodyM);
-  const double head_m = ray_from(s.world.link_pose(s.head_link), kHeadIrInHeadM);
-  r.ir_chest_m = clip_reading(chest_m, kChestMinM, kChestMaxM);
-  r.ir_head_near_m = clip_reading(head_m, kHeadNearMinM, kHeadNearMaxM);
-  r.ir_head_far_m = clip_reading(head_m, kHeadFarMinM, kHeadFarMaxM);
+  // IR sensors: rays along each sensor link's forward axis to the boxes
+  const InfraredReadings ir = read_infrared(s.scene, s.world.link_pose(s.robot->body_link()),
+                                            s.world.link_pose(s.head_link));
+  r.ir_chest_m = ir.chest_m;
+  r.ir_head_near_m = ir.head_near_m;
+  r.ir_head_far_m = ir.head_far_m;
 
   r.fallen = !s.health.check(s.world).ok();
   return r;

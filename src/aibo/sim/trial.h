@@ -1,9 +1,10 @@
 #pragma once
-/// The thesis's trial on the simulated ERS-7: two timed laps of 1.8 m, each after a short
-/// untimed stretch so that timing starts at walking speed; speed = timed distance over timed
-/// time, averaged over the laps, in cm/s. The robot keeps its heading by steering toward a far
-/// beacon on the track's centre line. A fall or a lap over its time limit ends the trial; both
-/// are results, with the distance covered.
+/// The thesis's trial on the simulated ERS-7: the one trial protocol (protocol/trial_protocol.h)
+/// that `wearlab aibo trial` walks on a real robot, run on the simulated robot
+/// (sim/simulated_trial_robot.h). Each lap starts from a standstill, ends when the simulated
+/// chest infrared ray reads the box, and is scored by its distance from the course geometry
+/// over its time; the trial's speed is the laps' distance over their time, in cm/s. A fall, a lap
+/// over its time limit or a blow-up ends the trial; all are results, with the distance covered.
 
 #include <array>
 #include <cstdint>
@@ -12,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "aibo/protocol/trial_protocol.h"
+#include "aibo/sim/plausibility.h"
 #include "aibo/walk/gait_genes.h"
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/walk/walk_engine.h"
@@ -20,18 +23,6 @@
 #include "wear/servo_bank.h"
 
 namespace wearlab::aibo {
-
-/// The trial's protocol (thesis §3.3.1: 1.8 m between the two end points, two laps).
-struct TrialProtocol {
-  int laps = 2;                       ///< timed laps
-  double lap_distance_m = 1.8;        ///< timed distance of one lap [m]
-  double run_up_m = 0.25;             ///< untimed walking before the first lap [m]
-  double between_laps_m = 0.5;        ///< untimed walking between laps (the real robot turns there) [m]
-  double stand_s = 0.5;               ///< settling in the stand pose before walking [s]
-  double lap_time_limit_s = 30.0;     ///< a lap slower than this ends the trial [s]
-  double beacon_distance_m = 20.0;    ///< distance of the far beacon ahead of the start [m]
-  double steering_gain = 1.5;         ///< heading correction per rad of bearing error [-]
-};
 
 /// How this one trial differs from the nominal one (the study's noise model draws these).
 struct TrialConditions {
@@ -76,15 +67,17 @@ struct TrialResult {
   double speed_cm_s = 0.0;             ///< measured speed over completed laps (0 if none) [cm/s]
   double true_speed_cm_s = 0.0;        ///< same, without lap-time noise [cm/s]
   std::vector<double> lap_times_s;     ///< measured time of each completed lap [s]
+  std::vector<double> lap_distances_m; ///< distance of each completed lap (course geometry) [m]
   int laps_completed = 0;
   bool fell = false;
   int fell_in_lap = 0;                 ///< lap (1-based) the fall happened in; 0 = none/run-up
   bool timed_out = false;              ///< a lap exceeded the time limit
   bool blew_up = false;                ///< the physics produced NaN or runaway motion
-  std::string end_reason;              ///< "completed", "fell", "timeout", "blew-up"
-  double distance_m = 0.0;             ///< forward distance covered [m]
+  std::string end_reason;              ///< "completed", "fell", "timeout", "blew-up" (or
+                                       ///< another protocol_end_name)
+  double distance_m = 0.0;             ///< horizontal path of the body origin [m]
   double sim_time_s = 0.0;             ///< simulated time of the trial [s]
-  double lateral_drift_m = 0.0;        ///< |lateral offset| at the end [m]
+  double lateral_drift_m = 0.0;        ///< |offset from the track's centre line| at the end [m]
   double energy_j = 0.0;               ///< electrical energy of all servos [J]
   double mechanical_work_j = 0.0;      ///< ∫ Σ |τ·q̇| dt [J]
   int unreachable_targets = 0;         ///< walk frames with an unreachable paw target
@@ -95,6 +88,8 @@ struct TrialResult {
   double life_used_max = 0.0;          ///< largest life used over servos and mechanisms [-]
   double life_used_sum = 0.0;          ///< sum over servos of each servo's life used [-]
   double winding_peak_c = 0.0;         ///< hottest winding during the trial [°C]
+  Plausibility plausibility;           ///< contact, joint-speed, torque, sag and cost measures
+  double realtime_factor = 0.0;        ///< simulated s per wall s of the protocol loop alone [-]
 };
 
 /// One row of a trial trace (every 8 ms joint frame).
@@ -107,41 +102,6 @@ struct TraceFrame {
   std::array<double, 12> torque_nm{};          ///< applied joint torque [N·m]
   std::array<double, 12> winding_c{};          ///< winding temperature [°C]
   std::array<bool, 4> paw_contact{};           ///< paw on the ground (LF, RF, LH, RH)
-};
-
-/// Lap timing along the track (the protocol's gates): a lap starts when the track position
-/// crosses its start gate and ends when it crosses its end gate, each crossing time
-/// interpolated linearly between two consecutive samples.
-class LapTimer {
- public:
-  /// Throws std::invalid_argument for an invalid protocol.
-  explicit LapTimer(const TrialProtocol& protocol);
-  /// Walking begins at `t_s` [s]: the first untimed segment starts.
-  void start(double t_s);
-  /// Feeds the track position `x_m` [m] (forward distance from the start) at time `t_s` [s];
-  /// samples come in time order.
-  void update(double t_s, double x_m);
-  /// True while a lap is being timed.
-  bool timing() const { return timing_; }
-  /// Index of the lap being timed or approached (0-based; equals laps when done).
-  int lap() const { return lap_; }
-  /// True once every lap is complete.
-  bool done() const { return lap_ >= static_cast<int>(lap_start_m_.size()); }
-  /// Time since the current segment (an untimed stretch or a lap) began, at `t_s` [s].
-  double segment_elapsed_s(double t_s) const { return t_s - segment_start_s_; }
-  /// Times of the completed laps [s].
-  const std::vector<double>& lap_times_s() const { return lap_times_s_; }
-
- private:
-  std::vector<double> lap_start_m_;
-  std::vector<double> lap_end_m_;
-  std::vector<double> lap_times_s_;
-  bool timing_ = false;
-  int lap_ = 0;
-  double segment_start_s_ = 0.0;
-  double lap_start_s_ = 0.0;
-  double t_prev_s_ = 0.0;
-  double x_prev_m_ = 0.0;
 };
 
 /// The joint servo law of the trial (shared by the trial and the live simulation): the PD
@@ -172,12 +132,12 @@ ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limit
                            double torque_scale, double friction_nm, double target_rad,
                            double target_rad_s, double position_rad, double velocity_rad_s);
 
-/// Walks `genes` (clamped to their safe range first) through the protocol on a fresh physics
-/// world built from `robot`, coupled both ways to the servo state `servos`: each physics step
-/// the servos' available torque limits the joint servos, and each joint frame the joint
-/// torques and speeds advance the servo model (heating and damage accumulate in place). With
-/// `wear_feedback`, the backlash and friction grown from gear wear act on the joints; without,
-/// those of a new servo. If `trace` is given, every joint frame is appended to it.
+/// Walks `genes` (clamped to their safe range first, g09 times the calibrated timing factor)
+/// through `protocol` on a SimulatedTrialRobot built from `robot`, coupled both ways to the
+/// servo state `servos` (heating and damage accumulate in place). With `wear_feedback`, the
+/// backlash and friction grown from gear wear act on the joints; without, those of a new
+/// servo. If `trace` is given, every joint frame is appended to it. Throws
+/// std::invalid_argument for an invalid protocol.
 TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
                       const TrialProtocol& protocol, const TrialConditions& conditions,
                       wear::ServoBank& servos, bool wear_feedback = true,

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include <Eigen/Core>
 
 #include "aibo/urbi/urbi_client.h"
 
@@ -91,20 +90,6 @@ std::string seconds_text(double s) {
   return buf;
 }
 
-Joints blend(const Joints& from, const Joints& to, double fraction) {
-  const double f = std::clamp(fraction, 0.0, 1.0);
-  Joints out{};
-  for (int j = 0; j < kUrbiLegJointCount; ++j) out[j] = from[j] + f * (to[j] - from[j]);
-  return out;
-}
-
-double angle_between(const std::array<double, 3>& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d v(a[0], a[1], a[2]);
-  const double n = v.norm() * b.norm();
-  if (!(n > 0.0)) return 0.0;
-  return std::acos(std::clamp(v.dot(b) / n, -1.0, 1.0));
-}
-
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("robot trial option " + what);
 }
@@ -114,21 +99,6 @@ void check_options(const RobotTrialOptions& o) {
                                        "' is not a numeric IPv4/IPv6 address or 'localhost' "
                                        "(name lookup has no timeout: give the robot's IP address)");
   require(o.port >= 1 && o.port <= 65535, "port " + std::to_string(o.port) + " is not in 1..65535");
-  require(o.laps >= 1, "laps must be >= 1, got " + std::to_string(o.laps));
-  require(o.lap_distance_m > 0.0, "lap_distance_m must be > 0");
-  require(o.box_distance_m > 0.0, "box_distance_m must be > 0");
-  require(o.box_confirm_frames >= 1, "box_confirm_frames must be >= 1");
-  require(o.min_lap_s >= 0.0, "min_lap_s must be >= 0");
-  require(o.stand_blend_s >= 0.0 && o.stand_s >= o.stand_blend_s,
-          "stand_s must be >= stand_blend_s >= 0");
-  require(o.stop_blend_s >= 0.0 && o.settle_s >= 0.0, "stop_blend_s, settle_s must be >= 0");
-  require(std::isfinite(o.turn_rad_per_cycle) && o.turn_rad_per_cycle != 0.0,
-          "turn_rad_per_cycle must be finite and non-zero");
-  require(o.turn_angle_rad > 0.0, "turn_angle_rad must be > 0");
-  require(o.turn_efficiency > 0.0, "turn_efficiency must be > 0");
-  require(std::isfinite(o.steering_trim_rad_per_cycle), "steering_trim_rad_per_cycle must be finite");
-  require(o.lap_time_limit_s > 0.0 && o.turn_time_limit_s > 0.0, "time limits must be > 0");
-  require(o.fall_tilt_rad > 0.0 && o.fall_hold_s >= 0.0, "fall_tilt_rad > 0, fall_hold_s >= 0");
   require(o.connect_timeout_s > 0.0 && o.reply_timeout_s > 0.0, "timeouts must be > 0, got " +
                                                                     std::to_string(o.reply_timeout_s));
   require(o.pace_s >= 0.0 && o.pace_s < 1.0, "pace_s must lie in [0, 1) s");
@@ -136,411 +106,202 @@ void check_options(const RobotTrialOptions& o) {
   require(!o.pwm_attribute.empty(), "pwm_attribute must not be empty");
 }
 
-// the genes of the turn on the spot: the same gait with no forward advance
-GaitGenes turning_genes(const GaitGenes& genes) {
-  GeneVector values = genes.values();
-  values[gene_index(Gene::kMaximumForwardSpeed)] = 0.0;
-  return GaitGenes(values);
-}
+}  // namespace
 
-WalkOptions turning_options(const RobotTrialOptions& o) {
-  WalkOptions w = o.walk;
-  w.max_turn_rad_per_cycle = std::max(w.max_turn_rad_per_cycle, std::abs(o.turn_rad_per_cycle));
-  return w;
-}
-
-WalkOptions walking_options(const RobotTrialOptions& o) {
-  WalkOptions w = o.walk;
-  w.max_turn_rad_per_cycle =
-      std::max(w.max_turn_rad_per_cycle, std::abs(o.steering_trim_rad_per_cycle));
-  return w;
-}
-
-// what the robot is doing
-enum class Phase { kStand, kWalk, kSettle, kTurn };
-
-// why an exchange failed: the reason and whether the connection is gone
-struct Failure {
-  std::string reason;
-  bool connection_lost = false;
-};
-
-class TrialRun {
- public:
-  TrialRun(const GaitGenes& genes, const RobotTrialOptions& options,
-           const std::atomic<bool>& stop)
-      : o_(options),
-        stop_(stop),
-        walk_(genes, walking_options(options)),
-        turn_(turning_genes(genes), turning_options(options)),
-        refs_(sample_refs(options.pwm_attribute)),
-        stand_(walk_.stand_frame().targets.as_array()) {
-    result_.telemetry.has_targets = true;
-    result_.telemetry.has_paws = true;
-    result_.telemetry.has_ir_chest = true;
-    result_.telemetry.has_ir_near = true;
-    result_.telemetry.has_ir_far = true;
+// the connection to the robot and the record of its exchanges
+struct UrbiTrialRobot::Link {
+  explicit Link(const RobotTrialOptions& options) : o(options), refs(sample_refs(options.pwm_attribute)) {
+    result.telemetry.has_targets = true;
+    result.telemetry.has_paws = true;
+    result.telemetry.has_ir_chest = true;
+    result.telemetry.has_ir_near = true;
+    result.telemetry.has_ir_far = true;
   }
 
-  RobotTrialResult run() {
-    wall_start_ = Clock::now();
-    const LinkResult c = client_.connect(o_.host, o_.port, o_.connect_timeout_s);
-    if (!c.ok()) {
-      finish_aborted({"connect: " + c.message, true}, false);
-      return std::move(result_);
-    }
-
-    // the posture before the motors are powered
-    auto first = exchange(std::nullopt, "");
-    if (!first) {
-      finish_aborted(first_failure_, true);
-      return std::move(result_);
-    }
-    initial_pose_ = last_.joint_rad;
-    start_phase(Phase::kStand);
-    std::string prefix = format_urbi_motors(true) + " ";
-
-    while (true) {
-      if (stop_.load()) {
-        finish_aborted({"interrupted by the operator", false}, true);
-        break;
-      }
-      if (wall_elapsed_s() > o_.trial_time_limit_s) {
-        finish_aborted({"the trial exceeded its wall-clock limit of " +
-                            seconds_text(o_.trial_time_limit_s) + " s", false},
-                       true);
-        break;
-      }
-      const Joints targets = next_targets();
-      pace();
-      auto ok = exchange(targets, prefix);
-      prefix.clear();
-      if (!ok) {
-        finish_aborted(first_failure_, true);
-        break;
-      }
-      if (const auto failure = check_fall(); failure) {
-        finish_fell(*failure);
-        break;
-      }
-      if (const auto failure = advance_phase(); failure) {
-        finish_aborted({*failure, false}, true);
-        break;
-      }
-      if (done_) {
-        finish_ok();
-        break;
-      }
-    }
-    return std::move(result_);
-  }
-
- private:
   double wall_elapsed_s() const {
-    return std::chrono::duration<double>(Clock::now() - wall_start_).count();
-  }
-  double phase_elapsed_s() const { return last_.time_s - phase_start_s_; }
-
-  void note(const std::string& what) {
-    result_.events.push_back({last_.time_s - first_time_s_, what});
-  }
-
-  void start_phase(Phase phase) {
-    switch (phase) {
-      case Phase::kStand: note("stand"); break;
-      case Phase::kWalk: note("lap " + std::to_string(result_.lap_times_s.size() + 1)); break;
-      case Phase::kSettle: note("settle"); break;
-      case Phase::kTurn: note("turn"); break;
-    }
-    phase_ = phase;
-    phase_start_s_ = last_.time_s;
-    phase_from_ = last_targets_;
-    below_count_ = 0;
-    if (phase == Phase::kWalk || phase == Phase::kTurn) {
-      engine_state_ = WalkState{};
-      heading_rad_ = 0.0;
-    }
-    if (phase == Phase::kWalk) lap_start_s_ = last_.time_s;
-  }
-
-  // the targets of the frame that the robot applies next
-  Joints next_targets() {
-    const double applies_s = phase_elapsed_s() + o_.walk.frame_s;
-    switch (phase_) {
-      case Phase::kStand:
-        return blend(initial_pose_, stand_,
-                     o_.stand_blend_s > 0.0 ? applies_s / o_.stand_blend_s : 1.0);
-      case Phase::kSettle:
-        return blend(phase_from_, stand_,
-                     o_.stop_blend_s > 0.0 ? applies_s / o_.stop_blend_s : 1.0);
-      case Phase::kWalk:
-      case Phase::kTurn: break;
-    }
-    // step the engine until it is one frame ahead of the robot's clock
-    const bool turning = phase_ == Phase::kTurn;
-    const WalkEngine& engine = turning ? turn_ : walk_;
-    const double command = turning ? o_.turn_rad_per_cycle : o_.steering_trim_rad_per_cycle;
-    const long wanted =
-        static_cast<long>(std::floor(phase_elapsed_s() / o_.walk.frame_s + 1e-6)) + 1;
-    const double cycles_per_frame = o_.walk.frame_s / engine.parameters().cycle_period_s;
-    if (engine_state_.frames >= wanted) return last_targets_;
-    WalkFrame frame;
-    while (engine_state_.frames < wanted) {
-      const long unreachable_before = engine_state_.unreachable_frames;
-      frame = engine.advance(engine_state_, command);
-      result_.unreachable_frames += engine_state_.unreachable_frames - unreachable_before;
-      heading_rad_ += engine_state_.amplitude * engine_state_.turn_rad_per_cycle * cycles_per_frame;
-    }
-    return frame.targets.as_array();
+    return std::chrono::duration<double>(Clock::now() - wall_start).count();
   }
 
   // keeps at least pace_s of wall time between frames
-  void pace() {
-    if (o_.pace_s <= 0.0) return;
-    const auto due = last_send_ + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(o_.pace_s));
+  void pace() const {
+    if (o.pace_s <= 0.0) return;
+    const auto due = last_send + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(o.pace_s));
     if (Clock::now() < due) std::this_thread::sleep_until(due);
   }
 
   // sends `prefix`, the targets (if any) and a tagged read; waits for the read's reply
-  bool exchange(const std::optional<Joints>& targets, const std::string& prefix) {
+  bool exchange(const std::optional<Joints>& targets, const std::string& prefix, RobotFault& fault) {
     std::string tag = "f";
-    tag += std::to_string(next_tag_++);
+    tag += std::to_string(next_tag++);
     std::string line = prefix;
     if (targets) line += format_urbi_joint_targets(*targets) + " ";
-    line += format_urbi_read(tag, refs_) + "\n";
-    last_send_ = Clock::now();
-    LinkResult r = client_.send(line, o_.reply_timeout_s);
-    if (r.ok() && targets) {
-      ++result_.frames;
-      last_targets_ = *targets;
-    }
+    line += format_urbi_read(tag, refs) + "\n";
+    last_send = Clock::now();
+    LinkResult r = client.send(line, o.reply_timeout_s);
+    if (r.ok() && targets) ++result.frames;
     UrbiReply reply;
-    if (r.ok()) r = client_.await_reply(tag, reply, o_.reply_timeout_s);
+    if (r.ok()) r = client.await_reply(tag, reply, o.reply_timeout_s);
     if (!r.ok()) {
-      first_failure_ = {std::string(link_status_name(r.status)) + ": " + r.message,
-                        r.status == LinkStatus::kClosed || r.status == LinkStatus::kFailed};
+      fault = {std::string(link_status_name(r.status)) + ": " + r.message,
+               r.status == LinkStatus::kClosed || r.status == LinkStatus::kFailed, false};
       return false;
     }
-    latency_sum_s_ += std::chrono::duration<double>(Clock::now() - last_send_).count();
+    latency_sum_s += std::chrono::duration<double>(Clock::now() - last_send).count();
     std::string error;
-    auto sample = parse_sample(reply, refs_, &error);
+    auto sample = parse_sample(reply, refs, &error);
     if (!sample) {
-      first_failure_ = {"malformed: " + error, false};
+      fault = {"malformed: " + error, false, false};
       return false;
     }
-    if (result_.exchanges > 0 && sample->time_s < last_.time_s) {
-      first_failure_ = {"malformed: the robot's clock went back from " +
-                            format_urbi_number(last_.time_s) + " s to " +
-                            format_urbi_number(sample->time_s) + " s",
-                        false};
+    if (result.exchanges > 0 && sample->time_s < last.time_s) {
+      fault = {"malformed: the robot's clock went back from " + format_urbi_number(last.time_s) +
+                   " s to " + format_urbi_number(sample->time_s) + " s",
+               false, false};
       return false;
     }
-    if (result_.exchanges == 0) first_time_s_ = sample->time_s;
-    ++result_.exchanges;
-    last_ = *sample;
-    record(targets ? *targets : last_.joint_rad);
+    if (result.exchanges == 0) first_time_s = sample->time_s;
+    ++result.exchanges;
+    last = *sample;
+    record(targets ? *targets : last.joint_rad);
     return true;
   }
 
   // appends the newest sample to the telemetry (one frame per robot timestamp)
   void record(const Joints& targets) {
-    auto& frames = result_.telemetry.frames;
-    const double t = last_.time_s - first_time_s_;
+    auto& frames = result.telemetry.frames;
+    const double t = last.time_s - first_time_s;
     if (!frames.empty() && t <= frames.back().time_s) return;
     TelemetryFrame f;
     f.time_s = t;
-    f.joint_rad = last_.joint_rad;
-    f.duty = last_.duty;
-    f.accel_m_s2 = last_.accel_m_s2;
+    f.joint_rad = last.joint_rad;
+    f.duty = last.duty;
+    f.accel_m_s2 = last.accel_m_s2;
     f.target_rad = targets;
-    f.paw_contact = last_.paws;
-    f.ir_chest_m = last_.ir_chest_m;
-    f.ir_near_m = last_.ir_near_m;
-    f.ir_far_m = last_.ir_far_m;
+    f.paw_contact = last.paws;
+    f.ir_chest_m = last.ir_chest_m;
+    f.ir_near_m = last.ir_near_m;
+    f.ir_far_m = last.ir_far_m;
     frames.push_back(f);
   }
 
-  // a fall: the accelerometer tilted away from its standing direction for fall_hold_s
-  std::optional<std::string> check_fall() {
-    if (phase_ == Phase::kStand) {
-      // the standing reference: mean acceleration once the stand pose is reached
-      if (phase_elapsed_s() >= o_.stand_blend_s) {
-        gravity_sum_ += Eigen::Vector3d(last_.accel_m_s2[0], last_.accel_m_s2[1],
-                                        last_.accel_m_s2[2]);
-      }
-      return std::nullopt;
-    }
-    if (angle_between(last_.accel_m_s2, gravity_sum_) <= o_.fall_tilt_rad) {
-      tilted_since_s_.reset();
-      return std::nullopt;
-    }
-    if (!tilted_since_s_) tilted_since_s_ = last_.time_s;
-    if (last_.time_s - *tilted_since_s_ < o_.fall_hold_s) return std::nullopt;
-    return "fell in lap " + std::to_string(result_.lap_times_s.size() + 1) + " (tilted " +
-           format_urbi_number(angle_between(last_.accel_m_s2, gravity_sum_) / kRadPerDeg) +
-           " deg from standing)";
-  }
-
-  // moves the protocol on after a reply; a message when a limit was broken
-  std::optional<std::string> advance_phase() {
-    const std::string lap = "lap " + std::to_string(result_.lap_times_s.size() + 1);
-    switch (phase_) {
-      case Phase::kStand:
-        if (phase_elapsed_s() >= o_.stand_s) {
-          if (gravity_sum_.norm() == 0.0) {
-            gravity_sum_ = Eigen::Vector3d(last_.accel_m_s2[0], last_.accel_m_s2[1],
-                                           last_.accel_m_s2[2]);
-          }
-          if (!(gravity_sum_.norm() > 0.0)) {
-            return std::string("the accelerometer read zero while standing");
-          }
-          start_phase(Phase::kWalk);
-        }
-        return std::nullopt;
-      case Phase::kWalk: {
-        const double lap_s = last_.time_s - lap_start_s_;
-        if (lap_s > 0.0 && lap_s >= o_.min_lap_s && last_.ir_chest_m < o_.box_distance_m) {
-          if (below_count_++ == 0) box_seen_s_ = last_.time_s;
-        } else {
-          below_count_ = 0;
-        }
-        if (below_count_ >= o_.box_confirm_frames) {
-          result_.lap_times_s.push_back(box_seen_s_ - lap_start_s_);
-          result_.events.push_back({box_seen_s_ - first_time_s_, "box"});
-          next_after_settle_ =
-              static_cast<int>(result_.lap_times_s.size()) < o_.laps ? Phase::kTurn : Phase::kStand;
-          start_phase(Phase::kSettle);
-          return std::nullopt;
-        }
-        if (lap_s > o_.lap_time_limit_s) {
-          return lap + ": no box within " + seconds_text(o_.lap_time_limit_s) + " s";
-        }
-        return std::nullopt;
-      }
-      case Phase::kTurn:
-        if (heading_rad_ * o_.turn_efficiency >= o_.turn_angle_rad) {
-          next_after_settle_ = Phase::kWalk;
-          start_phase(Phase::kSettle);
-          return std::nullopt;
-        }
-        if (phase_elapsed_s() > o_.turn_time_limit_s) {
-          return "turn before " + lap + ": not done within " +
-                 seconds_text(o_.turn_time_limit_s) + " s";
-        }
-        return std::nullopt;
-      case Phase::kSettle:
-        if (phase_elapsed_s() >= o_.stop_blend_s + o_.settle_s) {
-          if (next_after_settle_ == Phase::kStand) {
-            note("done");
-            done_ = true;
-          } else {
-            start_phase(next_after_settle_);
-          }
-        }
-        return std::nullopt;
-    }
-    return std::nullopt;
+  SensorReadings readings() const {
+    SensorReadings r;
+    r.time_s = last.time_s;
+    r.joint_rad = last.joint_rad;
+    r.pwm_duty = last.duty;
+    r.accel_m_s2 = last.accel_m_s2;
+    r.paw_switch = last.paws;
+    r.ir_chest_m = last.ir_chest_m;
+    r.ir_head_near_m = last.ir_near_m;
+    r.ir_head_far_m = last.ir_far_m;
+    return r;
   }
 
   // sends `motors off` and a read after it; reconnects once if the connection was lost
   void send_stop(bool connection_lost) {
     if (connection_lost) {
-      client_.close();
-      const LinkResult c = client_.connect(o_.host, o_.port,
-                                           std::min(o_.connect_timeout_s, 1.0));
+      client.close();
+      const LinkResult c = client.connect(o.host, o.port, std::min(o.connect_timeout_s, 1.0));
       if (!c.ok()) return;
     }
     std::string tag = "stop";
-    tag += std::to_string(next_tag_++);
+    tag += std::to_string(next_tag++);
     const std::string line =
         format_urbi_motors(false) + " " + format_urbi_read(tag, {{"accelZ", "val"}}) + "\n";
-    if (!client_.send(line, o_.reply_timeout_s).ok()) return;
-    result_.stop_sent = true;
+    if (!client.send(line, o.reply_timeout_s).ok()) return;
+    result.stop_sent = true;
     UrbiReply reply;
-    result_.stop_acknowledged = client_.await_reply(tag, reply, o_.reply_timeout_s).ok();
+    result.stop_acknowledged = client.await_reply(tag, reply, o.reply_timeout_s).ok();
   }
 
-  void summarise() {
-    result_.robot_time_s = last_.time_s - first_time_s_;
-    result_.wall_time_s = wall_elapsed_s();
-    if (result_.robot_time_s > 0.0) {
-      result_.frame_rate_hz = static_cast<double>(result_.frames) / result_.robot_time_s;
-    }
-    if (result_.wall_time_s > 0.0) {
-      result_.wall_frame_rate_hz = static_cast<double>(result_.frames) / result_.wall_time_s;
-    }
-    if (result_.exchanges > 0) {
-      result_.mean_reply_latency_s = latency_sum_s_ / static_cast<double>(result_.exchanges);
-    }
-    client_.close();
-  }
-
-  void finish_aborted(const Failure& failure, bool robot_reachable) {
-    result_.status = TrialStatus::kAborted;
-    result_.abort_reason = failure.reason;
-    note("aborted");
-    if (robot_reachable) send_stop(failure.connection_lost);
-    summarise();
-  }
-
-  void finish_fell(const std::string& reason) {
-    result_.status = TrialStatus::kFell;
-    result_.abort_reason = reason;
-    note("fell");
-    send_stop(false);
-    summarise();
-  }
-
-  void finish_ok() {
-    result_.status = TrialStatus::kOk;
-    double total_s = 0.0;
-    for (double t : result_.lap_times_s) total_s += t;
-    result_.speed_cm_s = 100.0 * o_.lap_distance_m * static_cast<double>(o_.laps) / total_s;
-    if (o_.motors_off_at_end) send_stop(false);
-    summarise();
-  }
-
-  const RobotTrialOptions& o_;
-  const std::atomic<bool>& stop_;
-  WalkEngine walk_;
-  WalkEngine turn_;
-  std::vector<UrbiRef> refs_;
-  Joints stand_{};
-  UrbiClient client_;
-  RobotTrialResult result_;
-
-  Clock::time_point wall_start_{};
-  Clock::time_point last_send_{};
-  long next_tag_ = 0;
-  double latency_sum_s_ = 0.0;
-  Failure first_failure_;
-  Sample last_;
-  double first_time_s_ = 0.0;
-  Joints initial_pose_{};
-  Joints last_targets_{};
-
-  Phase phase_ = Phase::kStand;
-  Phase next_after_settle_ = Phase::kWalk;
-  double phase_start_s_ = 0.0;
-  Joints phase_from_{};
-  WalkState engine_state_{};
-  double heading_rad_ = 0.0;     // commanded heading change of this turn [rad]
-  double lap_start_s_ = 0.0;
-  int below_count_ = 0;
-  double box_seen_s_ = 0.0;
-  Eigen::Vector3d gravity_sum_ = Eigen::Vector3d::Zero();
-  std::optional<double> tilted_since_s_;
-  bool done_ = false;
+  const RobotTrialOptions& o;
+  std::vector<UrbiRef> refs;
+  UrbiClient client;
+  RobotTrialResult result;
+  Clock::time_point wall_start = Clock::now();
+  Clock::time_point last_send{};
+  long next_tag = 0;
+  double latency_sum_s = 0.0;
+  Sample last;
+  double first_time_s = 0.0;
+  bool connected = false;
+  bool motors_on_sent = false;
 };
 
-}  // namespace
+UrbiTrialRobot::UrbiTrialRobot(const RobotTrialOptions& options) {
+  check_options(options);
+  link_ = std::make_unique<Link>(options);
+}
+
+UrbiTrialRobot::~UrbiTrialRobot() = default;
+
+std::optional<SensorReadings> UrbiTrialRobot::start(RobotFault& fault) {
+  Link& l = *link_;
+  l.wall_start = Clock::now();
+  const LinkResult c = l.client.connect(l.o.host, l.o.port, l.o.connect_timeout_s);
+  if (!c.ok()) {
+    fault = {"connect: " + c.message, true, false};
+    return std::nullopt;
+  }
+  l.connected = true;
+  // the posture before the motors are powered
+  if (!l.exchange(std::nullopt, "", fault)) {
+    stop(fault.connection_lost);
+    return std::nullopt;
+  }
+  return l.readings();
+}
+
+std::optional<SensorReadings> UrbiTrialRobot::apply_frame(const FrameCommand& command,
+                                                          RobotFault& fault) {
+  Link& l = *link_;
+  if (l.wall_elapsed_s() > l.o.trial_time_limit_s) {
+    fault = {"the trial exceeded its wall-clock limit of " +
+                 seconds_text(l.o.trial_time_limit_s) + " s",
+             false, false};
+    return std::nullopt;
+  }
+  l.pace();
+  const std::string prefix = l.motors_on_sent ? "" : format_urbi_motors(true) + " ";
+  l.motors_on_sent = true;
+  if (!l.exchange(command.targets, prefix, fault)) return std::nullopt;
+  return l.readings();
+}
+
+void UrbiTrialRobot::stop(bool connection_lost) {
+  if (link_->connected) link_->send_stop(connection_lost);
+}
+
+RobotTrialResult UrbiTrialRobot::take_result() {
+  Link& l = *link_;
+  RobotTrialResult& r = l.result;
+  r.robot_time_s = l.last.time_s - l.first_time_s;
+  r.wall_time_s = l.wall_elapsed_s();
+  if (r.robot_time_s > 0.0) r.frame_rate_hz = static_cast<double>(r.frames) / r.robot_time_s;
+  if (r.wall_time_s > 0.0) r.wall_frame_rate_hz = static_cast<double>(r.frames) / r.wall_time_s;
+  if (r.exchanges > 0) r.mean_reply_latency_s = l.latency_sum_s / static_cast<double>(r.exchanges);
+  l.client.close();
+  return std::move(r);
+}
 
 RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions& options,
                                  const std::atomic<bool>& stop_requested) {
-  check_options(options);
-  TrialRun run(genes, options, stop_requested);
-  return run.run();
+  validate_protocol(options.protocol);
+  UrbiTrialRobot robot(options);
+  const ProtocolResult run = run_protocol(options.protocol, genes, robot, &stop_requested);
+  if (run.end == ProtocolEnd::kCompleted && options.motors_off_at_end) robot.stop(false);
+  RobotTrialResult result = robot.take_result();
+  result.status = run.end == ProtocolEnd::kCompleted ? TrialStatus::kOk
+                  : run.end == ProtocolEnd::kFell    ? TrialStatus::kFell
+                                                     : TrialStatus::kAborted;
+  result.abort_reason = run.reason;
+  result.lap_times_s = run.lap_times_s;
+  result.lap_distances_m = run.lap_distances_m;
+  result.speed_cm_s = run.speed_cm_s;
+  result.unreachable_frames = run.unreachable_frames;
+  result.events = run.events;
+  return result;
 }
 
 LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes,
@@ -552,6 +313,11 @@ LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes
   row.generation = generation;
   row.laps = static_cast<int>(result.lap_times_s.size());
   row.lap_distance_m = lap_distance_m;
+  if (!result.lap_distances_m.empty()) {
+    double sum_m = 0.0;
+    for (double d : result.lap_distances_m) sum_m += d;
+    row.lap_distance_m = sum_m / static_cast<double>(result.lap_distances_m.size());
+  }
   row.speed_cm_s = result.speed_cm_s;
   for (int g = 0; g < kLapLogGeneCount; ++g) row.genes[g] = genes.value(g);
   row.status = result.status;

@@ -24,7 +24,7 @@
 #include <mutex>
 #include <string>
 
-#include "aibo/sim/live_simulation.h"
+#include "aibo/protocol/trial_robot.h"
 #include "aibo/urbi/urbi_protocol.h"
 
 namespace wearlab::aibo {

@@ -186,7 +186,6 @@ TrialProtocol replay_protocol(const LapLogRow& row) {
   }
   TrialProtocol protocol;
   protocol.laps = row.laps;
-  protocol.lap_distance_m = row.lap_distance_m;
   return protocol;
 }
 

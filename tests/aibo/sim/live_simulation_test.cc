@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -17,25 +16,6 @@ const SimulatedRobotModel& robot() {
   static const auto model = std::make_unique<SimulatedRobotModel>(kRobotDir / "aibo_ers7.urdf",
                                                                   kRobotDir / "servos.toml");
   return *model;
-}
-
-// Ray distances to the course's boxes by hand: the boxes' facing sides lie 0.2 m behind the
-// start and 2.0 m ahead of it ((2.2 - 1.8) / 2 beyond each end point), 0.15 m wide.
-TEST(LiveSimulation, CourseRayDistancesMatchHandGeometry) {
-  const Course course;
-  const double pi = 3.14159265358979323846;
-  EXPECT_NEAR(course_ray_distance_m(course, {0.0, 0.0}, 0.0), 2.0, 1e-12);
-  EXPECT_NEAR(course_ray_distance_m(course, {1.5, 0.03}, 0.0), 0.5, 1e-12);
-  EXPECT_NEAR(course_ray_distance_m(course, {0.0, 0.0}, pi), 0.2, 1e-12);
-  // 5° off the axis from 1.0 m: the ray meets the far face 1.0 m on at y = tan 5° = 0.0875 m,
-  // outside the 0.075 m half width, so it misses that box
-  EXPECT_EQ(course_ray_distance_m(course, {1.0, 0.0}, 5.0 * pi / 180.0),
-            std::numeric_limits<double>::infinity());
-  // 3° off from 1.0 m: y = 0.0524 m inside, distance 1.0 / cos 3°
-  EXPECT_NEAR(course_ray_distance_m(course, {1.0, 0.0}, 3.0 * pi / 180.0), 1.0 / std::cos(3.0 * pi / 180.0), 1e-12);
-  // from beside the far box, looking across the track at its side: it enters the side face
-  EXPECT_NEAR(course_ray_distance_m(course, {2.1, 0.5}, -pi / 2.0), 0.5 - 0.075, 1e-12);
-  EXPECT_EQ(course_ray_distance_m(course, {0.5, 0.0}, pi / 2.0), std::numeric_limits<double>::infinity());
 }
 
 // At the start the chest IR (109 mm ahead of the body origin) sees nothing within its 0.9 m
@@ -60,13 +40,13 @@ TEST(LiveSimulation, StartSensorsMatchTheStandingRobot) {
   }
 }
 
-// On a short course whose far box face lies 0.65 m ahead of the start (box gap 0.75 m, end
-// points 0.55 m apart), the chest IR reads the distance from the sensor, 0.109 m ahead of the
+// On a short course whose far box face lies 0.65 m ahead of the start (box gap 0.75 m, the
+// start 0.1 m from the first box), the chest IR reads the distance from the sensor, 0.109 m ahead of the
 // body origin, to that face: about 0.54 m; the head IR, further forward, reads less.
 TEST(LiveSimulation, ChestIrReadsTheDistanceToTheFarBox) {
   Course course;
   course.box_gap_m = 0.75;
-  course.end_point_gap_m = 0.55;  // far face 0.55 + 0.1 = 0.65 m ahead of the start
+  course.start_gap_m = 0.1;  // far face 0.75 - 0.1 = 0.65 m ahead of the start
   LiveSimulation sim(robot(), course, TrialConditions{});
   sim.advance(0.2);
   const SensorReadings r = sim.sensors();
@@ -136,7 +116,7 @@ TEST(LiveSimulation, BadCommandsAreRejected) {
   EXPECT_THROW(sim.set_joint_target(0, std::nan("")), std::invalid_argument);
   EXPECT_THROW(sim.advance(0.0005), std::invalid_argument);
   Course bad;
-  bad.box_gap_m = 1.0;
+  bad.box_gap_m = 0.6;  // no room for a lap after the turn (2 × 0.359 m)
   EXPECT_THROW(LiveSimulation(robot(), bad, TrialConditions{}), std::invalid_argument);
 }
 

@@ -35,17 +35,18 @@ std::string file_bytes(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// a short course (one lap of 0.5 m after 0.1 m) for tests that do not need the full trial
+// a short course (one lap of 1.0 - 0.2 - 0.25 - 0.109 = 0.441 m) for tests that do not need
+// the full trial
 TrialProtocol short_protocol() {
   TrialProtocol p;
   p.laps = 1;
-  p.lap_distance_m = 0.5;
-  p.run_up_m = 0.1;
+  p.course.box_gap_m = 1.0;
   return p;
 }
 
-// Every gait of the thesis's lap log walks both 1.8 m laps without falling, at a speed in the
-// 20-50 cm/s sanity band, forward: the lateral drift stays under 5 % of the distance walked.
+// Every gait of the thesis's lap log walks both laps of the course without falling, at a speed
+// in the 20-50 cm/s sanity band, forward: the lateral drift stays under 5 % of the distance
+// walked, and the body walks at least the laps' distances.
 TEST(Trial, ThesisLogGaitsWalkBothLapsForwardWithinTheSanityBand) {
   const LapLog log = read_lap_log(std::filesystem::path(WEARLAB_SHARED_DIR) / "data" / "thesis_laps.csv");
   ASSERT_EQ(log.rows.size(), 4u);
@@ -57,7 +58,8 @@ TEST(Trial, ThesisLogGaitsWalkBothLapsForwardWithinTheSanityBand) {
     EXPECT_EQ(r.laps_completed, 2) << row.trial_id;
     EXPECT_GT(r.speed_cm_s, 20.0) << row.trial_id;
     EXPECT_LT(r.speed_cm_s, 50.0) << row.trial_id;
-    EXPECT_GT(r.distance_m, 0.25 + 1.8 + 0.5 + 1.8 - 0.01) << row.trial_id;
+    ASSERT_EQ(r.lap_distances_m.size(), 2u) << row.trial_id;
+    EXPECT_GT(r.distance_m, r.lap_distances_m[0] + r.lap_distances_m[1] - 0.01) << row.trial_id;
     EXPECT_LT(r.lateral_drift_m, 0.05 * r.distance_m) << row.trial_id;
     EXPECT_EQ(r.unreachable_targets, 0) << row.trial_id;
   }
@@ -85,36 +87,40 @@ TEST(Trial, SameTrialTwiceGivesIdenticalTraceBytes) {
   EXPECT_TRUE(bytes[0] == bytes[1]);
 }
 
-// Lap timing by hand: a robot moving at 0.3 m/s from t = 1 s, sampled every 8 ms, crosses the
-// 0.25 m gate at 1.8333 s and the 2.05 m gate 6 s later; after 0.5 m untimed it times the
-// second lap, also 6 s. Linear motion makes the interpolated crossings exact.
-TEST(Trial, LapTimerMatchesHandComputedTimes) {
-  LapTimer timer(TrialProtocol{});
-  timer.start(1.0);
-  for (int k = 0; k <= 3000 && !timer.done(); ++k) {
-    const double t_s = 1.0 + 0.008 * k;
-    timer.update(t_s, 0.3 * (t_s - 1.0));
-    if (k == 62) {
-      EXPECT_FALSE(timer.timing());  // t = 1.496 s, x = 0.149 m: before the first gate
-    }
-    if (k == 250) {
-      EXPECT_TRUE(timer.timing());  // t = 3 s, x = 0.6 m: inside the first lap
-    }
-  }
-  ASSERT_TRUE(timer.done());
-  ASSERT_EQ(timer.lap_times_s().size(), 2u);
-  EXPECT_NEAR(timer.lap_times_s()[0], 6.0, 1e-9);
-  EXPECT_NEAR(timer.lap_times_s()[1], 6.0, 1e-9);
+// The lap ends when the simulated chest ray reads the box at the stop distance: the body has
+// then walked the course's lap distance (plus the 3 confirming frames and the stop blend, a
+// few centimetres at walking speed), and the lap's distance is the geometry's.
+TEST(Trial, ChestRayEndsTheLapAtTheCourseDistance) {
+  const TrialProtocol protocol = short_protocol();
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  const TrialResult r = run_trial(robot(), gait_preset("thesis-gen002"), protocol,
+                                  TrialConditions{}, bank, true, &trace);
+  ASSERT_EQ(r.end_reason, "completed");
+  ASSERT_EQ(r.lap_distances_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.lap_distances_m[0], lap_distance_m(protocol.course, 1));
+  const double walked_x = trace.back().base_pose[0] - trace.front().base_pose[0];
+  EXPECT_GT(walked_x, r.lap_distances_m[0] - 0.01);
+  EXPECT_LT(walked_x, r.lap_distances_m[0] + 0.06);
+  EXPECT_NEAR(r.speed_cm_s, 100.0 * r.lap_distances_m[0] / r.lap_times_s[0], 1e-9);
 }
 
-// A robot that stands still is stopped by the lap time limit, with no lap and speed 0.
-TEST(Trial, LapTimeLimitEndsATrialThatDoesNotAdvance) {
-  LapTimer timer(TrialProtocol{});
-  timer.start(0.0);
-  timer.update(31.0, 0.01);
-  EXPECT_GT(timer.segment_elapsed_s(31.0), TrialProtocol{}.lap_time_limit_s);
-  EXPECT_TRUE(timer.lap_times_s().empty());
+// The per-frame plausibility records agree with the trial's own account of clipped servo
+// commands, and the realtime factor is measured.
+TEST(Trial, PlausibilityAgreesWithTheTrialsAccount) {
+  wear::ServoBank bank(robot().servo_table());
+  const TrialResult r = run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(),
+                                  TrialConditions{}, bank);
+  EXPECT_DOUBLE_EQ(r.plausibility.torque_limited_fraction, r.torque_limited_share);
+  EXPECT_GT(r.plausibility.joint_speed_max_rad_s, 0.0);
+  EXPECT_GT(r.plausibility.cost_of_transport, 0.0);
+  EXPECT_GT(r.plausibility.stance_contact_fraction_min, 0.0);
+  EXPECT_LE(r.plausibility.stance_contact_fraction_min, 1.0);
+  EXPECT_GT(r.realtime_factor, 0.0);
+}
 
+// A robot that trots on the spot is stopped by the lap time limit, with no lap and speed 0.
+TEST(Trial, LapTimeLimitEndsATrialThatDoesNotAdvance) {
   GeneVector values = gait_preset("thesis-gen002").values();
   values[gene_index(Gene::kMaximumForwardSpeed)] = 0.0;  // trotting on the spot
   TrialProtocol protocol = short_protocol();
@@ -175,15 +181,15 @@ TEST(Trial, TippedStartIsReportedAsAFall) {
 TEST(Trial, InvalidProtocolIsRejected) {
   TrialProtocol p;
   p.laps = 0;
+  wear::ServoBank bank(robot().servo_table());
   try {
-    LapTimer timer(p);
+    run_trial(robot(), gait_preset("default"), p, TrialConditions{}, bank);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("laps"), std::string::npos);
   }
   p = TrialProtocol{};
-  p.lap_distance_m = -1.0;
-  wear::ServoBank bank(robot().servo_table());
+  p.course.box_gap_m = -1.0;
   EXPECT_THROW(run_trial(robot(), gait_preset("default"), p, TrialConditions{}, bank),
                std::invalid_argument);
 }

@@ -15,6 +15,8 @@
 
 #include "aibo/sim/live_simulation.h"
 #include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/simulated_trial_robot.h"
+#include "wear/servo_bank.h"
 
 namespace wearlab::aibo {
 namespace {
@@ -104,8 +106,8 @@ TEST(RobotDriver, TimesLapsOnRobotClockAndTurnsHalfCircle) {
   robot.box_windows = {{5.0, 5.5}, {20.0, 1e9}};
   Running running(robot, {});
   RobotTrialOptions o = loopback_options(running.server.port());
-  o.walk.start_ramp_s = 0.0;                // full stride and turn from the first frame
-  o.walk.turn_slew_rad_per_cycle_s = 1e4;   // the turn command applies at once
+  o.protocol.walk.start_ramp_s = 0.0;                // full stride and turn from the first frame
+  o.protocol.walk.turn_slew_rad_per_cycle_s = 1e4;   // the turn command applies at once
   std::atomic<bool> stop{false};
   const RobotTrialResult r = run_robot_trial(genes(), o, stop);
 
@@ -115,7 +117,12 @@ TEST(RobotDriver, TimesLapsOnRobotClockAndTurnsHalfCircle) {
   EXPECT_NEAR(event_time(r, "lap 1"), 1.504, 1e-9);
   EXPECT_NEAR(r.lap_times_s[0], 5.0 - 1.504, 1e-9);
   EXPECT_NEAR(r.lap_times_s[1], 20.0 - event_time(r, "lap 2"), 1e-9);
-  EXPECT_NEAR(*r.speed_cm_s, 2 * 180.0 / (r.lap_times_s[0] + r.lap_times_s[1]), 1e-9);
+  // each lap scored by its distance from the course geometry (1.641 m, then 1.482 m)
+  const Course course;
+  EXPECT_NEAR(*r.speed_cm_s,
+              100.0 * (lap_distance_m(course, 1) + lap_distance_m(course, 2)) /
+                  (r.lap_times_s[0] + r.lap_times_s[1]),
+              1e-9);
   // yaw per frame = turn × frame / period; the turn ends on the frame reaching π
   const double yaw_per_frame = 0.35 * kFrameS * genes().cycle_frequency_hz();
   const double turn_frames = std::ceil(std::numbers::pi / yaw_per_frame);
@@ -135,13 +142,13 @@ TEST(RobotDriver, StreamsWalkEngineTargets) {
   robot.box_windows = {{4.0, 1e9}};
   Running running(robot, {});
   RobotTrialOptions o = loopback_options(running.server.port());
-  o.laps = 1;
+  o.protocol.laps = 1;
   std::atomic<bool> stop{false};
   const RobotTrialResult r = run_robot_trial(genes(), o, stop);
   ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
 
   // the engine run by hand from the lap's start
-  const WalkEngine engine(genes(), o.walk);
+  const WalkEngine engine(genes(), o.protocol.walk);
   WalkState state = engine.initial_state();
   const double lap_start_s = event_time(r, "lap 1");
   int checked = 0;
@@ -260,7 +267,7 @@ TEST(RobotDriver, LapWithoutBoxHitsTimeLimit) {
   TrackRobot robot;
   Running running(robot, {});
   RobotTrialOptions o = loopback_options(running.server.port());
-  o.lap_time_limit_s = 2.0;
+  o.protocol.lap_time_limit_s = 2.0;
   std::atomic<bool> stop{false};
   const RobotTrialResult r = run_robot_trial(genes(), o, stop);
   EXPECT_EQ(r.status, TrialStatus::kAborted);
@@ -288,13 +295,13 @@ TEST(RobotDriver, UnreachableRobotAbortsWithoutStop) {
 TEST(RobotDriver, RejectsBadOptions) {
   std::atomic<bool> stop{false};
   RobotTrialOptions o;
-  o.laps = 0;
+  o.protocol.laps = 0;
   EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
   o = {};
   o.reply_timeout_s = 0.0;
   EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
   o = {};
-  o.stand_s = 0.5;  // shorter than its blend
+  o.protocol.stand_s = 0.5;  // shorter than its blend
   EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
   o = {};
   o.host = "aibo.example";  // a name: its lookup could not be bounded by a timeout
@@ -312,7 +319,7 @@ TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
     Running running(robot, {});
     ok = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
     RobotTrialOptions short_lap = loopback_options(running.server.port());
-    short_lap.lap_time_limit_s = 1.0;
+    short_lap.protocol.lap_time_limit_s = 1.0;
     robot.box_windows.clear();
     aborted = run_robot_trial(genes(), short_lap, stop);
   }
@@ -393,6 +400,42 @@ TEST(RobotDriver, WalksTrialOnSimulatedRobotAndLogsIt) {
   EXPECT_NEAR(*log.rows[0].speed_cm_s, *r.speed_cm_s, 1e-9 * *r.speed_cm_s);
   EXPECT_EQ(read_telemetry(log.telemetry_path(log.rows[0])).frames.size(),
             r.telemetry.frames.size());
+}
+
+// One protocol object, two robots: the simulated trial's robot and the loopback robot over
+// URBI walk the same steps and stop by the same chest-IR rule, so both log the course's lap
+// distance, and their lap times differ only by their servo loops (interpolated targets and a
+// steered lap in the simulated trial, step targets and no steering over URBI).
+TEST(RobotDriver, SameProtocolDrivesSimulatedTrialAndLoopbackRobot) {
+  const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
+  TrialProtocol protocol;
+  protocol.laps = 1;
+
+  const WalkEngine engine(genes(), protocol.walk);
+  wear::ServoBank bank(model.servo_table());
+  SimulatedTrialRobot simulated(model, engine, TrialConditions{}, protocol.course, bank, true);
+  const ProtocolResult direct = run_protocol(protocol, genes(), simulated);
+
+  LiveSimulation simulation(model, protocol.course, TrialConditions{});
+  SimulationBackend backend(simulation);
+  Running running(backend, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol = protocol;
+  UrbiTrialRobot loopback(o);
+  const ProtocolResult over_urbi = run_protocol(protocol, genes(), loopback);
+  loopback.stop(false);
+
+  for (const ProtocolResult* r : {&direct, &over_urbi}) {
+    ASSERT_EQ(r->end, ProtocolEnd::kCompleted) << r->reason;
+    ASSERT_EQ(r->lap_distances_m.size(), 1u);
+    EXPECT_DOUBLE_EQ(r->lap_distances_m[0], lap_distance_m(protocol.course, 1));
+    std::vector<std::string> steps;
+    for (const auto& e : r->events) steps.push_back(e.what);
+    EXPECT_EQ(steps, (std::vector<std::string>{"stand", "lap 1", "box", "settle", "done"}));
+  }
+  EXPECT_NEAR(over_urbi.lap_times_s[0] / direct.lap_times_s[0], 1.0, 0.15);
+  EXPECT_TRUE(loopback.take_result().stop_acknowledged);
 }
 
 }  // namespace

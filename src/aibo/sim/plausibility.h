@@ -1,0 +1,53 @@
+#pragma once
+/// Physics plausibility of a simulated trial, as data: how the paws meet the ground, how fast
+/// the joints turn against what their motors can do, how often the torque limit clips, how far
+/// the standing body sags and what the walk costs, each computed from per-frame records
+/// (docs/simulated-robot.md, "Plausibility"). Pure functions of the records; no physics here.
+
+#include <array>
+#include <vector>
+
+namespace wearlab::aibo {
+
+/// One 8 ms joint frame of a simulated trial, as the plausibility measures need it.
+struct PlausibilityFrame {
+  bool walking = false;                             ///< a walk or turn frame (not standing)
+  bool standing = false;                            ///< a stand or settle frame
+  std::array<bool, 4> intended_stance{};            ///< the walk's stance per paw (LF, RF, LH, RH)
+  std::array<bool, 4> paw_contact{};                ///< paw on the ground at the frame's end
+  std::array<std::array<double, 2>, 4> paw_xy_m{};  ///< paw position on the ground plane [m]
+  std::array<double, 12> joint_speed_peak_rad_s{};  ///< largest |q̇| within the frame [rad/s]
+  std::array<double, 12> no_load_speed_rad_s{};     ///< each motor's no-load speed now [rad/s]
+  int servo_steps = 0;                              ///< servo commands in the frame (12 per step)
+  int torque_limited_steps = 0;                     ///< of those, clipped by the available torque
+  double body_height_m = 0.0;                       ///< body-frame origin above the ground [m]
+  double commanded_height_m = 0.0;                  ///< the walk's body height [m]
+  double base_xy_m[2] = {0.0, 0.0};                 ///< body origin on the ground plane [m]
+  double electrical_energy_j = 0.0;  ///< all servos' electrical energy in the frame [J]
+};
+
+/// The plausibility measures of one trial (the keys of `wearlab trial --json` "plausibility").
+struct Plausibility {
+  /// Smallest, over the paws, share of intended-stance walking frames with the paw in contact [-].
+  double stance_contact_fraction_min = 1.0;
+  /// Touchdowns beyond the first within one intended stance (a paw that bounces), all paws.
+  int double_touchdowns = 0;
+  /// Largest horizontal paw travel while in contact within one stance [mm].
+  double slip_per_stance_mm_max = 0.0;
+  /// Largest |joint speed| in any frame [rad/s].
+  double joint_speed_max_rad_s = 0.0;
+  /// Share of (frame, joint) samples above the joint motor's no-load speed [-].
+  double joint_speed_over_no_load_fraction = 0.0;
+  /// Share of servo commands clipped by the available torque [-].
+  double torque_limited_fraction = 0.0;
+  /// Commanded less measured body height, mean over standing frames [mm] (+ = sagging).
+  double stance_sag_mm = 0.0;
+  /// Electrical energy / (m g × horizontal distance walked) [-]; 0 when nothing was walked.
+  double cost_of_transport = 0.0;
+};
+
+/// The measures of `frames` for a robot of mass `mass_kg` [kg] under gravity `gravity_m_s2`.
+Plausibility plausibility_of(const std::vector<PlausibilityFrame>& frames, double mass_kg,
+                             double gravity_m_s2 = 9.81);
+
+}  // namespace wearlab::aibo

@@ -1,0 +1,219 @@
+#include "aibo/sim/simulated_trial_robot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "wear/motor.h"
+
+namespace wearlab::aibo {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kZeroCelsiusK = 273.15;
+// the robot stands still once this long after being set down: the stance sag counts from here [s]
+constexpr double kSettledAfterS = 0.5;
+
+double wrap_angle(double a) {
+  return std::remainder(a, 2.0 * kPi);
+}
+
+}  // namespace
+
+SimulatedTrialRobot::SimulatedTrialRobot(const SimulatedRobotModel& robot, const WalkEngine& engine,
+                                         const TrialConditions& conditions, const Course& course,
+                                         wear::ServoBank& servos, bool wear_feedback,
+                                         std::vector<TraceFrame>* trace)
+    : robot_(robot),
+      servos_(servos),
+      trace_(trace),
+      scene_(course),
+      world_(robot.robot(), robot.world_settings(conditions.friction_scale),
+             stand_start(robot, engine, conditions)),
+      health_(robot.robot(), robot.health_limits()),
+      commanded_height_m_(engine.parameters().body_height_m),
+      pd_(robot.make_servos()),
+      head_link_(robot.robot().find_link("head")) {
+  const double dt = world_.settings().time_step_s;
+  const double frame_s = engine.options().frame_s;
+  steps_per_frame_ = static_cast<int>(std::lround(frame_s / dt));
+  if (steps_per_frame_ < 1 || std::abs(steps_per_frame_ * dt - frame_s) > 1e-12) {
+    throw std::invalid_argument("trial: the joint frame must be a whole number of physics steps");
+  }
+  // joint servos; wear grows backlash and friction
+  for (int s = 0; s < 12; ++s) {
+    joint_[s] = robot.joint_of_servo(s);
+    const wear::ServoParams& params = servos.table().params(s);
+    friction_nm_[s] = wear_feedback ? servos.friction_nm(s) : params.friction_new_nm;
+    pd_[s].set_backlash_rad(wear_feedback ? servos.backlash_rad(s) : params.backlash_new_rad);
+    account_.energy_before_j[s] = servos.servo(s).electrical_energy_j;
+    account_.winding_peak_k[s] = servos.servo(s).winding_k;
+    account_.housing_peak_k[s] = servos.servo(s).housing_k;
+  }
+  last_targets_ = engine.stand_frame().targets.as_array();
+}
+
+std::optional<SensorReadings> SimulatedTrialRobot::start(RobotFault&) {
+  return readings();
+}
+
+std::optional<SensorReadings> SimulatedTrialRobot::apply_frame(const FrameCommand& command,
+                                                               RobotFault& fault) {
+  double energy_before_j = 0.0;
+  for (int s = 0; s < 12; ++s) energy_before_j += servos_.servo(s).electrical_energy_j;
+  const Eigen::Vector3d velocity_before = world_.base_linear_velocity_m_s();
+
+  step_frame_with_servos(last_targets_, command.targets);
+  last_targets_ = command.targets;
+  frame_acceleration_m_s2_ = (world_.base_linear_velocity_m_s() - velocity_before) /
+                             (steps_per_frame_ * world_.settings().time_step_s);
+
+  double energy_after_j = 0.0;
+  for (int s = 0; s < 12; ++s) energy_after_j += servos_.servo(s).electrical_energy_j;
+  account_frame();
+  record_frame(command, energy_after_j - energy_before_j);
+
+  const physics::HealthReport report = health_.check(world_);
+  if (report.status == physics::HealthStatus::kNotFinite ||
+      report.status == physics::HealthStatus::kRunaway) {
+    fault = {"the physics produced non-finite or runaway motion", false, true};
+    return std::nullopt;
+  }
+  SensorReadings r = readings();
+  r.fallen = !report.ok();
+  return r;
+}
+
+void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const LegJoints& to) {
+  const double dt = world_.settings().time_step_s;
+  const double frame_s = steps_per_frame_ * dt;
+  const double inverse_steps = 1.0 / steps_per_frame_;
+  const double torque_scale = robot_.params().torque_scale;
+  interval_torque_.fill(0.0);
+  interval_speed_.fill(0.0);
+  interval_peak_.fill(0.0);
+  speed_peak_.fill(0.0);
+  frame_limited_steps_ = 0;
+  const std::span<const double> q = world_.joint_positions();
+  const std::span<const double> qd = world_.joint_velocities();
+  for (int k = 1; k <= steps_per_frame_; ++k) {
+    // joint servos limited by what each motor can deliver at its speed and temperature
+    const double fraction = k * inverse_steps;
+    for (int s = 0; s < 12; ++s) {
+      const int j = joint_[s];
+      const wear::TorqueLimits limits = servos_.torque_limits(s, qd[j]);
+      const ServoCommand command = servo_command(pd_[s], limits, torque_scale, friction_nm_[s],
+                                                 from[s] + fraction * (to[s] - from[s]),
+                                                 (to[s] - from[s]) / frame_s, q[j], qd[j]);
+      frame_limited_steps_ += command.limited ? 1 : 0;
+      world_.set_joint_torque(j, command.joint_nm);
+      // the motor's torque over this step, at the speed it starts the step with
+      interval_torque_[s] += command.motor_nm * inverse_steps;
+      interval_peak_[s] = std::max(interval_peak_[s], std::abs(command.motor_nm));
+      account_.mechanical_work_j += std::abs(command.motor_nm * qd[j]) * dt;
+      const double available_nm = torque_scale * limits.drive_nm;
+      duty_[s] = available_nm > 0.0 ? std::clamp(command.motor_nm / available_nm, -1.0, 1.0) : 0.0;
+    }
+    world_.step();
+    for (int s = 0; s < 12; ++s) {
+      interval_speed_[s] += qd[joint_[s]] * inverse_steps;
+      speed_peak_[s] = std::max(speed_peak_[s], std::abs(qd[joint_[s]]));
+    }
+  }
+  // the servo model over this joint frame, inputs held constant
+  servos_.advance(frame_s, interval_torque_, interval_speed_, interval_peak_);
+}
+
+// the servos' peaks and the smallest holding torque after a frame
+void SimulatedTrialRobot::account_frame() {
+  account_.servo_steps += 12L * steps_per_frame_;
+  account_.limited_steps += frame_limited_steps_;
+  for (int s = 0; s < 12; ++s) {
+    account_.winding_peak_k[s] = std::max(account_.winding_peak_k[s], servos_.servo(s).winding_k);
+    account_.housing_peak_k[s] = std::max(account_.housing_peak_k[s], servos_.servo(s).housing_k);
+    account_.peak_torque_nm[s] = std::max(account_.peak_torque_nm[s], interval_peak_[s]);
+    account_.available_torque_min_nm =
+        std::min(account_.available_torque_min_nm,
+                 robot_.params().torque_scale * servos_.available_torque_nm(s, 0.0));
+  }
+}
+
+// the frame's plausibility record and, if asked, its trace row
+void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energy_j) {
+  const Eigen::Vector3d pos = world_.base_position_m();
+  PlausibilityFrame p;
+  p.walking = command.phase == TrialPhase::kWalk || command.phase == TrialPhase::kTurn;
+  p.standing = command.phase == TrialPhase::kStand && world_.time_s() >= kSettledAfterS;
+  p.intended_stance = command.in_stance;
+  const std::span<const double> q = world_.joint_positions();
+  for (int leg = 0; leg < 4; ++leg) {
+    p.paw_contact[leg] = world_.link_in_ground_contact(robot_.paw_link(leg));
+    const Eigen::Vector3d paw = world_.link_pose(robot_.paw_link(leg)).translation();
+    p.paw_xy_m[leg] = {paw.x(), paw.y()};
+  }
+  for (int s = 0; s < 12; ++s) {
+    p.joint_speed_peak_rad_s[s] = speed_peak_[s];
+    p.no_load_speed_rad_s[s] =
+        wear::no_load_speed_rad_s(servos_.table().params(s), servos_.servo(s).winding_k);
+  }
+  p.servo_steps = 12 * steps_per_frame_;
+  p.torque_limited_steps = frame_limited_steps_;
+  p.body_height_m = pos.z();
+  p.commanded_height_m = commanded_height_m_;
+  p.base_xy_m[0] = pos.x();
+  p.base_xy_m[1] = pos.y();
+  p.electrical_energy_j = energy_j;
+  if (!plausibility_.empty()) {
+    account_.walked_m += std::hypot(pos.x() - plausibility_.back().base_xy_m[0],
+                                    pos.y() - plausibility_.back().base_xy_m[1]);
+  }
+  plausibility_.push_back(p);
+  if (trace_ == nullptr) return;
+
+  TraceFrame f;
+  f.time_s = world_.time_s();
+  const Eigen::Quaterniond o = world_.base_orientation();
+  f.base_pose = {pos.x(), pos.y(), pos.z(), o.x(), o.y(), o.z(), o.w()};
+  for (int s = 0; s < 12; ++s) {
+    f.joint_rad[s] = q[joint_[s]];
+    f.target_rad[s] = command.targets[s];
+    f.joint_speed_rad_s[s] = world_.joint_velocities()[joint_[s]];
+    f.torque_nm[s] = interval_torque_[s];
+    f.winding_c[s] = servos_.servo(s).winding_k - kZeroCelsiusK;
+  }
+  f.paw_contact = p.paw_contact;
+  trace_->push_back(f);
+}
+
+SensorReadings SimulatedTrialRobot::readings() const {
+  SensorReadings r;
+  r.time_s = world_.time_s();
+  const std::span<const double> q = world_.joint_positions();
+  for (int s = 0; s < 12; ++s) {
+    r.joint_rad[s] = q[joint_[s]];
+    r.pwm_duty[s] = duty_[s];
+  }
+  // accelerometer: specific force over the last frame, in the body frame
+  const Eigen::Matrix3d body_to_world = world_.base_rotation();
+  const Eigen::Vector3d specific =
+      body_to_world.transpose() * (frame_acceleration_m_s2_ - world_.settings().gravity_m_s2);
+  r.accel_m_s2 = {specific.x(), specific.y(), specific.z()};
+  for (int leg = 0; leg < 4; ++leg)
+    r.paw_switch[leg] = world_.link_in_ground_contact(robot_.paw_link(leg));
+
+  const Eigen::Isometry3d body = world_.link_pose(robot_.body_link());
+  const InfraredReadings ir = read_infrared(scene_, body, world_.link_pose(head_link_));
+  r.ir_chest_m = ir.chest_m;
+  r.ir_head_near_m = ir.head_near_m;
+  r.ir_head_far_m = ir.head_far_m;
+
+  // the box ahead as the robot's colour recognition would see it
+  const Eigen::Vector3d forward = body.linear().col(0);
+  const double heading = std::atan2(forward.y(), forward.x());
+  const Eigen::Vector2d position = body.translation().head<2>();
+  const Eigen::Vector2d to_box = scene_.box_ahead_m(position, heading) - position;
+  r.box_bearing_rad = wrap_angle(std::atan2(to_box.y(), to_box.x()) - heading);
+  return r;
+}
+
+}  // namespace wearlab::aibo

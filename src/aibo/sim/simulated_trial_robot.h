@@ -1,0 +1,93 @@
+#pragma once
+/// The simulated ERS-7 as a TrialRobot: a fresh Bullet world built from the robot's
+/// description, its twelve joint servos coupled both ways to the servo model (the servos'
+/// available torque limits each command; each joint frame's torques and speeds advance the
+/// servo model), and the course's boxes for the chest infrared ray. It sees the boxes (the
+/// thesis's colour recognition, §3.3.1): each reading carries the bearing of the box ahead.
+/// Alongside the readings it keeps the trial's own account (energy, temperatures, peaks), the
+/// per-frame plausibility records and, if asked, the trace.
+
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "aibo/protocol/course.h"
+#include "aibo/protocol/trial_robot.h"
+#include "aibo/sim/course_scene.h"
+#include "aibo/sim/plausibility.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
+#include "aibo/walk/walk_engine.h"
+#include "physics/health.h"
+#include "physics/world.h"
+#include "wear/servo_bank.h"
+
+namespace wearlab::aibo {
+
+/// What the simulated robot accounted over its trial, servo by servo (URBI order).
+struct SimulatedTrialAccount {
+  std::array<double, 12> energy_before_j{};  ///< each servo's electrical energy at the start [J]
+  std::array<double, 12> winding_peak_k{};   ///< [K]
+  std::array<double, 12> housing_peak_k{};   ///< [K]
+  std::array<double, 12> peak_torque_nm{};   ///< largest |motor torque| [N·m]
+  double mechanical_work_j = 0.0;            ///< ∫ Σ |τ·q̇| dt [J]
+  double available_torque_min_nm = std::numeric_limits<double>::infinity();  ///< [N·m]
+  long servo_steps = 0;                                                      ///< servo commands
+  long limited_steps = 0;  ///< of those, clipped by the available torque
+  double walked_m = 0.0;   ///< horizontal path of the body origin [m]
+};
+
+/// The simulated ERS-7 on the course.
+class SimulatedTrialRobot final : public TrialRobot {
+ public:
+  /// Builds the world with the robot in `engine`'s stand pose at the start of `course`
+  /// (stand_start with `conditions`). With `wear_feedback`, gear wear's backlash and friction
+  /// act on the joints. `trace` (may be null) receives every joint frame. Throws
+  /// std::invalid_argument when the joint frame is not a whole number of physics steps.
+  SimulatedTrialRobot(const SimulatedRobotModel& robot, const WalkEngine& engine,
+                      const TrialConditions& conditions, const Course& course,
+                      wear::ServoBank& servos, bool wear_feedback,
+                      std::vector<TraceFrame>* trace = nullptr);
+
+  std::optional<SensorReadings> start(RobotFault& fault) override;
+  std::optional<SensorReadings> apply_frame(const FrameCommand& command,
+                                            RobotFault& fault) override;
+  void stop(bool) override {}
+
+  const SimulatedTrialAccount& account() const { return account_; }
+  const std::vector<PlausibilityFrame>& plausibility_frames() const { return plausibility_; }
+  const physics::World& world() const { return world_; }
+
+ private:
+  // the physics steps of one joint frame with the servo model's calls in them
+  void step_frame_with_servos(const LegJoints& from, const LegJoints& to);
+  void account_frame();
+  void record_frame(const FrameCommand& command, double energy_j);
+  SensorReadings readings() const;
+
+  const SimulatedRobotModel& robot_;
+  wear::ServoBank& servos_;
+  std::vector<TraceFrame>* trace_;
+  CourseScene scene_;
+  physics::World world_;
+  physics::HealthMonitor health_;
+  double commanded_height_m_ = 0.0;
+  int steps_per_frame_ = 0;
+  std::vector<physics::PdServo> pd_;
+  std::array<int, 12> joint_{};
+  std::array<double, 12> friction_nm_{};
+  int head_link_ = -1;
+
+  LegJoints last_targets_{};
+  std::array<double, 12> interval_torque_{};
+  std::array<double, 12> interval_speed_{};
+  std::array<double, 12> interval_peak_{};
+  std::array<double, 12> speed_peak_{};
+  std::array<double, 12> duty_{};
+  int frame_limited_steps_ = 0;
+  Eigen::Vector3d frame_acceleration_m_s2_ = Eigen::Vector3d::Zero();
+  SimulatedTrialAccount account_;
+  std::vector<PlausibilityFrame> plausibility_;
+};
+
+}  // namespace wearlab::aibo

@@ -1,0 +1,94 @@
+#include "aibo/sim/plausibility.h"
+
+#include <gtest/gtest.h>
+
+namespace wearlab::aibo {
+namespace {
+
+// a walking frame with every paw in stance and in contact, at rest
+PlausibilityFrame walking_frame() {
+  PlausibilityFrame f;
+  f.walking = true;
+  f.intended_stance = {true, true, true, true};
+  f.paw_contact = {true, true, true, true};
+  f.no_load_speed_rad_s.fill(10.0);
+  f.servo_steps = 96;
+  return f;
+}
+
+// A paw in contact for 9 of its 10 intended-stance frames gives 0.9; the others 1.
+TEST(Plausibility, StanceContactFractionCountsContactFrames) {
+  std::vector<PlausibilityFrame> frames(10, walking_frame());
+  frames[0].paw_contact[2] = false;  // LH lands one frame late
+  EXPECT_DOUBLE_EQ(plausibility_of(frames, 2.0).stance_contact_fraction_min, 0.9);
+}
+
+// Contact 1, 1, 0, 1, 1 within one stance is one touchdown too many; a new stance after a
+// swing starts counting again.
+TEST(Plausibility, BounceWithinStanceIsOneDoubleTouchdown) {
+  std::vector<PlausibilityFrame> frames(5, walking_frame());
+  frames[2].paw_contact[0] = false;
+  PlausibilityFrame swing = walking_frame();
+  swing.intended_stance[0] = false;
+  swing.paw_contact[0] = false;
+  frames.push_back(swing);
+  frames.push_back(walking_frame());
+  const Plausibility p = plausibility_of(frames, 2.0);
+  EXPECT_EQ(p.double_touchdowns, 1);
+}
+
+// A paw dragged 1 mm per frame over 5 frames in contact slips 4 mm (4 intervals); the
+// largest stance counts.
+TEST(Plausibility, SlipIsPawTravelWhileInContact) {
+  std::vector<PlausibilityFrame> frames(5, walking_frame());
+  for (int i = 0; i < 5; ++i) frames[i].paw_xy_m[1] = {0.001 * i, 0.0};
+  EXPECT_NEAR(plausibility_of(frames, 2.0).slip_per_stance_mm_max, 4.0, 1e-9);
+}
+
+// Joint speed: the largest peak, and the share of (frame, joint) samples over no-load.
+TEST(Plausibility, JointSpeedsAgainstNoLoadSpeed) {
+  std::vector<PlausibilityFrame> frames(4, walking_frame());
+  frames[1].joint_speed_peak_rad_s[3] = -12.0;  // over the 10 rad/s no-load speed
+  frames[2].joint_speed_peak_rad_s[5] = 11.0;
+  frames[3].joint_speed_peak_rad_s[7] = 9.0;
+  const Plausibility p = plausibility_of(frames, 2.0);
+  EXPECT_DOUBLE_EQ(p.joint_speed_max_rad_s, 12.0);
+  EXPECT_DOUBLE_EQ(p.joint_speed_over_no_load_fraction, 2.0 / 48.0);
+}
+
+// Torque-limited share: clipped commands over all commands.
+TEST(Plausibility, TorqueLimitedFractionIsClippedOverAllCommands) {
+  std::vector<PlausibilityFrame> frames(2, walking_frame());
+  frames[0].torque_limited_steps = 24;
+  frames[1].torque_limited_steps = 0;
+  EXPECT_DOUBLE_EQ(plausibility_of(frames, 2.0).torque_limited_fraction, 24.0 / 192.0);
+}
+
+// Stance sag: commanded less measured height, mean over standing frames only.
+TEST(Plausibility, StanceSagIsMeanHeightShortfallWhileStanding) {
+  PlausibilityFrame stand;
+  stand.standing = true;
+  stand.commanded_height_m = 0.100;
+  std::vector<PlausibilityFrame> frames(3, stand);
+  frames[0].body_height_m = 0.099;
+  frames[1].body_height_m = 0.097;
+  frames[2].body_height_m = 0.098;
+  PlausibilityFrame walking = walking_frame();
+  walking.body_height_m = 0.05;  // not standing: ignored
+  frames.push_back(walking);
+  EXPECT_NEAR(plausibility_of(frames, 2.0).stance_sag_mm, 2.0, 1e-9);
+}
+
+// Cost of transport: 10 J over 1 m walked by 2 kg under g = 10 m/s² is 0.5.
+TEST(Plausibility, CostOfTransportIsEnergyOverWeightTimesDistance) {
+  std::vector<PlausibilityFrame> frames(3, walking_frame());
+  for (int i = 0; i < 3; ++i) {
+    frames[i].base_xy_m[0] = 0.5 * i;
+    frames[i].electrical_energy_j = 10.0 / 3.0;
+  }
+  EXPECT_NEAR(plausibility_of(frames, 2.0, 10.0).cost_of_transport, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(plausibility_of({}, 2.0).cost_of_transport, 0.0);
+}
+
+}  // namespace
+}  // namespace wearlab::aibo

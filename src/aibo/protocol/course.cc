@@ -41,6 +41,17 @@ double lap_distance_m(const Course& c, int lap) {
   return c.box_gap_m - 2.0 * stop_to_face_m(c) + 2.0 * c.turn_centre_forward_m;
 }
 
+Course course_for_mean_lap_distance(const Course& course, int laps, double mean_lap_distance_m) {
+  if (laps < 1) throw std::invalid_argument("course: laps " + std::to_string(laps) + ", expected >= 1");
+  // mean = G - [S + (D + c) + (laps - 1) (2 (D + c) - 2 t)] / laps, solved for the gap G
+  const double later_m = 2.0 * stop_to_face_m(course) - 2.0 * course.turn_centre_forward_m;
+  Course out = course;
+  out.box_gap_m = mean_lap_distance_m +
+                  (course.start_gap_m + stop_to_face_m(course) + (laps - 1) * later_m) / laps;
+  validate_course(out);
+  return out;
+}
+
 std::vector<double> lap_distances_m(const Course& course, int laps) {
   std::vector<double> out;
   for (int lap = 1; lap <= laps; ++lap) out.push_back(lap_distance_m(course, lap));

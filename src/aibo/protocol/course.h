@@ -48,4 +48,10 @@ double lap_distance_m(const Course& course, int lap);
 /// The distances of laps 1..laps [m].
 std::vector<double> lap_distances_m(const Course& course, int laps);
 
+/// `course` with the box gap whose first `laps` laps average `mean_lap_distance_m` [m] (the
+/// lap log's one distance per row, docs/lap-log-format.md): the course a logged trial walked,
+/// when the rest of its geometry is `course`'s. Throws std::invalid_argument for laps < 1 or a
+/// course that leaves no distance to walk.
+Course course_for_mean_lap_distance(const Course& course, int laps, double mean_lap_distance_m);
+
 }  // namespace wearlab::aibo

@@ -186,6 +186,7 @@ TrialProtocol replay_protocol(const LapLogRow& row) {
   }
   TrialProtocol protocol;
   protocol.laps = row.laps;
+  protocol.course = course_for_mean_lap_distance(protocol.course, row.laps, row.lap_distance_m);
   return protocol;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// Validation of the simulator against logged laps (docs/calibration.md, "Validation"): every
 /// trial of a lap log is walked again in the simulator under the protocol of its row (the row's
-/// laps on the thesis's course, the rest of TrialProtocol at its defaults) with the row's genes, in
+/// laps and mean lap distance, the rest of TrialProtocol at its defaults) with the row's genes, in
 /// nominal conditions (no noise, no start error) on a new robot (fresh servos, no wear), and
 /// the simulated speed is set against the logged one. Where the row links telemetry, the logged
 /// joint angles are set against the simulated ones, aligned by time since the start of the
@@ -73,8 +73,9 @@ struct JointAngleComparison {
 JointAngleComparison compare_joint_angles(const Telemetry& logged,
                                           const std::vector<TraceFrame>& simulated);
 
-/// The protocol a row is replayed under: TrialProtocol's defaults with the row's laps (each lap's
-/// distance follows from the course geometry, not from the row). Throws std::invalid_argument (naming the row's line) when laps < 1.
+/// The protocol a row is replayed under: TrialProtocol's defaults with the row's laps, on the
+/// course whose laps average the row's lap distance (course_for_mean_lap_distance: the thesis's
+/// 1.8 m gives laps of 1.880 and 1.720 m; a driver's log gives back its own course). Throws std::invalid_argument (naming the row's line) when laps < 1.
 TrialProtocol replay_protocol(const LapLogRow& row);
 
 /// Whether a row is replayed and compared (its status is `ok`); otherwise `why_not`, if given,

@@ -28,6 +28,17 @@ TEST(Course, TurnCentreAheadLengthensLaterLapsByTwiceItsOffset) {
   EXPECT_DOUBLE_EQ(lap_distance_m(course, 1), lap_distance_m(Course{}, 1));
 }
 
+// The course of a logged mean lap distance gives back that mean, and the loopback course's
+// own mean (two laps of 1.640864 and 1.481728 m) gives back its 2.2 m gap.
+TEST(Course, CourseForMeanLapDistanceRecoversTheGap) {
+  const Course thesis = course_for_mean_lap_distance(Course{}, 2, 1.8);
+  EXPECT_NEAR(0.5 * (lap_distance_m(thesis, 1) + lap_distance_m(thesis, 2)), 1.8, 1e-12);
+  EXPECT_NEAR(course_for_mean_lap_distance(Course{}, 2, 0.5 * (1.640864 + 1.481728)).box_gap_m,
+              2.2, 1e-12);
+  EXPECT_NEAR(lap_distance_m(course_for_mean_lap_distance(Course{}, 1, 0.6), 1), 0.6, 1e-12);
+  EXPECT_THROW(course_for_mean_lap_distance(Course{}, 0, 1.0), std::invalid_argument);
+}
+
 // A course that leaves nothing to walk, or with a non-positive size, is refused by name.
 TEST(Course, RejectsCoursesWithoutALap) {
   Course c;

@@ -31,8 +31,8 @@
 
 #include <unistd.h>
 
-#include "aibo/simulated_robot.h"
-#include "aibo/trial.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
 #include "trial_replay.h"
 #include "wear/servo_bank.h"
 #include "wear/servo_params.h"

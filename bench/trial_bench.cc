@@ -18,8 +18,8 @@
 
 #include <filesystem>
 
-#include "aibo/simulated_robot.h"
-#include "aibo/trial.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
 #include "trial_replay.h"
 #include "wear/servo_bank.h"
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include "aibo/walk_engine.h"
+#include "aibo/walk/walk_engine.h"
 #include "physics/health.h"
 #include "wear/servo_bank.h"
 

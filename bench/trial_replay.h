@@ -8,9 +8,9 @@
 #include <array>
 #include <vector>
 
-#include "aibo/gait_genes.h"
-#include "aibo/simulated_robot.h"
-#include "aibo/trial.h"
+#include "aibo/walk/gait_genes.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
 #include "physics/world.h"
 
 namespace wearlab::bench {

@@ -1,0 +1,149 @@
+#pragma once
+/// The thesis's trial on the simulated ERS-7: the one trial protocol (protocol/trial_protocol.h)
+/// that `wearlab aibo trial` walks on a real robot, run on the simulated robot
+/// (sim/simulated_trial_robot.h). Each lap starts from a standstill, ends when the simulated
+/// chest infrared ray reads the box, and is scored by its distance from the course geometry
+/// over its time; the trial's speed is the laps' distance over their time, in cm/s. A fall, a lap
+/// over its time limit or a blow-up ends the trial; all are results, with the distance covered.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aibo/protocol/trial_protocol.h"
+#include "aibo/sim/plausibility.h"
+#include "aibo/walk/gait_genes.h"
+#include "aibo/sim/simulated_robot.h"
+#include "aibo/walk/walk_engine.h"
+#include "deal/random.h"
+#include "physics/pd_servo.h"
+#include "wear/servo_bank.h"
+
+namespace wearlab::aibo {
+
+/// How this one trial differs from the nominal one (the study's noise model draws these).
+struct TrialConditions {
+  double start_yaw_rad = 0.0;          ///< initial heading error [rad]
+  double start_roll_rad = 0.0;         ///< initial roll of the body about its heading (a tipped start) [rad]
+  double start_offset_m = 0.0;         ///< initial lateral offset [m]
+  double friction_scale = 1.0;         ///< multiplies paw–ground friction [-]
+  std::vector<double> lap_time_noise_s;  ///< added to each measured lap time [s] (empty: none)
+};
+
+/// How real trials vary (the thesis's robot met noisy lap times, start poses and carpet):
+/// standard deviations of the quantities `draw_conditions` draws.
+struct TrialNoise {
+  double lap_time_sd_s = 0.05;          ///< timing noise per lap [s]
+  double start_yaw_sd_rad = 0.02;       ///< start heading spread [rad]
+  double start_offset_sd_m = 0.005;     ///< lateral start offset spread [m]
+  double friction_sd_fraction = 0.05;   ///< relative spread of paw–ground friction [-]
+};
+
+/// Draws one trial's conditions: normal deviates with the given spreads (friction scale
+/// bounded to [0.5, 1.5]), one lap-time noise per lap, in a fixed order from `rng`.
+TrialConditions draw_conditions(const TrialNoise& noise, int laps, deal::Rng& rng);
+
+/// Per-servo outcome of a trial.
+struct ServoTrialSummary {
+  std::string joint;                 ///< URDF joint name (legLF1 ...)
+  std::string joint_type;            ///< J1, J2 or J3
+  double winding_peak_c = 0.0;       ///< peak winding temperature during the trial [°C]
+  double housing_peak_c = 0.0;       ///< peak housing temperature during the trial [°C]
+  double energy_j = 0.0;             ///< electrical energy drawn during the trial [J]
+  double peak_torque_nm = 0.0;       ///< largest |joint torque| during the trial [N·m]
+  double life_gear_wear = 0.0;       ///< cumulative life used, gear tooth wear [-]
+  double life_gear_fatigue = 0.0;    ///< cumulative life used, tooth fatigue [-]
+  double life_bearing = 0.0;         ///< cumulative life used, bearings [-]
+  double life_brush = 0.0;           ///< cumulative life used, brushes/commutator [-]
+  double life_insulation = 0.0;      ///< cumulative life used, winding insulation [-]
+  double life_used = 0.0;            ///< largest of the above [-]
+};
+
+/// Everything a trial reports.
+struct TrialResult {
+  double speed_cm_s = 0.0;             ///< measured speed over completed laps (0 if none) [cm/s]
+  double true_speed_cm_s = 0.0;        ///< same, without lap-time noise [cm/s]
+  std::vector<double> lap_times_s;     ///< measured time of each completed lap [s]
+  std::vector<double> lap_distances_m; ///< distance of each completed lap (course geometry) [m]
+  int laps_completed = 0;
+  bool fell = false;
+  int fell_in_lap = 0;                 ///< lap (1-based) the fall happened in; 0 = none/run-up
+  bool timed_out = false;              ///< a lap exceeded the time limit
+  bool blew_up = false;                ///< the physics produced NaN or runaway motion
+  std::string end_reason;              ///< "completed", "fell", "timeout", "blew-up" (or
+                                       ///< another protocol_end_name)
+  double distance_m = 0.0;             ///< horizontal path of the body origin [m]
+  double sim_time_s = 0.0;             ///< simulated time of the trial [s]
+  double lateral_drift_m = 0.0;        ///< |offset from the track's centre line| at the end [m]
+  double energy_j = 0.0;               ///< electrical energy of all servos [J]
+  double mechanical_work_j = 0.0;      ///< ∫ Σ |τ·q̇| dt [J]
+  int unreachable_targets = 0;         ///< walk frames with an unreachable paw target
+  double torque_limited_share = 0.0;   ///< share of servo steps whose command the available torque clipped [-]
+  double available_torque_min_nm = 0.0;  ///< smallest holding torque any servo had during the trial [N·m]
+  int clamped_genes = 0;               ///< genes clamped to their safe range
+  std::vector<ServoTrialSummary> servos;  ///< one per leg servo, URBI order
+  double life_used_max = 0.0;          ///< largest life used over servos and mechanisms [-]
+  double life_used_sum = 0.0;          ///< sum over servos of each servo's life used [-]
+  double winding_peak_c = 0.0;         ///< hottest winding during the trial [°C]
+  Plausibility plausibility;           ///< contact, joint-speed, torque, sag and cost measures
+  double realtime_factor = 0.0;        ///< simulated s per wall s of the protocol loop alone [-]
+};
+
+/// One row of a trial trace (every 8 ms joint frame).
+struct TraceFrame {
+  double time_s = 0.0;
+  std::array<double, 7> base_pose{};          ///< x, y, z [m], qx, qy, qz, qw
+  std::array<double, 12> joint_rad{};          ///< measured joint angles [rad]
+  std::array<double, 12> target_rad{};         ///< commanded joint angles [rad]
+  std::array<double, 12> joint_speed_rad_s{};  ///< [rad/s]
+  std::array<double, 12> torque_nm{};          ///< applied joint torque [N·m]
+  std::array<double, 12> winding_c{};          ///< winding temperature [°C]
+  std::array<bool, 4> paw_contact{};           ///< paw on the ground (LF, RF, LH, RH)
+};
+
+/// The joint servo law of the trial (shared by the trial and the live simulation): the PD
+/// command limited by what the motor can deliver at the joint's speed and temperature, less the
+/// gear train's Coulomb friction (regularised below kFrictionSpeedRadS).
+struct ServoCommand {
+  double motor_nm = 0.0;    ///< torque the motor delivers (into the servo model) [N·m]
+  double joint_nm = 0.0;    ///< torque on the joint: motor torque less gear friction [N·m]
+  bool limited = false;     ///< the available torque clipped the PD command
+};
+
+/// Speed below which the gear friction is proportional to speed (a regularised Coulomb
+/// friction, stable in the explicit 1 kHz loop; docs/simulated-robot.md) [rad/s].
+inline constexpr double kFrictionSpeedRadS = 1.0;
+
+/// The robot's start: standing in `engine`'s stand pose with its paws just above the ground,
+/// the body at the genes' height and pitch, turned by the conditions' start yaw and roll and
+/// offset sideways by their start offset.
+physics::InitialState stand_start(const SimulatedRobotModel& robot, const WalkEngine& engine,
+                                  const TrialConditions& conditions);
+
+/// One servo's command for one physics step: the PD law of `pd` at the target and measured
+/// state, clamped to the motor's drive/brake limits (times `torque_scale`), then the gear
+/// friction `friction_nm` [N·m] subtracted against the joint speed.
+/// @param[in] target_rad, target_rad_s  position [rad] and speed [rad/s] targets.
+/// @param[in] position_rad, velocity_rad_s  measured joint state [rad], [rad/s].
+ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limits,
+                           double torque_scale, double friction_nm, double target_rad,
+                           double target_rad_s, double position_rad, double velocity_rad_s);
+
+/// Walks `genes` (clamped to their safe range first, g09 times the calibrated timing factor)
+/// through `protocol` on a SimulatedTrialRobot built from `robot`, coupled both ways to the
+/// servo state `servos` (heating and damage accumulate in place). With `wear_feedback`, the
+/// backlash and friction grown from gear wear act on the joints; without, those of a new
+/// servo. If `trace` is given, every joint frame is appended to it. Throws
+/// std::invalid_argument for an invalid protocol.
+TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
+                      const TrialProtocol& protocol, const TrialConditions& conditions,
+                      wear::ServoBank& servos, bool wear_feedback = true,
+                      std::vector<TraceFrame>* trace = nullptr);
+
+/// Writes a trace as CSV (one row per frame; columns named with units).
+void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceFrame>& trace);
+
+}  // namespace wearlab::aibo

@@ -1,0 +1,330 @@
+#include "aibo/urbi/robot_driver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+
+#include "aibo/urbi/urbi_client.h"
+
+namespace wearlab::aibo {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Joints = std::array<double, kUrbiLegJointCount>;
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kMPerCm = 0.01;
+// values per sensor reply: 12 angles, 12 duties, 3 accelerations, 4 paws, 3 IR distances
+constexpr std::size_t kSampleValues = 2 * kUrbiLegJointCount + 3 + 4 + 3;
+
+// one sensor reply, in SI
+struct Sample {
+  double time_s = 0.0;  // robot clock [s]
+  Joints joint_rad{};
+  Joints duty{};
+  std::array<double, 3> accel_m_s2{};
+  std::array<bool, 4> paws{};
+  double ir_chest_m = 0.0;
+  double ir_near_m = 0.0;
+  double ir_far_m = 0.0;
+};
+
+std::vector<UrbiRef> sample_refs(const std::string& pwm_attribute) {
+  std::vector<UrbiRef> refs;
+  for (auto j : kUrbiLegJoints) refs.push_back({std::string(j), "val"});
+  for (auto j : kUrbiLegJoints) refs.push_back({std::string(j), pwm_attribute});
+  for (auto a : kUrbiAccelerometers) refs.push_back({std::string(a), "val"});
+  for (auto p : kUrbiPawSwitches) refs.push_back({std::string(p), "val"});
+  for (auto d : kUrbiDistanceSensors) refs.push_back({std::string(d), "val"});
+  return refs;
+}
+
+// converts a reply to a sample, checking every value is plausible
+std::optional<Sample> parse_sample(const UrbiReply& reply, const std::vector<UrbiRef>& refs,
+                                   std::string* error) {
+  auto values = parse_urbi_number_list(reply.text, error);
+  if (!values) return std::nullopt;
+  const auto bad = [&](std::size_t k, const std::string& expected) {
+    *error = "reply [" + reply.tag + "]: " + refs[k].device + "." + refs[k].attribute + " = " +
+             format_urbi_number((*values)[k]) + ", expected " + expected;
+    return std::nullopt;
+  };
+  if (values->size() != kSampleValues) {
+    *error = "reply [" + reply.tag + "]: " + std::to_string(values->size()) +
+             " values, expected " + std::to_string(kSampleValues);
+    return std::nullopt;
+  }
+  Sample s;
+  s.time_s = 1e-3 * static_cast<double>(reply.timestamp_ms);
+  std::size_t k = 0;
+  for (int j = 0; j < kUrbiLegJointCount; ++j, ++k) {
+    if (std::abs((*values)[k]) > 360.0) return bad(k, "an angle within ±360 deg");
+    s.joint_rad[j] = (*values)[k] * kRadPerDeg;
+  }
+  for (int j = 0; j < kUrbiLegJointCount; ++j, ++k) {
+    if (std::abs((*values)[k]) > 1.0) return bad(k, "a duty in [-1, 1]");
+    s.duty[j] = (*values)[k];
+  }
+  for (int a = 0; a < 3; ++a, ++k) s.accel_m_s2[a] = (*values)[k];
+  for (int p = 0; p < 4; ++p, ++k) {
+    if ((*values)[k] != 0.0 && (*values)[k] != 1.0) return bad(k, "0 or 1");
+    s.paws[p] = (*values)[k] == 1.0;
+  }
+  std::array<double*, 3> ir = {&s.ir_chest_m, &s.ir_near_m, &s.ir_far_m};
+  for (int d = 0; d < 3; ++d, ++k) {
+    if ((*values)[k] < 0.0) return bad(k, "a distance >= 0 cm");
+    *ir[d] = (*values)[k] * kMPerCm;
+  }
+  return s;
+}
+
+// a duration for messages, e.g. "30" or "0.25"
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("robot trial option " + what);
+}
+
+void check_options(const RobotTrialOptions& o) {
+  require(is_numeric_host(o.host), "host '" + o.host +
+                                       "' is not a numeric IPv4/IPv6 address or 'localhost' "
+                                       "(name lookup has no timeout: give the robot's IP address)");
+  require(o.port >= 1 && o.port <= 65535, "port " + std::to_string(o.port) + " is not in 1..65535");
+  require(o.connect_timeout_s > 0.0 && o.reply_timeout_s > 0.0, "timeouts must be > 0, got " +
+                                                                    std::to_string(o.reply_timeout_s));
+  require(o.pace_s >= 0.0 && o.pace_s < 1.0, "pace_s must lie in [0, 1) s");
+  require(o.trial_time_limit_s > 0.0, "trial_time_limit_s must be > 0");
+  require(!o.pwm_attribute.empty(), "pwm_attribute must not be empty");
+}
+
+}  // namespace
+
+// the connection to the robot and the record of its exchanges
+struct UrbiTrialRobot::Link {
+  explicit Link(const RobotTrialOptions& options) : o(options), refs(sample_refs(options.pwm_attribute)) {
+    result.telemetry.has_targets = true;
+    result.telemetry.has_paws = true;
+    result.telemetry.has_ir_chest = true;
+    result.telemetry.has_ir_near = true;
+    result.telemetry.has_ir_far = true;
+  }
+
+  double wall_elapsed_s() const {
+    return std::chrono::duration<double>(Clock::now() - wall_start).count();
+  }
+
+  // keeps at least pace_s of wall time between frames
+  void pace() const {
+    if (o.pace_s <= 0.0) return;
+    const auto due = last_send + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(o.pace_s));
+    if (Clock::now() < due) std::this_thread::sleep_until(due);
+  }
+
+  // sends `prefix`, the targets (if any) and a tagged read; waits for the read's reply
+  bool exchange(const std::optional<Joints>& targets, const std::string& prefix, RobotFault& fault) {
+    std::string tag = "f";
+    tag += std::to_string(next_tag++);
+    std::string line = prefix;
+    if (targets) line += format_urbi_joint_targets(*targets) + " ";
+    line += format_urbi_read(tag, refs) + "\n";
+    last_send = Clock::now();
+    LinkResult r = client.send(line, o.reply_timeout_s);
+    if (r.ok() && targets) ++result.frames;
+    UrbiReply reply;
+    if (r.ok()) r = client.await_reply(tag, reply, o.reply_timeout_s);
+    if (!r.ok()) {
+      fault = {std::string(link_status_name(r.status)) + ": " + r.message,
+               r.status == LinkStatus::kClosed || r.status == LinkStatus::kFailed, false};
+      return false;
+    }
+    latency_sum_s += std::chrono::duration<double>(Clock::now() - last_send).count();
+    std::string error;
+    auto sample = parse_sample(reply, refs, &error);
+    if (!sample) {
+      fault = {"malformed: " + error, false, false};
+      return false;
+    }
+    if (result.exchanges > 0 && sample->time_s < last.time_s) {
+      fault = {"malformed: the robot's clock went back from " + format_urbi_number(last.time_s) +
+                   " s to " + format_urbi_number(sample->time_s) + " s",
+               false, false};
+      return false;
+    }
+    if (result.exchanges == 0) first_time_s = sample->time_s;
+    ++result.exchanges;
+    last = *sample;
+    record(targets ? *targets : last.joint_rad);
+    return true;
+  }
+
+  // appends the newest sample to the telemetry (one frame per robot timestamp)
+  void record(const Joints& targets) {
+    auto& frames = result.telemetry.frames;
+    const double t = last.time_s - first_time_s;
+    if (!frames.empty() && t <= frames.back().time_s) return;
+    TelemetryFrame f;
+    f.time_s = t;
+    f.joint_rad = last.joint_rad;
+    f.duty = last.duty;
+    f.accel_m_s2 = last.accel_m_s2;
+    f.target_rad = targets;
+    f.paw_contact = last.paws;
+    f.ir_chest_m = last.ir_chest_m;
+    f.ir_near_m = last.ir_near_m;
+    f.ir_far_m = last.ir_far_m;
+    frames.push_back(f);
+  }
+
+  SensorReadings readings() const {
+    SensorReadings r;
+    r.time_s = last.time_s;
+    r.joint_rad = last.joint_rad;
+    r.pwm_duty = last.duty;
+    r.accel_m_s2 = last.accel_m_s2;
+    r.paw_switch = last.paws;
+    r.ir_chest_m = last.ir_chest_m;
+    r.ir_head_near_m = last.ir_near_m;
+    r.ir_head_far_m = last.ir_far_m;
+    return r;
+  }
+
+  // sends `motors off` and a read after it; reconnects once if the connection was lost
+  void send_stop(bool connection_lost) {
+    if (connection_lost) {
+      client.close();
+      const LinkResult c = client.connect(o.host, o.port, std::min(o.connect_timeout_s, 1.0));
+      if (!c.ok()) return;
+    }
+    std::string tag = "stop";
+    tag += std::to_string(next_tag++);
+    const std::string line =
+        format_urbi_motors(false) + " " + format_urbi_read(tag, {{"accelZ", "val"}}) + "\n";
+    if (!client.send(line, o.reply_timeout_s).ok()) return;
+    result.stop_sent = true;
+    UrbiReply reply;
+    result.stop_acknowledged = client.await_reply(tag, reply, o.reply_timeout_s).ok();
+  }
+
+  const RobotTrialOptions& o;
+  std::vector<UrbiRef> refs;
+  UrbiClient client;
+  RobotTrialResult result;
+  Clock::time_point wall_start = Clock::now();
+  Clock::time_point last_send{};
+  long next_tag = 0;
+  double latency_sum_s = 0.0;
+  Sample last;
+  double first_time_s = 0.0;
+  bool connected = false;
+  bool motors_on_sent = false;
+};
+
+UrbiTrialRobot::UrbiTrialRobot(const RobotTrialOptions& options) {
+  check_options(options);
+  link_ = std::make_unique<Link>(options);
+}
+
+UrbiTrialRobot::~UrbiTrialRobot() = default;
+
+std::optional<SensorReadings> UrbiTrialRobot::start(RobotFault& fault) {
+  Link& l = *link_;
+  l.wall_start = Clock::now();
+  const LinkResult c = l.client.connect(l.o.host, l.o.port, l.o.connect_timeout_s);
+  if (!c.ok()) {
+    fault = {"connect: " + c.message, true, false};
+    return std::nullopt;
+  }
+  l.connected = true;
+  // the posture before the motors are powered
+  if (!l.exchange(std::nullopt, "", fault)) {
+    stop(fault.connection_lost);
+    return std::nullopt;
+  }
+  return l.readings();
+}
+
+std::optional<SensorReadings> UrbiTrialRobot::apply_frame(const FrameCommand& command,
+                                                          RobotFault& fault) {
+  Link& l = *link_;
+  if (l.wall_elapsed_s() > l.o.trial_time_limit_s) {
+    fault = {"the trial exceeded its wall-clock limit of " +
+                 seconds_text(l.o.trial_time_limit_s) + " s",
+             false, false};
+    return std::nullopt;
+  }
+  l.pace();
+  const std::string prefix = l.motors_on_sent ? "" : format_urbi_motors(true) + " ";
+  l.motors_on_sent = true;
+  if (!l.exchange(command.targets, prefix, fault)) return std::nullopt;
+  return l.readings();
+}
+
+void UrbiTrialRobot::stop(bool connection_lost) {
+  if (link_->connected) link_->send_stop(connection_lost);
+}
+
+RobotTrialResult UrbiTrialRobot::take_result() {
+  Link& l = *link_;
+  RobotTrialResult& r = l.result;
+  r.robot_time_s = l.last.time_s - l.first_time_s;
+  r.wall_time_s = l.wall_elapsed_s();
+  if (r.robot_time_s > 0.0) r.frame_rate_hz = static_cast<double>(r.frames) / r.robot_time_s;
+  if (r.wall_time_s > 0.0) r.wall_frame_rate_hz = static_cast<double>(r.frames) / r.wall_time_s;
+  if (r.exchanges > 0) r.mean_reply_latency_s = l.latency_sum_s / static_cast<double>(r.exchanges);
+  l.client.close();
+  return std::move(r);
+}
+
+RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions& options,
+                                 const std::atomic<bool>& stop_requested) {
+  validate_protocol(options.protocol);
+  UrbiTrialRobot robot(options);
+  const ProtocolResult run = run_protocol(options.protocol, genes, robot, &stop_requested);
+  if (run.end == ProtocolEnd::kCompleted && options.motors_off_at_end) robot.stop(false);
+  RobotTrialResult result = robot.take_result();
+  result.status = run.end == ProtocolEnd::kCompleted ? TrialStatus::kOk
+                  : run.end == ProtocolEnd::kFell    ? TrialStatus::kFell
+                                                     : TrialStatus::kAborted;
+  result.abort_reason = run.reason;
+  result.lap_times_s = run.lap_times_s;
+  result.lap_distances_m = run.lap_distances_m;
+  result.speed_cm_s = run.speed_cm_s;
+  result.unreachable_frames = run.unreachable_frames;
+  result.events = run.events;
+  return result;
+}
+
+LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes,
+                          const std::string& trial_id, int generation, double lap_distance_m,
+                          const std::string& telemetry) {
+  LapLogRow row;
+  row.robot = "ERS-7";
+  row.trial_id = trial_id;
+  row.generation = generation;
+  row.laps = static_cast<int>(result.lap_times_s.size());
+  row.lap_distance_m = lap_distance_m;
+  if (!result.lap_distances_m.empty()) {
+    double sum_m = 0.0;
+    for (double d : result.lap_distances_m) sum_m += d;
+    row.lap_distance_m = sum_m / static_cast<double>(result.lap_distances_m.size());
+  }
+  row.speed_cm_s = result.speed_cm_s;
+  for (int g = 0; g < kLapLogGeneCount; ++g) row.genes[g] = genes.value(g);
+  row.status = result.status;
+  row.abort_reason = result.abort_reason;
+  row.lap_times_s = result.lap_times_s;
+  row.telemetry = telemetry;
+  return row;
+}
+
+}  // namespace wearlab::aibo

@@ -26,20 +26,24 @@ double trapezoidal_profile(double x, double ramp) {
   return peak * (x - 0.5 * ramp);
 }
 
+LocusPoint corner_from_percent(double x_percent, double y_percent) {
+  return LocusPoint{x_percent / 100.0, y_percent / 100.0};
+}
+
 }  // namespace
 
-std::array<LocusPoint, 4> trapezoid_corners(const GaitGenes& genes) {
-  const auto corner = [&](Gene x, Gene y) {
-    return LocusPoint{1.0 - genes[x] / 100.0, genes[y] / 100.0};
-  };
-  return {corner(Gene::kBackLocusX4, Gene::kBackLocusY4),
-          corner(Gene::kBackLocusX3, Gene::kBackLocusY3),
-          corner(Gene::kFrontLocusX2, Gene::kFrontLocusY2),
-          corner(Gene::kFrontLocusX1, Gene::kFrontLocusY1)};
+LocusCorners rectangle_corners() {
+  return {LocusPoint{0.0, 0.0}, LocusPoint{0.0, 1.0}, LocusPoint{1.0, 1.0}, LocusPoint{1.0, 0.0}};
+}
+
+LocusCorners locus_corners(const GaitGenes& genes) {
+  return {corner_from_percent(genes[Gene::kFrontLocusX1], genes[Gene::kFrontLocusY1]),
+          corner_from_percent(genes[Gene::kFrontLocusX2], genes[Gene::kFrontLocusY2]),
+          corner_from_percent(genes[Gene::kBackLocusX3], genes[Gene::kBackLocusY3]),
+          corner_from_percent(genes[Gene::kBackLocusX4], genes[Gene::kBackLocusY4])};
 }
 
 FootLocus::FootLocus(const FootLocusParams& params) : params_(params) {
-  // validate the description
   if (!(params.duty_factor > 0.0 && params.duty_factor < 1.0)) {
     throw std::invalid_argument("foot locus: duty_factor " + std::to_string(params.duty_factor) +
                                 " must lie in (0, 1)");
@@ -64,93 +68,69 @@ FootLocus::FootLocus(const FootLocusParams& params) : params_(params) {
       std::abs(params.up.norm() - 1.0) > 1e-9) {
     throw std::invalid_argument("foot locus: centre, stroke and a unit up vector must be finite");
   }
-
-  // swing path: rise (lift-off .. first top corner), top, fall (second top corner .. touchdown)
-  int top_begin = 1;
-  int top_end = 2;
-  path_.push_back({0.0, 0.0});
-  if (params.shape != LocusShape::kTrapezoidal) {
-    path_.push_back({0.0, 1.0});
-    path_.push_back({1.0, 1.0});
-  } else {
-    for (const LocusPoint& p : params.corners) {
-      if (!std::isfinite(p.along) || !std::isfinite(p.up)) {
-        throw std::invalid_argument("foot locus: trapezoid corners must be finite");
-      }
-      path_.push_back(p);
-    }
-    top_begin = 2;
-    top_end = 3;
-  }
-  path_.push_back({1.0, 0.0});
-
-  // stage times: rise and fall 1 each, the forward carry forward_factor (in swing fractions)
-  const double total = 2.0 + params.forward_factor;
-  const std::array<double, 3> stage_start = {0.0, 1.0 / total, (1.0 + params.forward_factor) / total};
-  const std::array<double, 3> stage_length = {1.0 / total, params.forward_factor / total, 1.0 / total};
-  const std::array<int, 4> stage_vertex = {0, top_begin, top_end, static_cast<int>(path_.size()) - 1};
-
-  // within a stage the paw moves at constant speed along the path
-  const double stroke_m = params.stroke_m.norm();
-  const auto segment_m = [&](int i) {
-    const double d_along = (path_[i + 1].along - path_[i].along) * stroke_m;
-    const double d_up = (path_[i + 1].up - path_[i].up) * params.step_height_m;
-    return std::hypot(d_along, d_up);
-  };
-  vertex_time_.assign(path_.size(), 0.0);
-  for (int stage = 0; stage < 3; ++stage) {
-    const int first = stage_vertex[stage];
-    const int last = stage_vertex[stage + 1];
-    double length_m = 0.0;
-    for (int i = first; i < last; ++i) length_m += segment_m(i);
-    double walked_m = 0.0;
-    for (int i = first; i < last; ++i) {
-      vertex_time_[i] = stage_start[stage] + stage_length[stage] * (length_m > 0.0
-                                                                        ? walked_m / length_m
-                                                                        : double(i - first) / (last - first));
-      walked_m += segment_m(i);
+  for (const LocusPoint& corner : params.corners) {
+    if (!std::isfinite(corner.along) || !std::isfinite(corner.up)) {
+      throw std::invalid_argument("foot locus: the corners must be finite");
     }
   }
-  vertex_time_.back() = 1.0;
+  const double lift_off_along = params.corners[0].along;
+  const double touchdown_along = params.corners[3].along;
+  if (!(touchdown_along > lift_off_along)) {
+    throw std::invalid_argument("foot locus: the touchdown corner P4 (along " +
+                                std::to_string(touchdown_along) +
+                                ") must lie ahead of the lift-off corner P1 (along " +
+                                std::to_string(lift_off_along) + ")");
+  }
 }
 
 LocusPoint FootLocus::locus_point(double leg_phase) const {
   const double phase = wrap_phase(leg_phase);
   const double duty = params_.duty_factor;
+  const LocusPoint& p1 = params_.corners[0];
+  const LocusPoint& p2 = params_.corners[1];
+  const LocusPoint& p3 = params_.corners[2];
+  const LocusPoint& p4 = params_.corners[3];
 
-  // stance: from the touchdown end back to the lift-off end at constant speed
-  if (phase < duty) return LocusPoint{1.0 - phase / duty, 0.0};
+  // stance: along the bottom edge from the touchdown corner P4 back to the lift-off corner P1
+  if (phase < duty) {
+    const double w = phase / duty;
+    return LocusPoint{p4.along + w * (p1.along - p4.along), p4.up + w * (p1.up - p4.up)};
+  }
 
-  // swing fraction
+  // swing: each edge's displacement runs on its own clock. The rear edge P1 -> P2 over the
+  // rise, the front edge P3 -> P4 over the lowering (both at constant speed, times 1 : g19 : 1);
+  // the top edge P2 -> P3 at a trapezoidal speed over the carry widened by the overlap
   const double s = (phase - duty) / (1.0 - duty);
+  const double rise = rise_fraction();
+  const double rear = std::min(1.0, s / rise);
+  const double front = std::max(0.0, (s - (1.0 - rise)) / rise);
+  const double carry_begin = (1.0 - params_.carry_overlap) * rise;
+  const double top = trapezoidal_profile((s - carry_begin) / (1.0 - 2.0 * carry_begin),
+                                         params_.carry_ramp);
+  return LocusPoint{p1.along + rear * (p2.along - p1.along) + top * (p3.along - p2.along) +
+                        front * (p4.along - p3.along),
+                    p1.up + rear * (p2.up - p1.up) + top * (p3.up - p2.up) +
+                        front * (p4.up - p3.up)};
+}
 
-  // rounded rectangle: the rectangle's lift and lowering, with the forward carry spread over
-  // them at a trapezoidal speed
-  if (params_.shape == LocusShape::kRoundedRectangle) {
-    const double rise = 1.0 / (2.0 + params_.forward_factor);
-    const double up = std::min({1.0, s / rise, (1.0 - s) / rise});
-    const double carry_begin = (1.0 - params_.carry_overlap) * rise;
-    const double carry_length = 1.0 - 2.0 * carry_begin;
-    return LocusPoint{trapezoidal_profile((s - carry_begin) / carry_length, params_.carry_ramp), up};
-  }
-
-  // otherwise piecewise linear between the path's vertices
-  for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
-    const double t0 = vertex_time_[i];
-    const double t1 = vertex_time_[i + 1];
-    if (s <= t1) {
-      const double w = t1 > t0 ? (s - t0) / (t1 - t0) : 1.0;
-      return LocusPoint{path_[i].along + w * (path_[i + 1].along - path_[i].along),
-                        path_[i].up + w * (path_[i + 1].up - path_[i].up)};
-    }
-  }
-  return path_.back();
+Eigen::Vector3d FootLocus::point_m(const LocusPoint& point) const {
+  // the middle of the stance edge sits at the stance centre
+  const LocusPoint& p1 = params_.corners[0];
+  const LocusPoint& p4 = params_.corners[3];
+  const double along = point.along - 0.5 * (p1.along + p4.along);
+  const double up = point.up - 0.5 * (p1.up + p4.up);
+  return params_.stance_centre_m + along * params_.stroke_m +
+         (up * params_.step_height_m) * params_.up;
 }
 
 Eigen::Vector3d FootLocus::position_m(double leg_phase) const {
-  const LocusPoint p = locus_point(leg_phase);
-  return params_.stance_centre_m + (p.along - 0.5) * params_.stroke_m +
-         (p.up * params_.step_height_m) * params_.up;
+  return point_m(locus_point(leg_phase));
+}
+
+std::array<Eigen::Vector3d, 4> FootLocus::corner_positions_m() const {
+  std::array<Eigen::Vector3d, 4> out;
+  for (int i = 0; i < 4; ++i) out[i] = point_m(params_.corners[i]);
+  return out;
 }
 
 bool FootLocus::in_stance(double leg_phase) const {
@@ -158,7 +138,8 @@ bool FootLocus::in_stance(double leg_phase) const {
 }
 
 double FootLocus::stance_speed_m_s(double cycle_period_s) const {
-  return params_.stroke_m.norm() / (params_.duty_factor * cycle_period_s);
+  const double along = params_.corners[3].along - params_.corners[0].along;
+  return along * params_.stroke_m.norm() / (params_.duty_factor * cycle_period_s);
 }
 
 }  // namespace wearlab::aibo

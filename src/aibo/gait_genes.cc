@@ -20,16 +20,16 @@ constexpr GeneInfo make_info(std::string_view id, std::string_view name, std::st
 }
 
 constexpr std::array<GeneInfo, kGeneCount> kGeneTable = {
-    make_info("g01", "front shoulder height", "front_shoulder_height", "mm", 90.0, 110.0),
+    make_info("g01", "front shoulder height", "front_shoulder_height", "mm", 90.0, 105.0),
     make_info("g02", "back shoulder height", "back_shoulder_height", "mm", 100.0, 130.0),
     make_info("g03", "front step height", "front_step_height", "mm", 5.0, 40.0),
     make_info("g04", "back step height", "back_step_height", "mm", 5.0, 40.0),
     make_info("g05", "front step width", "front_step_width", "mm", 0.0, 30.0),
     make_info("g06", "back step width", "back_step_width", "mm", 0.0, 25.0),
-    make_info("g07", "front step length", "front_step_length", "mm", 35.0, 70.0),
+    make_info("g07", "front step length", "front_step_length", "mm", 35.0, 66.0),
     make_info("g08", "back step length", "back_step_length", "mm", 10.0, 50.0),
     make_info("g09", "steps per second", "steps_per_second", "Hz", 1.0, 3.0),
-    make_info("g10", "maximum forward speed", "maximum_forward_speed", "cm/cycle", 0.0, 16.0),
+    make_info("g10", "maximum forward speed", "maximum_forward_speed", "cm/cycle", 0.0, 15.0),
     make_info("g11", "front leg locus point x1", "front_leg_locus_point_x1", "%", 0.0, 30.0),
     make_info("g12", "front leg locus point y1", "front_leg_locus_point_y1", "%", 0.0, 30.0),
     make_info("g13", "front leg locus point x2", "front_leg_locus_point_x2", "%", 0.0, 50.0),

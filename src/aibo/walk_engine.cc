@@ -88,7 +88,13 @@ WalkEngine::WalkEngine(const GaitGenes& genes, const WalkOptions& options)
   p.up_body = Eigen::Vector3d(-s, 0.0, c);
   p.forward_body = Eigen::Vector3d(c, 0.0, s);
   const Eigen::Vector3d left_body = Eigen::Vector3d::UnitY();
-  p.trapezoid_corners = trapezoid_corners(genes);
+  p.locus_corners = locus_corners(genes);
+  require(p.locus_corners[3].along > p.locus_corners[0].along,
+          "the touchdown corner (g17 = " + std::to_string(genes[Gene::kBackLocusX4]) +
+              ") must lie ahead of the lift-off corner (g11 = " +
+              std::to_string(genes[Gene::kFrontLocusX1]) + "): expected g11 < g17");
+  p.stance_speed_m_s =
+      p.commanded_speed_m_s * (p.locus_corners[3].along - p.locus_corners[0].along);
 
   // per leg: shoulder, mid-stance paw on the ground, swing height, timing
   for (Leg leg : kAllLegs) {
@@ -137,8 +143,7 @@ FootLocus WalkEngine::leg_locus(Leg leg, double amplitude, double turn_rad_per_c
   params.step_height_m = amplitude * p.step_height_m[i];
   params.duty_factor = p.duty_factor;
   params.forward_factor = p.forward_factor[i];
-  params.shape = options_.locus_shape;
-  params.corners = p.trapezoid_corners;
+  params.corners = p.locus_corners;
   params.carry_overlap = options_.carry_overlap;
   params.carry_ramp = options_.carry_ramp;
   return FootLocus(params);

@@ -45,17 +45,14 @@ JointTargets interpolate_targets(const JointTargets& from, const JointTargets& t
 
 /// Settings of the walk that are not genes.
 struct WalkOptions {
-  /// Thesis §3.2.1: "rectangular locus type"; rounded so that the servos can follow it
-  /// (docs/genes.md, "The loci").
-  LocusShape locus_shape = LocusShape::kRoundedRectangle;
   double frame_s = kJointFrameS;             ///< joint frame [s]
   double duty_factor = 0.5;                  ///< stance fraction of the cycle (a trot) [-]
   double start_ramp_s = 1.0;                 ///< stand -> full stride, smoothstep ramp [s]
   double max_turn_rad_per_cycle = 0.2;       ///< bound on the steering turn per cycle [rad]
   double turn_slew_rad_per_cycle_s = 1.0;    ///< how fast the applied turn may change [rad/cycle/s]
   double reach_margin_m = 0.002;             ///< swing paws stay this far beyond the leg's shortest reach [m]
-  double carry_overlap = 1.0;                ///< rounded rectangle: FootLocusParams::carry_overlap [-]
-  double carry_ramp = 0.25;                  ///< rounded rectangle: FootLocusParams::carry_ramp [-]
+  double carry_overlap = 1.0;                ///< FootLocusParams::carry_overlap [-]
+  double carry_ramp = 0.25;                  ///< FootLocusParams::carry_ramp [-]
 };
 
 /// Parameters derived from the genes and options, in SI (body frame: x forward, y left, z up,
@@ -64,18 +61,21 @@ struct WalkParameters {
   double cycle_period_s = 0.0;       ///< 1 / g09 [s]
   double advance_per_cycle_m = 0.0;  ///< g10 / 100 [m]
   double commanded_speed_m_s = 0.0;  ///< advance_per_cycle_m / cycle_period_s [m/s]
+  /// Speed of every stance paw backwards along the ground relative to the body:
+  /// commanded_speed_m_s * (x4 - x1) / 100 (the stance runs from P4 back to P1) [m/s].
+  double stance_speed_m_s = 0.0;
   double duty_factor = 0.5;          ///< [-]
   double body_pitch_rad = 0.0;       ///< nose-down pitch asin((hB - hF) / 0.130 m) [rad]
   double body_height_m = 0.0;        ///< height of the body-frame origin above ground [m]
   Eigen::Vector3d up_body = Eigen::Vector3d::UnitZ();       ///< world up in the body frame
   Eigen::Vector3d forward_body = Eigen::Vector3d::UnitX();  ///< heading (horizontal) in the body frame
   std::array<Eigen::Vector3d, kLegCount> shoulder_body_m{};  ///< J1/J2 axis point of each leg [m]
-  std::array<Eigen::Vector3d, kLegCount> stance_centre_body_m{};  ///< mid-stance paw centre [m]
+  std::array<Eigen::Vector3d, kLegCount> stance_centre_body_m{};  ///< nominal stroke centre, on the ground [m]
   std::array<Eigen::Vector2d, kLegCount> paw_ground_m{};  ///< mid-stance paw, horizontal, from the body centre [m]
   std::array<double, kLegCount> step_height_m{};     ///< g03 / g04 [m]
   std::array<double, kLegCount> forward_factor{};    ///< g19 / g20 [-]
   std::array<double, kLegCount> phase_offset{};      ///< LF, RH 0; RF, LH 0.5 [cycles]
-  std::array<LocusPoint, 4> trapezoid_corners{};     ///< from g11..g18
+  LocusCorners locus_corners{};                      ///< P1, P2, P3, P4 from g11..g18
   std::array<double, kLegCount> min_reach_m{};       ///< hip-paw distance at the knee's upper limit [m]
 };
 

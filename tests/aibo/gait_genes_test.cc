@@ -117,7 +117,7 @@ TEST(GaitGenes, SiAccessorsConvertThesisUnits) {
 // Clamping moves exactly the out-of-range genes to the nearest bound and reports them.
 TEST(GaitGenes, ClampMovesOutOfRangeGenesToNearestBound) {
   GeneVector values = gait_preset("thesis-gen002").values();
-  values[gene_index(Gene::kFrontShoulderHeight)] = 200.0;  // above 110
+  values[gene_index(Gene::kFrontShoulderHeight)] = 200.0;  // above 105
   values[gene_index(Gene::kBackStepWidth)] = -3.0;         // below 0
   values[gene_index(Gene::kStepsPerSecond)] = 3.0;         // on the bound: not clamped
   const ClampResult result = clamp_to_safe_range(GaitGenes(values));
@@ -127,7 +127,7 @@ TEST(GaitGenes, ClampMovesOutOfRangeGenesToNearestBound) {
                           i == gene_index(Gene::kBackStepWidth);
     EXPECT_EQ(result.clamped[i], expected) << gene_table()[i].id;
   }
-  EXPECT_DOUBLE_EQ(result.genes[Gene::kFrontShoulderHeight], 110.0);
+  EXPECT_DOUBLE_EQ(result.genes[Gene::kFrontShoulderHeight], 105.0);
   EXPECT_DOUBLE_EQ(result.genes[Gene::kBackStepWidth], 0.0);
   EXPECT_DOUBLE_EQ(result.genes[Gene::kStepsPerSecond], 3.0);
   EXPECT_DOUBLE_EQ(result.genes[Gene::kBackShoulderHeight], 118.087);
@@ -196,7 +196,7 @@ TEST(GaitGenesToml, OutOfRangeValueNamesFileLineKeyAndRange) {
   EXPECT_NE(message.find("genes.toml:3"), std::string::npos) << message;
   EXPECT_NE(message.find("g01"), std::string::npos) << message;
   EXPECT_NE(message.find("150"), std::string::npos) << message;
-  EXPECT_NE(message.find("[90, 110] mm"), std::string::npos) << message;
+  EXPECT_NE(message.find("[90, 105] mm"), std::string::npos) << message;
   // without the range requirement the value is read as it is, and clamping then reports it
   const GaitGenes loose = parse_gait_genes_toml(text, "genes.toml", false);
   EXPECT_DOUBLE_EQ(loose[Gene::kFrontShoulderHeight], 150.0);

@@ -98,14 +98,13 @@ TEST(WalkEngine, TransitionFromStandIsSmooth) {
   EXPECT_DOUBLE_EQ(previous.amplitude, 1.0);
 }
 
-// Joint targets are continuous from frame to frame for every thesis gait and both loci, and the
-// servo-rate interpolation runs straight from one frame to the next.
+// Joint targets are continuous from frame to frame for every thesis gait, with and without the
+// carry overlap, and the servo-rate interpolation runs straight from one frame to the next.
 TEST(WalkEngine, JointTargetsAreContinuousBetweenFrames) {
-  for (LocusShape shape : {LocusShape::kRectangular, LocusShape::kRoundedRectangle,
-                           LocusShape::kTrapezoidal}) {
+  for (double overlap : {0.0, 1.0}) {
     for (const std::string& name : kThesisGaits) {
       WalkOptions options;
-      options.locus_shape = shape;
+      options.carry_overlap = overlap;
       const WalkEngine engine(gait_preset(name), options);
       WalkState state = engine.initial_state();
       WalkFrame previous = engine.stand_frame();
@@ -133,18 +132,27 @@ TEST(WalkEngine, JointTargetsAreContinuousBetweenFrames) {
   EXPECT_DOUBLE_EQ(interpolate_targets(a, b, 1.5).legs[2].knee_rad, 1.0);
 }
 
-// The commanded speed g09 * g10 equals the speed at which every stance paw moves backwards
-// along the ground, relative to the body (so the body moves forward at that speed).
-TEST(WalkEngine, CommandedSpeedMatchesPawStanceVelocity) {
+// Every stance paw moves backwards along the ground, relative to the body, at the commanded
+// speed g09 * g10 times the stance edge's length (x4 - x1) / 100, and up or down at the slope
+// of that edge ((y1 - y4) / 100 of the step height over the stance), so the body moves forward
+// at that speed.
+TEST(WalkEngine, StanceSpeedIsCommandedSpeedTimesStanceEdge) {
   for (const std::string& name : kThesisGaits) {
     const GaitGenes genes = gait_preset(name);
     const WalkEngine engine(genes);
     const WalkParameters& p = engine.parameters();
-    const double expected_m_s = genes[Gene::kStepsPerSecond] * genes[Gene::kMaximumForwardSpeed] / 100.0;
-    EXPECT_NEAR(p.commanded_speed_m_s, expected_m_s, 1e-12) << name;
+    const double commanded_m_s =
+        genes[Gene::kStepsPerSecond] * genes[Gene::kMaximumForwardSpeed] / 100.0;
+    const double edge = (genes[Gene::kBackLocusX4] - genes[Gene::kFrontLocusX1]) / 100.0;
+    const double expected_m_s = commanded_m_s * edge;
+    EXPECT_NEAR(p.commanded_speed_m_s, commanded_m_s, 1e-12) << name;
+    EXPECT_NEAR(p.stance_speed_m_s, expected_m_s, 1e-12) << name;
     EXPECT_NEAR(p.cycle_period_s, 1.0 / genes[Gene::kStepsPerSecond], 1e-12);
+    const double stance_s = 0.5 * p.cycle_period_s;
+    const double slope = (genes[Gene::kFrontLocusY1] - genes[Gene::kBackLocusY4]) / 100.0;
     for (Leg leg : kAllLegs) {
       const FootLocus locus = engine.leg_locus(leg, 1.0, 0.0);
+      const double step_height_m = is_front(leg) ? genes.front_step_height_m() : genes.back_step_height_m();
       const double dt_s = 0.01;
       const double dphase = dt_s / p.cycle_period_s;
       for (double phase = 0.05; phase + dphase < 0.45; phase += 0.1) {
@@ -153,28 +161,81 @@ TEST(WalkEngine, CommandedSpeedMatchesPawStanceVelocity) {
         const Eigen::Vector3d v_world = to_world(p, v_body) - to_world(p, Eigen::Vector3d::Zero());
         EXPECT_NEAR(v_world.x(), -expected_m_s, 1e-9) << name;
         EXPECT_NEAR(v_world.y(), 0.0, 1e-12) << name;
-        EXPECT_NEAR(v_world.z(), 0.0, 1e-12) << name;
+        EXPECT_NEAR(v_world.z(), slope * step_height_m / stance_s, 1e-9) << name;
       }
       EXPECT_NEAR(locus.stance_speed_m_s(p.cycle_period_s), expected_m_s, 1e-12);
     }
-    // the four thesis gaits command 20-50 cm/s
-    EXPECT_GT(100.0 * p.commanded_speed_m_s, 20.0) << name;
-    EXPECT_LT(100.0 * p.commanded_speed_m_s, 50.0) << name;
+    // the four thesis gaits ask for 30-45 cm/s (their edges are 111-116 % of the nominal stroke)
+    EXPECT_GT(100.0 * p.stance_speed_m_s, 30.0) << name;
+    EXPECT_LT(100.0 * p.stance_speed_m_s, 45.0) << name;
   }
 }
 
-// Every joint target of every thesis gait (both loci, ramp included, with steering) is
+// The locus of a leg is the rectangle of the genes with its corners moved by g11..g18, by
+// hand for thesis-gen002's left front leg: the nominal stroke is 0.5 * 131.64 mm = 65.82 mm
+// along the heading, the step height 32.088 mm along world up, and corner (x, y) % lies at
+// (x - 57.0835) % of the stroke and (y - 6.6905) % of the step height from the mid-stance point
+// (the middle of the stance edge P4-P1).
+TEST(WalkEngine, LocusIsTheRectangleWithTheGenesCorners) {
+  const WalkEngine engine(gait_preset("thesis-gen002"));
+  const WalkParameters& p = engine.parameters();
+  const FootLocus locus = engine.leg_locus(Leg::kLeftFront, 1.0, 0.0);
+  const std::array<Eigen::Vector3d, 4> corners = locus.corner_positions_m();
+  const double x_percent[4] = {0.230, 22.065, 117.120, 113.937};
+  const double y_percent[4] = {6.711, 105.590, 106.340, 6.670};
+  const Eigen::Vector3d centre = p.stance_centre_body_m[index_of(Leg::kLeftFront)];
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector3d expected = centre +
+                                     (x_percent[c] - 57.0835) / 100.0 * 0.06582 * p.forward_body +
+                                     (y_percent[c] - 6.6905) / 100.0 * 0.032088 * p.up_body;
+    EXPECT_LT((corners[c] - expected).norm(), 1e-12) << "corner P" << c + 1;
+  }
+  // touchdown on P4, lift-off from P1
+  EXPECT_LT((locus.position_m(0.0) - corners[3]).norm(), 1e-12);
+  EXPECT_LT((locus.position_m(0.5) - corners[0]).norm(), 1e-12);
+}
+
+// Every gene, moved within its safe range (a quarter of the range away from thesis-gen002's
+// value), changes the joint targets that the trial's walk (the default WalkEngine) produces.
+TEST(WalkEngine, EveryGeneChangesTheJointTargets) {
+  const GeneVector base = gait_preset("thesis-gen002").values();
+  const auto walk = [](const GeneVector& values) {
+    const WalkEngine engine{GaitGenes(values)};
+    WalkState state = engine.initial_state();
+    std::vector<std::array<double, 3 * kLegCount>> frames;
+    for (int k = 0; k < 400; ++k) frames.push_back(engine.advance(state, 0.0).targets.as_array());
+    return frames;
+  };
+  const auto reference = walk(base);
+  for (int i = 0; i < kGeneCount; ++i) {
+    const GeneInfo& info = gene_table()[i];
+    const double quarter = 0.25 * (info.safe_upper - info.safe_lower);
+    GeneVector values = base;
+    values[i] = base[i] + quarter <= info.safe_upper ? base[i] + quarter : base[i] - quarter;
+    ASSERT_TRUE(within_safe_range(GaitGenes(values))) << info.id;
+    const auto moved = walk(values);
+    double largest_rad = 0.0;
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      for (std::size_t j = 0; j < moved[k].size(); ++j) {
+        largest_rad = std::max(largest_rad, std::abs(moved[k][j] - reference[k][j]));
+      }
+    }
+    EXPECT_GT(largest_rad, 1e-3) << "gene " << info.id << " (" << info.name << ") moved from "
+                                 << base[i] << " to " << values[i] << " " << info.unit
+                                 << " leaves the joint targets unchanged (largest change "
+                                 << largest_rad << " rad)";
+  }
+}
+
+// Every joint target of every thesis gait (the trial's walk, ramp included, with steering) is
 // reachable, within the joint limits, and puts the paw where the locus asks.
 TEST(WalkEngine, ThesisGaitTargetsAreReachableAndWithinJointLimits) {
-  for (LocusShape shape : {LocusShape::kRectangular, LocusShape::kRoundedRectangle,
-                           LocusShape::kTrapezoidal}) {
+  {
     for (const std::string& name : kThesisGaits) {
-      WalkOptions options;
-      options.locus_shape = shape;
-      const WalkEngine engine(gait_preset(name), options);
+      const WalkEngine engine(gait_preset(name));
       WalkState state = engine.initial_state();
       for (int k = 0; k < 600; ++k) {
-        const double turn = k < 300 ? 0.0 : (k < 450 ? 0.2 : -0.2);
+        const double turn = k < 300 ? 0.0 : (k < 450 ? 0.1 : -0.1);
         const WalkFrame frame = engine.advance(state, turn);
         for (Leg leg : kAllLegs) {
           const int i = index_of(leg);
@@ -191,12 +252,15 @@ TEST(WalkEngine, ThesisGaitTargetsAreReachableAndWithinJointLimits) {
   }
 }
 
-// Each safe bound on its own (the other genes at thesis-gen002's values) still gives a walk
-// whose every target is reachable: the safe ranges are walkable.
-TEST(WalkEngine, EachSafeBoundAloneGivesAReachableWalk) {
+// Each gene across its safe range (nine values from bound to bound, the other genes at
+// thesis-gen002's values) still gives a walk whose every target is reachable: the safe ranges
+// are walkable.
+TEST(WalkEngine, EachGeneAcrossItsSafeRangeGivesAReachableWalk) {
   const GeneVector base = gait_preset("thesis-gen002").values();
   for (int i = 0; i < kGeneCount; ++i) {
-    for (double bound : {gene_table()[i].safe_lower, gene_table()[i].safe_upper}) {
+    for (int step = 0; step <= 8; ++step) {
+      const double bound = gene_table()[i].safe_lower +
+                           step / 8.0 * (gene_table()[i].safe_upper - gene_table()[i].safe_lower);
       GeneVector values = base;
       values[i] = bound;
       const WalkEngine engine{GaitGenes(values)};

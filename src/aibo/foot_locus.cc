@@ -57,8 +57,8 @@ FootLocus::FootLocus(const FootLocusParams& params) : params_(params) {
                                 std::to_string(params.step_height_m) + " must be >= 0");
   }
   if (!(params.carry_overlap >= 0.0 && params.carry_overlap <= 1.0)) {
-    throw std::invalid_argument("foot locus: carry_overlap " + std::to_string(params.carry_overlap) +
-                                " must lie in [0, 1]");
+    throw std::invalid_argument("foot locus: carry_overlap " +
+                                std::to_string(params.carry_overlap) + " must lie in [0, 1]");
   }
   if (!(params.carry_ramp > 0.0 && params.carry_ramp <= 0.5)) {
     throw std::invalid_argument("foot locus: carry_ramp " + std::to_string(params.carry_ramp) +
@@ -105,12 +105,12 @@ LocusPoint FootLocus::locus_point(double leg_phase) const {
   const double rear = std::min(1.0, s / rise);
   const double front = std::max(0.0, (s - (1.0 - rise)) / rise);
   const double carry_begin = (1.0 - params_.carry_overlap) * rise;
-  const double top = trapezoidal_profile((s - carry_begin) / (1.0 - 2.0 * carry_begin),
-                                         params_.carry_ramp);
-  return LocusPoint{p1.along + rear * (p2.along - p1.along) + top * (p3.along - p2.along) +
-                        front * (p4.along - p3.along),
-                    p1.up + rear * (p2.up - p1.up) + top * (p3.up - p2.up) +
-                        front * (p4.up - p3.up)};
+  const double top =
+      trapezoidal_profile((s - carry_begin) / (1.0 - 2.0 * carry_begin), params_.carry_ramp);
+  return LocusPoint{
+      p1.along + rear * (p2.along - p1.along) + top * (p3.along - p2.along) +
+          front * (p4.along - p3.along),
+      p1.up + rear * (p2.up - p1.up) + top * (p3.up - p2.up) + front * (p4.up - p3.up)};
 }
 
 Eigen::Vector3d FootLocus::point_m(const LocusPoint& point) const {

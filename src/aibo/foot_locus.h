@@ -46,12 +46,15 @@ LocusCorners locus_corners(const GaitGenes& genes);
 
 /// Description of one leg's locus (body-frame vectors [m]).
 struct FootLocusParams {
-  Eigen::Vector3d stance_centre_m = Eigen::Vector3d::Zero();  ///< middle of the stance edge, on the ground
-  Eigen::Vector3d stroke_m = Eigen::Vector3d::Zero();  ///< nominal stroke, rear end -> front end
+  /// middle of the stance edge (the paw's home position), on the ground [m]
+  Eigen::Vector3d stance_centre_m = Eigen::Vector3d::Zero();
+  /// nominal stroke, rear end -> front end [m]
+  Eigen::Vector3d stroke_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();       ///< world up, unit vector
   double step_height_m = 0.0;     ///< swing lift at up = 1 [m]
   double duty_factor = 0.5;       ///< fraction of the cycle in stance, in (0, 1) [-]
-  double forward_factor = 2.0;    ///< swing time carrying forward / time lifting (= time lowering) [-]
+  /// swing time carrying forward / time lifting (= time lowering) [-]
+  double forward_factor = 2.0;
   LocusCorners corners = rectangle_corners();  ///< P1, P2, P3, P4 (swing order)
   /// The share of the rise (and of the lowering) during which the top edge's forward motion
   /// already (still) runs, in [0, 1]: 0 keeps the path on the corners' polygon, 1 starts the

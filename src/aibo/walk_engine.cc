@@ -32,13 +32,17 @@ std::array<double, 3 * kLegCount> JointTargets::as_array() const {
   return out;
 }
 
-JointTargets interpolate_targets(const JointTargets& from, const JointTargets& to, double fraction) {
+JointTargets interpolate_targets(const JointTargets& from, const JointTargets& to,
+                                 double fraction) {
   const double w = std::clamp(fraction, 0.0, 1.0);
   JointTargets out;
   for (int i = 0; i < kLegCount; ++i) {
-    out.legs[i].rotator_rad = from.legs[i].rotator_rad + w * (to.legs[i].rotator_rad - from.legs[i].rotator_rad);
-    out.legs[i].elevator_rad = from.legs[i].elevator_rad + w * (to.legs[i].elevator_rad - from.legs[i].elevator_rad);
-    out.legs[i].knee_rad = from.legs[i].knee_rad + w * (to.legs[i].knee_rad - from.legs[i].knee_rad);
+    out.legs[i].rotator_rad =
+        from.legs[i].rotator_rad + w * (to.legs[i].rotator_rad - from.legs[i].rotator_rad);
+    out.legs[i].elevator_rad =
+        from.legs[i].elevator_rad + w * (to.legs[i].elevator_rad - from.legs[i].elevator_rad);
+    out.legs[i].knee_rad =
+        from.legs[i].knee_rad + w * (to.legs[i].knee_rad - from.legs[i].knee_rad);
   }
   return out;
 }
@@ -61,10 +65,11 @@ WalkEngine::WalkEngine(const GaitGenes& genes, const WalkOptions& options)
   // genes the walk cannot run at all
   const double h_front_m = genes.front_shoulder_height_m();
   const double h_back_m = genes.back_shoulder_height_m();
-  require(genes.cycle_frequency_hz() > 0.0,
-          "g09 (steps per second) must be > 0, got " + std::to_string(genes[Gene::kStepsPerSecond]));
-  require(genes.advance_per_cycle_m() >= 0.0, "g10 (maximum forward speed) must be >= 0, got " +
-                                                  std::to_string(genes[Gene::kMaximumForwardSpeed]));
+  require(genes.cycle_frequency_hz() > 0.0, "g09 (steps per second) must be > 0, got " +
+                                                std::to_string(genes[Gene::kStepsPerSecond]));
+  require(genes.advance_per_cycle_m() >= 0.0,
+          "g10 (maximum forward speed) must be >= 0, got " +
+              std::to_string(genes[Gene::kMaximumForwardSpeed]));
   require(h_front_m > paw_radius_m() && h_back_m > paw_radius_m(),
           "shoulder heights g01, g02 must exceed the paw radius");
   require(std::abs(h_back_m - h_front_m) < kBodyLength_m,
@@ -102,7 +107,8 @@ WalkEngine::WalkEngine(const GaitGenes& genes, const WalkOptions& options)
     const bool front = is_front(leg);
     const double side = is_left(leg) ? 1.0 : -1.0;
     p.shoulder_body_m[i] = hip_position_body(leg);
-    const double forward_m = front ? genes.front_forward_offset_m() : -genes.back_rearward_offset_m();
+    const double forward_m =
+        front ? genes.front_forward_offset_m() : -genes.back_rearward_offset_m();
     const double outward_m = front ? genes.front_step_width_m() : genes.back_step_width_m();
     const double drop_m = (front ? h_front_m : h_back_m) - paw_radius_m();
     p.stance_centre_body_m[i] = p.shoulder_body_m[i] + forward_m * p.forward_body +
@@ -110,7 +116,8 @@ WalkEngine::WalkEngine(const GaitGenes& genes, const WalkOptions& options)
     p.paw_ground_m[i] = Eigen::Vector2d(p.stance_centre_body_m[i].dot(p.forward_body),
                                         p.stance_centre_body_m[i].dot(left_body));
     p.step_height_m[i] = front ? genes.front_step_height_m() : genes.back_step_height_m();
-    p.forward_factor[i] = front ? genes[Gene::kFrontForwardFactor] : genes[Gene::kBackForwardFactor];
+    p.forward_factor[i] =
+        front ? genes[Gene::kFrontForwardFactor] : genes[Gene::kBackForwardFactor];
     // trot: LF with RH, RF with LH half a cycle later
     p.phase_offset[i] = (leg == Leg::kLeftFront || leg == Leg::kRightHind) ? 0.0 : 0.5;
     // the shortest hip-paw distance: J1 and J2 turn about the hip, so it is the knee's upper limit
@@ -133,7 +140,8 @@ FootLocus WalkEngine::leg_locus(Leg leg, double amplitude, double turn_rad_per_c
   // duty * advance and yaws by duty * turn, so relative to the body the paw moves back by
   // duty * (advance - turn * y, turn * x) in the ground plane (x, y: the paw's mid-stance point)
   const Eigen::Vector2d& r = p.paw_ground_m[i];
-  const double along_m = amplitude * p.duty_factor * (p.advance_per_cycle_m - turn_rad_per_cycle * r.y());
+  const double along_m =
+      amplitude * p.duty_factor * (p.advance_per_cycle_m - turn_rad_per_cycle * r.y());
   const double across_m = amplitude * p.duty_factor * (turn_rad_per_cycle * r.x());
 
   FootLocusParams params;
@@ -165,7 +173,8 @@ WalkFrame WalkEngine::frame_at(const WalkState& state) const {
     // the largest lift l with |ground - hip + l up| = reach (the first root of the quadratic)
     const double lift_m = locus.locus_point(phase).up * locus.params().step_height_m;
     const Eigen::Vector3d& up = parameters_.up_body;
-    const Eigen::Vector3d ground = frame.paw_target_body_m[i] - lift_m * up - parameters_.shoulder_body_m[i];
+    const Eigen::Vector3d ground =
+        frame.paw_target_body_m[i] - lift_m * up - parameters_.shoulder_body_m[i];
     const double reach_m = parameters_.min_reach_m[i] + options_.reach_margin_m;
     if (!frame.in_stance[i] && lift_m > 0.0 && (ground + lift_m * up).norm() < reach_m &&
         ground.norm() > reach_m) {
@@ -192,7 +201,8 @@ WalkFrame WalkEngine::advance(WalkState& state, double turn_command_rad_per_cycl
 
   // time, stride ramp and trot phase
   state.time_s += dt_s;
-  state.amplitude = options_.start_ramp_s > 0.0 ? smoothstep(state.time_s / options_.start_ramp_s) : 1.0;
+  state.amplitude =
+      options_.start_ramp_s > 0.0 ? smoothstep(state.time_s / options_.start_ramp_s) : 1.0;
   state.cycle_phase += dt_s / parameters_.cycle_period_s;
   state.cycle_phase -= std::floor(state.cycle_phase);
 

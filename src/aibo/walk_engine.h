@@ -50,7 +50,8 @@ struct WalkOptions {
   double start_ramp_s = 1.0;                 ///< stand -> full stride, smoothstep ramp [s]
   double max_turn_rad_per_cycle = 0.2;       ///< bound on the steering turn per cycle [rad]
   double turn_slew_rad_per_cycle_s = 1.0;    ///< how fast the applied turn may change [rad/cycle/s]
-  double reach_margin_m = 0.002;             ///< swing paws stay this far beyond the leg's shortest reach [m]
+  /// swing paws stay this far beyond the leg's shortest reach [m]
+  double reach_margin_m = 0.002;
   double carry_overlap = 1.0;                ///< FootLocusParams::carry_overlap [-]
   double carry_ramp = 0.25;                  ///< FootLocusParams::carry_ramp [-]
 };
@@ -68,15 +69,19 @@ struct WalkParameters {
   double body_pitch_rad = 0.0;       ///< nose-down pitch asin((hB - hF) / 0.130 m) [rad]
   double body_height_m = 0.0;        ///< height of the body-frame origin above ground [m]
   Eigen::Vector3d up_body = Eigen::Vector3d::UnitZ();       ///< world up in the body frame
-  Eigen::Vector3d forward_body = Eigen::Vector3d::UnitX();  ///< heading (horizontal) in the body frame
+  /// heading (horizontal) in the body frame
+  Eigen::Vector3d forward_body = Eigen::Vector3d::UnitX();
   std::array<Eigen::Vector3d, kLegCount> shoulder_body_m{};  ///< J1/J2 axis point of each leg [m]
-  std::array<Eigen::Vector3d, kLegCount> stance_centre_body_m{};  ///< nominal stroke centre, on the ground [m]
-  std::array<Eigen::Vector2d, kLegCount> paw_ground_m{};  ///< mid-stance paw, horizontal, from the body centre [m]
+  /// home position of each paw: the middle of its stance edge, on the ground [m]
+  std::array<Eigen::Vector3d, kLegCount> stance_centre_body_m{};
+  /// mid-stance paw, horizontal, from the body centre [m]
+  std::array<Eigen::Vector2d, kLegCount> paw_ground_m{};
   std::array<double, kLegCount> step_height_m{};     ///< g03 / g04 [m]
   std::array<double, kLegCount> forward_factor{};    ///< g19 / g20 [-]
   std::array<double, kLegCount> phase_offset{};      ///< LF, RH 0; RF, LH 0.5 [cycles]
   LocusCorners locus_corners{};                      ///< P1, P2, P3, P4 from g11..g18
-  std::array<double, kLegCount> min_reach_m{};       ///< hip-paw distance at the knee's upper limit [m]
+  /// hip-paw distance at the knee's upper limit [m]
+  std::array<double, kLegCount> min_reach_m{};
 };
 
 /// The state of one walk.
@@ -100,7 +105,8 @@ struct WalkFrame {
   std::array<Eigen::Vector3d, kLegCount> paw_target_body_m{};  ///< IK targets [m]
   std::array<bool, kLegCount> in_stance{};
   std::array<bool, kLegCount> reachable{};
-  std::array<bool, kLegCount> lift_limited{};  ///< swing lift lowered to stay within the leg's reach
+  /// swing lift lowered to stay within the leg's reach
+  std::array<bool, kLegCount> lift_limited{};
   int unreachable_count = 0;   ///< legs of this frame whose target was unreachable
   int lift_limited_count = 0;  ///< legs of this frame whose swing lift was lowered
 };

@@ -43,16 +43,16 @@ double swing_phase(double swing_fraction) { return 0.5 + 0.5 * swing_fraction; }
 // phases (the top corners at the ends of the rise and of the carry).
 TEST(FootLocus, RectangleCornersAtHandComputedPhases) {
   const FootLocus locus(polygon_params());
-  expect_point(locus.position_m(0.0), 0.13, 0.07, -0.09);     // touchdown, front end
-  expect_point(locus.position_m(0.25), 0.10, 0.07, -0.09);    // mid-stance
-  expect_point(locus.position_m(0.5), 0.07, 0.07, -0.09);     // lift-off, rear end
-  expect_point(locus.position_m(0.5625), 0.07, 0.07, -0.075); // half lifted
-  expect_point(locus.position_m(0.625), 0.07, 0.07, -0.06);   // top rear corner
-  expect_point(locus.position_m(0.75), 0.10, 0.07, -0.06);    // mid-carry
-  expect_point(locus.position_m(0.875), 0.13, 0.07, -0.06);   // top front corner
-  expect_point(locus.position_m(0.9375), 0.13, 0.07, -0.075); // half lowered
-  expect_point(locus.position_m(1.0), 0.13, 0.07, -0.09);     // wraps to touchdown
-  expect_point(locus.position_m(-0.75), 0.10, 0.07, -0.09);   // phase taken modulo 1
+  expect_point(locus.position_m(0.0), 0.13, 0.07, -0.09);      // touchdown, front end
+  expect_point(locus.position_m(0.25), 0.10, 0.07, -0.09);     // mid-stance
+  expect_point(locus.position_m(0.5), 0.07, 0.07, -0.09);      // lift-off, rear end
+  expect_point(locus.position_m(0.5625), 0.07, 0.07, -0.075);  // half lifted
+  expect_point(locus.position_m(0.625), 0.07, 0.07, -0.06);    // top rear corner
+  expect_point(locus.position_m(0.75), 0.10, 0.07, -0.06);     // mid-carry
+  expect_point(locus.position_m(0.875), 0.13, 0.07, -0.06);    // top front corner
+  expect_point(locus.position_m(0.9375), 0.13, 0.07, -0.075);  // half lowered
+  expect_point(locus.position_m(1.0), 0.13, 0.07, -0.09);      // wraps to touchdown
+  expect_point(locus.position_m(-0.75), 0.10, 0.07, -0.09);    // phase taken modulo 1
   EXPECT_TRUE(locus.in_stance(0.49));
   EXPECT_FALSE(locus.in_stance(0.5));
 }
@@ -84,11 +84,11 @@ TEST(FootLocus, ForwardFactorSharesSwingTime) {
 // The corners come from genes g11..g18 in swing order as along = x/100, up = y/100.
 TEST(FootLocus, LocusCornersFromGenes) {
   const LocusCorners corners = locus_corners(gait_preset("thesis-gen002"));
-  EXPECT_NEAR(corners[0].along, 0.0023, 1e-12);   // P1 (x1 = g11, y1 = g12), lift-off
+  EXPECT_NEAR(corners[0].along, 0.0023, 1e-12);  // P1 (x1 = g11, y1 = g12), lift-off
   EXPECT_NEAR(corners[0].up, 0.06711, 1e-12);
   EXPECT_NEAR(corners[1].along, 0.22065, 1e-12);  // P2 (x2 = g13, y2 = g14), upper rear
   EXPECT_NEAR(corners[1].up, 1.0559, 1e-12);
-  EXPECT_NEAR(corners[2].along, 1.1712, 1e-12);   // P3 (x3 = g15, y3 = g16), upper front
+  EXPECT_NEAR(corners[2].along, 1.1712, 1e-12);  // P3 (x3 = g15, y3 = g16), upper front
   EXPECT_NEAR(corners[2].up, 1.0634, 1e-12);
   EXPECT_NEAR(corners[3].along, 1.13937, 1e-12);  // P4 (x4 = g17, y4 = g18), touchdown
   EXPECT_NEAR(corners[3].up, 0.0667, 1e-12);
@@ -142,7 +142,8 @@ TEST(FootLocus, EveryCornerCoordinateMovesThePath) {
         double largest_m = 0.0;
         for (int k = 0; k < 200; ++k) {
           const double phase = k / 200.0;
-          largest_m = std::max(largest_m, (moved.position_m(phase) - reference.position_m(phase)).norm());
+          largest_m =
+              std::max(largest_m, (moved.position_m(phase) - reference.position_m(phase)).norm());
         }
         EXPECT_GT(largest_m, 1e-4) << "corner P" << c + 1 << (coordinate == 0 ? " along" : " up")
                                    << ", overlap " << overlap;
@@ -188,19 +189,19 @@ TEST(FootLocus, PathIsContinuousAndStaysAboveGround) {
   }
 }
 
-// The plain rectangle with the default overlap, by hand (forward factor 2: rise over the first quarter of the swing,
-// lowering over the last; carry over the whole swing at a trapezoidal speed with ramps of a
-// quarter, peak 4/3 of the mean): at swing fraction 1/8 the paw is half lifted and carried
-// 0.5 * (4/3) * (1/8)^2 / (1/4) = 1/24 of the stroke; at 1/2 it is at the top, mid-stroke.
+// The plain rectangle with the default overlap, by hand (forward factor 2: rise over the first
+// quarter of the swing, lowering over the last; carry over the whole swing at a trapezoidal speed
+// with ramps of a quarter, peak 4/3 of the mean): at swing fraction 1/8 the paw is half lifted and
+// carried 0.5 * (4/3) * (1/8)^2 / (1/4) = 1/24 of the stroke; at 1/2 it is at the top, mid-stroke.
 TEST(FootLocus, OverlappedCarryAtHandComputedPoints) {
   const FootLocus locus(level_params());
   const auto phase = swing_phase;
   expect_point(locus.position_m(phase(0.0)), 0.07, 0.07, -0.09);                   // lift-off
-  expect_point(locus.position_m(phase(0.125)), 0.07 + 0.06 / 24.0, 0.07, -0.075);   // rising
-  expect_point(locus.position_m(phase(0.25)), 0.07 + 0.06 / 6.0, 0.07, -0.06);      // at the top
-  expect_point(locus.position_m(phase(0.5)), 0.10, 0.07, -0.06);                    // mid-carry
-  expect_point(locus.position_m(phase(0.875)), 0.13 - 0.06 / 24.0, 0.07, -0.075);   // lowering
-  expect_point(locus.position_m(phase(1.0)), 0.13, 0.07, -0.09);                    // touchdown
+  expect_point(locus.position_m(phase(0.125)), 0.07 + 0.06 / 24.0, 0.07, -0.075);  // rising
+  expect_point(locus.position_m(phase(0.25)), 0.07 + 0.06 / 6.0, 0.07, -0.06);     // at the top
+  expect_point(locus.position_m(phase(0.5)), 0.10, 0.07, -0.06);                   // mid-carry
+  expect_point(locus.position_m(phase(0.875)), 0.13 - 0.06 / 24.0, 0.07, -0.075);  // lowering
+  expect_point(locus.position_m(phase(1.0)), 0.13, 0.07, -0.09);                   // touchdown
 }
 
 // The overlapped carry stays inside the rectangle, and its forward carry is slower than the
@@ -221,7 +222,8 @@ TEST(FootLocus, OverlappedCarryStaysInsideTheRectangleAndCarriesSlower) {
     EXPECT_GE(p.up, -1e-12);
     EXPECT_LE(p.up, 1.0 + 1e-12);
     rounded_peak = std::max(rounded_peak, (rounded.locus_point(b).along - p.along) * n);
-    cornered_peak = std::max(cornered_peak, (cornered.locus_point(b).along - cornered.locus_point(a).along) * n);
+    cornered_peak = std::max(cornered_peak,
+                             (cornered.locus_point(b).along - cornered.locus_point(a).along) * n);
   }
   EXPECT_NEAR(rounded_peak, 4.0 / 3.0, 1e-3);
   EXPECT_NEAR(cornered_peak, 8.0 / 3.0, 2e-3);

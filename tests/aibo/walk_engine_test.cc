@@ -38,18 +38,22 @@ TEST(WalkEngine, TrotPairsAreHalfACycleApart) {
   for (double phase = 0.0; phase < 1.0; phase += 0.0625) {
     const double lf = engine.leg_phase(Leg::kLeftFront, phase);
     EXPECT_DOUBLE_EQ(engine.leg_phase(Leg::kRightHind, phase), lf);
-    EXPECT_DOUBLE_EQ(engine.leg_phase(Leg::kLeftHind, phase), engine.leg_phase(Leg::kRightFront, phase));
+    EXPECT_DOUBLE_EQ(engine.leg_phase(Leg::kLeftHind, phase),
+                     engine.leg_phase(Leg::kRightFront, phase));
     const double gap = lf - engine.leg_phase(Leg::kRightFront, phase);
     EXPECT_NEAR(gap - std::floor(gap), 0.5, 1e-12);
   }
   WalkState state = engine.initial_state();
   for (int k = 0; k < 200; ++k) {
     const WalkFrame frame = engine.advance(state, 0.0);
-    EXPECT_EQ(frame.in_stance[index_of(Leg::kLeftFront)], frame.in_stance[index_of(Leg::kRightHind)]);
-    EXPECT_EQ(frame.in_stance[index_of(Leg::kRightFront)], frame.in_stance[index_of(Leg::kLeftHind)]);
+    EXPECT_EQ(frame.in_stance[index_of(Leg::kLeftFront)],
+              frame.in_stance[index_of(Leg::kRightHind)]);
+    EXPECT_EQ(frame.in_stance[index_of(Leg::kRightFront)],
+              frame.in_stance[index_of(Leg::kLeftHind)]);
     // with half the cycle in stance, exactly one pair is down (frames never hit a switch
     // exactly: 0.008 s * 2.451 Hz per frame)
-    EXPECT_NE(frame.in_stance[index_of(Leg::kLeftFront)], frame.in_stance[index_of(Leg::kRightFront)]);
+    EXPECT_NE(frame.in_stance[index_of(Leg::kLeftFront)],
+              frame.in_stance[index_of(Leg::kRightFront)]);
   }
 }
 
@@ -66,8 +70,8 @@ TEST(WalkEngine, StandPoseStandsOnTheGroundAtTheGenesHeights) {
       const Eigen::Vector3d paw = to_world(p, paw_position_body(leg, stand.targets.legs[i]));
       EXPECT_NEAR(paw.z(), paw_radius_m(), 1e-9) << name << " leg " << i;
       const double hip_height_m = to_world(p, hip_position_body(leg)).z();
-      const double gene_mm = gait_preset(name)[is_front(leg) ? Gene::kFrontShoulderHeight
-                                                             : Gene::kBackShoulderHeight];
+      const double gene_mm =
+          gait_preset(name)[is_front(leg) ? Gene::kFrontShoulderHeight : Gene::kBackShoulderHeight];
       EXPECT_NEAR(hip_height_m, gene_mm * 1e-3, 1e-9) << name << " leg " << i;
     }
     // the initial state is the stand pose
@@ -152,7 +156,8 @@ TEST(WalkEngine, StanceSpeedIsCommandedSpeedTimesStanceEdge) {
     const double slope = (genes[Gene::kFrontLocusY1] - genes[Gene::kBackLocusY4]) / 100.0;
     for (Leg leg : kAllLegs) {
       const FootLocus locus = engine.leg_locus(leg, 1.0, 0.0);
-      const double step_height_m = is_front(leg) ? genes.front_step_height_m() : genes.back_step_height_m();
+      const double step_height_m =
+          is_front(leg) ? genes.front_step_height_m() : genes.back_step_height_m();
       const double dt_s = 0.01;
       const double dphase = dt_s / p.cycle_period_s;
       for (double phase = 0.05; phase + dphase < 0.45; phase += 0.1) {
@@ -313,7 +318,8 @@ TEST(WalkEngine, SteeringTurnsWithADifferentialStride) {
   for (Leg leg : kAllLegs) {
     const int i = index_of(leg);
     const FootLocus locus = engine.leg_locus(leg, 1.0, turn);
-    const Eigen::Vector3d stroke_world = to_world(p, locus.params().stroke_m) - to_world(p, Eigen::Vector3d::Zero());
+    const Eigen::Vector3d stroke_world =
+        to_world(p, locus.params().stroke_m) - to_world(p, Eigen::Vector3d::Zero());
     const Eigen::Vector2d r = p.paw_ground_m[i];
     EXPECT_NEAR(stroke_world.x(), 0.5 * (p.advance_per_cycle_m - turn * r.y()), 1e-12);
     EXPECT_NEAR(stroke_world.y(), 0.5 * turn * r.x(), 1e-12);
@@ -322,8 +328,10 @@ TEST(WalkEngine, SteeringTurnsWithADifferentialStride) {
   // yaw rate from the left/right stroke difference: turn per cycle
   const Eigen::Vector2d r_lf = p.paw_ground_m[index_of(Leg::kLeftFront)];
   const Eigen::Vector2d r_rf = p.paw_ground_m[index_of(Leg::kRightFront)];
-  const double d_lf = (to_world(p, lf.params().stroke_m) - to_world(p, Eigen::Vector3d::Zero())).x();
-  const double d_rf = (to_world(p, rf.params().stroke_m) - to_world(p, Eigen::Vector3d::Zero())).x();
+  const double d_lf =
+      (to_world(p, lf.params().stroke_m) - to_world(p, Eigen::Vector3d::Zero())).x();
+  const double d_rf =
+      (to_world(p, rf.params().stroke_m) - to_world(p, Eigen::Vector3d::Zero())).x();
   EXPECT_NEAR((d_rf - d_lf) / (0.5 * (r_lf.y() - r_rf.y())), turn, 1e-12);
 }
 

@@ -1,12 +1,12 @@
 #pragma once
-/// A joint servo computed by the project at the physics rate: a PD law with a torque limit that
-/// may change every step (set by a motor model), a speed limit, and a backlash dead band.
+/// A joint servo computed by the project at the physics rate: a PID law with a torque limit
+/// that may change every step (set by a motor model), a speed limit, and a backlash dead band.
 
 namespace wearlab::physics {
 
 struct Joint;
 
-/// PD position servo for one joint. For a revolute joint the units are rad, rad/s and N·m; for a
+/// PID position servo for one joint. For a revolute joint the units are rad, rad/s and N·m; for a
 /// prismatic joint read m, m/s and N.
 ///
 /// torque = clamp(kp·dead_band(q* − q) + kd·(q̇* − q̇), lower, upper), where dead_band(e) is
@@ -14,6 +14,12 @@ struct Joint;
 /// gear train is disengaged and no torque at all is transmitted (the damping term is cut too).
 /// Speed limit: when |q̇| exceeds it, a torque that would speed the joint up further is cut
 /// to zero; torque that brakes is kept.
+///
+/// With an integral gain ki (`set_integral_gain`), `command_nm` adds ki·∫dead_band(q* − q)dt,
+/// integrated once per call over the time step given there (forward Euler). The integral is
+/// held while the output is clamped against its direction (conditional integration, no
+/// wind-up) and never exceeds the torque bounds by itself. `torque_nm` reads the law without
+/// advancing the integral.
 ///
 /// Example:
 /// @code
@@ -40,13 +46,17 @@ class PdServo {
   void set_gains(double stiffness_nm_rad, double damping_nm_s_rad);
   /// Sets a symmetric torque limit [N·m] (>= 0): torque in [−limit, +limit].
   void set_torque_limit_nm(double torque_limit_nm);
-  /// Sets an asymmetric torque range [N·m] (lower <= 0 <= upper), e.g. a motor whose back-EMF
-  /// leaves less torque in the direction it turns.
+  /// Sets an asymmetric torque range [N·m] (lower <= upper), e.g. a motor whose back-EMF
+  /// leaves less torque in the direction it turns, or none at all above its no-load speed
+  /// (both bounds of one sign: the motor can only brake).
   void set_torque_bounds_nm(double lower_nm, double upper_nm);
   /// Sets the speed limit [rad/s] (> 0).
   void set_speed_limit_rad_s(double speed_limit_rad_s);
   /// Sets the full width of the backlash dead band [rad] (>= 0).
   void set_backlash_rad(double backlash_rad);
+  /// Sets the integral gain ki [N·m/(rad·s)] (>= 0) and the time step each `command_nm` call
+  /// integrates over [s] (> 0); resets the integral.
+  void set_integral_gain(double integral_nm_rad_s, double time_step_s);
 
   /// The torque to apply [N·m].
   /// @param[in] target_rad  position target q* [rad].
@@ -55,19 +65,26 @@ class PdServo {
   /// @param[in] velocity_rad_s  measured velocity q̇ [rad/s].
   double torque_nm(double target_rad, double target_rad_s, double position_rad,
                    double velocity_rad_s) const;
+  /// The torque to apply [N·m], as `torque_nm`, after advancing the integral by one time step.
+  double command_nm(double target_rad, double target_rad_s, double position_rad,
+                    double velocity_rad_s);
 
   /// kp [N·m/rad].
   double stiffness_nm_rad() const { return stiffness_nm_rad_; }
   /// kd [N·m·s/rad].
   double damping_nm_s_rad() const { return damping_nm_s_rad_; }
-  /// Lower torque bound [N·m] (<= 0).
+  /// Lower torque bound [N·m].
   double torque_lower_nm() const { return torque_lower_nm_; }
-  /// Upper torque bound [N·m] (>= 0).
+  /// Upper torque bound [N·m].
   double torque_upper_nm() const { return torque_upper_nm_; }
   /// Speed limit [rad/s].
   double speed_limit_rad_s() const { return speed_limit_rad_s_; }
   /// Full backlash width [rad].
   double backlash_rad() const { return backlash_rad_; }
+  /// ki [N·m/(rad·s)].
+  double integral_gain_nm_rad_s() const { return integral_gain_nm_rad_s_; }
+  /// The integral term's torque [N·m].
+  double integral_nm() const { return integral_nm_; }
 
  private:
   double stiffness_nm_rad_ = 0.0;
@@ -76,6 +93,9 @@ class PdServo {
   double torque_upper_nm_ = 0.0;
   double speed_limit_rad_s_ = 0.0;
   double backlash_rad_ = 0.0;
+  double integral_gain_nm_rad_s_ = 0.0;
+  double time_step_s_ = 0.0;
+  double integral_nm_ = 0.0;  // ki ∫ e dt [N·m]
 };
 
 }  // namespace wearlab::physics

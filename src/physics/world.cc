@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "physics/rotor_constraint.h"
 
 namespace wearlab::physics {
 namespace {
@@ -81,6 +84,9 @@ struct World::Impl {
         dynamics(&dispatcher, &broadphase, &solver, &collision_config) {}
 
   ~Impl() {
+    for (std::size_t j = 0; j < rotors.size(); ++j) {
+      if (armature[j] > 0.0) dynamics.removeMultiBodyConstraint(rotors[j].get());
+    }
     for (auto& limit : limits) dynamics.removeMultiBodyConstraint(limit.get());
     for (std::size_t j = 0; j < friction_motors.size(); ++j) {
       if (friction[j] > 0.0) dynamics.removeMultiBodyConstraint(friction_motors[j].get());
@@ -122,6 +128,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<TableCollider>> colliders;  // per body, may be null
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> friction_motors;  // per actuated joint
+  std::vector<std::unique_ptr<RotorConstraint>> rotors;                  // per actuated joint
   std::vector<std::uint8_t> allowed_pairs;                              // bodies x bodies
 
   // per body: pose of bullet's frame (centre of mass, principal axes) in the body frame,
@@ -135,6 +142,7 @@ struct World::Impl {
   std::vector<int> bullet_link;
   std::vector<double> torque;
   std::vector<double> applied;
+  std::vector<double> armature;  // [kg·m²], 0: no rotor
   std::vector<double> friction;
   std::vector<double> q;
   std::vector<double> qd;
@@ -345,8 +353,11 @@ void World::Impl::build(const InitialState& initial) {
       dynamics.addCollisionObject(collider.get(), btBroadphaseProxy::StaticFilter,
                                   btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     } else {
-      dynamics.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
-                                  btBroadphaseProxy::AllFilter);
+      // without self-collision a link only meets the ground: no broadphase pairs among links
+      const int mask = settings.self_collision == SelfCollision::kOff
+                           ? static_cast<int>(btBroadphaseProxy::StaticFilter)
+                           : static_cast<int>(btBroadphaseProxy::AllFilter);
+      dynamics.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, mask);
     }
     colliders[b] = std::move(collider);
   }
@@ -364,6 +375,8 @@ void World::Impl::build(const InitialState& initial) {
     }
     friction_motors[j] = std::make_unique<btMultiBodyJointMotor>(&mb, bullet_link[j], 0.0, 0.0);
   }
+  rotors.resize(num_actuated);
+  armature.assign(num_actuated, 0.0);
 
   // per-step arrays
   torque.assign(num_actuated, 0.0);
@@ -480,8 +493,25 @@ World::World(const RobotModel& model, const WorldSettings& settings, const Initi
         "initial state: the base pose or velocity is not finite (or the quaternion is zero)");
   }
 
+  for (const auto* rotor : {&settings.joint_armature_kg_m2, &settings.joint_gear_torque_limit_nm}) {
+    if (!rotor->empty() && rotor->size() != n) {
+      throw std::invalid_argument("world settings: a rotor array has " +
+                                  std::to_string(rotor->size()) + " entries; expected " +
+                                  std::to_string(n) + " (one per actuated joint) or none");
+    }
+  }
+
   impl_ = std::make_unique<Impl>(model, settings);
   impl_->build(initial);
+  // rotors of the geared joints
+  for (std::size_t j = 0; j < settings.joint_armature_kg_m2.size(); ++j) {
+    const double limit_nm = settings.joint_gear_torque_limit_nm.empty()
+                                ? std::numeric_limits<double>::infinity()
+                                : settings.joint_gear_torque_limit_nm[j];
+    if (settings.joint_armature_kg_m2[j] > 0.0) {
+      set_joint_armature(static_cast<int>(j), settings.joint_armature_kg_m2[j], limit_nm);
+    }
+  }
 }
 
 World::~World() = default;
@@ -521,16 +551,53 @@ double World::joint_friction(int joint) const {
   return impl_->friction.at(static_cast<std::size_t>(joint));
 }
 
+void World::set_joint_armature(int joint, double armature_kg_m2, double gear_torque_limit_nm) {
+  if (!(std::isfinite(armature_kg_m2) && armature_kg_m2 >= 0.0) ||
+      !(gear_torque_limit_nm > 0.0)) {
+    throw std::invalid_argument("set_joint_armature: armature " + std::to_string(armature_kg_m2) +
+                                " kg m2, gear torque limit " +
+                                std::to_string(gear_torque_limit_nm) + " for joint " +
+                                std::to_string(joint) + "; expected armature >= 0 and limit > 0");
+  }
+  // the rotor row is in the world only while the armature is positive
+  Impl& s = *impl_;
+  const auto j = static_cast<std::size_t>(joint);
+  double& current = s.armature.at(j);
+  if (!s.rotors[j]) {
+    s.rotors[j] = std::make_unique<RotorConstraint>(s.multi_body.get(), s.bullet_link[j]);
+  }
+  if (current == 0.0 && armature_kg_m2 > 0.0) s.dynamics.addMultiBodyConstraint(s.rotors[j].get());
+  if (current > 0.0 && armature_kg_m2 == 0.0) s.dynamics.removeMultiBodyConstraint(s.rotors[j].get());
+  current = armature_kg_m2;
+  if (armature_kg_m2 > 0.0) s.rotors[j]->set_rotor(armature_kg_m2, gear_torque_limit_nm);
+}
+
+double World::joint_armature(int joint) const {
+  return impl_->armature.at(static_cast<std::size_t>(joint));
+}
+
+double World::joint_drive_torque(int joint) const {
+  const auto j = static_cast<std::size_t>(joint);
+  if (impl_->armature.at(j) > 0.0) return impl_->rotors[j]->gear_torque_nm();
+  return impl_->applied[j];
+}
+
 void World::step() {
   Impl& s = *impl_;
   ++s.steps;
   if (!s.finite) return;
   btMultiBody& mb = *s.multi_body;
+  const double dt = s.settings.time_step_s;
   for (std::size_t j = 0; j < s.torque.size(); ++j) {
-    mb.addJointTorque(s.bullet_link[j], s.torque[j]);
+    // a joint with a rotor takes its torque through the rotor row, the others directly
+    if (s.armature[j] > 0.0) {
+      s.rotors[j]->set_drive(s.torque[j], s.qd[j], dt);
+    } else {
+      mb.addJointTorque(s.bullet_link[j], s.torque[j]);
+    }
     s.applied[j] = s.torque[j];
   }
-  s.dynamics.stepSimulation(s.settings.time_step_s, 0, s.settings.time_step_s);
+  s.dynamics.stepSimulation(dt, 0, dt);
   s.refresh();
 }
 
@@ -621,6 +688,7 @@ double World::kinetic_energy_j() const {
                 0.5 * (inertia.x() * w.x() * w.x() + inertia.y() * w.y() * w.y() +
                        inertia.z() * w.z() * w.z());
   }
+  for (std::size_t j = 0; j < s.armature.size(); ++j) energy_j += 0.5 * s.armature[j] * s.qd[j] * s.qd[j];
   return energy_j;
 }
 

@@ -60,6 +60,12 @@ struct WorldSettings {
   SelfCollision self_collision = SelfCollision::kNonAdjacent;
   /// Further link pairs (by URDF link name) that never collide with each other.
   std::vector<std::pair<std::string, std::string>> excluded_collision_pairs{};
+  /// Reflected rotor inertia N²·J_rotor of each actuated joint [kg·m²] (num_actuated, actuated
+  /// order; 0: no rotor), or empty for none; see `World::set_joint_armature`.
+  std::vector<double> joint_armature_kg_m2{};
+  /// Largest torque each joint's gear passes to its link [N·m] (num_actuated, > 0), or empty
+  /// for no limit; used where `joint_armature_kg_m2` is positive.
+  std::vector<double> joint_gear_torque_limit_nm{};
 };
 
 /// The state a `World` starts from.
@@ -132,6 +138,19 @@ class World {
   void set_joint_friction(int joint, double friction);
   /// Joint `joint`'s Coulomb friction [N·m] or [N].
   double joint_friction(int joint) const;
+  /// Couples joint `joint` rigidly to a geared motor's rotor of reflected inertia
+  /// `armature_kg_m2` = N²·J_rotor [kg·m²] (> 0; 0 removes the rotor). From then on the joint's
+  /// torque (`set_joint_torque`) drives rotor and link together through an implicit row of the
+  /// constraint solver (physics/rotor_constraint.h), and the gear passes at most
+  /// `gear_torque_limit_nm` [N·m] (> 0, may be +inf) to the link.
+  /// @throws std::invalid_argument when a value is negative, zero or not finite.
+  void set_joint_armature(int joint, double armature_kg_m2, double gear_torque_limit_nm);
+  /// Joint `joint`'s reflected rotor inertia [kg·m²] (0: none).
+  double joint_armature(int joint) const;
+  /// Torque [N·m] or force [N] the drive passed to joint `joint`'s link in the last step: the
+  /// gear torque when a rotor is coupled (motor torque less the rotor's inertial torque),
+  /// otherwise the applied torque.
+  double joint_drive_torque(int joint) const;
 
   /// Advances the simulation by one time step.
   void step();
@@ -184,7 +203,7 @@ class World {
   /// One flag per link (links().size()): 1 when the link touched the ground in the last step.
   std::span<const std::uint8_t> ground_contacts() const;
 
-  /// Kinetic energy of all bodies [J].
+  /// Kinetic energy of all bodies and rotors [J].
   double kinetic_energy_j() const;
   /// Gravitational potential energy of all bodies relative to the world origin [J].
   double potential_energy_j() const;

@@ -4,5 +4,6 @@ wearlab_add_test_suite(physics_tests
     robot_model_test.cc
     world_test.cc
     pd_servo_test.cc
+    rotor_constraint_test.cc
     health_test.cc
   LIBS wearlab_physics)

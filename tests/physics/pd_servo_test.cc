@@ -62,6 +62,24 @@ TEST(PdServo, ForJointTakesUrdfLimits) {
   EXPECT_DOUBLE_EQ(servo.speed_limit_rad_s(), 6.0);
 }
 
+// each command adds ki e dt to the integral: after n steps at a held error e it is n ki e dt
+TEST(PdServo, IntegralGrowsByKiErrorDtPerCommand) {
+  PdServo servo(2.0, 0.0, 10.0, kInf);
+  servo.set_integral_gain(50.0, 0.001);
+  for (int k = 0; k < 10; ++k) servo.command_nm(0.1, 0.0, 0.0, 0.0);
+  EXPECT_NEAR(servo.integral_nm(), 10 * 50.0 * 0.1 * 0.001, 1e-12);
+  // the law then reads kp e + integral
+  EXPECT_NEAR(servo.torque_nm(0.1, 0.0, 0.0, 0.0), 2.0 * 0.1 + 0.05, 1e-12);
+}
+
+// while the output is clamped in the error's direction the integral is held (no wind-up)
+TEST(PdServo, IntegralHoldsWhileOutputIsSaturated) {
+  PdServo servo(100.0, 0.0, 1.0, kInf);
+  servo.set_integral_gain(50.0, 0.001);
+  for (int k = 0; k < 100; ++k) EXPECT_DOUBLE_EQ(servo.command_nm(0.5, 0.0, 0.0, 0.0), 1.0);
+  EXPECT_EQ(servo.integral_nm(), 0.0);
+}
+
 // negative gains, limits or backlash are rejected
 TEST(PdServo, RejectsOutOfRangeParameters) {
   EXPECT_THROW(PdServo(-1.0, 0.0, 1.0, 1.0), std::invalid_argument);
@@ -70,7 +88,9 @@ TEST(PdServo, RejectsOutOfRangeParameters) {
   EXPECT_THROW(PdServo(1.0, 0.1, 1.0, 0.0), std::invalid_argument);
   PdServo servo(1.0, 0.1, 1.0, 1.0);
   EXPECT_THROW(servo.set_backlash_rad(-0.01), std::invalid_argument);
-  EXPECT_THROW(servo.set_torque_bounds_nm(0.1, 1.0), std::invalid_argument);
+  EXPECT_THROW(servo.set_torque_bounds_nm(1.0, 0.1), std::invalid_argument);
+  EXPECT_THROW(servo.set_integral_gain(-1.0, 0.001), std::invalid_argument);
+  EXPECT_THROW(servo.set_integral_gain(1.0, 0.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -81,8 +81,8 @@
     <axis xyz="1 0 0"/>
     <limit lower="-0.1745329252" upper="1.5358897418" effort="5.4542" velocity="5.27962099"/>
   </joint>
-  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; collision box
-       33 x 28 x 65 mm [WB] centred between hip and knee -->
+  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; no collision shape: only
+       paws, lower legs, body and head meet the ground (docs/simulated-robot.md, "Contacts") -->
   <link name="legLF2_link">
     <inertial>
       <origin xyz="0 0 -0.04" rpy="0 0 0"/>
@@ -93,10 +93,6 @@
       <origin xyz="0.0045 0.00235 -0.03475" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/upper_leg.obj"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="0.0045 0.00235 -0.03475" rpy="0 0 0"/>
-      <geometry><box size="0.033 0.028 0.065"/></geometry>
-    </collision>
   </link>
   <!-- J3 knee: 9 mm forward, 4.7 mm outward, 69.5 mm below the hip [RS-GEO tLeg, WB, TK-KIN] -->
   <joint name="legLF3" type="revolute">
@@ -173,8 +169,8 @@
     <axis xyz="-1 0 0"/>
     <limit lower="-0.1745329252" upper="1.5358897418" effort="5.4542" velocity="5.27962099"/>
   </joint>
-  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; collision box
-       33 x 28 x 65 mm [WB] centred between hip and knee -->
+  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; no collision shape: only
+       paws, lower legs, body and head meet the ground (docs/simulated-robot.md, "Contacts") -->
   <link name="legRF2_link">
     <inertial>
       <origin xyz="0 0 -0.04" rpy="0 0 0"/>
@@ -185,10 +181,6 @@
       <origin xyz="0.0045 -0.00235 -0.03475" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/upper_leg.obj"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="0.0045 -0.00235 -0.03475" rpy="0 0 0"/>
-      <geometry><box size="0.033 0.028 0.065"/></geometry>
-    </collision>
   </link>
   <!-- J3 knee: 9 mm forward, 4.7 mm outward, 69.5 mm below the hip [RS-GEO tLeg, WB, TK-KIN] -->
   <joint name="legRF3" type="revolute">
@@ -277,10 +269,6 @@
       <origin xyz="-0.0045 0.00235 -0.03475" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/upper_leg.obj"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="-0.0045 0.00235 -0.03475" rpy="0 0 0"/>
-      <geometry><box size="0.035 0.028 0.065"/></geometry>
-    </collision>
   </link>
   <!-- J3 knee: 9 mm backward, 4.7 mm outward, 69.5 mm below the hip [RS-GEO tLeg, WB, TK-KIN] -->
   <joint name="legLH3" type="revolute">
@@ -369,10 +357,6 @@
       <origin xyz="-0.0045 -0.00235 -0.03475" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/upper_leg.obj"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="-0.0045 -0.00235 -0.03475" rpy="0 0 0"/>
-      <geometry><box size="0.035 0.028 0.065"/></geometry>
-    </collision>
   </link>
   <!-- J3 knee: 9 mm backward, 4.7 mm outward, 69.5 mm below the hip [RS-GEO tLeg, WB, TK-KIN] -->
   <joint name="legRH3" type="revolute">

@@ -13,9 +13,10 @@
 namespace wearlab::aibo {
 namespace {
 
-constexpr std::array<CalibratedParameter, 4> kParameters = {
+constexpr std::array<CalibratedParameter, 5> kParameters = {
     CalibratedParameter::kPawFriction, CalibratedParameter::kServoStiffnessScale,
-    CalibratedParameter::kTorqueScale, CalibratedParameter::kGaitTimingFactor};
+    CalibratedParameter::kTorqueScale, CalibratedParameter::kGaitTimingFactor,
+    CalibratedParameter::kMotorSpeedScale};
 
 std::string number(double v) {
   std::ostringstream out;
@@ -45,6 +46,7 @@ std::string_view parameter_name(CalibratedParameter parameter) {
     case CalibratedParameter::kPawFriction: return "paw_friction";
     case CalibratedParameter::kServoStiffnessScale: return "servo_stiffness_scale";
     case CalibratedParameter::kTorqueScale: return "torque_scale";
+    case CalibratedParameter::kMotorSpeedScale: return "motor_speed_scale";
     case CalibratedParameter::kGaitTimingFactor: return "gait_timing_factor";
   }
   return "";
@@ -56,7 +58,7 @@ CalibratedParameter parse_calibrated_parameter(std::string_view name) {
   }
   throw std::invalid_argument("calibration parameter '" + std::string(name) +
                               "': unknown (expected paw_friction, servo_stiffness_scale, "
-                              "torque_scale or gait_timing_factor)");
+                              "torque_scale, gait_timing_factor or motor_speed_scale)");
 }
 
 double parameter_value(const SimulatorParams& params, CalibratedParameter parameter) {
@@ -65,6 +67,7 @@ double parameter_value(const SimulatorParams& params, CalibratedParameter parame
     case CalibratedParameter::kServoStiffnessScale: return params.servo_stiffness_scale;
     case CalibratedParameter::kTorqueScale: return params.torque_scale;
     case CalibratedParameter::kGaitTimingFactor: return params.gait_timing_factor;
+    case CalibratedParameter::kMotorSpeedScale: return params.motor_speed_scale;
   }
   return 0.0;
 }
@@ -75,17 +78,21 @@ SimulatorParams with_parameter(SimulatorParams params, CalibratedParameter param
     case CalibratedParameter::kServoStiffnessScale: params.servo_stiffness_scale = value; break;
     case CalibratedParameter::kTorqueScale: params.torque_scale = value; break;
     case CalibratedParameter::kGaitTimingFactor: params.gait_timing_factor = value; break;
+    case CalibratedParameter::kMotorSpeedScale: params.motor_speed_scale = value; break;
   }
   return params;
 }
 
-const std::array<ParameterBounds, 4>& default_calibration_bounds() {
-  // docs/calibration.md, "Parameters and bounds", gives the reason for each interval
-  static const std::array<ParameterBounds, 4> bounds = {{
+const std::array<ParameterBounds, 5>& default_calibration_bounds() {
+  // docs/calibration.md, "Parameters and bounds", gives the reason for each interval; the motor
+  // speed is searched over its whole prior
+  static const std::array<ParameterBounds, 5> bounds = {{
       {CalibratedParameter::kPawFriction, 0.4, 1.4},
       {CalibratedParameter::kServoStiffnessScale, 0.5, 2.0},
       {CalibratedParameter::kTorqueScale, 0.6, 1.4},
       {CalibratedParameter::kGaitTimingFactor, 0.8, 1.4},
+      {CalibratedParameter::kMotorSpeedScale, simulator_param_range("motor_speed_scale").lower,
+       simulator_param_range("motor_speed_scale").upper},
   }};
   return bounds;
 }

@@ -37,10 +37,11 @@ enum class CalibratedParameter {
   kServoStiffnessScale,  ///< SimulatorParams::servo_stiffness_scale [-]
   kTorqueScale,          ///< SimulatorParams::torque_scale [-]
   kGaitTimingFactor,     ///< SimulatorParams::gait_timing_factor [-]
+  kMotorSpeedScale,      ///< SimulatorParams::motor_speed_scale [-]
 };
 
 /// The field name: "paw_friction", "servo_stiffness_scale", "torque_scale",
-/// "gait_timing_factor" (as in the params TOML).
+/// "gait_timing_factor", "motor_speed_scale" (as in the params TOML).
 std::string_view parameter_name(CalibratedParameter parameter);
 
 /// The parameter named `name` (a field name as above); throws std::invalid_argument naming
@@ -62,8 +63,9 @@ struct ParameterBounds {
 
 /// The default search box, one entry per CalibratedParameter in enum order (docs/calibration.md
 /// gives the reasoning): paw_friction [0.4, 1.4], servo_stiffness_scale [0.5, 2.0],
-/// torque_scale [0.6, 1.4], gait_timing_factor [0.85, 1.2].
-const std::array<ParameterBounds, 4>& default_calibration_bounds();
+/// torque_scale [0.6, 1.4], gait_timing_factor [0.8, 1.4], motor_speed_scale [0.8, 2.0] (the
+/// whole prior of simulator_param_range).
+const std::array<ParameterBounds, 5>& default_calibration_bounds();
 
 struct CalibrationEvaluation;
 

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include <toml++/toml.h>
+
+#include "wear/motor.h"
 
 namespace wearlab::aibo {
 namespace {
@@ -22,12 +25,17 @@ struct SimulatorParamField {
   double SimulatorParams::*member;
   double lower, upper;
 };
-constexpr std::array<SimulatorParamField, 4> kSimulatorParamFields = {{
+// motor_speed_scale: the prior of the joint no-load speed, 0.8 x to 2 x the 4.76 rad/s of a
+// 1524 SR at 7.4 V through 257:1 (docs/simulated-robot.md, "No-load speed and stall torque")
+constexpr std::array<SimulatorParamField, 5> kSimulatorParamFields = {{
     {"paw_friction", &SimulatorParams::paw_friction, 0.05, 3.0},
     {"servo_stiffness_scale", &SimulatorParams::servo_stiffness_scale, 0.1, 10.0},
     {"torque_scale", &SimulatorParams::torque_scale, 0.1, 10.0},
     {"gait_timing_factor", &SimulatorParams::gait_timing_factor, 0.5, 2.0},
+    {"motor_speed_scale", &SimulatorParams::motor_speed_scale, 0.8, 2.0},
 }};
+constexpr const char* kSimulatorParamNames =
+    "paw_friction, servo_stiffness_scale, torque_scale, gait_timing_factor or motor_speed_scale";
 
 int require_link(const physics::RobotModel& robot, const char* name) {
   const int index = robot.find_link(name);
@@ -38,22 +46,35 @@ int require_link(const physics::RobotModel& robot, const char* name) {
   return index;
 }
 
-// the ERS-7's Sony PID gains (aibo-ers7.md §2: P = 0x1C for J1/J3, 0x14 for J2; D = 0x01 for
-// all) carry no SI unit, so the SI gains are chosen (docs/simulated-robot.md, "Servo gains"):
-// kp = 30 N·m/rad on J1/J3 bends a stance joint carrying 0.5 N·m (1.6 kg on two legs at a
-// 70 mm lever) by 17 mrad, a stiff position servo; J2 is scaled by Sony's P ratio 20/28.
-// kd = 0.05 N·m·s/rad keeps the explicit 1 kHz loop stable for the lightest joint mode, a
-// swinging front leg's knee with about 6e-5 kg·m² of effective inertia: the semi-implicit
-// Euler bound kp·dt²/I + 2·kd·dt/I < 4 gives 0.5 + 1.7 (kd = 0.10 gives 4.0, the bound, and
-// the knees chatter at 100 rad/s in swing). A stiffness scale s multiplies kp by s and kd by
-// sqrt(s), keeping the damping ratio.
-ServoGains ers7_gains(double scale) {
+// the ERS-7's Sony PID gains (ers7-actuator.md §2.1: P 0x1C / I 0x08 / D 0x01 on J1/J3, 0x14 /
+// 0x04 / 0x01 on J2, one shift set) carry no SI unit (§2.2), so only their ratios are used
+// (docs/simulated-robot.md, "Servo gains"): kp = 30 N·m/rad on J1/J3 and 20/28 of it on J2;
+// ki in Sony's I ratio (J2 half of J1/J3) with an integral time kp/ki of 0.1 s on J1/J3
+// [assumption], which removes a stance's static sag within half a stance; kd equal on every
+// joint as Sony's D = 0x01, critically damping J1's rotor (kd = 2 sqrt(kp A)). A stiffness
+// scale s multiplies kp and ki by s and kd by sqrt(s), keeping the damping ratio.
+ServoGains ers7_gains(double scale, double armature_kg_m2) {
   ServoGains g;
   const double kp = 30.0 * scale;
-  const double kd = 0.05 * std::sqrt(scale);
+  const double ki = kp / 0.1;
+  const double kd = 2.0 * std::sqrt(kp * armature_kg_m2);
   g.kp_nm_rad = {kp, kp * 20.0 / 28.0, kp};
+  g.ki_nm_rad_s = {ki, ki * 4.0 / 8.0, ki};
   g.kd_nm_s_rad = {kd, kd, kd};
   return g;
+}
+
+// the servo table with every gear ratio divided by the motor speed scale
+wear::ServoTable scaled_servo_table(const std::filesystem::path& servos_toml, double speed_scale) {
+  const wear::ServoTable table = wear::load_servo_table(servos_toml);
+  std::array<wear::ServoParams, wear::kJointTypeCount> types{};
+  for (int t = 0; t < wear::kJointTypeCount; ++t) {
+    types[t] = table.type_params(static_cast<wear::JointType>(t));
+    types[t].gear_ratio /= speed_scale;
+  }
+  std::array<wear::JointType, wear::kServoCount> servo_types{};
+  for (int s = 0; s < wear::kServoCount; ++s) servo_types[s] = table.joint_type(s);
+  return wear::ServoTable(types, servo_types, table.ambient_k(), table.source());
 }
 
 }  // namespace
@@ -62,9 +83,8 @@ SimulatorParamRange simulator_param_range(std::string_view key) {
   for (const auto& f : kSimulatorParamFields) {
     if (key == f.key) return {f.lower, f.upper};
   }
-  throw std::invalid_argument("simulator parameter '" + std::string(key) +
-                              "' unknown (expected paw_friction, servo_stiffness_scale, "
-                              "torque_scale or gait_timing_factor)");
+  throw std::invalid_argument("simulator parameter '" + std::string(key) + "' unknown (expected " +
+                              kSimulatorParamNames + ")");
 }
 
 SimulatorParams load_simulator_params(const std::filesystem::path& path) {
@@ -97,8 +117,7 @@ SimulatorParams load_simulator_params(const std::filesystem::path& path) {
       if (name == f.key) field = &f;
     }
     if (field == nullptr) {
-      throw std::invalid_argument(where + ": unknown key (expected paw_friction, "
-                                  "servo_stiffness_scale, torque_scale or gait_timing_factor)");
+      throw std::invalid_argument(where + ": unknown key (expected " + kSimulatorParamNames + ")");
     }
     const auto value = node.value<double>();
     if (!value) throw std::invalid_argument(where + ": expected a number");
@@ -122,7 +141,8 @@ std::string simulator_params_toml(const SimulatorParams& params, const std::stri
       << "paw_friction = " << params.paw_friction << "\n"
       << "servo_stiffness_scale = " << params.servo_stiffness_scale << "\n"
       << "torque_scale = " << params.torque_scale << "\n"
-      << "gait_timing_factor = " << params.gait_timing_factor << "\n";
+      << "gait_timing_factor = " << params.gait_timing_factor << "\n"
+      << "motor_speed_scale = " << params.motor_speed_scale << "\n";
   return out.str();
 }
 
@@ -130,9 +150,9 @@ SimulatedRobotModel::SimulatedRobotModel(const std::filesystem::path& urdf,
                                          const std::filesystem::path& servos_toml,
                                          const SimulatorParams& params)
     : robot_(physics::load_robot_model(urdf)),
-      servo_table_(wear::load_servo_table(servos_toml)),
-      params_(params),
-      gains_(ers7_gains(params.servo_stiffness_scale)) {
+      servo_table_(scaled_servo_table(servos_toml, params.motor_speed_scale)),
+      params_(params) {
+  gains_ = ers7_gains(params.servo_stiffness_scale, armature_kg_m2(0));
   for (int servo = 0; servo < wear::kServoCount; ++servo) {
     joint_of_servo_[servo] = robot_.actuated_index(wear::kServoNames[servo]);
   }
@@ -149,14 +169,25 @@ SimulatedRobotModel::SimulatedRobotModel(const std::filesystem::path& urdf,
 }
 
 std::vector<physics::PdServo> SimulatedRobotModel::make_servos() const {
+  const double dt = physics::WorldSettings{}.time_step_s;
+  const double reference_k = servo_table_.ambient_k();
   std::vector<physics::PdServo> servos;
   servos.reserve(wear::kServoCount);
   for (int s = 0; s < wear::kServoCount; ++s) {
     const int type = static_cast<int>(servo_table_.joint_type(s));
-    servos.push_back(physics::PdServo::for_joint(robot_.actuated_joint(joint_of_servo_[s]),
-                                                 gains_.kp_nm_rad[type], gains_.kd_nm_s_rad[type]));
+    const wear::ServoParams& p = servo_table_.params(s);
+    physics::PdServo servo(gains_.kp_nm_rad[type], gains_.kd_nm_s_rad[type],
+                           params_.torque_scale * wear::torque_limits(p, reference_k, 0.0).drive_nm,
+                           std::numeric_limits<double>::infinity());
+    servo.set_integral_gain(gains_.ki_nm_rad_s[type], dt);
+    servos.push_back(servo);
   }
   return servos;
+}
+
+double SimulatedRobotModel::armature_kg_m2(int servo) const {
+  const double n = servo_table_.params(servo).gear_ratio;
+  return n * n * kRotorInertiaKgM2;
 }
 
 physics::WorldSettings SimulatedRobotModel::world_settings(double friction_scale) const {
@@ -168,6 +199,17 @@ physics::WorldSettings SimulatedRobotModel::world_settings(double friction_scale
   // Bullet's default of 10 iterations: the trot's contacts converge, and the physics default of
   // 20 costs 8 % more instructions per trial (docs/simulated-robot.md, "Speed")
   settings.solver_iterations = 10;
+  // a paw pad on carpet, not a rigid contact: 5 kN/m and 60 N·s/m [assumption, band 2–20 kN/m]
+  // (docs/simulated-robot.md, "Contacts"); rigid paws bounced once per touchdown and flung the
+  // knees to twice their no-load speed
+  settings.contact_stiffness_n_m = 5000.0;
+  settings.contact_damping_n_s_m = 60.0;
+  // a geared motor's rotor on every leg joint, behind a rigid spur train (no slip clutch is
+  // known on the legs, ers7-actuator.md §1.2; docs/simulated-robot.md, "Reflected rotor inertia")
+  settings.joint_armature_kg_m2.assign(static_cast<std::size_t>(robot_.num_actuated()), 0.0);
+  for (int s = 0; s < wear::kServoCount; ++s) {
+    settings.joint_armature_kg_m2[static_cast<std::size_t>(joint_of_servo_[s])] = armature_kg_m2(s);
+  }
   return settings;
 }
 

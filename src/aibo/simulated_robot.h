@@ -25,6 +25,9 @@ struct SimulatorParams {
   double servo_stiffness_scale = 1.0; ///< multiplies the servos' kp and kd [-]
   double torque_scale = 1.0;          ///< multiplies the motors' available torque [-]
   double gait_timing_factor = 1.0;    ///< multiplies the walk's cycle frequency (real vs. commanded) [-]
+  /// Multiplies the motors' no-load joint speed by dividing every gear ratio (stall torque and
+  /// reflected rotor inertia follow: N/s, N/s, (N/s)²): the ERS-7's ratio is unknown [-].
+  double motor_speed_scale = 1.0;
 };
 
 /// The values a params file accepts for one SimulatorParams field.
@@ -49,8 +52,15 @@ std::string simulator_params_toml(const SimulatorParams& params, const std::stri
 /// docs/simulated-robot.md for their derivation).
 struct ServoGains {
   std::array<double, 3> kp_nm_rad{};    ///< J1, J2, J3 [N·m/rad]
+  std::array<double, 3> ki_nm_rad_s{};  ///< J1, J2, J3 [N·m/(rad·s)]
   std::array<double, 3> kd_nm_s_rad{};  ///< J1, J2, J3 [N·m·s/rad]
 };
+
+/// Rotor inertia of the assumed leg motor, Faulhaber 1524 SR 006 [kg·m²]: datasheet nominal
+/// 0.58 g·cm², band 0.53 (the series' lowest) to 1.2 g·cm² (docs/simulated-robot.md).
+inline constexpr double kRotorInertiaKgM2 = 0.58e-7;
+inline constexpr double kRotorInertiaLowKgM2 = 0.53e-7;    ///< low end of the band [kg·m²]
+inline constexpr double kRotorInertiaHighKgM2 = 1.2e-7;    ///< high end of the band [kg·m²]
 
 /// The simulated robot's description.
 class SimulatedRobotModel {
@@ -76,11 +86,17 @@ class SimulatedRobotModel {
   /// Link index of the body.
   int body_link() const { return body_link_; }
 
-  /// The twelve joint servos (URBI order) with the gains above, the URDF's effort and speed
-  /// limits, and no backlash (the caller sets each servo's torque bounds and backlash).
+  /// The twelve joint servos (URBI order) with the gains above (integrating over the physics
+  /// time step), the motors' stall torque as limit, no speed limit (the motor's speed–torque
+  /// line bounds the speed) and no backlash (the caller sets each servo's torque bounds and
+  /// backlash).
   std::vector<physics::PdServo> make_servos() const;
 
-  /// Physics settings for a trial on ground of nominal friction times `friction_scale`.
+  /// Reflected rotor inertia N²·J_rotor of servo `servo`'s joint [kg·m²].
+  double armature_kg_m2(int servo) const;
+
+  /// Physics settings for a trial on ground of nominal friction times `friction_scale`, with a
+  /// rotor on every leg joint.
   physics::WorldSettings world_settings(double friction_scale) const;
   /// Fall and blow-up limits of the ERS-7 (body or head on the ground, |roll| or |pitch| past
   /// 60°, runaway speeds).

@@ -94,10 +94,11 @@ ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limit
     pd.set_torque_bounds_nm(-drive_nm, brake_nm);
   }
   ServoCommand out;
-  out.motor_nm = pd.torque_nm(target_rad, target_rad_s, position_rad, velocity_rad_s);
+  out.motor_nm = pd.command_nm(target_rad, target_rad_s, position_rad, velocity_rad_s);
   out.limited = out.motor_nm <= pd.torque_lower_nm() || out.motor_nm >= pd.torque_upper_nm();
 
-  // gear friction against the motion, proportional to speed below kFrictionSpeedRadS
+  // friction grown beyond the new motor's (whose no-load current the limits already spend)
+  // against the motion, proportional to speed below kFrictionSpeedRadS
   const double sliding = std::clamp(velocity_rad_s / kFrictionSpeedRadS, -1.0, 1.0);
   out.joint_nm = out.motor_nm - friction_nm * sliding;
   return out;
@@ -135,7 +136,7 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
   for (int s = 0; s < 12; ++s) {
     joint[s] = robot.joint_of_servo(s);
     const wear::ServoParams& params = servos.table().params(s);
-    friction_nm[s] = wear_feedback ? servos.friction_nm(s) : params.friction_new_nm;
+    friction_nm[s] = wear_feedback ? servos.friction_nm(s) - params.friction_new_nm : 0.0;
     pd[s].set_backlash_rad(wear_feedback ? servos.backlash_rad(s) : params.backlash_new_rad);
   }
 

@@ -163,9 +163,11 @@ inline constexpr double kFrictionSpeedRadS = 1.0;
 physics::InitialState stand_start(const SimulatedRobotModel& robot, const WalkEngine& engine,
                                   const TrialConditions& conditions);
 
-/// One servo's command for one physics step: the PD law of `pd` at the target and measured
-/// state, clamped to the motor's drive/brake limits (times `torque_scale`), then the gear
-/// friction `friction_nm` [N·m] subtracted against the joint speed.
+/// One servo's command for one physics step: the PID law of `pd` at the target and measured
+/// state (advancing its integral), clamped to the motor's drive/brake limits (times
+/// `torque_scale`; the drive limit is negative above the no-load speed), then the friction
+/// `friction_nm` [N·m] subtracted against the joint speed. The new motor's own friction is
+/// already in the limits: pass only what wear adds to it (friction counted once).
 /// @param[in] target_rad, target_rad_s  position [rad] and speed [rad/s] targets.
 /// @param[in] position_rad, velocity_rad_s  measured joint state [rad], [rad/s].
 ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limits,

@@ -26,7 +26,8 @@ struct CalibrateOptions {
   std::string log_file;
   std::string out_file;
   std::string params_file;
-  std::string free = "paw_friction,servo_stiffness_scale,torque_scale,gait_timing_factor";
+  std::string free =
+      "paw_friction,servo_stiffness_scale,torque_scale,gait_timing_factor,motor_speed_scale";
   std::string learner = "cmaes";
   std::string urdf;
   std::string servos;
@@ -47,7 +48,8 @@ nlohmann::json stats_json(const aibo::SpeedErrorStats& s) {
 
 nlohmann::json params_json(const aibo::SimulatorParams& p) {
   return {{"paw_friction", p.paw_friction}, {"servo_stiffness_scale", p.servo_stiffness_scale},
-          {"torque_scale", p.torque_scale}, {"gait_timing_factor", p.gait_timing_factor}};
+          {"torque_scale", p.torque_scale}, {"gait_timing_factor", p.gait_timing_factor},
+          {"motor_speed_scale", p.motor_speed_scale}};
 }
 
 // a whole-field number of a --free bound
@@ -93,7 +95,7 @@ std::string params_text(const aibo::SimulatorParams& p) {
   std::ostringstream out;
   out << std::setprecision(4) << "paw_friction " << p.paw_friction << ", servo_stiffness_scale "
       << p.servo_stiffness_scale << ", torque_scale " << p.torque_scale << ", gait_timing_factor "
-      << p.gait_timing_factor;
+      << p.gait_timing_factor << ", motor_speed_scale " << p.motor_speed_scale;
   return out.str();
 }
 
@@ -131,7 +133,7 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--budget", o->budget, "parameter sets to evaluate, each one trial per logged trial (default 40)");
   cmd->add_option("--seed", o->seed, "the learner's seed (default 1)");
   cmd->add_flag("--loo", o->loo, "also the leave-one-out error: calibrate without each trial, then predict it");
-  cmd->add_option("--free", o->free, "comma-separated parameters to fit, each `name` (default bounds) or `name=lower:upper` (default: all four)");
+  cmd->add_option("--free", o->free, "comma-separated parameters to fit, each `name` (default bounds) or `name=lower:upper` (default: all five)");
   cmd->add_option("--params", o->params_file, "starting values, and values of the parameters not fitted (TOML)");
   cmd->add_option("--learner", o->learner, "the learner searching the parameters (default cmaes)");
   cmd->add_option("--urdf", o->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");

@@ -342,6 +342,10 @@ void World::Impl::build(const InitialState& initial) {
     shapes.push_back(std::move(compound));
     collider->setFriction(bodies[b].lateral_friction.value_or(settings.default_link_friction));
     collider->setRestitution(settings.restitution);
+    if (settings.contact_stiffness_n_m > 0.0) {
+      collider->setContactStiffnessAndDamping(settings.contact_stiffness_n_m,
+                                              settings.contact_damping_n_s_m);
+    }
     collider->setActivationState(DISABLE_DEACTIVATION);
     const bool is_static = fixed && b == 0;
     if (b == 0) {
@@ -455,6 +459,10 @@ World::World(const RobotModel& model, const WorldSettings& settings, const Initi
           "solver_iterations = " + std::to_string(settings.solver_iterations) + "; expected >= 1");
   require(settings.contact_erp > 0.0 && settings.contact_erp <= 1.0,
           "contact_erp = " + std::to_string(settings.contact_erp) + "; expected in (0, 1]");
+  require(std::isfinite(settings.contact_stiffness_n_m) && settings.contact_stiffness_n_m >= 0.0 &&
+              std::isfinite(settings.contact_damping_n_s_m) && settings.contact_damping_n_s_m >= 0.0,
+          "contact stiffness " + std::to_string(settings.contact_stiffness_n_m) + " N/m, damping " +
+              std::to_string(settings.contact_damping_n_s_m) + " N s/m; expected both >= 0");
   require(settings.joint_limit_erp > 0.0 && settings.joint_limit_erp <= 1.0,
           "joint_limit_erp = " + std::to_string(settings.joint_limit_erp) + "; expected in (0, 1]");
   require(std::isfinite(settings.collision_margin_m) && settings.collision_margin_m >= 0.0,

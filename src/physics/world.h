@@ -49,6 +49,12 @@ struct WorldSettings {
   double solver_residual_threshold = 1e-12;
   /// Error reduction parameter of contacts: the fraction of a penetration removed per step.
   double contact_erp = 0.2;
+  /// Normal stiffness of every link–ground contact [N/m] (> 0), or 0 for Bullet's rigid contact
+  /// with `contact_erp`; a compliant contact (a paw pad on carpet) then follows
+  /// erp = dt·k/(dt·k + d), cfm = 1/(dt·k + d) (physics-performance.md §3.5).
+  double contact_stiffness_n_m = 0.0;
+  /// Normal damping of every link–ground contact [N·s/m] (>= 0), used with the stiffness.
+  double contact_damping_n_s_m = 0.0;
   /// Error reduction parameter of joint limits: the fraction of a limit violation removed per
   /// step.
   double joint_limit_erp = 0.2;

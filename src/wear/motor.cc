@@ -63,15 +63,19 @@ TorqueLimits torque_limits(const ServoParams& params, double winding_k, double j
   const double df_dk = derating ? -1.0 / span_k : 0.0;
 
   // current available in each direction: the current limit, or what the voltage allows
-  // against (drive) or with (brake) the back-EMF
+  // against (drive) or with (brake) the back-EMF; above the no-load speed even full forward
+  // voltage drives less current than the back-EMF, down to the negative current limit
   auto available = [&](double emf_sign, double& current_a, double& dcurrent_dk) {
     const double voltage_current_a = (v + emf_sign * k * omega_m) / r;
-    if (voltage_current_a < i_max) {
-      current_a = voltage_current_a;
-      dcurrent_dk = -voltage_current_a * dr_dk / r;
-    } else {
+    if (voltage_current_a >= i_max) {
       current_a = i_max;
       dcurrent_dk = 0.0;
+    } else if (voltage_current_a <= -i_max) {
+      current_a = -i_max;
+      dcurrent_dk = 0.0;
+    } else {
+      current_a = voltage_current_a;
+      dcurrent_dk = -voltage_current_a * dr_dk / r;
     }
   };
   double drive_i = 0.0;
@@ -82,13 +86,13 @@ TorqueLimits torque_limits(const ServoParams& params, double winding_k, double j
   available(+1.0, brake_i, brake_di);
 
   TorqueLimits limits;
-  // driving: the friction current is spent before any torque reaches the gear
-  const double drive_gain = n * params.gear_efficiency * k;
+  // driving: the friction current is spent before any torque reaches the gear; above the
+  // no-load speed the net current is negative, the motor brakes and the train is back-driven
   const double drive_net_a = drive_i - i0;
-  if (drive_net_a > 0.0) {
-    limits.drive_nm = f * drive_gain * drive_net_a;
-    limits.drive_nm_per_k = drive_gain * (df_dk * drive_net_a + f * drive_di);
-  }
+  const double drive_gain =
+      drive_net_a >= 0.0 ? n * params.gear_efficiency * k : n * k / params.backdrive_efficiency;
+  limits.drive_nm = f * drive_gain * drive_net_a;
+  limits.drive_nm_per_k = drive_gain * (df_dk * drive_net_a + f * drive_di);
   // braking: friction helps, and the gear train carries the load back at η_b
   if (moving > 0.0) {
     const double brake_gain = n * k / params.backdrive_efficiency;

@@ -45,14 +45,19 @@ double derating_factor(const ServoParams& params, double winding_k);
 /// Largest torque magnitudes the servo can deliver at one joint speed and winding
 /// temperature, with their derivatives with respect to the winding temperature.
 struct TorqueLimits {
-  double drive_nm = 0.0;  ///< torque in the direction of motion (or holding, at zero speed) [N·m]
+  /// Largest torque in the direction of motion (or holding, at zero speed) [N·m]; negative
+  /// above the no-load speed, where even full forward voltage brakes the joint.
+  double drive_nm = 0.0;
   double brake_nm = 0.0;  ///< torque against the motion [N·m]; equals drive_nm at zero speed
   double drive_nm_per_k = 0.0;  ///< ∂drive_nm/∂T_w [N·m/K]
   double brake_nm_per_k = 0.0;  ///< ∂brake_nm/∂T_w [N·m/K]
 };
 
-/// Torque limits from the supply voltage, the current limit and the derating factor at joint
-/// speed `joint_speed_rad_s` [rad/s] and winding temperature `winding_k` [K].
+/// Torque limits from the supply voltage, the current limit (both signs) and the derating
+/// factor at joint speed `joint_speed_rad_s` [rad/s] and winding temperature `winding_k` [K].
+/// Driving, the train passes η_f·N·τ_m; braking (back-driven), N·τ_m/η_b (Modelica LossyGear,
+/// ../shared/references/ers7-actuator.md §4), so the brake limit is at most
+/// N·k_M·(I_max + I_0)/η_b.
 TorqueLimits torque_limits(const ServoParams& params, double winding_k, double joint_speed_rad_s);
 
 /// Current at the rated joint torque and speed [A] (weights the brush wear).

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -88,16 +89,36 @@ TEST(SimulatedRobot, ServoGainsFollowTheStiffnessScale) {
   const auto nominal = load();
   EXPECT_DOUBLE_EQ(nominal->gains().kp_nm_rad[0], 30.0);
   EXPECT_DOUBLE_EQ(nominal->gains().kp_nm_rad[1], 30.0 * 20.0 / 28.0);
-  EXPECT_DOUBLE_EQ(nominal->gains().kd_nm_s_rad[2], 0.05);
+  // kd critically damps J1's reflected rotor: 2 sqrt(kp N² J_rotor), 257:1
+  const double armature = 257.0 * 257.0 * kRotorInertiaKgM2;
+  EXPECT_NEAR(nominal->armature_kg_m2(0), armature, 1e-15);
+  EXPECT_NEAR(nominal->gains().kd_nm_s_rad[2], 2.0 * std::sqrt(30.0 * armature), 1e-12);
+  EXPECT_DOUBLE_EQ(nominal->gains().ki_nm_rad_s[0], 300.0);
+  EXPECT_DOUBLE_EQ(nominal->gains().ki_nm_rad_s[1], 150.0);  // Sony's I ratio 4/8
   SimulatorParams params;
   params.servo_stiffness_scale = 4.0;
   const auto stiff = load(params);
   EXPECT_DOUBLE_EQ(stiff->gains().kp_nm_rad[2], 120.0);
-  EXPECT_DOUBLE_EQ(stiff->gains().kd_nm_s_rad[0], 0.10);
+  EXPECT_NEAR(stiff->gains().kd_nm_s_rad[0], 2.0 * 2.0 * std::sqrt(30.0 * armature), 1e-12);
   const std::vector<physics::PdServo> servos = stiff->make_servos();
   ASSERT_EQ(servos.size(), 12u);
   EXPECT_DOUBLE_EQ(servos[4].stiffness_nm_rad(), 120.0 * 20.0 / 28.0);  // legRF2
-  EXPECT_DOUBLE_EQ(servos[0].speed_limit_rad_s(), 4.86510529);          // the URDF's J1 limit
+  // no speed cut: the motor's speed–torque line bounds the speed
+  EXPECT_EQ(servos[0].speed_limit_rad_s(), std::numeric_limits<double>::infinity());
+}
+
+// the motor speed scale divides the gear ratio: no-load speed times s, rotor inertia over s²
+TEST(SimulatedRobot, MotorSpeedScaleDividesTheGearRatio) {
+  const auto nominal = load();
+  SimulatorParams params;
+  params.motor_speed_scale = 2.0;
+  const auto fast = load(params);
+  EXPECT_DOUBLE_EQ(fast->servo_table().params(0).gear_ratio, 257.0 / 2.0);
+  EXPECT_NEAR(fast->armature_kg_m2(0), nominal->armature_kg_m2(0) / 4.0, 1e-15);
+  const physics::WorldSettings settings = fast->world_settings(1.0);
+  ASSERT_EQ(settings.joint_armature_kg_m2.size(), 12u);
+  EXPECT_NEAR(settings.joint_armature_kg_m2[fast->joint_of_servo(3)], fast->armature_kg_m2(3),
+              1e-15);
 }
 
 // The servo law: the PD command is clipped to the motor's drive limit (and says so), and the
@@ -132,12 +153,14 @@ TEST(SimulatedRobot, SimulatorParamsRoundTripThroughToml) {
   params.servo_stiffness_scale = 1.25;
   params.torque_scale = 0.9;
   params.gait_timing_factor = 1.1;
+  params.motor_speed_scale = 1.3579;
   const auto path = write_tmp("params_roundtrip.toml", simulator_params_toml(params, "fitted\nby hand"));
   const SimulatorParams back = load_simulator_params(path);
   EXPECT_EQ(back.paw_friction, params.paw_friction);
   EXPECT_EQ(back.servo_stiffness_scale, params.servo_stiffness_scale);
   EXPECT_EQ(back.torque_scale, params.torque_scale);
   EXPECT_EQ(back.gait_timing_factor, params.gait_timing_factor);
+  EXPECT_EQ(back.motor_speed_scale, params.motor_speed_scale);
 }
 
 // Malformed simulator parameters are rejected with messages naming the file, the line and the

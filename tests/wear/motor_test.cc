@@ -45,14 +45,33 @@ TEST(Motor, PowerSplitsIntoLossesAndWork) {
   }
 }
 
-// the shipped J1/J2 servos stall at Webots' 5.4542 N·m and run free at Sony's speeds (22 °C)
-TEST(Motor, ShippedServosMatchWebotsStallAndSonySpeed) {
+// the shipped servos are a 1524 SR 006 at 7.4 V through 257:1 at 0.9^4: stall eta N k (V/R - I0),
+// no-load (V - R I0) / (k N), by hand from the datasheet numbers (22 °C)
+TEST(Motor, ShippedServosMatchTheirMotorThroughTheGearTrain) {
   const ServoTable table = load_servo_table(kShippedPath);
   const double reference_k = 22.0 + kZeroCelsiusK;
-  EXPECT_NEAR(torque_limits(table.params(0), reference_k, 0.0).drive_nm, 5.4542, 5e-3);
-  EXPECT_NEAR(torque_limits(table.params(1), reference_k, 0.0).drive_nm, 5.4542, 5e-3);
-  EXPECT_NEAR(no_load_speed_rad_s(table.params(0), reference_k), 4.865, 0.01 * 4.865);
-  EXPECT_NEAR(no_load_speed_rad_s(table.params(1), reference_k), 5.280, 0.01 * 5.280);
+  const double stall_nm = 0.6561 * 257.0 * 6.0e-3 * (1.451 - 0.013);  // 1.4549 N·m
+  const double no_load_rad_s = (7.4 - 5.1 * 0.013) / (6.0e-3 * 257.0);  // 4.756 rad/s
+  for (int s : {0, 1, 2}) {
+    EXPECT_NEAR(torque_limits(table.params(s), reference_k, 1e-9).drive_nm, stall_nm, 1e-3);
+    EXPECT_NEAR(no_load_speed_rad_s(table.params(s), reference_k), no_load_rad_s, 1e-3);
+  }
+}
+
+// no braking torque the shipped servos can apply, at any speed, reaches the bound
+// N k (I_max + I0) / eta_b of the back-driven train, and none comes near 5x stall
+TEST(Motor, ShippedBrakeLimitStaysWithinTheBackDrivenTrain) {
+  const ServoTable table = load_servo_table(kShippedPath);
+  const ServoParams& p = table.params(0);
+  const double reference_k = 22.0 + kZeroCelsiusK;
+  const double stall_nm = torque_limits(p, reference_k, 0.0).drive_nm;
+  const double bound_nm = p.gear_ratio * p.torque_constant_nm_a *
+                          (p.current_limit_a + p.no_load_current_a) / p.backdrive_efficiency;
+  for (double speed = 0.1; speed < 20.0; speed *= 1.5) {
+    const TorqueLimits l = torque_limits(p, reference_k, speed);
+    EXPECT_LE(l.brake_nm, bound_nm * (1.0 + 1e-12)) << speed;
+    EXPECT_LT(l.brake_nm, 2.5 * stall_nm) << speed;  // 1/(eta_f eta_b) = 2.32, plus I0
+  }
 }
 
 // the drive limit follows the voltage's speed–torque line (hand computation at 3 rad/s)
@@ -66,8 +85,13 @@ TEST(Motor, DriveLimitFallsAlongSpeedTorqueLine) {
   const double expected = 200.0 * 0.6 * 6.0e-3 * (voltage_current - 0.013);
   EXPECT_NEAR(torque_limits(p, t_k, omega).drive_nm, expected, 1e-12);
   EXPECT_NEAR(torque_limits(p, t_k, -omega).drive_nm, expected, 1e-12);
-  // beyond the no-load speed the motor cannot drive at all
-  EXPECT_EQ(torque_limits(p, t_k, 1.2 * no_load_speed_rad_s(p, t_k)).drive_nm, 0.0);
+  // beyond the no-load speed full forward voltage drives a negative current: the motor brakes,
+  // back-driven through the train, N k (I - I0) / eta_b
+  const double fast = 1.2 * no_load_speed_rad_s(p, t_k);
+  const double braking_current = (7.4 - 6.0e-3 * 200.0 * fast) / r;
+  EXPECT_LT(braking_current, 0.0);
+  EXPECT_NEAR(torque_limits(p, t_k, fast).drive_nm,
+              200.0 * 6.0e-3 * (braking_current - 0.013) / p.backdrive_efficiency, 1e-12);
 }
 
 // a hot winding's higher resistance lowers the stall torque as R(T) says

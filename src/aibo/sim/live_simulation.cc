@@ -32,6 +32,7 @@ struct LiveSimulation::State {
       lower[s] = j.lower;
       upper[s] = j.upper;
       friction_nm[s] = bank.friction_nm(s);
+      friction_added_nm[s] = friction_nm[s] - bank.table().params(s).friction_new_nm;
       pd[s].set_backlash_rad(bank.backlash_rad(s));
     }
     head_link = model.robot().find_link("head");
@@ -51,7 +52,8 @@ struct LiveSimulation::State {
   std::array<double, 12> target{};
   std::array<double, 12> lower{};
   std::array<double, 12> upper{};
-  std::array<double, 12> friction_nm{};
+  std::array<double, 12> friction_nm{};        // whole gear and motor friction [N·m]
+  std::array<double, 12> friction_added_nm{};  // what wear added to it [N·m]
   std::array<double, 12> duty{};
   bool motors_on = true;
   int head_link = -1;
@@ -76,7 +78,7 @@ void LiveSimulation::State::step() {
     double joint_nm = 0.0;
     if (motors_on) {
       const wear::TorqueLimits limits = bank.torque_limits(s, qd[j]);
-      const ServoCommand c = servo_command(pd[s], limits, robot->params().torque_scale, friction_nm[s],
+      const ServoCommand c = servo_command(pd[s], limits, robot->params().torque_scale, friction_added_nm[s],
                                            target[s], 0.0, q[j], qd[j]);
       motor_nm = c.motor_nm;
       joint_nm = c.joint_nm;

@@ -44,7 +44,7 @@ SimulatedTrialRobot::SimulatedTrialRobot(const SimulatedRobotModel& robot, const
   for (int s = 0; s < 12; ++s) {
     joint_[s] = robot.joint_of_servo(s);
     const wear::ServoParams& params = servos.table().params(s);
-    friction_nm_[s] = wear_feedback ? servos.friction_nm(s) : params.friction_new_nm;
+    friction_nm_[s] = wear_feedback ? servos.friction_nm(s) - params.friction_new_nm : 0.0;
     pd_[s].set_backlash_rad(wear_feedback ? servos.backlash_rad(s) : params.backlash_new_rad);
     account_.energy_before_j[s] = servos.servo(s).electrical_energy_j;
     account_.winding_peak_k[s] = servos.servo(s).winding_k;

@@ -105,10 +105,11 @@ ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limit
     pd.set_torque_bounds_nm(-drive_nm, brake_nm);
   }
   ServoCommand out;
-  out.motor_nm = pd.torque_nm(target_rad, target_rad_s, position_rad, velocity_rad_s);
+  out.motor_nm = pd.command_nm(target_rad, target_rad_s, position_rad, velocity_rad_s);
   out.limited = out.motor_nm <= pd.torque_lower_nm() || out.motor_nm >= pd.torque_upper_nm();
 
-  // gear friction against the motion, proportional to speed below kFrictionSpeedRadS
+  // friction grown beyond the new motor's (whose no-load current the limits already spend)
+  // against the motion, proportional to speed below kFrictionSpeedRadS
   const double sliding = std::clamp(velocity_rad_s / kFrictionSpeedRadS, -1.0, 1.0);
   out.joint_nm = out.motor_nm - friction_nm * sliding;
   return out;

@@ -27,15 +27,25 @@ const std::filesystem::path kRobotDir = std::filesystem::path(WEARLAB_DATA_DIR) 
 
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// CPU time of advancing a fresh bank through the trace's frames (mean torque and speed per
-// frame, |torque| as the peak), as the trial does once per joint frame [s]
+// CPU time of feeding a fresh bank the trace as the trial does: eight 1 kHz samples per joint
+// frame (torque and speed interpolated between frames, so the rainflow count sees every step)
+// and one advance per frame [s]
 double bank_replay_cpu_s(const wear::ServoTable& table, const std::vector<aibo::TraceFrame>& trace) {
   wear::ServoBank bank(table);
-  std::array<double, 12> peak{};
+  constexpr int kSteps = 8;
   const double begin = cpu_seconds();
-  for (const aibo::TraceFrame& f : trace) {
-    for (int s = 0; s < 12; ++s) peak[s] = std::abs(f.torque_nm[s]);
-    bank.advance(aibo::kJointFrameS, f.torque_nm, f.joint_speed_rad_s, peak);
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const aibo::TraceFrame& f = trace[k];
+    const aibo::TraceFrame& prev = trace[k == 0 ? 0 : k - 1];
+    for (int j = 1; j <= kSteps; ++j) {
+      const double w = static_cast<double>(j) / kSteps;
+      for (int s = 0; s < 12; ++s) {
+        const double speed =
+            prev.joint_speed_rad_s[s] + w * (f.joint_speed_rad_s[s] - prev.joint_speed_rad_s[s]);
+        bank.sample(s, prev.torque_nm[s] + w * (f.torque_nm[s] - prev.torque_nm[s]), speed);
+      }
+    }
+    bank.advance(aibo::kJointFrameS);
   }
   benchmark::DoNotOptimize(bank.life_used_max());
   return cpu_seconds() - begin;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "physics/health.h"
@@ -14,6 +15,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kZeroCelsiusK = 273.15;
+// a fall goes on this long after it is detected, so that its impacts load the servos [s]
+constexpr double kFallSettleS = 1.0;
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
 
@@ -156,7 +159,6 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
   std::array<double, 12> from = stand.targets.as_array();
   std::array<double, 12> to = from;
   std::array<double, 12> interval_torque{};
-  std::array<double, 12> interval_speed{};
   std::array<double, 12> interval_peak{};
   const double inverse_steps = 1.0 / steps_per_frame;
   long servo_steps = 0;
@@ -165,8 +167,9 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
   const int stand_frames = static_cast<int>(std::lround(protocol.stand_s / frame_s));
   const double x_start = world.base_position_m().x();
   std::string end_reason;
+  std::optional<double> fall_ends_s;
 
-  for (long frame = 0; end_reason.empty(); ++frame) {
+  for (long frame = 0; end_reason.empty() || fall_ends_s; ++frame) {
     // the next joint frame: stand, then walk toward the beacon
     from = to;
     if (frame >= stand_frames) {
@@ -180,7 +183,6 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
       to = next.targets.as_array();
     }
     interval_torque.fill(0.0);
-    interval_speed.fill(0.0);
     interval_peak.fill(0.0);
 
     const std::span<const double> q = world.joint_positions();
@@ -197,6 +199,8 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
                           q[j], qd[j]);
         limited_steps += command.limited ? 1 : 0;
         world.set_joint_torque(j, command.joint_nm);
+        // the gear train's torque at the physics rate: fatigue, heating, wear
+        servos.sample(s, command.motor_nm, qd[j]);
         // the motor's torque over this step, at the speed it starts the step with
         interval_torque[s] += command.motor_nm * inverse_steps;
         interval_peak[s] = std::max(interval_peak[s], std::abs(command.motor_nm));
@@ -204,11 +208,10 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
       }
       servo_steps += 12;
       world.step();
-      for (int s = 0; s < 12; ++s) interval_speed[s] += qd[joint[s]] * inverse_steps;
     }
 
-    // the servo model over this joint frame, inputs held constant
-    servos.advance(frame_s, interval_torque, interval_speed, interval_peak);
+    // the servo model over this joint frame, from its physics-step samples
+    servos.advance(frame_s);
     for (int s = 0; s < 12; ++s) {
       winding_peak_k[s] = std::max(winding_peak_k[s], servos.servo(s).winding_k);
       housing_peak_k[s] = std::max(housing_peak_k[s], servos.servo(s).housing_k);
@@ -238,8 +241,14 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
       trace->push_back(f);
     }
 
-    // falls and blow-ups end the trial as results
+    // falls and blow-ups end the trial as results; a fall runs on until its impacts are over
     const physics::HealthReport report = health.check(world);
+    if (fall_ends_s) {
+      const bool numeric = report.status == physics::HealthStatus::kNotFinite ||
+                           report.status == physics::HealthStatus::kRunaway;
+      if (numeric || t >= *fall_ends_s) break;
+      continue;
+    }
     if (!report.ok()) {
       const bool numeric = report.status == physics::HealthStatus::kNotFinite ||
                            report.status == physics::HealthStatus::kRunaway;
@@ -247,7 +256,9 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
       result.fell = !numeric;
       result.fell_in_lap = result.fell && laps.timing() ? laps.lap() + 1 : 0;
       end_reason = numeric ? "blew-up" : "fell";
-      break;
+      if (numeric) break;
+      fall_ends_s = t + kFallSettleS;
+      continue;
     }
 
     // lap gates along the track, and the time limit of each segment
@@ -287,6 +298,8 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
   }
 
   // the servos' account of the trial
+  result.life_used_max_low = servos.life_used_max(wear::Band::kLow);
+  result.life_used_max_high = servos.life_used_max(wear::Band::kHigh);
   result.servos.resize(12);
   for (int s = 0; s < 12; ++s) {
     ServoTrialSummary& out = result.servos[s];

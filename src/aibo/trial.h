@@ -93,6 +93,8 @@ struct TrialResult {
   int clamped_genes = 0;               ///< genes clamped to their safe range
   std::vector<ServoTrialSummary> servos;  ///< one per leg servo, URBI order
   double life_used_max = 0.0;          ///< largest life used over servos and mechanisms [-]
+  double life_used_max_low = 0.0;      ///< the same with the band's least-damage parameters [-]
+  double life_used_max_high = 0.0;     ///< the same with the band's most-damage parameters [-]
   double life_used_sum = 0.0;          ///< sum over servos of each servo's life used [-]
   double winding_peak_c = 0.0;         ///< hottest winding during the trial [°C]
 };

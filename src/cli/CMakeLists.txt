@@ -4,6 +4,7 @@ set(cli_sources
   cli_support.cc
   trial_command.cc
   servo_command.cc
+  life_command.cc
   optimize_command.cc
   study_command.cc
   plot_command.cc

@@ -15,6 +15,7 @@ namespace wearlab::cli {
 
 void add_trial_command(CLI::App& root, CommandStatus& status);
 void add_servo_command(CLI::App& root, CommandStatus& status);
+void add_life_command(CLI::App& root, CommandStatus& status);
 void add_optimize_command(CLI::App& root, CommandStatus& status);
 void add_study_command(CLI::App& root, CommandStatus& status);
 void add_plot_command(CLI::App& root, CommandStatus& status);

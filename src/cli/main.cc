@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
 
   add_trial_command(app, status);
   add_servo_command(app, status);
+  add_life_command(app, status);
   add_optimize_command(app, status);
   add_study_command(app, status);
   add_plot_command(app, status);

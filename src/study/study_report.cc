@@ -76,6 +76,8 @@ std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<Run
       m.best_speed_cm_s = p.best_speed_cm_s;
       m.best_true_speed_cm_s = p.best_true_speed_cm_s;
       m.life_used_final = p.life_used_max;
+      m.life_used_final_low = p.life_used_max_low;
+      m.life_used_final_high = p.life_used_max_high;
       if (!m.reached_target && target_cm_s > 0.0 && p.best_true_speed_cm_s >= target_cm_s) {
         m.reached_target = true;
         m.trials_to_target = *p.trial;
@@ -92,7 +94,8 @@ std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
   out << "study,learner,seed,candidate,trial,evaluated,rejected_reason,speed_cm_s,"
          "best_speed_cm_s,best_true_speed_cm_s,fell,energy_j,life_used_max,life_used_sum,"
          "winding_peak_c"
-      << gene_header() << ",phase,origin,clamped,true_speed_cm_s,end_reason\n";
+      << gene_header()
+      << ",phase,origin,clamped,true_speed_cm_s,end_reason,life_used_max_low,life_used_max_high\n";
   for (const RunRecord& run : runs) {
     for (const ProposalRecord& p : run.proposals) {
       const bool evaluated = p.trial.has_value();
@@ -107,7 +110,9 @@ std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
           << (evaluated ? format_number(p.winding_peak_c) : "");
       for (Eigen::Index g = 0; g < p.genes.size(); ++g) out << "," << format_number(p.genes[g]);
       out << "," << p.phase << "," << csv_field(p.origin) << "," << (p.clamped ? "true" : "false")
-          << "," << (evaluated ? format_number(p.true_speed_cm_s) : "") << "," << p.end_reason << "\n";
+          << "," << (evaluated ? format_number(p.true_speed_cm_s) : "") << "," << p.end_reason
+          << "," << format_number(p.life_used_max_low) << ","
+          << format_number(p.life_used_max_high) << "\n";
     }
   }
   return out.str();
@@ -138,7 +143,7 @@ std::string runs_csv(const StudySpec& spec, const std::vector<RunMetrics>& metri
   std::ostringstream out;
   out << "study,learner,seed,run_seed,trials,proposals,rejected,falls,finished,best_speed_cm_s,"
          "best_true_speed_cm_s,target_speed_cm_s,reached_target,trials_to_target,"
-         "life_used_to_target,life_used_final,energy_j\n";
+         "life_used_to_target,life_used_final,energy_j,life_used_max_low,life_used_max_high\n";
   for (const RunMetrics& m : metrics) {
     out << csv_field(spec.name) << "," << csv_field(m.learner) << "," << m.seed << "," << m.run_seed
         << "," << m.trials << "," << m.proposals << "," << m.rejected << "," << m.falls << ","
@@ -147,7 +152,9 @@ std::string runs_csv(const StudySpec& spec, const std::vector<RunMetrics>& metri
         << (m.reached_target ? "true" : "false") << ","
         << (m.reached_target ? std::to_string(m.trials_to_target) : "") << ","
         << (m.reached_target ? format_number(m.life_used_to_target) : "") << ","
-        << format_number(m.life_used_final) << "," << format_number(m.energy_j) << "\n";
+        << format_number(m.life_used_final) << "," << format_number(m.energy_j) << ","
+        << format_number(m.life_used_final_low) << "," << format_number(m.life_used_final_high)
+        << "\n";
   }
   return out.str();
 }

@@ -28,6 +28,8 @@ struct RunMetrics {
   int trials_to_target = 0;            ///< trials until best true speed >= target (if reached)
   double life_used_to_target = 0.0;    ///< robot life used when the target was reached [-]
   double life_used_final = 0.0;        ///< robot life used at the end of the budget [-]
+  double life_used_final_low = 0.0;    ///< the same with the band's least-damage parameters [-]
+  double life_used_final_high = 0.0;   ///< the same with the band's most-damage parameters [-]
   double energy_j = 0.0;               ///< electrical energy over all trials [J]
 };
 

@@ -38,7 +38,8 @@ json bank_to_json(const wear::ServoBankState& state) {
                       s.peak_winding_k, optional_json(s.first_derating_s),
                       optional_json(s.first_over_temperature_s), c.derating_events,
                       c.over_temperature_events, c.runaway_intervals, c.solver_failures,
-                      c.bad_inputs});
+                      c.bad_inputs, s.damage.gear_fatigue_low, s.damage.gear_fatigue_high,
+                      s.fatigue_closed, s.rainflow.stack()});
   }
   return {{"time_s", state.time_s}, {"ambient_k", state.ambient_k}, {"servos", servos}};
 }
@@ -71,6 +72,13 @@ wear::ServoBankState bank_from_json(const json& j) {
     s.counters.runaway_intervals = a.at(16).get<long>();
     s.counters.solver_failures = a.at(17).get<long>();
     s.counters.bad_inputs = a.at(18).get<long>();
+    // the fatigue band and the rainflow residue (absent from journals of older versions)
+    if (a.size() > 22) {
+      s.damage.gear_fatigue_low = a.at(19).get<double>();
+      s.damage.gear_fatigue_high = a.at(20).get<double>();
+      s.fatigue_closed = a.at(21).get<std::array<double, wear::kBandCount>>();
+      s.rainflow = wear::RainflowCounter(a.at(22).get<std::vector<double>>());
+    }
   }
   return state;
 }
@@ -117,6 +125,8 @@ json record_to_json(const ProposalRecord& r, const wear::ServoBankState& bank) {
             {"end_reason", r.end_reason},
             {"energy_j", r.energy_j},
             {"life_used_max", r.life_used_max},
+            {"life_used_max_low", r.life_used_max_low},
+            {"life_used_max_high", r.life_used_max_high},
             {"life_used_sum", r.life_used_sum},
             {"winding_peak_c", r.winding_peak_c}};
   json servos = json::array();
@@ -150,6 +160,8 @@ JournalEntry record_from_json(const json& j, const wear::ServoTable& table) {
   r.end_reason = j.at("end_reason").get<std::string>();
   r.energy_j = j.at("energy_j").get<double>();
   r.life_used_max = j.at("life_used_max").get<double>();
+  r.life_used_max_low = j.value("life_used_max_low", r.life_used_max);
+  r.life_used_max_high = j.value("life_used_max_high", r.life_used_max);
   r.life_used_sum = j.at("life_used_sum").get<double>();
   r.winding_peak_c = j.at("winding_peak_c").get<double>();
   int servo = 0;
@@ -350,6 +362,8 @@ class RunExecutor {
       // a rejected candidate: no trial, no wear
       r.rejected_reason = screen.reason.empty() ? "rejected" : screen.reason;
       r.life_used_max = bank_.life_used_max();
+      r.life_used_max_low = bank_.life_used_max(wear::Band::kLow);
+      r.life_used_max_high = bank_.life_used_max(wear::Band::kHigh);
       r.life_used_sum = bank_.life_used_sum();
       fill_best(stage, r);
     } else {
@@ -368,6 +382,8 @@ class RunExecutor {
       r.end_reason = t.end_reason;
       r.energy_j = t.energy_j;
       r.life_used_max = t.life_used_max;
+      r.life_used_max_low = t.life_used_max_low;
+      r.life_used_max_high = t.life_used_max_high;
       r.life_used_sum = t.life_used_sum;
       r.winding_peak_c = t.winding_peak_c;
       r.servos = t.servos;

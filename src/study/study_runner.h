@@ -41,6 +41,8 @@ struct ProposalRecord {
   std::string end_reason;            ///< trial end ("completed", "fell", "timeout", "blew-up")
   double energy_j = 0.0;             ///< electrical energy of this trial [J]
   double life_used_max = 0.0;        ///< robot's life used after this proposal [-]
+  double life_used_max_low = 0.0;    ///< the same with the band's least-damage parameters [-]
+  double life_used_max_high = 0.0;   ///< the same with the band's most-damage parameters [-]
   double life_used_sum = 0.0;        ///< sum of the servos' life used after this proposal [-]
   double winding_peak_c = 0.0;       ///< hottest winding in this trial [°C]
   std::vector<aibo::ServoTrialSummary> servos;  ///< per servo (evaluated only)

@@ -6,6 +6,8 @@ add_library(wearlab_wear STATIC
   thermal.cc
   damage.cc
   servo_ode.cc
+  rainflow.cc
+  gear_fatigue.cc
   servo_bank.cc
   load_profile.cc
 )

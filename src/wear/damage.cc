@@ -30,9 +30,29 @@ double Damage::life_used() const {
   return std::max({gear_wear, gear_fatigue, bearing, brush, insulation});
 }
 
+Damage banded_damage(const ServoParams& params, const Damage& damage, Band band) {
+  if (band == Band::kNominal) return damage;
+  const bool low = band == Band::kLow;
+  // a longer life uses a smaller share of it
+  auto scaled = [&](double used, double nominal_s, double low_s, double high_s) {
+    return used * nominal_s / (low ? high_s : low_s);
+  };
+  Damage out = damage;
+  out.gear_wear = scaled(damage.gear_wear, params.gear_wear_life_s, params.gear_wear_life_low_s,
+                         params.gear_wear_life_high_s);
+  out.gear_fatigue = low ? damage.gear_fatigue_low : damage.gear_fatigue_high;
+  out.bearing = scaled(damage.bearing, params.bearing_life_s, params.bearing_life_low_s,
+                       params.bearing_life_high_s);
+  out.brush = scaled(damage.brush, params.brush_life_s, params.brush_life_low_s,
+                     params.brush_life_high_s);
+  out.insulation = scaled(damage.insulation, params.insulation_life_s,
+                          params.insulation_life_low_s, params.insulation_life_high_s);
+  return out;
+}
+
 double gear_wear_rate_per_s(const ServoParams& params, double joint_torque_nm,
                             double joint_speed_rad_s) {
-  return std::abs(joint_torque_nm) * std::abs(joint_speed_rad_s) /
+  return std::abs(joint_torque_nm * joint_speed_rad_s) /
          (params.rated_torque_nm * params.rated_speed_rad_s * params.gear_wear_life_s);
 }
 
@@ -65,18 +85,6 @@ double insulation_ageing_rate_per_s(const ServoParams& params, double winding_k)
 double insulation_ageing_slope_per_s_k(const ServoParams& params, double winding_k) {
   const double ea_over_k = insulation_activation_energy_ev(params) / kBoltzmannEvPerK;  // [K]
   return insulation_ageing_rate_per_s(params, winding_k) * ea_over_k / (winding_k * winding_k);
-}
-
-double fatigue_potential(const ServoParams& params, double joint_torque_nm) {
-  const double magnitude = std::abs(joint_torque_nm);
-  if (magnitude < params.fatigue_endurance_nm || magnitude == 0.0) return 0.0;
-  const double value = std::pow(magnitude / params.fatigue_ref_torque_nm, params.fatigue_exponent) /
-                       params.fatigue_ref_cycles;
-  return joint_torque_nm > 0.0 ? value : -value;
-}
-
-double fatigue_damage(const ServoParams& params, double from_nm, double to_nm) {
-  return 0.5 * std::abs(fatigue_potential(params, to_nm) - fatigue_potential(params, from_nm));
 }
 
 double backlash_rad(const ServoParams& params, double gear_wear) {

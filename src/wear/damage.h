@@ -1,17 +1,17 @@
 #pragma once
-/// Wear and damage laws of one servo, each expressed as the fraction of that mechanism's life
-/// used (1 = worn out) and scaled by a life at rated conditions (docs/servo-model.md §3):
+/// Wear and damage laws of one servo, each expressed as the fraction of that mechanism's
+/// median life used (1 = half of such servos would have failed), scaled by a median life at
+/// rated conditions (docs/servo-model.md §3):
 ///
-///   gear wear (Archard)    dD/dt = |τ_j| |ω_j| / (τ_r ω_r L_gear)
-///   bearing (L10, Miner)   dD/dt = (|ω_j| / ω_r) (|τ_j| / τ_r)^p / L_bearing
+///   gear wear (Archard)    dD/dt = |τ_j ω_j| / (τ_r ω_r L_gear)
+///   bearing (Miner)        dD/dt = (|ω_j| / ω_r) (|τ_j| / τ_r)^p / L_bearing
 ///   brush and commutator   dD/dt = (|ω_j| / ω_r) ((1 − β) + β |I| / I_r) / L_brush
 ///   insulation (Arrhenius) dD/dt = exp(E_a/k_B (1/T_ref − 1/T_w)) / L_ins
-///   tooth fatigue (S–N, Miner): D += |ψ(τ_b) − ψ(τ_a)| / 2 for every change of the joint
-///     torque from τ_a to τ_b, with ψ(τ) = sign(τ) (|τ|/τ_ref)^m / N_ref above the endurance
-///     limit and 0 below; a load cycle 0 → τ → 0 thus costs exactly 1/N(τ).
+///   tooth fatigue          D = Σ over the rainflow cycles of the joint torque of
+///                          count / N(τ_p, T_root) (gear_fatigue.h, Miner)
 ///
-/// The rate laws are integrated by the bank's ODE; the fatigue sum is accumulated exactly at
-/// the torque changes, which are the boundaries of the piecewise-constant inputs.
+/// The rate laws are integrated by the bank's ODE from the interval means of physics-rate
+/// samples; the fatigue sum is accumulated as the rainflow counter closes cycles.
 
 #include <array>
 #include <string_view>
@@ -39,7 +39,9 @@ inline constexpr std::array<std::string_view, kMechanismCount> kMechanismNames =
 /// Life used by each mechanism of one servo [-] (1 = that mechanism's life is spent).
 struct Damage {
   double gear_wear = 0.0;     ///< Archard tooth wear
-  double gear_fatigue = 0.0;  ///< tooth fatigue from torque peaks (Miner sum)
+  double gear_fatigue = 0.0;  ///< tooth-root fatigue, nominal curve (Miner sum)
+  double gear_fatigue_low = 0.0;   ///< tooth-root fatigue with the band's strongest teeth
+  double gear_fatigue_high = 0.0;  ///< tooth-root fatigue with the band's weakest teeth
   double bearing = 0.0;       ///< output bearing L10 (Miner sum)
   double brush = 0.0;         ///< brush and commutator wear
   double insulation = 0.0;    ///< winding insulation ageing
@@ -49,6 +51,11 @@ struct Damage {
   /// The servo's life used: the largest over the mechanisms.
   double life_used() const;
 };
+
+/// The damage of `damage` (computed with the nominal parameters) re-expressed with the
+/// parameters of band `band`: the rate mechanisms scale with their median lives, the
+/// fatigue sum is the band's own (kept alongside, as the S–N curve is not linear).
+Damage banded_damage(const ServoParams& params, const Damage& damage, Band band);
 
 /// Archard gear tooth wear rate [1/s] at joint torque [N·m] and joint speed [rad/s].
 double gear_wear_rate_per_s(const ServoParams& params, double joint_torque_nm,
@@ -71,12 +78,6 @@ double insulation_ageing_slope_per_s_k(const ServoParams& params, double winding
 /// Arrhenius activation energy [eV] that makes the ageing rate double exactly between
 /// `insulation_ref_k` and `insulation_ref_k + insulation_halving_k`.
 double insulation_activation_energy_ev(const ServoParams& params);
-
-/// Fatigue potential ψ(τ) [-] of a joint torque [N·m] (see the header comment).
-double fatigue_potential(const ServoParams& params, double joint_torque_nm);
-
-/// Fatigue damage [-] of the joint torque moving monotonically from `from_nm` to `to_nm`.
-double fatigue_damage(const ServoParams& params, double from_nm, double to_nm);
 
 /// Joint backlash [rad] after gear wear life used `gear_wear`: grows linearly from the new
 /// to the worn value (flank wear depth is linear in the Archard volume).

@@ -58,10 +58,14 @@ GearMaterial parse_gear_material(std::string_view name, std::string_view where) 
 
 std::string_view gear_material_name(GearMaterial material) {
   switch (material) {
-    case GearMaterial::kPom: return "pom";
-    case GearMaterial::kPa66: return "pa66";
-    case GearMaterial::kSteelCaseCarburized: return "steel_case_carburized";
-    case GearMaterial::kSteelThroughHardened: return "steel_through_hardened";
+    case GearMaterial::kPom:
+      return "pom";
+    case GearMaterial::kPa66:
+      return "pa66";
+    case GearMaterial::kSteelCaseCarburized:
+      return "steel_case_carburized";
+    case GearMaterial::kSteelThroughHardened:
+      return "steel_through_hardened";
   }
   return "?";
 }
@@ -91,18 +95,28 @@ double cycles_to_failure(GearMaterial material, double root_c, double strength) 
 }
 
 double ToothFatigueCurve::failure_torque_nm(double cycles, double root_c) const {
-  return design_torque_nm * safety_factor * strength_factor * root_strength(material, root_c, cycles) /
+  return design_torque_nm * safety_factor * strength_factor *
+         root_strength(material, root_c, cycles) /
          root_strength(material, design_root_c, design_cycles);
 }
 
+double ToothFatigueCurve::strength_per_nm() const {
+  return root_strength(material, design_root_c, design_cycles) /
+         (design_torque_nm * safety_factor * strength_factor);
+}
+
 double ToothFatigueCurve::cycles_at(double pulsating_nm, double root_c) const {
-  const double strength = pulsating_nm / (design_torque_nm * safety_factor * strength_factor) *
-                          root_strength(material, design_root_c, design_cycles);
-  return cycles_to_failure(material, root_c, strength);
+  return cycles_to_failure(material, root_c, pulsating_nm * strength_per_nm());
 }
 
 double ToothFatigueCurve::damage(const RainflowCycle& cycle, double root_c) const {
-  const double n = cycles_at(pulsating_torque_nm(cycle.from, cycle.to, mean_sensitivity), root_c);
+  return cycle_damage(*this, strength_per_nm(), cycle, root_c);
+}
+
+double cycle_damage(const ToothFatigueCurve& curve, double strength_per_nm,
+                    const RainflowCycle& cycle, double root_c) {
+  const double pulsating = pulsating_torque_nm(cycle.from, cycle.to, curve.mean_sensitivity);
+  const double n = cycles_to_failure(curve.material, root_c, pulsating * strength_per_nm);
   // a cycle beyond the static strength breaks the tooth: at most one life per cycle
   return n == kInf ? 0.0 : cycle.count * std::min(1.0, 1.0 / n);
 }

@@ -52,12 +52,12 @@ double cycles_to_failure(GearMaterial material, double root_c, double strength);
 /// One S–N curve of the output stage in joint torque (see the header comment).
 struct ToothFatigueCurve {
   GearMaterial material = GearMaterial::kPom;
-  double design_torque_nm = 1.0;      ///< τ_d, the design torque [N·m]
-  double design_cycles = 1e8;         ///< N_L [-]
-  double design_root_c = 23.0;        ///< T_d [°C]
-  double safety_factor = 2.0;         ///< S_F [-]
-  double strength_factor = 1.0;       ///< f_R, median over standard strength [-]
-  double mean_sensitivity = 0.4;      ///< M of the Haigh line [-]
+  double design_torque_nm = 1.0;  ///< τ_d, the design torque [N·m]
+  double design_cycles = 1e8;     ///< N_L [-]
+  double design_root_c = 23.0;    ///< T_d [°C]
+  double safety_factor = 2.0;     ///< S_F [-]
+  double strength_factor = 1.0;   ///< f_R, median over standard strength [-]
+  double mean_sensitivity = 0.4;  ///< M of the Haigh line [-]
 
   /// Median pulsating torque [N·m] that breaks a tooth after `cycles` at `root_c` [°C].
   double failure_torque_nm(double cycles, double root_c) const;
@@ -65,7 +65,14 @@ struct ToothFatigueCurve {
   double cycles_at(double pulsating_nm, double root_c) const;
   /// Miner damage [-] of one rainflow cycle of the joint torque [N·m] at `root_c` [°C].
   double damage(const RainflowCycle& cycle, double root_c) const;
+  /// Relative strength demanded per N·m of pulsating torque [1/(N·m)].
+  double strength_per_nm() const;
 };
+
+/// Miner damage [-] of one rainflow cycle on `curve`, with `strength_per_nm` =
+/// `curve.strength_per_nm()` computed once (the per-sample path of the servo bank).
+double cycle_damage(const ToothFatigueCurve& curve, double strength_per_nm,
+                    const RainflowCycle& cycle, double root_c);
 
 /// Equivalent pulsating torque [N·m] of a cycle between `from_nm` and `to_nm` with
 /// mean-stress sensitivity `mean_sensitivity` (see the header comment).

@@ -68,9 +68,17 @@ class RainflowCounter {
   /// counter.
   template <typename Sink>
   void for_each_residue_cycle(Sink&& sink) const {
-    std::vector<double> rest = stack_;
-    extract(rest, sink);
-    for (std::size_t i = 0; i + 1 < rest.size(); ++i) sink(RainflowCycle{rest[i], rest[i + 1], 0.5});
+    std::vector<double> scratch;
+    for_each_residue_cycle(sink, scratch);
+  }
+  /// The same, working in `scratch` (reused between calls to spare an allocation).
+  template <typename Sink>
+  void for_each_residue_cycle(Sink&& sink, std::vector<double>& scratch) const {
+    scratch.assign(stack_.begin(), stack_.end());
+    extract(scratch, sink);
+    for (std::size_t i = 0; i + 1 < scratch.size(); ++i) {
+      sink(RainflowCycle{scratch[i], scratch[i + 1], 0.5});
+    }
   }
 
   /// The open reversals followed by the running extreme (the counter's whole state).

@@ -18,6 +18,8 @@
 namespace wearlab::wear {
 namespace {
 
+constexpr double kZeroCelsiusK = 273.15;  // [K]
+
 // an interval shorter than this after a root is finished with one explicit Euler step [s]
 constexpr double kSliverS = 1e-9;
 // intervals up to this long start with one step across the whole interval [s]
@@ -38,19 +40,45 @@ T* check_ptr(T* ptr, const char* what) {
 }
 
 bool finite_state(const ServoState& s) {
-  const double values[] = {
-      s.winding_k,      s.housing_k,    s.damage.gear_wear,  s.damage.gear_fatigue,
-      s.damage.bearing, s.damage.brush, s.damage.insulation, s.electrical_energy_j,
-      s.heat_lost_j,    s.work_j,       s.last_torque_nm,    s.peak_winding_k};
-  return std::all_of(std::begin(values), std::end(values),
-                     [](double v) { return std::isfinite(v); });
+  const double values[] = {s.winding_k,
+                           s.housing_k,
+                           s.damage.gear_wear,
+                           s.damage.gear_fatigue,
+                           s.damage.gear_fatigue_low,
+                           s.damage.gear_fatigue_high,
+                           s.damage.bearing,
+                           s.damage.brush,
+                           s.damage.insulation,
+                           s.electrical_energy_j,
+                           s.heat_lost_j,
+                           s.work_j,
+                           s.last_torque_nm,
+                           s.peak_winding_k,
+                           s.fatigue_closed[0],
+                           s.fatigue_closed[1],
+                           s.fatigue_closed[2]};
+  const auto finite = [](double v) { return std::isfinite(v); };
+  return std::all_of(std::begin(values), std::end(values), finite) &&
+         std::all_of(s.rainflow.stack().begin(), s.rainflow.stack().end(), finite);
 }
+
+// physics-step samples of one servo within the current interval
+struct SampleSums {
+  long count = 0;
+  double torque_nm = 0.0;    // sum [N·m]
+  double speed_rad_s = 0.0;  // sum [rad/s]
+  SampledLoad load;          // sums of the per-step loads
+};
 
 // one servo's integrator; lives inside Impl, so CVODE's user-data pointer stays valid on move
 struct Servo {
   const ServoParams* params = nullptr;
+  std::array<ToothFatigueCurve, kBandCount> fatigue;  // the S–N curve of each band
+  std::array<double, kBandCount> strength_per_nm{};   // each curve's strength per N·m
+  std::vector<double> residue_scratch;                // working copy of the residue
   ServoInputs inputs;
   ServoState state;
+  SampleSums samples;
   void* cvode = nullptr;
   N_Vector y = nullptr;
   SUNMatrix matrix = nullptr;
@@ -158,6 +186,11 @@ struct ServoBank::Impl {
   void create_integrator(int index) {
     Servo& s = servos[static_cast<std::size_t>(index)];
     s.params = &table.params(index);
+    for (int b = 0; b < kBandCount; ++b) {
+      const auto k = static_cast<std::size_t>(b);
+      s.fatigue[k] = tooth_fatigue_curve(*s.params, static_cast<Band>(b));
+      s.strength_per_nm[k] = s.fatigue[k].strength_per_nm();
+    }
     s.y = check_ptr(N_VNew_Serial(kStateSize, context), "state vector");
     N_VConst(0.0, s.y);
     // fused vector operations: fewer calls per step (CVODE clones its vectors from this one)
@@ -193,7 +226,100 @@ struct ServoBank::Impl {
     for (Servo& s : servos) {
       s.state = ServoState{};
       s.state.winding_k = s.state.housing_k = s.state.peak_winding_k = ambient_k;
-      s.inputs = ServoInputs{0.0, 0.0, ambient_k};
+      s.inputs = ServoInputs{0.0, 0.0, ambient_k, false, {}};
+      s.samples = SampleSums{};
+      s.needs_reinit = true;
+    }
+  }
+
+  // one torque value into the servo's rainflow count; closed cycles add to the Miner sums at
+  // the present root (housing) temperature
+  static void count_torque(Servo& s, double torque_nm) {
+    const double root_c = s.state.housing_k - kZeroCelsiusK;
+    s.state.rainflow.push(torque_nm, [&](const RainflowCycle& cycle) {
+      for (int b = 0; b < kBandCount; ++b) {
+        const auto k = static_cast<std::size_t>(b);
+        s.state.fatigue_closed[k] +=
+            cycle_damage(s.fatigue[k], s.strength_per_nm[k], cycle, root_c);
+      }
+    });
+  }
+
+  // the fatigue life used: closed cycles plus the residue counted as half cycles
+  static void update_fatigue(Servo& s) {
+    const double root_c = s.state.housing_k - kZeroCelsiusK;
+    std::array<double, kBandCount> used = s.state.fatigue_closed;
+    s.state.rainflow.for_each_residue_cycle(
+        [&](const RainflowCycle& cycle) {
+          for (int b = 0; b < kBandCount; ++b) {
+            const auto k = static_cast<std::size_t>(b);
+            used[k] += cycle_damage(s.fatigue[k], s.strength_per_nm[k], cycle, root_c);
+          }
+        },
+        s.residue_scratch);
+    // the residue's provisional half cycles cool with the root; the sum never falls
+    Damage& d = s.state.damage;
+    d.gear_fatigue_low = std::max(d.gear_fatigue_low, used[static_cast<std::size_t>(Band::kLow)]);
+    d.gear_fatigue = std::max(d.gear_fatigue, used[static_cast<std::size_t>(Band::kNominal)]);
+    d.gear_fatigue_high =
+        std::max(d.gear_fatigue_high, used[static_cast<std::size_t>(Band::kHigh)]);
+  }
+
+  void sample(int index, double torque_nm, double speed_rad_s) {
+    Servo& s = servos.at(static_cast<std::size_t>(index));
+    if (!std::isfinite(torque_nm) || !std::isfinite(speed_rad_s)) {
+      ++s.state.counters.bad_inputs;
+      torque_nm = speed_rad_s = 0.0;
+    }
+    const SampledLoad load = sampled_load(*s.params, torque_nm, speed_rad_s);
+    SampleSums& sum = s.samples;
+    ++sum.count;
+    sum.torque_nm += torque_nm;
+    sum.speed_rad_s += speed_rad_s;
+    sum.load.current_sq_a2 += load.current_sq_a2;
+    sum.load.housing_loss_w += load.housing_loss_w;
+    sum.load.emf_power_w += load.emf_power_w;
+    sum.load.work_w += load.work_w;
+    sum.load.gear_wear_per_s += load.gear_wear_per_s;
+    sum.load.bearing_per_s += load.bearing_per_s;
+    sum.load.brush_per_s += load.brush_per_s;
+    s.state.last_torque_nm = torque_nm;
+    count_torque(s, torque_nm);
+  }
+
+  // advances a servo over its samples' interval with their means as inputs
+  void advance_sampled(int index, double t_end) {
+    Servo& s = servos[static_cast<std::size_t>(index)];
+    const SampleSums sum = s.samples;
+    s.samples = SampleSums{};
+    const double n = static_cast<double>(sum.count);
+    ServoInputs inputs{sum.torque_nm / n, sum.speed_rad_s / n, ambient_k, true, {}};
+    inputs.sampled = true;
+    inputs.load = SampledLoad{sum.load.current_sq_a2 / n, sum.load.housing_loss_w / n,
+                              sum.load.emf_power_w / n,   sum.load.work_w / n,
+                              sum.load.gear_wear_per_s / n, sum.load.bearing_per_s / n,
+                              sum.load.brush_per_s / n};
+    if (std::sqrt(inputs.load.current_sq_a2) >= runaway_current_a(*s.params)) {
+      ++s.state.counters.runaway_intervals;
+    }
+    integrate_interval(s, inputs, t_end);
+    update_fatigue(s);
+  }
+
+  // integrates one servo over [time_s, t_end] under `inputs`; trouble is data
+  void integrate_interval(Servo& s, const ServoInputs& inputs, double t_end) {
+    const ServoState before = s.state;
+    // the integrator is restarted only when the inputs change
+    if (!(inputs == s.inputs)) {
+      s.inputs = inputs;
+      s.needs_reinit = true;
+    }
+    const bool ok = integrate(s, t_end);
+    if (ok) s.store();
+    if (!ok || !finite_state(s.state)) {
+      // solver trouble is data: hold the state of the interval's start, count it
+      s.state = before;
+      ++s.state.counters.solver_failures;
       s.needs_reinit = true;
     }
   }
@@ -209,7 +335,8 @@ struct ServoBank::Impl {
       const ServoState& s = state.servos[static_cast<std::size_t>(i)];
       const Damage& d = s.damage;
       const bool ok = finite_state(s) && s.winding_k > 0.0 && s.housing_k > 0.0 &&
-                      d.gear_wear >= 0.0 && d.gear_fatigue >= 0.0 && d.bearing >= 0.0 &&
+                      d.gear_wear >= 0.0 && d.gear_fatigue >= 0.0 && d.gear_fatigue_low >= 0.0 &&
+                      d.gear_fatigue_high >= 0.0 && d.bearing >= 0.0 &&
                       d.brush >= 0.0 && d.insulation >= 0.0;
       if (!ok) {
         throw std::invalid_argument("servo bank state: servo " + std::string(kServoNames[i]) +
@@ -222,7 +349,8 @@ struct ServoBank::Impl {
     for (int i = 0; i < kServoCount; ++i) {
       Servo& s = servos[static_cast<std::size_t>(i)];
       s.state = state.servos[static_cast<std::size_t>(i)];
-      s.inputs = ServoInputs{0.0, 0.0, ambient_k};
+      s.inputs = ServoInputs{0.0, 0.0, ambient_k, false, {}};
+      s.samples = SampleSums{};
       s.needs_reinit = true;
     }
   }
@@ -289,42 +417,25 @@ struct ServoBank::Impl {
       torque_nm = speed_rad_s = 0.0;
       peak_nm.reset();
     }
-    const ServoInputs inputs{torque_nm, speed_rad_s, ambient_k};
-    const ServoState before = s.state;
+    const ServoInputs inputs{torque_nm, speed_rad_s, ambient_k, false, {}};
 
-    // fatigue: the torque steps from the last delivered value to this interval's, and up to
-    // the interval's peak and back
+    // fatigue: the delivered torque at the interval's start, its peak, and at its end
     const double start_nm = delivered_torque(p, inputs, s.state.winding_k).torque_nm;
-    s.state.damage.gear_fatigue += fatigue_damage(p, s.state.last_torque_nm, start_nm);
+    count_torque(s, start_nm);
     if (peak_nm && std::abs(*peak_nm) > std::abs(start_nm)) {
-      const double signed_peak_nm = (start_nm < 0.0 || (start_nm == 0.0 && torque_nm < 0.0))
-                                        ? -std::abs(*peak_nm)
-                                        : std::abs(*peak_nm);
-      s.state.damage.gear_fatigue += 2.0 * fatigue_damage(p, start_nm, signed_peak_nm);
+      const bool negative = start_nm < 0.0 || (start_nm == 0.0 && torque_nm < 0.0);
+      count_torque(s, negative ? -std::abs(*peak_nm) : std::abs(*peak_nm));
+      count_torque(s, start_nm);
     }
 
     // a command whose current has no finite steady temperature
     const MotorPoint command = motor_point(p, s.state.winding_k, torque_nm, speed_rad_s);
     if (std::abs(command.current_a) >= runaway_current_a(p)) ++s.state.counters.runaway_intervals;
 
-    // integrate; the integrator is restarted only when the inputs change
-    if (inputs.torque_nm != s.inputs.torque_nm || inputs.speed_rad_s != s.inputs.speed_rad_s ||
-        inputs.ambient_k != s.inputs.ambient_k) {
-      s.inputs = inputs;
-      s.needs_reinit = true;
-    }
-    const bool ok = integrate(s, t_end);
-    if (ok) s.store();
-    if (!ok || !finite_state(s.state)) {
-      // solver trouble is data: hold the state of the interval's start, count it
-      const double fatigue = s.state.damage.gear_fatigue;
-      s.state = before;
-      s.state.damage.gear_fatigue = fatigue;
-      ++s.state.counters.solver_failures;
-      s.needs_reinit = true;
-    }
+    integrate_interval(s, inputs, t_end);
     s.state.last_torque_nm = delivered_torque(p, inputs, s.state.winding_k).torque_nm;
-    s.state.damage.gear_fatigue += fatigue_damage(p, start_nm, s.state.last_torque_nm);
+    count_torque(s, s.state.last_torque_nm);
+    update_fatigue(s);
   }
 };
 
@@ -390,6 +501,30 @@ void ServoBank::advance(double dt_s, std::span<const double> joint_torque_nm,
   impl_->time_s = t_end;
 }
 
+void ServoBank::sample(int servo, double joint_torque_nm, double joint_speed_rad_s) {
+  if (servo < 0 || servo >= kServoCount) {
+    throw std::invalid_argument("servo bank sample: servo = " + std::to_string(servo) +
+                                ": expected 0.." + std::to_string(kServoCount - 1));
+  }
+  impl_->sample(servo, joint_torque_nm, joint_speed_rad_s);
+}
+
+void ServoBank::advance(double dt_s) {
+  if (!std::isfinite(dt_s) || dt_s <= 0.0) {
+    throw std::invalid_argument("servo bank advance: dt_s = " + std::to_string(dt_s) +
+                                ": expected a finite interval > 0 s");
+  }
+  const double t_end = impl_->time_s + dt_s;
+  for (int i = 0; i < kServoCount; ++i) {
+    if (impl_->servos[static_cast<std::size_t>(i)].samples.count > 0) {
+      impl_->advance_sampled(i, t_end);
+    } else {
+      impl_->advance_servo(i, t_end, 0.0, 0.0, std::nullopt);
+    }
+  }
+  impl_->time_s = t_end;
+}
+
 void ServoBank::rest(double duration_s) {
   const std::array<double, kServoCount> zero{};
   advance(duration_s, zero, zero);
@@ -425,6 +560,17 @@ ServoReading ServoBank::reading(int servo) const {
 }
 
 double ServoBank::life_used(int servo) const { return this->servo(servo).damage.life_used(); }
+
+double ServoBank::life_used(int servo, Band band) const {
+  const Servo& s = impl_->servos.at(static_cast<std::size_t>(servo));
+  return banded_damage(*s.params, s.state.damage, band).life_used();
+}
+
+double ServoBank::life_used_max(Band band) const {
+  double used = 0.0;
+  for (int i = 0; i < kServoCount; ++i) used = std::max(used, life_used(i, band));
+  return used;
+}
 
 double ServoBank::life_used_max() const {
   double used = 0.0;

@@ -13,7 +13,8 @@
 ///   wear::ServoBank bank(wear::load_servo_table("robots/aibo_ers7/servos.toml"));
 ///   std::array<double, wear::kServoCount> torque_nm{}, speed_rad_s{};
 ///   const double limit_nm = bank.available_torque_nm(0, speed_rad_s[0]);  // every physics step
-///   bank.advance(0.008, torque_nm, speed_rad_s);                          // every 8 ms
+///   bank.sample(0, delivered_nm, speed_rad_s[0]);                         // every physics step
+///   bank.advance(0.008);                                                  // every 8 ms
 ///   bank.rest(60.0);
 ///   const double used = bank.life_used_max();
 /// @endcode
@@ -25,6 +26,7 @@
 
 #include "wear/damage.h"
 #include "wear/motor.h"
+#include "wear/rainflow.h"
 #include "wear/servo_params.h"
 
 namespace wearlab::wear {
@@ -47,6 +49,10 @@ struct ServoState {
   double heat_lost_j = 0.0;          ///< heat given to the ambient air [J]
   double work_j = 0.0;               ///< mechanical work delivered at the joint [J]
   double last_torque_nm = 0.0;       ///< delivered torque at the end of the last interval [N·m]
+  RainflowCounter rainflow;          ///< rainflow residue of the delivered joint torque [N·m]
+  /// Miner sums of the closed rainflow cycles, one per Band [-]; `damage.gear_fatigue*` add
+  /// the residue counted as half cycles.
+  std::array<double, kBandCount> fatigue_closed{};
   double peak_winding_k = 0.0;       ///< largest winding temperature since the last reset [K]
   std::optional<double> first_derating_s;          ///< bank time of the first derate crossing [s]
   std::optional<double> first_over_temperature_s;  ///< bank time of the first limit crossing [s]
@@ -127,6 +133,19 @@ class ServoBank {
                std::span<const double> joint_speed_rad_s,
                std::span<const double> joint_torque_peak_nm = {});
 
+  /// One physics step's delivered joint torque [N·m] and joint speed [rad/s] of servo
+  /// `servo`: counted at once in the servo's rainflow (fatigue), and accumulated for the next
+  /// `advance(dt_s)`, which integrates the interval with the samples' means (copper loss
+  /// from I_rms², Archard wear from the mean |τ ω|, ...). A non-finite sample counts in
+  /// `bad_inputs` and is taken as zero.
+  /// @throws std::invalid_argument for a servo index outside 0..11.
+  void sample(int servo, double joint_torque_nm, double joint_speed_rad_s);
+  /// Advances all servos by `dt_s` [s] over the samples given since the last advance; a
+  /// servo without samples rests at zero load. Pending samples are not part of `snapshot()`:
+  /// take snapshots between advances.
+  /// @throws std::invalid_argument for a non-positive or non-finite dt.
+  void advance(double dt_s);
+
   /// Zero load and zero speed for `duration_s` [s] (the motors cool).
   void rest(double duration_s);
   /// Rest at a new ambient temperature `ambient_k` [K].
@@ -138,8 +157,12 @@ class ServoBank {
   ServoReading reading(int servo) const;
   /// Life used of servo `servo`: its largest mechanism [-].
   double life_used(int servo) const;
+  /// Life used of servo `servo` with the parameters of band `band` [-].
+  double life_used(int servo, Band band) const;
   /// Robot's life used: the largest over the servos [-].
   double life_used_max() const;
+  /// Robot's life used with the parameters of band `band` [-].
+  double life_used_max(Band band) const;
   /// Sum over the servos of their life used [-].
   double life_used_sum() const;
   /// Joint backlash of servo `servo` grown from its gear wear [rad].

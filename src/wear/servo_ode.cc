@@ -26,10 +26,43 @@ DeliveredTorque delivered_torque(const ServoParams& params, const ServoInputs& i
   return {s * limit_nm, s * (driving ? limits.drive_nm_per_k : limits.brake_nm_per_k), true};
 }
 
+SampledLoad sampled_load(const ServoParams& params, double joint_torque_nm,
+                         double joint_speed_rad_s) {
+  // the resistance does not enter any of these: any temperature will do
+  const MotorPoint motor =
+      motor_point(params, params.resistance_ref_k, joint_torque_nm, joint_speed_rad_s);
+  SampledLoad load;
+  load.current_sq_a2 = motor.current_a * motor.current_a;
+  load.housing_loss_w = motor.gear_loss_w + motor.friction_loss_w;
+  load.emf_power_w = params.torque_constant_nm_a * motor.motor_speed_rad_s * motor.current_a;
+  load.work_w = joint_torque_nm * joint_speed_rad_s;
+  load.gear_wear_per_s = gear_wear_rate_per_s(params, joint_torque_nm, joint_speed_rad_s);
+  load.bearing_per_s = bearing_damage_rate_per_s(params, joint_torque_nm, joint_speed_rad_s);
+  load.brush_per_s = brush_wear_rate_per_s(params, joint_speed_rad_s, motor.current_a);
+  return load;
+}
+
 void servo_derivative(const ServoParams& params, const ServoInputs& inputs,
                       std::span<const double, kStateSize> y, std::span<double, kStateSize> ydot) {
   const double winding_k = y[kWindingK];
   const double housing_k = y[kHousingK];
+  if (inputs.sampled) {
+    // the interval's means: copper loss from I_rms², everything else temperature-free
+    const SampledLoad& load = inputs.load;
+    const double copper_w = load.current_sq_a2 * winding_resistance_ohm(params, winding_k);
+    const ThermalRates rates = thermal_rates(params, winding_k, housing_k, inputs.ambient_k,
+                                             copper_w, load.housing_loss_w);
+    ydot[kWindingK] = rates.winding_k_s;
+    ydot[kHousingK] = rates.housing_k_s;
+    ydot[kGearWearState] = load.gear_wear_per_s;
+    ydot[kBearingState] = load.bearing_per_s;
+    ydot[kBrushState] = load.brush_per_s;
+    ydot[kInsulationState] = insulation_ageing_rate_per_s(params, winding_k);
+    ydot[kElectricalEnergyJ] = copper_w + load.emf_power_w;
+    ydot[kHeatLostJ] = (housing_k - inputs.ambient_k) / params.rth_housing_ambient_k_w;
+    ydot[kWorkJ] = load.work_w;
+    return;
+  }
   const double omega = inputs.speed_rad_s;
   const DeliveredTorque torque = delivered_torque(params, inputs, winding_k);
   const MotorPoint motor = motor_point(params, winding_k, torque.torque_nm, omega);
@@ -61,12 +94,28 @@ void servo_jacobian(const ServoParams& params, const ServoInputs& inputs,
 
   const double winding_k = y[kWindingK];
   const double omega = inputs.speed_rad_s;
-  const DeliveredTorque torque = delivered_torque(params, inputs, winding_k);
-  const MotorPoint motor = motor_point(params, winding_k, torque.torque_nm, omega);
   const double cw = winding_capacity_j_k(params);
   const double ch = housing_capacity_j_k(params);
   const double r1 = params.rth_winding_housing_k_w;
   const double r2 = params.rth_housing_ambient_k_w;
+
+  // column T_h (both modes)
+  at(kWindingK, kHousingK) = 1.0 / (r1 * cw);
+  at(kHousingK, kHousingK) = -(1.0 / r1 + 1.0 / r2) / ch;
+  at(kHeatLostJ, kHousingK) = 1.0 / r2;
+
+  if (inputs.sampled) {
+    // column T_w: only the copper loss and the insulation depend on the winding temperature
+    const double dcopper =
+        inputs.load.current_sq_a2 * params.resistance_ohm * params.copper_tempco_per_k;  // [W/K]
+    at(kWindingK, kWindingK) = (dcopper - 1.0 / r1) / cw;
+    at(kHousingK, kWindingK) = 1.0 / (r1 * ch);
+    at(kInsulationState, kWindingK) = insulation_ageing_slope_per_s_k(params, winding_k);
+    at(kElectricalEnergyJ, kWindingK) = dcopper;
+    return;
+  }
+  const DeliveredTorque torque = delivered_torque(params, inputs, winding_k);
+  const MotorPoint motor = motor_point(params, winding_k, torque.torque_nm, omega);
   const double k = params.torque_constant_nm_a;
 
   // chain rule through the delivered torque (non-zero only while the clamp is engaged)
@@ -98,11 +147,6 @@ void servo_jacobian(const ServoParams& params, const ServoInputs& inputs,
                                  rated_current_a(params) / params.brush_life_s;
     at(kWorkJ, kWindingK) = dtau * omega;
   }
-
-  // column T_h
-  at(kWindingK, kHousingK) = 1.0 / (r1 * cw);
-  at(kHousingK, kHousingK) = -(1.0 / r1 + 1.0 / r2) / ch;
-  at(kHeatLostJ, kHousingK) = 1.0 / r2;
 }
 
 void servo_roots(const ServoParams& params, const ServoInputs& inputs,
@@ -110,6 +154,12 @@ void servo_roots(const ServoParams& params, const ServoInputs& inputs,
   const double winding_k = y[kWindingK];
   g[kRootDerateStart] = winding_k - params.derate_start_k;
   g[kRootWindingMax] = winding_k - params.winding_max_k;
+  if (inputs.sampled) {
+    // the physics applied the limits step by step: no clamp or current switch in the ODE
+    g[kRootTorqueLimit] = 1.0;
+    g[kRootCurrentLimit] = 1.0;
+    return;
+  }
 
   const TorqueLimits limits = torque_limits(params, winding_k, inputs.speed_rad_s);
   const bool driving = drives(inputs);

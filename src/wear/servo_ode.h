@@ -39,12 +39,38 @@ enum RootIndex : int {
   kRootCurrentLimit = 3,  ///< voltage-allowed current − current limit
 };
 
+/// Interval means of quantities computed at every physics step from that step's delivered
+/// joint torque and speed (temperature-independent, so the means are exact over the interval).
+struct SampledLoad {
+  double current_sq_a2 = 0.0;    ///< mean I² [A²]: copper loss I_rms² R(T_w)
+  double housing_loss_w = 0.0;   ///< mean gear and motor friction loss P_gear + P_fric [W]
+  double emf_power_w = 0.0;      ///< mean k_M ω_m I [W]: P_el = I_rms² R(T_w) + this
+  double work_w = 0.0;           ///< mean τ_j ω_j [W]
+  double gear_wear_per_s = 0.0;  ///< mean Archard rate [1/s]
+  double bearing_per_s = 0.0;    ///< mean bearing damage rate [1/s]
+  double brush_per_s = 0.0;      ///< mean brush wear rate [1/s]
+
+  bool operator==(const SampledLoad&) const = default;
+};
+
 /// Inputs held constant over one control interval.
 struct ServoInputs {
-  double torque_nm = 0.0;    ///< joint torque commanded (what the physics asks for) [N·m]
-  double speed_rad_s = 0.0;  ///< joint speed [rad/s]
+  double torque_nm = 0.0;    ///< joint torque commanded (or the samples' mean) [N·m]
+  double speed_rad_s = 0.0;  ///< joint speed (or the samples' mean) [rad/s]
   double ambient_k = 0.0;    ///< ambient temperature [K]
+  /// true: the interval is described by `load` (physics-rate samples of delivered torque);
+  /// false: by the constant command `torque_nm`, clamped to the limits inside the ODE.
+  bool sampled = false;
+  SampledLoad load;  ///< the samples' means (when `sampled`)
+
+  bool operator==(const ServoInputs&) const = default;
 };
+
+/// The sampled load of one physics step with delivered joint torque `joint_torque_nm` [N·m]
+/// at joint speed `joint_speed_rad_s` [rad/s] (averaging these over an interval gives its
+/// `SampledLoad`).
+SampledLoad sampled_load(const ServoParams& params, double joint_torque_nm,
+                         double joint_speed_rad_s);
 
 /// Torque the servo delivers for a command, at one winding temperature.
 struct DeliveredTorque {

@@ -68,19 +68,41 @@ constexpr Field kFields[] = {
     {"rated_torque_nm", &ServoParams::rated_torque_nm, Unit::kPlain, 0.0, 1e4, true},
     {"rated_speed_rad_s", &ServoParams::rated_speed_rad_s, Unit::kPlain, 0.0, 1e4, true},
     {"gear_wear_life_h", &ServoParams::gear_wear_life_s, Unit::kHours, 0.0, 1e7, true},
+    {"gear_wear_life_low_h", &ServoParams::gear_wear_life_low_s, Unit::kHours, 0.0, 1e7, true},
+    {"gear_wear_life_high_h", &ServoParams::gear_wear_life_high_s, Unit::kHours, 0.0, 1e7, true},
     {"backlash_new_rad", &ServoParams::backlash_new_rad, Unit::kPlain, 0.0, 1.0, false},
     {"backlash_worn_rad", &ServoParams::backlash_worn_rad, Unit::kPlain, 0.0, 1.0, false},
     {"friction_new_nm", &ServoParams::friction_new_nm, Unit::kPlain, 0.0, 1e3, false},
     {"friction_worn_nm", &ServoParams::friction_worn_nm, Unit::kPlain, 0.0, 1e3, false},
-    {"fatigue_ref_torque_nm", &ServoParams::fatigue_ref_torque_nm, Unit::kPlain, 0.0, 1e4, true},
-    {"fatigue_ref_cycles", &ServoParams::fatigue_ref_cycles, Unit::kPlain, 1.0, 1e15, false},
-    {"fatigue_exponent", &ServoParams::fatigue_exponent, Unit::kPlain, 1.0, 50.0, false},
-    {"fatigue_endurance_nm", &ServoParams::fatigue_endurance_nm, Unit::kPlain, 0.0, 1e4, false},
+    {"fatigue_design_torque_nm", &ServoParams::fatigue_design_torque_nm, Unit::kPlain, 0.0, 1e4,
+     true},
+    {"fatigue_design_cycles", &ServoParams::fatigue_design_cycles, Unit::kPlain, 1e3, 1e12, false},
+    {"fatigue_design_root_c", &ServoParams::fatigue_design_root_k, Unit::kCelsius, 0.0, 120.0,
+     false},
+    {"fatigue_safety_factor", &ServoParams::fatigue_safety_factor, Unit::kPlain, 0.5, 10.0, false},
+    {"fatigue_safety_factor_low", &ServoParams::fatigue_safety_factor_low, Unit::kPlain, 0.5, 10.0,
+     false},
+    {"fatigue_safety_factor_high", &ServoParams::fatigue_safety_factor_high, Unit::kPlain, 0.5,
+     10.0, false},
+    {"fatigue_strength_factor", &ServoParams::fatigue_strength_factor, Unit::kPlain, 0.5, 5.0,
+     false},
+    {"fatigue_strength_factor_low", &ServoParams::fatigue_strength_factor_low, Unit::kPlain, 0.5,
+     5.0, false},
+    {"fatigue_strength_factor_high", &ServoParams::fatigue_strength_factor_high, Unit::kPlain, 0.5,
+     5.0, false},
+    {"fatigue_mean_sensitivity", &ServoParams::fatigue_mean_sensitivity, Unit::kPlain, 0.0, 1.0,
+     false},
     {"bearing_life_h", &ServoParams::bearing_life_s, Unit::kHours, 0.0, 1e7, true},
+    {"bearing_life_low_h", &ServoParams::bearing_life_low_s, Unit::kHours, 0.0, 1e7, true},
+    {"bearing_life_high_h", &ServoParams::bearing_life_high_s, Unit::kHours, 0.0, 1e7, true},
     {"bearing_load_exponent", &ServoParams::bearing_load_exponent, Unit::kPlain, 1.0, 10.0, false},
     {"brush_life_h", &ServoParams::brush_life_s, Unit::kHours, 0.0, 1e7, true},
+    {"brush_life_low_h", &ServoParams::brush_life_low_s, Unit::kHours, 0.0, 1e7, true},
+    {"brush_life_high_h", &ServoParams::brush_life_high_s, Unit::kHours, 0.0, 1e7, true},
     {"brush_electrical_share", &ServoParams::brush_electrical_share, Unit::kPlain, 0.0, 1.0, false},
     {"insulation_life_h", &ServoParams::insulation_life_s, Unit::kHours, 0.0, 1e8, true},
+    {"insulation_life_low_h", &ServoParams::insulation_life_low_s, Unit::kHours, 0.0, 1e8, true},
+    {"insulation_life_high_h", &ServoParams::insulation_life_high_s, Unit::kHours, 0.0, 1e8, true},
     {"insulation_ref_c", &ServoParams::insulation_ref_k, Unit::kCelsius, 0.0, 400.0, true},
     {"insulation_halving_k", &ServoParams::insulation_halving_k, Unit::kPlain, 1.0, 100.0, false},
 };
@@ -131,7 +153,34 @@ std::string line_of(const toml::node& node) {
   return text;
 }
 
+constexpr std::string_view kMaterialKey = "fatigue_material";
+
 }  // namespace
+
+ToothFatigueCurve tooth_fatigue_curve(const ServoParams& params, Band band) {
+  ToothFatigueCurve curve;
+  curve.material = params.fatigue_material;
+  curve.design_torque_nm = params.fatigue_design_torque_nm;
+  curve.design_cycles = params.fatigue_design_cycles;
+  curve.design_root_c = params.fatigue_design_root_k - kZeroCelsiusK;
+  curve.mean_sensitivity = params.fatigue_mean_sensitivity;
+  // the least damage comes with the strongest teeth
+  switch (band) {
+    case Band::kLow:
+      curve.safety_factor = params.fatigue_safety_factor_high;
+      curve.strength_factor = params.fatigue_strength_factor_high;
+      break;
+    case Band::kNominal:
+      curve.safety_factor = params.fatigue_safety_factor;
+      curve.strength_factor = params.fatigue_strength_factor;
+      break;
+    case Band::kHigh:
+      curve.safety_factor = params.fatigue_safety_factor_low;
+      curve.strength_factor = params.fatigue_strength_factor_low;
+      break;
+  }
+  return curve;
+}
 
 std::optional<int> servo_index(std::string_view name) {
   for (int i = 0; i < kServoCount; ++i) {
@@ -178,9 +227,22 @@ void validate_servo_params(const ServoParams& params, std::string_view where) {
     fail(where, "friction_worn_nm", params.friction_worn_nm,
          "at least friction_new_nm = " + format_number(params.friction_new_nm));
   }
-  if (params.fatigue_endurance_nm > params.fatigue_ref_torque_nm) {
-    fail(where, "fatigue_endurance_nm", params.fatigue_endurance_nm,
-         "at most fatigue_ref_torque_nm = " + format_number(params.fatigue_ref_torque_nm));
+  // each band's ends bracket its nominal value
+  for (const char* name : {"gear_wear_life", "fatigue_safety_factor", "fatigue_strength_factor",
+                           "bearing_life", "brush_life", "insulation_life"}) {
+    const std::string base(name);
+    const bool hours = base.find("life") != std::string::npos;
+    const std::string key = hours ? base + "_h" : base;
+    const std::string low = hours ? base + "_low_h" : base + "_low";
+    const std::string high = hours ? base + "_high_h" : base + "_high";
+    const double nominal = toml_value(params, key);
+    if (toml_value(params, low) > nominal) {
+      fail(where, low, toml_value(params, low), "at most " + key + " = " + format_number(nominal));
+    }
+    if (toml_value(params, high) < nominal) {
+      fail(where, high, toml_value(params, high),
+           "at least " + key + " = " + format_number(nominal));
+    }
   }
   // the winding resistance must stay positive down to the coldest admissible ambient (-50 °C)
   const double resistance_at_minus_50c =
@@ -268,6 +330,7 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
   // keys the parameter sections may hold
   std::set<std::string_view> known;
   for (const Field& field : kFields) known.insert(field.key);
+  known.insert(kMaterialKey);
   auto check_keys = [&](const toml::table& table, const std::string& prefix) {
     for (const auto& [key, node] : table) {
       if (known.count(key.str()) == 0) {
@@ -325,6 +388,23 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
       check_field(field, value, src + line_of(*node) + ": " + path.substr(0, path.rfind('.')));
       params[t].*field.member = to_si(field.unit, value);
     }
+    // the output stage's material, a name
+    const std::string material_key(kMaterialKey);
+    const toml::node* material = own->get(material_key);
+    std::string material_path = "types." + name + "." + material_key;
+    if (material == nullptr) {
+      material = common->get(material_key);
+      material_path = "common." + material_key;
+    }
+    if (material == nullptr) {
+      throw std::invalid_argument(src + ": missing key 'types." + name + "." + material_key +
+                                  "' (nor common." + material_key +
+                                  "): expected \"pom\", \"pa66\", \"steel_case_carburized\" "
+                                  "or \"steel_through_hardened\"");
+    }
+    const auto material_name = material->value<std::string>();
+    params[t].fatigue_material = parse_gear_material(
+        material_name.value_or(""), src + line_of(*material) + ": " + material_path);
   }
 
   // each servo's type

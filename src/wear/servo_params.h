@@ -13,6 +13,8 @@
 #include <string>
 #include <string_view>
 
+#include "wear/gear_fatigue.h"
+
 namespace wearlab::wear {
 
 /// The three leg joint types of the ERS-7: J1 rotator, J2 elevator, J3 knee.
@@ -66,31 +68,59 @@ struct ServoParams {
   double rated_speed_rad_s = 0.0;  ///< rated joint speed [rad/s]
 
   // gear tooth wear (Archard), and what it does to the joint
-  double gear_wear_life_s = 0.0;   ///< life at rated torque and speed [s]
+  double gear_wear_life_s = 0.0;       ///< median life at rated torque and speed [s]
+  double gear_wear_life_low_s = 0.0;   ///< low end of its band [s]
+  double gear_wear_life_high_s = 0.0;  ///< high end of its band [s]
   double backlash_new_rad = 0.0;   ///< joint backlash of a new gear train [rad]
   double backlash_worn_rad = 0.0;  ///< joint backlash at gear wear life used = 1 [rad]
   double friction_new_nm = 0.0;    ///< joint Coulomb friction of a new servo [N·m]
   double friction_worn_nm = 0.0;   ///< joint Coulomb friction at gear wear life used = 1 [N·m]
 
-  // gear tooth fatigue (S–N curve N = N_ref (τ_ref/τ)^m above the endurance limit, Miner sum)
-  double fatigue_ref_torque_nm = 0.0;  ///< τ_ref [N·m]
-  double fatigue_ref_cycles = 0.0;     ///< N_ref, cycles to failure at τ_ref [-]
-  double fatigue_exponent = 0.0;       ///< m [-]
-  double fatigue_endurance_nm = 0.0;   ///< torque below which a cycle does no damage [N·m]
+  // gear tooth-root fatigue of the output stage (gear_fatigue.h, rainflow and Miner)
+  GearMaterial fatigue_material = GearMaterial::kPom;  ///< S–N curve of the output stage
+  double fatigue_design_torque_nm = 0.0;    ///< τ_d, the stage's design torque [N·m]
+  double fatigue_design_cycles = 0.0;       ///< N_L, design life of the stage at τ_d [-]
+  double fatigue_design_root_k = 0.0;       ///< T_d, design root temperature [K]
+  double fatigue_safety_factor = 0.0;       ///< S_F of the design at τ_d [-]
+  double fatigue_safety_factor_low = 0.0;   ///< low end of its band [-]
+  double fatigue_safety_factor_high = 0.0;  ///< high end of its band [-]
+  double fatigue_strength_factor = 0.0;       ///< f_R, median over standard strength [-]
+  double fatigue_strength_factor_low = 0.0;   ///< low end of its band [-]
+  double fatigue_strength_factor_high = 0.0;  ///< high end of its band [-]
+  double fatigue_mean_sensitivity = 0.0;      ///< M of the Haigh line [-]
 
-  // output bearing (L10 with Miner summation)
-  double bearing_life_s = 0.0;         ///< L10 life at rated torque and speed [s]
+  // output bearing (Miner summation of the L10 law, scaled to the median life)
+  double bearing_life_s = 0.0;         ///< median life at rated torque and speed [s]
+  double bearing_life_low_s = 0.0;     ///< low end of its band [s]
+  double bearing_life_high_s = 0.0;    ///< high end of its band [s]
   double bearing_load_exponent = 0.0;  ///< p: 3 for ball, 10/3 for roller bearings [-]
 
   // brushes and commutator
-  double brush_life_s = 0.0;            ///< life at rated speed and rated current [s]
+  double brush_life_s = 0.0;            ///< median life at rated speed and rated current [s]
+  double brush_life_low_s = 0.0;        ///< low end of its band [s]
+  double brush_life_high_s = 0.0;       ///< high end of its band [s]
   double brush_electrical_share = 0.0;  ///< share of brush wear that scales with current [-]
 
   // winding insulation (Arrhenius)
-  double insulation_life_s = 0.0;     ///< life at `insulation_ref_k` [s]
+  double insulation_life_s = 0.0;       ///< median life at `insulation_ref_k` [s]
+  double insulation_life_low_s = 0.0;   ///< low end of its band [s]
+  double insulation_life_high_s = 0.0;  ///< high end of its band [s]
   double insulation_ref_k = 0.0;      ///< reference temperature of that life [K]
   double insulation_halving_k = 0.0;  ///< rise above the reference that halves the life [K]
 };
+
+/// Which end of the parameter band a life figure is computed with.
+enum class Band : int {
+  kLow = 0,      ///< the parameters that give the least damage (long lives, strong teeth)
+  kNominal = 1,  ///< the nominal parameters
+  kHigh = 2,     ///< the parameters that give the most damage
+};
+
+/// Number of bands.
+inline constexpr int kBandCount = 3;
+
+/// The output stage's S–N curve with the fatigue parameters of band `band`.
+ToothFatigueCurve tooth_fatigue_curve(const ServoParams& params, Band band);
 
 /// Throws std::invalid_argument if any field of `params` is out of its range. The message
 /// names `where` (e.g. "servos.toml: types.J1"), the TOML key, the bad value and the

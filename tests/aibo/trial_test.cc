@@ -168,7 +168,40 @@ TEST(Trial, TippedStartIsReportedAsAFall) {
   EXPECT_EQ(r.fell_in_lap, 0);
   EXPECT_EQ(r.laps_completed, 0);
   EXPECT_EQ(r.speed_cm_s, 0.0);
-  EXPECT_LT(r.sim_time_s, 1.0);
+  // the fall runs on for a second after it is detected, so its impacts reach the servos
+  EXPECT_LT(r.sim_time_s, 2.0);
+}
+
+// mean |joint angle − target| over a trace [rad]
+double tracking_error_rad(const std::vector<TraceFrame>& trace) {
+  double sum = 0.0;
+  for (const TraceFrame& f : trace) {
+    for (int s = 0; s < 12; ++s) sum += std::abs(f.joint_rad[s] - f.target_rad[s]);
+  }
+  return sum / (12.0 * static_cast<double>(trace.size()));
+}
+
+// Wear feeds back into the walk: a robot at the end of its gear wear life (backlash three
+// times new, friction twice) tracks its joint targets measurably worse than a new one, by more
+// than the spread between two new robots under different seeded trial conditions.
+TEST(Trial, WornGearsWalkMeasurablyDifferently) {
+  const GaitGenes genes = gait_preset("thesis-gen002");
+  const auto walk = [&](double gear_wear, std::uint64_t seed) {
+    wear::ServoBankState state = wear::ServoBank(robot().servo_table()).snapshot();
+    for (wear::ServoState& s : state.servos) s.damage.gear_wear = gear_wear;
+    wear::ServoBank bank(robot().servo_table(), state);
+    deal::Rng rng(seed);
+    const TrialConditions conditions = draw_conditions(TrialNoise{}, 1, rng);
+    std::vector<TraceFrame> trace;
+    run_trial(robot(), genes, short_protocol(), conditions, bank, true, &trace);
+    return tracking_error_rad(trace);
+  };
+  const double new_a = walk(0.0, 1);
+  const double new_b = walk(0.0, 2);
+  const double worn = walk(1.0, 1);
+  const double noise = std::abs(new_a - new_b);
+  EXPECT_GT(worn - new_a, 3.0 * noise) << "new " << new_a << " / " << new_b << ", worn " << worn;
+  EXPECT_GT(worn, 1.1 * new_a);
 }
 
 // Protocols that cannot be walked are rejected with the field's name.

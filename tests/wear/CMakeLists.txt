@@ -4,6 +4,8 @@ set(wear_test_sources
   motor_test.cc
   thermal_test.cc
   damage_test.cc
+  rainflow_test.cc
+  gear_fatigue_test.cc
   servo_ode_test.cc
   servo_bank_test.cc
   load_profile_test.cc

@@ -56,7 +56,6 @@ TEST(Damage, ZeroLoadAndZeroSpeedGiveZeroWear) {
   EXPECT_EQ(bearing_damage_rate_per_s(p, 0.0, 2.0), 0.0);
   EXPECT_EQ(bearing_damage_rate_per_s(p, 0.3, 0.0), 0.0);
   EXPECT_EQ(brush_wear_rate_per_s(p, 0.0, 0.5), 0.0);
-  EXPECT_EQ(fatigue_damage(p, 0.0, 0.0), 0.0);
 }
 
 // L10: bearing damage goes with the cube of the load and linearly with revolutions
@@ -79,37 +78,30 @@ TEST(Damage, BrushWearAtRatedPointSpendsRatedLife) {
   EXPECT_NEAR(brush_wear_rate_per_s(p, p.rated_speed_rad_s, 0.0) * p.brush_life_s, 0.5, 1e-12);
 }
 
-// Basquin: a load cycle 0 → τ → 0 costs 1/N(τ) = (τ/τ_ref)^m / N_ref
-TEST(Damage, FatigueCycleCostsOneOverCyclesToFailure) {
+// a band re-expresses the rate mechanisms by their lives and takes the fatigue band's own sum
+TEST(Damage, BandsScaleRateMechanismsByTheirLives) {
   const ServoParams p = faulhaber_1524sr_example();
-  const double tau = 1.0;
-  const double expected = std::pow(tau / 2.0, 4.0) / 1.0e4;
-  EXPECT_NEAR(fatigue_damage(p, 0.0, tau) + fatigue_damage(p, tau, 0.0), expected, 1e-18);
-  // a reversal +τ → −τ → +τ loads each flank once
-  EXPECT_NEAR(fatigue_damage(p, tau, -tau) + fatigue_damage(p, -tau, tau), 2.0 * expected, 1e-18);
-  // below the endurance limit nothing
-  EXPECT_EQ(fatigue_damage(p, 0.0, 0.39) + fatigue_damage(p, 0.39, 0.0), 0.0);
-}
-
-// Miner: damage of cycle blocks adds, whatever their order
-TEST(Damage, MinerDamageAddsOverCycles) {
-  const ServoParams p = faulhaber_1524sr_example();
-  auto cycle = [&](double tau) {
-    return fatigue_damage(p, 0.0, tau) + fatigue_damage(p, tau, 0.0);
-  };
-  double forward = 0.0;
-  double backward = 0.0;
-  for (int i = 0; i < 30; ++i) forward += cycle(0.8);
-  for (int i = 0; i < 5; ++i) forward += cycle(1.6);
-  for (int i = 0; i < 5; ++i) backward += cycle(1.6);
-  for (int i = 0; i < 30; ++i) backward += cycle(0.8);
-  const double expected = 30.0 * std::pow(0.4, 4.0) / 1e4 + 5.0 * std::pow(0.8, 4.0) / 1e4;
-  EXPECT_NEAR(forward, expected, 1e-15);
-  EXPECT_NEAR(backward, expected, 1e-15);
-  // a rise in two steps to the peak and back costs the same single cycle
-  EXPECT_NEAR(
-      fatigue_damage(p, 0.0, 0.8) + fatigue_damage(p, 0.8, 1.6) + fatigue_damage(p, 1.6, 0.0),
-      cycle(1.6), 1e-18);
+  Damage d;
+  d.gear_wear = 0.1;
+  d.gear_fatigue = 0.2;
+  d.gear_fatigue_low = 0.05;
+  d.gear_fatigue_high = 0.6;
+  d.bearing = 0.1;
+  d.brush = 0.1;
+  d.insulation = 0.1;
+  const Damage low = banded_damage(p, d, Band::kLow);
+  const Damage high = banded_damage(p, d, Band::kHigh);
+  // lives 500/1000/2000 h (gear), 1000/2000/4000 (bearing), 1000/2000/5000 (brush)
+  EXPECT_DOUBLE_EQ(low.gear_wear, 0.05);
+  EXPECT_DOUBLE_EQ(high.gear_wear, 0.2);
+  EXPECT_DOUBLE_EQ(low.bearing, 0.05);
+  EXPECT_DOUBLE_EQ(low.brush, 0.04);
+  EXPECT_DOUBLE_EQ(high.brush, 0.2);
+  EXPECT_DOUBLE_EQ(high.insulation, 0.2);
+  EXPECT_DOUBLE_EQ(low.gear_fatigue, 0.05);
+  EXPECT_DOUBLE_EQ(high.gear_fatigue, 0.6);
+  EXPECT_DOUBLE_EQ(high.life_used(), 0.6);
+  EXPECT_DOUBLE_EQ(banded_damage(p, d, Band::kNominal).life_used(), 0.2);
 }
 
 // backlash and friction grow linearly from new to worn with the gear wear life used

@@ -35,15 +35,30 @@ inline ServoParams faulhaber_1524sr_example() {
   p.backlash_worn_rad = 0.015;
   p.friction_new_nm = 0.02;
   p.friction_worn_nm = 0.04;
-  p.fatigue_ref_torque_nm = 2.0;
-  p.fatigue_ref_cycles = 1.0e4;
-  p.fatigue_exponent = 4.0;
-  p.fatigue_endurance_nm = 0.4;
+  p.gear_wear_life_low_s = 500.0 * 3600.0;
+  p.gear_wear_life_high_s = 2000.0 * 3600.0;
+  // case-carburized steel designed with S_F = 1 at the knee: 0.4 N·m is the endurance limit,
+  // and N = 3e6 (0.4 N·m / τ)^8.738 above it
+  p.fatigue_material = GearMaterial::kSteelCaseCarburized;
+  p.fatigue_design_torque_nm = 0.4;
+  p.fatigue_design_cycles = 3.0e6;
+  p.fatigue_design_root_k = 23.0 + kZeroCelsiusK;
+  p.fatigue_safety_factor = p.fatigue_safety_factor_low = 1.0;
+  p.fatigue_safety_factor_high = 1.2;
+  p.fatigue_strength_factor = p.fatigue_strength_factor_high = 1.0;
+  p.fatigue_strength_factor_low = 0.8;
+  p.fatigue_mean_sensitivity = 0.4;
   p.bearing_life_s = 2000.0 * 3600.0;
+  p.bearing_life_low_s = 1000.0 * 3600.0;
+  p.bearing_life_high_s = 4000.0 * 3600.0;
   p.bearing_load_exponent = 3.0;
   p.brush_life_s = 2000.0 * 3600.0;
+  p.brush_life_low_s = 1000.0 * 3600.0;
+  p.brush_life_high_s = 5000.0 * 3600.0;
   p.brush_electrical_share = 0.5;
   p.insulation_life_s = 20000.0 * 3600.0;
+  p.insulation_life_low_s = 10000.0 * 3600.0;
+  p.insulation_life_high_s = 40000.0 * 3600.0;
   p.insulation_ref_k = 125.0 + kZeroCelsiusK;
   p.insulation_halving_k = 10.0;
   return p;

@@ -1,9 +1,9 @@
 #include "wear/gear_fatigue.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace wearlab::wear {
 namespace {
@@ -111,7 +111,8 @@ TEST(GearFatigue, DamageIsRateInvariantForWalkingTrace) {
     RainflowCounter counter;
     double d = 0.0;
     const auto add = [&](const RainflowCycle& cycle) { d += c.damage(cycle, 30.0); };
-    for (long i = 0; i < static_cast<long>(60.0 * rate_hz); ++i) counter.push(torque(i / rate_hz), add);
+    for (long i = 0; i < static_cast<long>(60.0 * rate_hz); ++i)
+      counter.push(torque(i / rate_hz), add);
     counter.for_each_residue_cycle(add);
     return d;
   };

@@ -1,10 +1,10 @@
 #include "wear/rainflow.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <map>
 #include <numeric>
-
-#include <gtest/gtest.h>
 
 namespace wearlab::wear {
 namespace {
@@ -29,10 +29,9 @@ TEST(Rainflow, AstmWorkedExampleMatchesStandardTable) {
 
 // the same example cycle by cycle (range, mean, count), in counting order (MATLAB doc table)
 TEST(Rainflow, AstmWorkedExampleCyclesInOrder) {
-  const std::vector<std::array<double, 3>> expected = {{3, -0.5, 0.5}, {4, -1.0, 0.5},
-                                                       {4, 1.0, 1.0},  {8, 1.0, 0.5},
-                                                       {9, 0.5, 0.5},  {8, 0.0, 0.5},
-                                                       {6, 1.0, 0.5}};
+  const std::vector<std::array<double, 3>> expected = {
+      {3, -0.5, 0.5}, {4, -1.0, 0.5}, {4, 1.0, 1.0}, {8, 1.0, 0.5},
+      {9, 0.5, 0.5},  {8, 0.0, 0.5},  {6, 1.0, 0.5}};
   const std::vector<RainflowCycle> cycles = count_rainflow(kAstm);
   ASSERT_EQ(cycles.size(), expected.size());
   for (std::size_t i = 0; i < cycles.size(); ++i) {
@@ -44,12 +43,12 @@ TEST(Rainflow, AstmWorkedExampleCyclesInOrder) {
 
 // iamlikeme/rainflow TEST_CASE_2, aggregated (gear-fatigue-and-rainflow.md §1.4 A)
 TEST(Rainflow, ReferenceCaseTwoMatchesPublishedCounts) {
-  const std::vector<double> history = {-1.5, 1.0, -3.0, 10.0, -1.0, 3.0,  -8.0, 4.0,
-                                       -2.0, 6.0, -1.0, -4.0, -8.0, 2.0,  1.0,  -5.0,
-                                       0.0,  2.5, -4.0, 1.0,  0.0,  2.0,  -0.5};
-  const std::map<double, double> expected = {{1.0, 1.0},  {2.5, 1.0},  {4.0, 1.5}, {6.0, 1.5},
-                                             {6.5, 0.5},  {7.0, 1.0},  {10.5, 0.5},
-                                             {13.0, 0.5}, {14.0, 1.0}, {18.0, 0.5}};
+  const std::vector<double> history = {-1.5, 1.0, -3.0, 10.0, -1.0, 3.0, -8.0, 4.0,
+                                       -2.0, 6.0, -1.0, -4.0, -8.0, 2.0, 1.0,  -5.0,
+                                       0.0,  2.5, -4.0, 1.0,  0.0,  2.0, -0.5};
+  const std::map<double, double> expected = {{1.0, 1.0},  {2.5, 1.0}, {4.0, 1.5},  {6.0, 1.5},
+                                             {6.5, 0.5},  {7.0, 1.0}, {10.5, 0.5}, {13.0, 0.5},
+                                             {14.0, 1.0}, {18.0, 0.5}};
   EXPECT_EQ(by_range(count_rainflow(history)), expected);
 }
 
@@ -89,7 +88,8 @@ TEST(Rainflow, SineGivesOneCycleOfTwiceAmplitudePerPeriod) {
 TEST(Rainflow, CountsConserveTotalVariation) {
   const std::vector<double> history = {-1.5, 1.0, -3.0, 10.0, -1.0, 3.0, -8.0, 4.0, -2.0, 6.0};
   double variation = 0.0;
-  for (std::size_t i = 1; i < history.size(); ++i) variation += std::abs(history[i] - history[i - 1]);
+  for (std::size_t i = 1; i < history.size(); ++i)
+    variation += std::abs(history[i] - history[i - 1]);
   double counted = 0.0;
   for (const RainflowCycle& c : count_rainflow(history)) counted += 2.0 * c.count * c.range();
   EXPECT_DOUBLE_EQ(counted, variation);

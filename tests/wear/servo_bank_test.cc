@@ -312,7 +312,8 @@ TEST(ServoBank, RestWearsNothingButInsulation) {
   }
 }
 
-// a fall's torque peak costs exactly one fatigue cycle; walking below the endurance limit none
+// a fall's torque peak costs about one rainflow cycle to the peak; walking on POM below its
+// endurance strength none
 TEST(ServoBank, TorquePeakOfFallCostsOneFatigueCycle) {
   const ServoTable table = load_servo_table(kShippedPath);
   ServoBank bank(table);
@@ -327,10 +328,12 @@ TEST(ServoBank, TorquePeakOfFallCostsOneFatigueCycle) {
   for (int i = 0; i < kServoCount; ++i) peak[i] = std::abs(torque[i]);
   peak[2] = 4.0;
   bank.advance(0.008, torque, speed, peak);
-  const ServoParams& p = table.params(2);
-  const double expected =
-      std::pow(4.0 / p.fatigue_ref_torque_nm, p.fatigue_exponent) / p.fatigue_ref_cycles;
-  EXPECT_NEAR(bank.servo(2).damage.gear_fatigue, expected, 1e-12 * expected);
+  const ToothFatigueCurve curve = tooth_fatigue_curve(table.params(2), Band::kNominal);
+  const double root_c = bank.servo(2).housing_k - 273.15;
+  const double start = torque[2] >= 0.0 ? 4.0 : -4.0;
+  const double expected = curve.damage(RainflowCycle{0.0, start, 1.0}, root_c);
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(bank.servo(2).damage.gear_fatigue, expected, 0.25 * expected);
   EXPECT_EQ(bank.servo(1).damage.gear_fatigue, 0.0);
 }
 
@@ -358,6 +361,7 @@ TEST(ServoBank, SnapshotContinuesIdentically) {
     EXPECT_NEAR(a.electrical_energy_j, b.electrical_energy_j, 1e-12 * a.electrical_energy_j);
     EXPECT_NEAR(a.damage.gear_wear, b.damage.gear_wear, 1e-12 * a.damage.gear_wear);
     EXPECT_EQ(a.damage.gear_fatigue, b.damage.gear_fatigue);
+    EXPECT_EQ(a.rainflow.stack(), b.rainflow.stack());
   }
 }
 
@@ -454,6 +458,98 @@ TEST(ServoBank, BacklashAndFrictionFollowGearWear) {
   EXPECT_NEAR(worn.friction_nm(0), 0.5 * (p.friction_new_nm + p.friction_worn_nm), 1e-15);
   EXPECT_EQ(worn.backlash_rad(1), p.backlash_new_rad);
   EXPECT_EQ(worn.life_used_max(), 0.5);
+}
+
+}  // namespace
+}  // namespace wearlab::wear
+
+namespace wearlab::wear {
+namespace {
+
+// samples alternating ±τ at rest heat by I_rms²: the winding settles where the closed form
+// puts a constant current |I| (a mean-current model would not heat at all)
+TEST(ServoBankSamples, AlternatingTorqueHeatsByRmsCurrent) {
+  ServoParams p = faulhaber_1524sr_example();
+  ServoBank bank(uniform_table(p, 298.15));
+  const double torque_nm = 0.3;
+  for (int k = 0; k < 6000; ++k) {  // 3000 s of 0.5 s intervals, 8 samples each
+    for (int j = 0; j < 8; ++j) {
+      for (int i = 0; i < kServoCount; ++i) {
+        bank.sample(i, j % 2 == 0 ? torque_nm : -torque_nm, 0.0);
+      }
+    }
+    bank.advance(0.5);
+  }
+  const double current_a = torque_nm / (p.gear_ratio * p.gear_efficiency * p.torque_constant_nm_a);
+  const double expected_k = *steady_winding_k(p, current_a, 298.15);
+  EXPECT_NEAR(bank.servo(0).winding_k, expected_k, 0.01);
+  EXPECT_GT(expected_k, 298.15 + 30.0);
+}
+
+// Archard wear adds |τ ω| of every physics step, not |mean τ| |mean ω| of the interval
+TEST(ServoBankSamples, ArchardWearSumsStepPower) {
+  const ServoParams p = faulhaber_1524sr_example();
+  ServoBank bank(uniform_table(p, 298.15));
+  // (τ, ω) = (+0.2, +2) then (−0.2, −2): mean torque and speed are zero, |τ ω| is 0.4 W
+  for (int k = 0; k < 1000; ++k) {
+    for (int j = 0; j < 8; ++j) {
+      const double sign = j % 2 == 0 ? 1.0 : -1.0;
+      for (int i = 0; i < kServoCount; ++i) bank.sample(i, 0.2 * sign, 2.0 * sign);
+    }
+    bank.advance(0.008);
+  }
+  const double expected =
+      8.0 * 0.4 / (p.rated_torque_nm * p.rated_speed_rad_s * p.gear_wear_life_s);
+  EXPECT_NEAR(bank.servo(3).damage.gear_wear, expected, 1e-9 * expected);
+}
+
+// the shipped rated point is one the thermal model sustains: the winding settles at (not above)
+// the derating start, so every life normalised to it refers to a reachable duty
+TEST(ServoBankSamples, ShippedRatedPointIsThermallySustainable) {
+  const ServoTable table = load_servo_table(kShippedPath);
+  for (int type = 0; type < kJointTypeCount; ++type) {
+    const ServoParams& p = table.type_params(static_cast<JointType>(type));
+    const MotorPoint m = motor_point(p, p.derate_start_k, p.rated_torque_nm, p.rated_speed_rad_s);
+    const double current_a = std::abs(m.current_a);
+    const auto settled_k =
+        steady_winding_k(p, current_a, table.ambient_k(), m.gear_loss_w + m.friction_loss_w);
+    ASSERT_TRUE(settled_k.has_value());
+    EXPECT_LE(*settled_k, p.derate_start_k + 0.5) << type;
+    EXPECT_GE(*settled_k, p.derate_start_k - 3.0) << type;
+    // and the drive limit there covers the rated torque
+    EXPECT_GE(torque_limits(p, *settled_k, p.rated_speed_rad_s).drive_nm, p.rated_torque_nm);
+  }
+}
+
+// sampled intervals continue exactly from a snapshot: rainflow residue and fatigue included
+TEST(ServoBankSamples, SnapshotContinuesSampledRunIdentically) {
+  const ServoTable table = load_servo_table(kShippedPath);
+  ServoBank original(table);
+  const auto walk = [](ServoBank& bank, int from, int to) {
+    for (int k = from; k < to; ++k) {
+      for (int j = 0; j < 8; ++j) {
+        const double t = (8 * k + j) * 0.001;
+        for (int i = 0; i < kServoCount; ++i) {
+          bank.sample(i, 2.5 * std::sin(2.0 * kPi * 2.5 * t + i) + 0.6 * std::sin(31.0 * t),
+                      4.0 * std::cos(2.0 * kPi * 2.5 * t + i));
+        }
+      }
+      bank.advance(0.008);
+    }
+  };
+  walk(original, 0, 400);
+  ServoBank copy(table, original.snapshot());
+  walk(original, 400, 800);
+  walk(copy, 400, 800);
+  for (int i = 0; i < kServoCount; ++i) {
+    EXPECT_GT(original.servo(i).damage.gear_fatigue, 0.0);
+    EXPECT_EQ(original.servo(i).damage.gear_fatigue, copy.servo(i).damage.gear_fatigue);
+    EXPECT_EQ(original.servo(i).damage.gear_fatigue_high, copy.servo(i).damage.gear_fatigue_high);
+    EXPECT_EQ(original.servo(i).rainflow.stack(), copy.servo(i).rainflow.stack());
+    EXPECT_NEAR(original.servo(i).winding_k, copy.servo(i).winding_k, 1e-12 * 300.0);
+    EXPECT_LT(original.life_used(i, Band::kLow), original.life_used(i));
+    EXPECT_GT(original.life_used(i, Band::kHigh), original.life_used(i));
+  }
 }
 
 }  // namespace

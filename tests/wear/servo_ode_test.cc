@@ -45,7 +45,7 @@ TEST(ServoOde, JacobianMatchesFiniteDifferences) {
       {60.0, 50.0, 2.0, 0.0},    // stall, voltage-limited
   };
   for (const Case& c : cases) {
-    const ServoInputs in{c.torque_nm, c.speed_rad_s, 25.0 + kZeroCelsiusK};
+    const ServoInputs in{c.torque_nm, c.speed_rad_s, 25.0 + kZeroCelsiusK, false, {}};
     const State y = state_at(c.winding_c, c.housing_c);
     std::array<double, kStateSize * kStateSize> jac{};
     servo_jacobian(p, in, y, jac);
@@ -77,7 +77,7 @@ TEST(ServoOde, EnergyRatesBalance) {
   for (double tau : {0.4, -0.4, 3.0}) {
     for (double omega : {2.0, -0.5, 0.0}) {
       for (double t_c : {30.0, 110.0}) {
-        const ServoInputs in{tau, omega, 25.0 + kZeroCelsiusK};
+        const ServoInputs in{tau, omega, 25.0 + kZeroCelsiusK, false, {}};
         const State y = state_at(t_c, t_c - 10.0);
         State f{};
         servo_derivative(p, in, y, f);
@@ -93,16 +93,16 @@ TEST(ServoOde, EnergyRatesBalance) {
 TEST(ServoOde, DeliveredTorqueIsCommandClampedToLimit) {
   ServoParams p = derating_params();
   p.current_limit_a = 0.5;
-  const ServoInputs small{0.3, 1.0, 298.15};
+  const ServoInputs small{0.3, 1.0, 298.15, false, {}};
   EXPECT_EQ(delivered_torque(p, small, 320.0).torque_nm, 0.3);
   EXPECT_FALSE(delivered_torque(p, small, 320.0).limited);
   // at 110 °C the derating halves the limit
-  const ServoInputs big{5.0, 0.0, 298.15};
+  const ServoInputs big{5.0, 0.0, 298.15, false, {}};
   const DeliveredTorque d = delivered_torque(p, big, 110.0 + kZeroCelsiusK);
   EXPECT_TRUE(d.limited);
   EXPECT_NEAR(d.torque_nm, 0.5 * 200.0 * 0.6 * 6.0e-3 * 0.5, 1e-12);  // current-limited
   // beyond the limit temperature nothing is delivered, so nothing is worn
-  const ServoInputs moving{0.3, 1.0, 298.15};
+  const ServoInputs moving{0.3, 1.0, 298.15, false, {}};
   State y = state_at(125.0, 90.0);
   State f{};
   servo_derivative(p, moving, y, f);
@@ -116,7 +116,8 @@ TEST(ServoOde, RootsVanishAtSwitchPoints) {
   ServoParams p = derating_params();
   p.current_limit_a = 0.5;
   std::array<double, kRootCount> g{};
-  const ServoInputs in{0.5 * 200.0 * 0.6 * 6.0e-3 * 0.5, 0.0, 298.15};  // half the stall limit
+  // half the stall limit
+  const ServoInputs in{0.5 * 200.0 * 0.6 * 6.0e-3 * 0.5, 0.0, 298.15, false, {}};
   servo_roots(p, in, state_at(100.0, 80.0), g);
   EXPECT_NEAR(g[kRootDerateStart], 0.0, 1e-9);
   servo_roots(p, in, state_at(120.0, 80.0), g);

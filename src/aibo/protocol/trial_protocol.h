@@ -44,7 +44,7 @@ struct TrialProtocol {
   double stand_s = 1.5;              ///< whole stand phase before the first lap (>= blend) [s]
   double stop_blend_s = 0.3;         ///< blend from walking to the stand pose at a lap's end [s]
   double settle_s = 0.3;             ///< standing still after that blend [s]
-  double turn_rad_per_cycle = 0.35;  ///< steering while turning on the spot, + = left
+  double turn_rad_per_cycle = 0.20;  ///< steering while turning on the spot, + = left
                                      ///< [rad per trot cycle]
   double turn_angle_rad = std::numbers::pi;  ///< heading change between laps [rad]
   double turn_efficiency = 1.0;          ///< achieved / commanded yaw of the turn (calibrate on the

@@ -13,6 +13,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kZeroCelsiusK = 273.15;
 // the robot stands still once this long after being set down: the stance sag counts from here [s]
 constexpr double kSettledAfterS = 0.5;
+// a fall goes on this long after it is detected, so that its impacts load the servos [s]
+constexpr double kFallSettleS = 1.0;
 
 double wrap_angle(double a) {
   return std::remainder(a, 2.0 * kPi);
@@ -81,7 +83,22 @@ std::optional<SensorReadings> SimulatedTrialRobot::apply_frame(const FrameComman
   }
   SensorReadings r = readings();
   r.fallen = !report.ok();
+  fallen_ = r.fallen;
   return r;
+}
+
+void SimulatedTrialRobot::stop(bool) {
+  if (!fallen_) return;
+  const double frame_s = steps_per_frame_ * world_.settings().time_step_s;
+  const int frames = static_cast<int>(std::lround(kFallSettleS / frame_s));
+  for (int k = 0; k < frames; ++k) {
+    step_frame_with_servos(last_targets_, last_targets_);
+    account_frame();
+    const physics::HealthStatus status = health_.check(world_).status;
+    if (status == physics::HealthStatus::kNotFinite || status == physics::HealthStatus::kRunaway) {
+      break;
+    }
+  }
 }
 
 void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const LegJoints& to) {
@@ -90,7 +107,6 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
   const double inverse_steps = 1.0 / steps_per_frame_;
   const double torque_scale = robot_.params().torque_scale;
   interval_torque_.fill(0.0);
-  interval_speed_.fill(0.0);
   interval_peak_.fill(0.0);
   speed_peak_.fill(0.0);
   frame_limited_steps_ = 0;
@@ -107,6 +123,8 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
                                                  (to[s] - from[s]) / frame_s, q[j], qd[j]);
       frame_limited_steps_ += command.limited ? 1 : 0;
       world_.set_joint_torque(j, command.joint_nm);
+      // the gear train's torque at the physics rate: fatigue, heating, wear
+      servos_.sample(s, command.motor_nm, qd[j]);
       // the motor's torque over this step, at the speed it starts the step with
       interval_torque_[s] += command.motor_nm * inverse_steps;
       interval_peak_[s] = std::max(interval_peak_[s], std::abs(command.motor_nm));
@@ -116,12 +134,11 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
     }
     world_.step();
     for (int s = 0; s < 12; ++s) {
-      interval_speed_[s] += qd[joint_[s]] * inverse_steps;
       speed_peak_[s] = std::max(speed_peak_[s], std::abs(qd[joint_[s]]));
     }
   }
-  // the servo model over this joint frame, inputs held constant
-  servos_.advance(frame_s, interval_torque_, interval_speed_, interval_peak_);
+  // the servo model over this joint frame, from its physics-step samples
+  servos_.advance(frame_s);
 }
 
 // the servos' peaks and the smallest holding torque after a frame

@@ -52,7 +52,9 @@ class SimulatedTrialRobot final : public TrialRobot {
   std::optional<SensorReadings> start(RobotFault& fault) override;
   std::optional<SensorReadings> apply_frame(const FrameCommand& command,
                                             RobotFault& fault) override;
-  void stop(bool) override {}
+  /// Ends the trial. After a fall the world runs on for kFallSettleS with the servos holding
+  /// their last targets, so that the impacts of the fall load the gears as on the real robot.
+  void stop(bool connection_lost) override;
 
   const SimulatedTrialAccount& account() const { return account_; }
   const std::vector<PlausibilityFrame>& plausibility_frames() const { return plausibility_; }
@@ -80,11 +82,11 @@ class SimulatedTrialRobot final : public TrialRobot {
 
   LegJoints last_targets_{};
   std::array<double, 12> interval_torque_{};
-  std::array<double, 12> interval_speed_{};
   std::array<double, 12> interval_peak_{};
   std::array<double, 12> speed_peak_{};
   std::array<double, 12> duty_{};
   int frame_limited_steps_ = 0;
+  bool fallen_ = false;  // the last health check found the robot on the ground
   Eigen::Vector3d frame_acceleration_m_s2_ = Eigen::Vector3d::Zero();
   SimulatedTrialAccount account_;
   std::vector<PlausibilityFrame> plausibility_;

@@ -54,6 +54,8 @@ void take_account(const SimulatedRobotModel& robot, const SimulatedTrialRobot& s
   r.available_torque_min_nm = a.available_torque_min_nm;
   r.torque_limited_share =
       a.servo_steps > 0 ? double(a.limited_steps) / double(a.servo_steps) : 0.0;
+  r.life_used_max_low = servos.life_used_max(wear::Band::kLow);
+  r.life_used_max_high = servos.life_used_max(wear::Band::kHigh);
   r.servos.resize(12);
   for (int s = 0; s < 12; ++s) {
     ServoTrialSummary& out = r.servos[s];

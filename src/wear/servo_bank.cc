@@ -265,13 +265,14 @@ struct ServoBank::Impl {
         std::max(d.gear_fatigue_high, used[static_cast<std::size_t>(Band::kHigh)]);
   }
 
-  void sample(int index, double torque_nm, double speed_rad_s) {
+  void sample(int index, double torque_nm, double gear_torque_nm, double speed_rad_s) {
     Servo& s = servos.at(static_cast<std::size_t>(index));
-    if (!std::isfinite(torque_nm) || !std::isfinite(speed_rad_s)) {
+    if (!std::isfinite(torque_nm) || !std::isfinite(gear_torque_nm) ||
+        !std::isfinite(speed_rad_s)) {
       ++s.state.counters.bad_inputs;
-      torque_nm = speed_rad_s = 0.0;
+      torque_nm = gear_torque_nm = speed_rad_s = 0.0;
     }
-    const SampledLoad load = sampled_load(*s.params, torque_nm, speed_rad_s);
+    const SampledLoad load = sampled_load(*s.params, torque_nm, gear_torque_nm, speed_rad_s);
     SampleSums& sum = s.samples;
     ++sum.count;
     sum.torque_nm += torque_nm;
@@ -284,7 +285,7 @@ struct ServoBank::Impl {
     sum.load.bearing_per_s += load.bearing_per_s;
     sum.load.brush_per_s += load.brush_per_s;
     s.state.last_torque_nm = torque_nm;
-    count_torque(s, torque_nm);
+    count_torque(s, gear_torque_nm);
   }
 
   // advances a servo over its samples' interval with their means as inputs
@@ -502,11 +503,16 @@ void ServoBank::advance(double dt_s, std::span<const double> joint_torque_nm,
 }
 
 void ServoBank::sample(int servo, double joint_torque_nm, double joint_speed_rad_s) {
+  sample(servo, joint_torque_nm, joint_torque_nm, joint_speed_rad_s);
+}
+
+void ServoBank::sample(int servo, double motor_torque_nm, double gear_torque_nm,
+                       double joint_speed_rad_s) {
   if (servo < 0 || servo >= kServoCount) {
     throw std::invalid_argument("servo bank sample: servo = " + std::to_string(servo) +
                                 ": expected 0.." + std::to_string(kServoCount - 1));
   }
-  impl_->sample(servo, joint_torque_nm, joint_speed_rad_s);
+  impl_->sample(servo, motor_torque_nm, gear_torque_nm, joint_speed_rad_s);
 }
 
 void ServoBank::advance(double dt_s) {

@@ -140,6 +140,13 @@ class ServoBank {
   /// `bad_inputs` and is taken as zero.
   /// @throws std::invalid_argument for a servo index outside 0..11.
   void sample(int servo, double joint_torque_nm, double joint_speed_rad_s);
+  /// The same for a joint whose rotor inertia stands between motor and link: the motor's
+  /// torque at the joint `motor_torque_nm` [N·m] sets the current (heat, brushes, energy);
+  /// the torque the gear train passed to the link `gear_torque_nm` [N·m] (physics::World::
+  /// joint_drive_torque) loads the teeth (rainflow fatigue, Archard wear) and the bearing.
+  /// While the motor accelerates its own rotor, the teeth carry only the link's share.
+  /// @throws std::invalid_argument for a servo index outside 0..11.
+  void sample(int servo, double motor_torque_nm, double gear_torque_nm, double joint_speed_rad_s);
   /// Advances all servos by `dt_s` [s] over the samples given since the last advance; a
   /// servo without samples rests at zero load. Pending samples are not part of `snapshot()`:
   /// take snapshots between advances.

@@ -28,6 +28,12 @@ DeliveredTorque delivered_torque(const ServoParams& params, const ServoInputs& i
 
 SampledLoad sampled_load(const ServoParams& params, double joint_torque_nm,
                          double joint_speed_rad_s) {
+  return sampled_load(params, joint_torque_nm, joint_torque_nm, joint_speed_rad_s);
+}
+
+SampledLoad sampled_load(const ServoParams& params, double motor_torque_nm, double gear_torque_nm,
+                         double joint_speed_rad_s) {
+  const double joint_torque_nm = motor_torque_nm;
   // the resistance does not enter any of these: any temperature will do
   const MotorPoint motor =
       motor_point(params, params.resistance_ref_k, joint_torque_nm, joint_speed_rad_s);
@@ -36,8 +42,8 @@ SampledLoad sampled_load(const ServoParams& params, double joint_torque_nm,
   load.housing_loss_w = motor.gear_loss_w + motor.friction_loss_w;
   load.emf_power_w = params.torque_constant_nm_a * motor.motor_speed_rad_s * motor.current_a;
   load.work_w = joint_torque_nm * joint_speed_rad_s;
-  load.gear_wear_per_s = gear_wear_rate_per_s(params, joint_torque_nm, joint_speed_rad_s);
-  load.bearing_per_s = bearing_damage_rate_per_s(params, joint_torque_nm, joint_speed_rad_s);
+  load.gear_wear_per_s = gear_wear_rate_per_s(params, gear_torque_nm, joint_speed_rad_s);
+  load.bearing_per_s = bearing_damage_rate_per_s(params, gear_torque_nm, joint_speed_rad_s);
   load.brush_per_s = brush_wear_rate_per_s(params, joint_speed_rad_s, motor.current_a);
   return load;
 }

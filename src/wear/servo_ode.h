@@ -68,8 +68,13 @@ struct ServoInputs {
 
 /// The sampled load of one physics step with delivered joint torque `joint_torque_nm` [N·m]
 /// at joint speed `joint_speed_rad_s` [rad/s] (averaging these over an interval gives its
-/// `SampledLoad`).
+/// `SampledLoad`). The same torque drives the motor and loads the gear teeth.
 SampledLoad sampled_load(const ServoParams& params, double joint_torque_nm,
+                         double joint_speed_rad_s);
+/// The same where the rotor's inertia stands between them: `motor_torque_nm` [N·m] (joint
+/// side) sets the current, the winding's heat, the brushes and the work, `gear_torque_nm`
+/// [N·m], what the gear train passed to the link, loads the teeth and the bearing.
+SampledLoad sampled_load(const ServoParams& params, double motor_torque_nm, double gear_torque_nm,
                          double joint_speed_rad_s);
 
 /// Torque the servo delivers for a command, at one winding temperature.

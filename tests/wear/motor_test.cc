@@ -74,6 +74,18 @@ TEST(Motor, ShippedBrakeLimitStaysWithinTheBackDrivenTrain) {
   }
 }
 
+// the shipped output stage is sized for the largest torque the servo's motor can put through
+// it, the back-driven limit N k_M (I_max + I_0) / eta_b (servos.toml, docs/servo-model.md §8)
+TEST(Motor, ShippedFatigueDesignTorqueIsTheBackDrivenLimit) {
+  const ServoTable table = load_servo_table(kShippedPath);
+  for (int s = 0; s < kServoCount; ++s) {
+    const ServoParams& p = table.params(s);
+    const double bound_nm = p.gear_ratio * p.torque_constant_nm_a *
+                            (p.current_limit_a + p.no_load_current_a) / p.backdrive_efficiency;
+    EXPECT_NEAR(p.fatigue_design_torque_nm, bound_nm, 1e-3 * bound_nm) << s;
+  }
+}
+
 // the drive limit follows the voltage's speed–torque line (hand computation at 3 rad/s)
 TEST(Motor, DriveLimitFallsAlongSpeedTorqueLine) {
   ServoParams p = faulhaber_1524sr_example();

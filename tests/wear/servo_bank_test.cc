@@ -503,6 +503,33 @@ TEST(ServoBankSamples, ArchardWearSumsStepPower) {
   EXPECT_NEAR(bank.servo(3).damage.gear_wear, expected, 1e-9 * expected);
 }
 
+// with a rotor between them, the motor's torque heats the winding and the gear's torque loads
+// the teeth: a split sample wears and fatigues as a gear-torque sample, and heats as a
+// motor-torque sample
+TEST(ServoBankSamples, GearTorqueLoadsTheTeethMotorTorqueHeatsTheWinding) {
+  const ServoParams p = faulhaber_1524sr_example();
+  ServoBank split(uniform_table(p, 298.15));
+  ServoBank motor(uniform_table(p, 298.15));
+  ServoBank gear(uniform_table(p, 298.15));
+  for (int k = 0; k < 500; ++k) {
+    for (int j = 0; j < 8; ++j) {
+      const double motor_nm = j % 2 == 0 ? 1.2 : -1.2;  // the motor swings its rotor
+      const double gear_nm = j % 2 == 0 ? 0.1 : -0.1;   // the link takes a small share
+      split.sample(0, motor_nm, gear_nm, 1.5);
+      motor.sample(0, motor_nm, 1.5);
+      gear.sample(0, gear_nm, 1.5);
+    }
+    split.advance(0.008);
+    motor.advance(0.008);
+    gear.advance(0.008);
+  }
+  EXPECT_DOUBLE_EQ(split.servo(0).damage.gear_fatigue, gear.servo(0).damage.gear_fatigue);
+  EXPECT_DOUBLE_EQ(split.servo(0).damage.gear_wear, gear.servo(0).damage.gear_wear);
+  EXPECT_DOUBLE_EQ(split.servo(0).winding_k, motor.servo(0).winding_k);
+  // and the distinction matters: the motor-torque sample fatigues the teeth far more
+  EXPECT_GT(motor.servo(0).damage.gear_fatigue, 10.0 * gear.servo(0).damage.gear_fatigue);
+}
+
 // the shipped rated point is one the thermal model sustains: the winding settles at (not above)
 // the derating start, so every life normalised to it refers to a reachable duty
 TEST(ServoBankSamples, ShippedRatedPointIsThermallySustainable) {

@@ -123,8 +123,7 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
                                                  (to[s] - from[s]) / frame_s, q[j], qd[j]);
       frame_limited_steps_ += command.limited ? 1 : 0;
       world_.set_joint_torque(j, command.joint_nm);
-      // the gear train's torque at the physics rate: fatigue, heating, wear
-      servos_.sample(s, command.motor_nm, qd[j]);
+      step_motor_nm_[s] = command.motor_nm;
       // the motor's torque over this step, at the speed it starts the step with
       interval_torque_[s] += command.motor_nm * inverse_steps;
       interval_peak_[s] = std::max(interval_peak_[s], std::abs(command.motor_nm));
@@ -134,6 +133,9 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
     }
     world_.step();
     for (int s = 0; s < 12; ++s) {
+      // the servo model at the physics rate: the motor's torque heats the winding, the torque
+      // the gear train passed to the link (rotor inertia taken off) loads the teeth
+      servos_.sample(s, step_motor_nm_[s], world_.joint_drive_torque(joint_[s]), qd[joint_[s]]);
       speed_peak_[s] = std::max(speed_peak_[s], std::abs(qd[joint_[s]]));
     }
   }

@@ -83,6 +83,7 @@ class SimulatedTrialRobot final : public TrialRobot {
   LegJoints last_targets_{};
   std::array<double, 12> interval_torque_{};
   std::array<double, 12> interval_peak_{};
+  std::array<double, 12> step_motor_nm_{};  // each servo's motor torque in this step [N·m]
   std::array<double, 12> speed_peak_{};
   std::array<double, 12> duty_{};
   int frame_limited_steps_ = 0;

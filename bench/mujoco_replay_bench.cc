@@ -1,19 +1,22 @@
 // The speed target of the simulated trial, side by side in one process: MuJoCo (Debian's 2.2.2)
-// replaying the same ERS-7 URDF and the same joint targets with plain position actuators at
-// 1 kHz, against the full two-lap trial of thesis-gen002 (walk engine, servo model, Bullet).
-// Steps per CPU second of each, and the ratio trial / MuJoCo (target: >= 1).
+// replaying the same ERS-7 URDF and the same joint targets at 1 kHz, against the full two-lap
+// trial of thesis-gen002 (protocol and walk engine, servo model, Bullet). Steps per CPU second
+// of each, and the ratio trial / MuJoCo (target: >= 1).
 //
 //   cmake --build build --target mujoco_replay_bench && build/bench/mujoco_replay_bench
 //
 // The targets are recorded from one traced trial (bench/trial_replay.h): each physics step's
 // target is the trial's linear interpolation between its 8 ms joint frames, so MuJoCo sees the
-// same command stream the trial's servos saw. The MuJoCo model is MuJoCo's own import of the
-// URDF (visual meshes discarded: every collider of the ERS-7 model is a primitive), saved as
-// MJCF and completed with what a URDF cannot say: a free root joint, a floor, one position
-// actuator per leg joint (kp of the robot's servo gains, force range of the URDF effort limit),
-// the servos' kd as joint damping, the trial's time step and paw friction. Only paws, lower
-// legs, body and head collide, and only with the floor (the trial's world has no self
-// collision). Everything else is MuJoCo's default (Euler, Newton solver, pyramidal cones).
+// same command stream the trial's servos saw. Both replays (MuJoCo and Bullet) drive each joint
+// with the trial's PID law (PdServo::command_nm of SimulatedRobotModel::make_servos, position
+// and speed targets, the new motor's stall torque as bound), without the motor model. The
+// MuJoCo model is MuJoCo's own import of the URDF (visual meshes discarded: every collider of
+// the ERS-7 model is a primitive), saved as MJCF and completed with what a URDF cannot say: a
+// free root joint, a floor, one torque (motor) actuator per leg joint, each leg joint's
+// reflected rotor inertia as joint armature (SimulatedRobotModel::armature_kg_m2, the inertia
+// of the trial's rotor rows), the trial's time step and paw friction. Only paws, lower legs,
+// body and head collide, and only with the floor (the trial's world has no self collision).
+// Everything else is MuJoCo's default (Euler, Newton solver, pyramidal cones).
 
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -22,6 +25,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -36,6 +40,7 @@
 #include "trial_replay.h"
 #include "wear/servo_bank.h"
 #include "wear/servo_params.h"
+#include "physics/pd_servo.h"
 
 namespace {
 
@@ -89,18 +94,24 @@ bool collides_with_ground(const std::string& link) {
          (link.rfind("leg", 0) == 0 && link.find("3_link") != std::string::npos);
 }
 
-// one position actuator per leg servo (URBI order): kp of the robot's gains, force range of the
-// URDF effort limit
+// a number for MJCF, without std::to_string's six fixed decimals (armatures are ~1e-4)
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << std::setprecision(10) << v;
+  return out.str();
+}
+
+// one torque actuator per leg servo (URBI order), its control range the bound of the trial's
+// servo law
 std::string actuators_mjcf(const aibo::SimulatedRobotModel& robot) {
+  const std::vector<physics::PdServo> pd = robot.make_servos();
   std::ostringstream out;
   out << "  <actuator>\n";
   for (int s = 0; s < 12; ++s) {
-    const auto type = static_cast<int>(robot.servo_table().joint_type(s));
     const std::string name(wear::kServoNames[s]);
-    const double effort = robot.robot().actuated_joint(robot.joint_of_servo(s)).effort_limit;
-    out << "    <position name=\"" << name << "\" joint=\"" << name << "\" kp=\""
-        << robot.gains().kp_nm_rad[type] << "\" forcerange=\"" << -effort << " " << effort
-        << "\"/>\n";
+    out << "    <motor name=\"" << name << "\" joint=\"" << name << "\" gear=\"1\" "
+        << "ctrllimited=\"true\" ctrlrange=\"" << number_text(pd[s].torque_lower_nm()) << " "
+        << number_text(pd[s].torque_upper_nm()) << "\"/>\n";
   }
   out << "  </actuator>\n";
   return out.str();
@@ -143,9 +154,9 @@ std::string complete_mjcf(const aibo::SimulatedRobotModel& robot, const std::str
     } else if (line.find("<joint ") != std::string::npos) {
       const std::optional<int> servo = wear::servo_index(attribute(line, "name"));
       if (servo) {
-        const auto type = static_cast<int>(robot.servo_table().joint_type(*servo));
+        // the geared motor's rotor, as the trial's world couples it (rigid spur train)
         line.insert(line.find("<joint ") + 7,
-                    "damping=\"" + std::to_string(robot.gains().kd_nm_s_rad[type]) + "\" ");
+                    "armature=\"" + number_text(robot.armature_kg_m2(*servo)) + "\" ");
       }
     }
     out << line << "\n";
@@ -219,31 +230,45 @@ DataPtr start_state(const mjModel* m, const aibo::SimulatedRobotModel& robot,
     const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
     if (joint < 0 || actuator != s) throw std::invalid_argument("MuJoCo model lacks joint " + name);
     d->qpos[m->jnt_qposadr[joint]] = start.joint_positions[robot.joint_of_servo(s)];
-    d->ctrl[s] = trial.stand_rad[s];
   }
   mj_forward(m, d.get());
   return d;
 }
 
-// the recorded targets replayed on MuJoCo: ctrl set, one mj_step, every step
+// the recorded targets replayed on MuJoCo: the trial's servo law into ctrl, one mj_step,
+// every step
 bench::ReplayOutcome replay_on_mujoco(const mjModel* m, const aibo::SimulatedRobotModel& robot,
                                       const bench::RecordedTrial& trial) {
   DataPtr d = start_state(m, robot, trial);
-  const double x_start_m = d->qpos[0];
+  std::vector<physics::PdServo> pd = robot.make_servos();
+  std::array<int, 12> qpos{};
+  std::array<int, 12> qvel{};
+  for (int s = 0; s < 12; ++s) {
+    const int joint = mj_name2id(m, mjOBJ_JOINT, std::string(wear::kServoNames[s]).c_str());
+    qpos[s] = m->jnt_qposadr[joint];
+    qvel[s] = m->jnt_dofadr[joint];
+  }
+  double last_x_m = d->qpos[0];
+  double last_y_m = d->qpos[1];
   bench::ReplayOutcome out;
   long contacts = 0;
   const double begin = bench::thread_cpu_s();
   for (long frame = 0; frame < static_cast<long>(trial.trace.size()); ++frame) {
     for (int k = 1; k <= trial.steps_per_frame; ++k) {
-      for (int s = 0; s < 12; ++s) d->ctrl[s] = trial.target_rad(frame, k, s);
+      for (int s = 0; s < 12; ++s) {
+        d->ctrl[s] = pd[s].command_nm(trial.target_rad(frame, k, s), trial.target_rad_s(frame, s),
+                                      d->qpos[qpos[s]], d->qvel[qvel[s]]);
+      }
       mj_step(m, d.get());
       contacts += d->ncon;
     }
+    out.distance_m += std::hypot(d->qpos[0] - last_x_m, d->qpos[1] - last_y_m);
+    last_x_m = d->qpos[0];
+    last_y_m = d->qpos[1];
   }
   out.cpu_s = bench::thread_cpu_s() - begin;
   out.steps = trial.steps();
   out.contacts_per_step = static_cast<double>(contacts) / static_cast<double>(out.steps);
-  out.distance_m = d->qpos[0] - x_start_m;
   out.end_height_m = d->qpos[2];
   return out;
 }
@@ -302,7 +327,7 @@ void BM_MuJoCoReplay(benchmark::State& state) {
 }
 BENCHMARK(BM_MuJoCoReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// the same targets on Bullet with plain PD servos (the trial's physics alone)
+// the same targets on Bullet with the same servo law (the trial's physics alone)
 void BM_BulletReplay(benchmark::State& state) {
   const Fixture f;
   bench::ReplayOutcome sum;

@@ -5,14 +5,17 @@
 //
 //   cmake --build build --target trial_bench && build/bench/trial_bench
 //
-// The split (BM_TrialSplit) times a traced trial as a whole, then replays its parts alone on
-// the same recorded inputs (bench/trial_replay.h): the walk engine producing every walking
-// frame, and the servo model (torque limits and servo law every step, the bank's CVODE advance
-// every frame; the bank alone is servo_bank_share). Physics is the rest of the trial: Bullet's
-// step plus the trial's own bookkeeping (health check, lap gates, trace). As a check on that
-// remainder, the same targets are also replayed on Bullet alone with plain PD servos
-// (bullet_replay_share), and the trial's per-frame health check and paw-contact reads are timed
-// on that world (checks_share).
+// The split (BM_TrialSplit) times a traced trial's protocol loop as a whole, then replays its
+// parts alone on the same recorded inputs (bench/trial_replay.h): the protocol with its walk
+// engines, run again on the recorded sensor readings (walk_share: every decision and
+// WalkEngine::advance of the trial, no physics), and the servo model as the trial feeds it
+// (torque limits, servo law and ServoBank::sample every physics step, ServoBank::advance every
+// joint frame; the samples and advances alone are servo_bank_share). Physics is the rest of the
+// trial: Bullet's step plus the simulated robot's own bookkeeping (health check, sensors,
+// accounts, trace). As a check on that remainder, the same targets are also replayed on Bullet
+// alone, in the trial's world settings (rotor rows included) with the trial's PID law and no
+// motor model (bullet_replay_share), and the trial's per-frame health check and paw-contact
+// reads are timed on that world (checks_share).
 
 #include <benchmark/benchmark.h>
 
@@ -30,7 +33,8 @@ using namespace wearlab;
 const std::filesystem::path kRobotDir =
     std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
 
-// one iteration = one complete two-lap trial (stand, run-up, two laps) with a fresh bank
+// one iteration = one complete two-lap trial (stand, lap, settle, turn, lap, settle) with a
+// fresh bank
 void BM_TwoLapTrialThesisGen002(benchmark::State& state) {
   const aibo::SimulatedRobotModel robot(kRobotDir / "aibo_ers7.urdf", kRobotDir / "servos.toml");
   const aibo::GaitGenes genes = aibo::gait_preset("thesis-gen002");
@@ -64,6 +68,7 @@ void BM_TrialSplit(benchmark::State& state) {
   double bullet_s = 0.0;
   double checks_s = 0.0;
   long steps = 0;
+  int laps = 0;
   for (auto _ : state) {
     const bench::RecordedTrial trial = bench::record_trial(robot, genes);
     trial_s += trial.cpu_s;
@@ -75,6 +80,7 @@ void BM_TrialSplit(benchmark::State& state) {
     bullet_s += bullet.cpu_s;
     checks_s += bullet.bookkeeping_cpu_s;
     steps += trial.steps();
+    laps = trial.laps_completed;
   }
   const double per_step_us = 1e6 / static_cast<double>(steps);
   state.counters["physics_share"] = (trial_s - walk_s - servo_s) / trial_s;
@@ -88,6 +94,7 @@ void BM_TrialSplit(benchmark::State& state) {
   state.counters["servo_us_per_step"] = servo_s * per_step_us;
   state.counters["walk_us_per_step"] = walk_s * per_step_us;
   state.counters["trial_steps_per_s"] = static_cast<double>(steps) / trial_s;
+  state.counters["laps"] = laps;
 }
 BENCHMARK(BM_TrialSplit)->Unit(benchmark::kMillisecond)->Iterations(3);
 

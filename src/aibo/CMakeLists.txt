@@ -13,6 +13,7 @@ add_library(wearlab_aibo STATIC
   sim/plausibility.cc
   sim/simulated_trial_robot.cc
   sim/trial.cc
+  sim/service_life.cc
   sim/live_simulation.cc
   urbi/urbi_protocol.cc
   urbi/urbi_client.cc

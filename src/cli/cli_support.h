@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "aibo/walk/gait_genes.h"
+
 namespace wearlab::cli {
 
 /// Folder holding `robots/` and `studies/`: `$WEARLAB_DATA_DIR` if set, else the source tree
@@ -15,6 +17,19 @@ std::filesystem::path data_dir();
 
 /// Default robot folder, `data_dir()/robots/aibo_ers7`.
 std::filesystem::path default_robot_dir();
+
+/// Where a subcommand's gait comes from: a genes TOML file, a row of a lap log, or a named
+/// preset (at most one; none means the preset thesis-gen002).
+struct GeneSource {
+  std::string genes_file;  ///< --genes: a TOML file ([genes] g01 = ...)
+  std::string log_file;    ///< --log: a lap log, with `trial_id`
+  std::string trial_id;    ///< --trial-id: the lap-log row to walk
+  std::string preset;      ///< --preset: a named gait (aibo::gait_preset)
+};
+
+/// The genes of `source`. Throws std::invalid_argument if more than one source is given, if
+/// --log lacks --trial-id or --trial-id lacks --log, or if the file, row or preset is bad.
+aibo::GaitGenes load_genes(const GeneSource& source);
 
 /// A subcommand's result: the exit code main() returns (0 ok, 2 bad input, 1 internal).
 struct CommandStatus {

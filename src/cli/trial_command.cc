@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "aibo/walk/gait_genes.h"
-#include "aibo/validation/lap_log.h"
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/sim/trial.h"
 #include "cli/commands.h"
@@ -17,10 +16,7 @@ namespace wearlab::cli {
 namespace {
 
 struct TrialOptions {
-  std::string genes_file;
-  std::string log_file;
-  std::string trial_id;
-  std::string preset;
+  GeneSource genes;
   std::string params_file;
   std::string urdf;
   std::string servos;
@@ -29,22 +25,6 @@ struct TrialOptions {
   bool json = false;
   bool no_wear_feedback = false;
 };
-
-aibo::GaitGenes genes_from(const TrialOptions& o) {
-  const int sources = !o.genes_file.empty() + !o.log_file.empty() + !o.preset.empty();
-  if (sources > 1) throw std::invalid_argument("give one of --genes, --log/--trial-id or --preset");
-  if (!o.genes_file.empty()) return aibo::load_gait_genes_toml(o.genes_file, false);
-  if (!o.log_file.empty()) {
-    if (o.trial_id.empty()) throw std::invalid_argument("--log needs --trial-id (the row to walk)");
-    const aibo::LapLog log = aibo::read_lap_log(o.log_file);
-    const aibo::LapLogRow& row = log.find(o.trial_id);
-    aibo::GeneVector values;
-    for (int g = 0; g < aibo::kGeneCount; ++g) values[g] = row.genes[g];
-    return aibo::GaitGenes(values);
-  }
-  if (!o.trial_id.empty()) throw std::invalid_argument("--trial-id needs --log");
-  return aibo::gait_preset(o.preset.empty() ? "thesis-gen002" : o.preset);
-}
 
 void print_text(const aibo::TrialResult& r) {
   std::cout << std::fixed << std::setprecision(2);
@@ -129,10 +109,12 @@ nlohmann::json to_json(const aibo::TrialResult& r) {
 void add_trial_command(CLI::App& root, CommandStatus& status) {
   auto options = std::make_shared<TrialOptions>();
   CLI::App* cmd = root.add_subcommand("trial", "walk one gait through the two-lap trial in the simulator");
-  cmd->add_option("--genes", options->genes_file, "genes from a TOML file ([genes] g01 = ...)");
-  cmd->add_option("--log", options->log_file, "genes from a row of a lap log (with --trial-id)");
-  cmd->add_option("--trial-id", options->trial_id, "the lap-log row to walk");
-  cmd->add_option("--preset", options->preset,
+  cmd->add_option("--genes", options->genes.genes_file,
+                  "genes from a TOML file ([genes] g01 = ...)");
+  cmd->add_option("--log", options->genes.log_file,
+                  "genes from a row of a lap log (with --trial-id)");
+  cmd->add_option("--trial-id", options->genes.trial_id, "the lap-log row to walk");
+  cmd->add_option("--preset", options->genes.preset,
                   "a named gait: default, thesis-gen002 (the default), thesis-gen047, thesis-gen050, thesis-gen095");
   cmd->add_option("--params", options->params_file, "calibrated simulator parameters (TOML)");
   cmd->add_option("--urdf", options->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");
@@ -142,7 +124,7 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
   cmd->add_flag("--no-wear-feedback", options->no_wear_feedback, "keep backlash and friction at their new values");
   cmd->add_flag("--json", options->json, "machine-readable result on stdout");
   cmd->callback([options, &status] {
-    const aibo::GaitGenes genes = genes_from(*options);
+    const aibo::GaitGenes genes = load_genes(options->genes);
     aibo::SimulatorParams params;
     if (!options->params_file.empty()) params = aibo::load_simulator_params(options->params_file);
     const std::filesystem::path urdf = options->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf"

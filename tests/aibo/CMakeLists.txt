@@ -18,5 +18,6 @@ wearlab_add_test_suite(aibo_tests
     sim/course_scene_test.cc
     sim/plausibility_test.cc
     sim/trial_test.cc
+    sim/service_life_test.cc
     sim/live_simulation_test.cc
   LIBS wearlab_aibo urdfdom::urdfdom_model)

@@ -174,8 +174,13 @@ TEST(Trial, TippedStartIsReportedAsAFall) {
   EXPECT_EQ(r.fell_in_lap, 0);
   EXPECT_EQ(r.laps_completed, 0);
   EXPECT_EQ(r.speed_cm_s, 0.0);
-  // the fall runs on for a second after it is detected, so its impacts reach the servos
+  // the fall runs on for a second after it is detected, so its impacts reach the servos'
+  // fatigue count through the same rainflow path as walking
+  EXPECT_GE(r.sim_time_s, 1.0);
   EXPECT_LT(r.sim_time_s, 2.0);
+  double fatigue = 0.0;
+  for (const ServoTrialSummary& s : r.servos) fatigue = std::max(fatigue, s.life_gear_fatigue);
+  EXPECT_GT(fatigue, 0.0);
 }
 
 // mean |joint angle − target| over a trace [rad]

@@ -11,12 +11,10 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 
+#include "aibo/walk/leg_kinematics.h"
+
 namespace wearlab::aibo {
 namespace {
-
-double wrap_angle(double a) {
-  return std::remainder(a, 2.0 * 3.14159265358979323846);
-}
 
 // sensor poses in their links (aibo-ers7.md §1.2) and ranges (§2) [m]
 const Eigen::Vector3d kChestIrInBodyM(kChestIrForwardM, 0.0, -kChestIrBelowM);

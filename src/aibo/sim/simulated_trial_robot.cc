@@ -4,21 +4,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aibo/walk/leg_kinematics.h"
 #include "wear/motor.h"
 
 namespace wearlab::aibo {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kZeroCelsiusK = 273.15;
 // the robot stands still once this long after being set down: the stance sag counts from here [s]
 constexpr double kSettledAfterS = 0.5;
 // a fall goes on this long after it is detected, so that its impacts load the servos [s]
 constexpr double kFallSettleS = 1.0;
-
-double wrap_angle(double a) {
-  return std::remainder(a, 2.0 * kPi);
-}
 
 }  // namespace
 

@@ -90,12 +90,6 @@ Eigen::Vector3d canonical_paw(Leg leg, const LegAngles& q) {
   return swing(q.rotator_rad, abduct(q.elevator_rad, shank));
 }
 
-double wrap_angle(double a_rad) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  a_rad = std::remainder(a_rad, two_pi);
-  return a_rad <= -std::numbers::pi ? a_rad + two_pi : a_rad;
-}
-
 LegAngles clamp_to_limits(const LegAngles& q, const LegJointLimits& limits) {
   return {std::clamp(q.rotator_rad, limits.lower.rotator_rad, limits.upper.rotator_rad),
           std::clamp(q.elevator_rad, limits.lower.elevator_rad, limits.upper.elevator_rad),
@@ -103,6 +97,12 @@ LegAngles clamp_to_limits(const LegAngles& q, const LegJointLimits& limits) {
 }
 
 }  // namespace
+
+double wrap_angle(double a_rad) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  a_rad = std::remainder(a_rad, two_pi);
+  return a_rad <= -std::numbers::pi ? a_rad + two_pi : a_rad;
+}
 
 double paw_radius_m() { return kPawRadiusM; }
 

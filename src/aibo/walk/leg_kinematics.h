@@ -64,6 +64,9 @@ struct LegIkResult {
   double residual_m = 0.0;  ///< |FK(angles) - target| [m]; +inf for a non-finite target
 };
 
+/// `a_rad` [rad] wrapped into (−π, π] [rad].
+double wrap_angle(double a_rad);
+
 /// Paw-ball radius [m].
 double paw_radius_m();
 

@@ -10,12 +10,13 @@
 namespace wearlab::deal {
 namespace {
 
-const std::filesystem::path kShared = WEARLAB_SHARED_DIR;
+// the project's unmodified copies of the thesis data (tests/study/thesis_data_test.cc)
+const std::filesystem::path kThesisData = std::filesystem::path(WEARLAB_DATA_DIR) / "data" / "thesis";
 
 // the thesis's deviation-reference individual (Table 4.3) reads as twenty σ values
 TEST(HistoryCsv, ThesisDeviationReferenceReads) {
   const Eigen::VectorXd sigma =
-      read_deviation_reference_csv(kShared / "data" / "thesis_deviation_reference.csv");
+      read_deviation_reference_csv(kThesisData / "thesis_deviation_reference.csv");
   ASSERT_EQ(sigma.size(), 20);
   EXPECT_EQ(sigma[0], 0.0);     // g01 front shoulder height
   EXPECT_EQ(sigma[1], 1.685);   // g02 back shoulder height
@@ -25,7 +26,7 @@ TEST(HistoryCsv, ThesisDeviationReferenceReads) {
 
 // the four logged static-reference individuals read with their genes and speeds
 TEST(HistoryCsv, ThesisLapsReadAsHistoryIndividuals) {
-  const DealHistory h = read_history_csv(kShared / "data" / "thesis_laps.csv");
+  const DealHistory h = read_history_csv(kThesisData / "thesis_laps.csv");
   ASSERT_EQ(h.individuals.size(), 4u);
   ASSERT_EQ(h.speeds.size(), 4u);
   EXPECT_EQ(h.speeds[0], 36.05);

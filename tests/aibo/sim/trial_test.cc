@@ -48,7 +48,7 @@ TrialProtocol short_protocol() {
 // in the 20-50 cm/s sanity band, forward: the lateral drift stays under 5 % of the distance
 // walked, and the body walks at least the laps' distances.
 TEST(Trial, ThesisLogGaitsWalkBothLapsForwardWithinTheSanityBand) {
-  const LapLog log = read_lap_log(std::filesystem::path(WEARLAB_SHARED_DIR) / "data" / "thesis_laps.csv");
+  const LapLog log = read_lap_log(std::filesystem::path(WEARLAB_DATA_DIR) / "data" / "thesis" / "thesis_laps.csv");
   ASSERT_EQ(log.rows.size(), 4u);
   for (const LapLogRow& row : log.rows) {
     wear::ServoBank bank(robot().servo_table());

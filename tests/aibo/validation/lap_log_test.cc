@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kThesisLaps = fs::path(WEARLAB_SHARED_DIR) / "data" / "thesis_laps.csv";
+const fs::path kThesisLaps = fs::path(WEARLAB_DATA_DIR) / "data" / "thesis" / "thesis_laps.csv";
 
 // a fresh folder for one test's files
 fs::path test_dir(const std::string& name) {

@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kThesisLaps = fs::path(WEARLAB_SHARED_DIR) / "data" / "thesis_laps.csv";
+const fs::path kThesisLaps = fs::path(WEARLAB_DATA_DIR) / "data" / "thesis" / "thesis_laps.csv";
 const fs::path kRobotDir = fs::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
 
 fs::path test_dir(const std::string& name) {

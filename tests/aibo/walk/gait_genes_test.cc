@@ -19,7 +19,7 @@ const std::vector<std::string> kThesisIds = {"thesis-gen002", "thesis-gen047", "
 
 // rows of ../shared/data/thesis_laps.csv by trial_id, as column -> text
 std::map<std::string, std::map<std::string, std::string>> read_thesis_laps() {
-  std::ifstream in(std::string(WEARLAB_SHARED_DIR) + "/data/thesis_laps.csv");
+  std::ifstream in(std::string(WEARLAB_DATA_DIR) + "/data/thesis/thesis_laps.csv");
   EXPECT_TRUE(in.good());
   const auto split = [](const std::string& line) {
     std::vector<std::string> cells;

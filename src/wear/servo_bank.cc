@@ -532,6 +532,11 @@ void ServoBank::advance(double dt_s) {
 }
 
 void ServoBank::rest(double duration_s) {
+  if (!std::isfinite(duration_s) || duration_s < 0.0) {
+    throw std::invalid_argument("servo bank rest: duration_s = " + std::to_string(duration_s) +
+                                ": expected a finite duration >= 0 s");
+  }
+  if (duration_s == 0.0) return;
   const std::array<double, kServoCount> zero{};
   advance(duration_s, zero, zero);
 }

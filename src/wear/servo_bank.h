@@ -153,7 +153,9 @@ class ServoBank {
   /// @throws std::invalid_argument for a non-positive or non-finite dt.
   void advance(double dt_s);
 
-  /// Zero load and zero speed for `duration_s` [s] (the motors cool).
+  /// Zero load and zero speed for `duration_s` [s] (the motors cool). A rest of 0 s changes
+  /// nothing (a study may ask for no rest between trials).
+  /// @throws std::invalid_argument for a negative or non-finite duration.
   void rest(double duration_s);
   /// Rest at a new ambient temperature `ambient_k` [K].
   void rest(double duration_s, double ambient_k);

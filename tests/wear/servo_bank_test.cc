@@ -429,6 +429,18 @@ TEST(ServoBank, RestCoolsToAmbient) {
   EXPECT_EQ(bank.servo(0).peak_winding_k, bank.servo(0).winding_k);
 }
 
+// a rest of no time leaves the bank as it was; a negative one is an error
+TEST(ServoBank, ZeroRestChangesNothing) {
+  ServoBank bank(load_servo_table(kShippedPath));
+  advance_all(bank, 2.0, 1.0, 0.0);
+  const ServoBankState before = bank.snapshot();
+  bank.rest(0.0);
+  EXPECT_EQ(bank.time_s(), before.time_s);
+  EXPECT_EQ(bank.servo(0).winding_k, before.servos[0].winding_k);
+  EXPECT_THROW(bank.rest(-1.0), std::invalid_argument);
+  EXPECT_THROW(bank.rest(std::nan("")), std::invalid_argument);
+}
+
 // bad calls throw; non-finite inputs are counted as data and taken as zero
 TEST(ServoBank, BadInputsAreRejectedOrCounted) {
   ServoBank bank(load_servo_table(kShippedPath));

@@ -3,6 +3,7 @@ add_library(wearlab_physics STATIC
   mesh_loader.cc
   robot_model.cc
   world.cc
+  joint_limit_constraint.cc
   rotor_constraint.cc
   pd_servo.cc
   health.cc

@@ -20,10 +20,10 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "physics/joint_limit_constraint.h"
 #include "physics/rotor_constraint.h"
 
 namespace wearlab::physics {
@@ -126,7 +126,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::unique_ptr<btMultiBody> multi_body;
   std::vector<std::unique_ptr<TableCollider>> colliders;  // per body, may be null
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<JointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> friction_motors;  // per actuated joint
   std::vector<std::unique_ptr<RotorConstraint>> rotors;                  // per actuated joint
   std::vector<std::uint8_t> allowed_pairs;                              // bodies x bodies
@@ -374,7 +374,7 @@ void World::Impl::build(const InitialState& initial) {
     const Joint& joint = robot.actuated_joint(j);
     if (joint.type != JointType::kContinuous) {
       limits.push_back(
-          std::make_unique<btMultiBodyJointLimitConstraint>(&mb, bullet_link[j], joint.lower, joint.upper));
+          std::make_unique<JointLimitConstraint>(&mb, bullet_link[j], joint.lower, joint.upper));
       dynamics.addMultiBodyConstraint(limits.back().get());
     }
     friction_motors[j] = std::make_unique<btMultiBodyJointMotor>(&mb, bullet_link[j], 0.0, 0.0);

@@ -5,5 +5,6 @@ wearlab_add_test_suite(physics_tests
     world_test.cc
     pd_servo_test.cc
     rotor_constraint_test.cc
+    joint_limit_constraint_test.cc
     health_test.cc
   LIBS wearlab_physics)

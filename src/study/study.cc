@@ -15,34 +15,16 @@
 
 #include <unistd.h>
 
-#include <Eigen/Core>
-#include <LinearMath/btScalar.h>
 #include <nlohmann/json.hpp>
-#include <sundials/sundials_config.h>
 
 #include "study/output_files.h"
+#include "study/provenance.h"
 #include "study/study_report.h"
 
 namespace wearlab::study {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// 64-bit FNV-1a of the spec text: identifies the spec a folder was computed from
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-std::string hex64(std::uint64_t v) {
-  std::ostringstream out;
-  out << std::hex << std::setw(16) << std::setfill('0') << v;
-  return out.str();
-}
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -247,8 +229,13 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   meta["study"] = spec.name;
   meta["spec_file"] = spec.source_path.string();
   meta["spec"] = spec.source_text;
-  meta["spec_fnv1a64"] = hex64(fnv1a64(spec.source_text));
-  meta["git_commit"] = options.git_commit;
+  meta["spec_sha256"] = sha256_hex(spec.source_text);
+  // the source tree's state now, and the commit CMake saw when the binary was configured
+  const GitState git = git_state(build_source_dir());
+  meta["git_commit"] = git.commit;
+  meta["git_dirty"] = git.dirty == "unknown" ? nlohmann::json("unknown") : nlohmann::json(git.dirty == "true");
+  if (!git.note.empty()) meta["git_note"] = git.note;
+  meta["build_git_commit"] = options.git_commit;
   meta["seed"] = spec.seed;
   nlohmann::json seeds = nlohmann::json::array();
   for (int s = 1; s <= spec.seeds; ++s) seeds.push_back({{"seed", s}, {"run_seed", context.run_seed(s)}});
@@ -256,13 +243,10 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   meta["target_speed_cm_s"] = target;
   meta["robot"] = {{"urdf", spec.urdf.string()}, {"servos", spec.servos.string()},
                    {"params", spec.params.string()}, {"mass_kg", context.robot().robot().total_mass_kg()}};
-  meta["libraries"] = {{"bullet", btGetVersion()},
-                       {"sundials", SUNDIALS_VERSION},
-                       {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
-                                     "." + std::to_string(EIGEN_MINOR_VERSION)},
-                       {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                             std::to_string(NLOHMANN_JSON_VERSION_MINOR)},
-                       {"compiler", __VERSION__}};
+  meta["inputs_sha256"] = input_digests(spec);
+  meta["host"] = host_info();
+  meta["build"] = build_info();
+  meta["libraries"] = library_versions();
   meta["jobs"] = options.jobs;
   meta["started_utc"] = started;
   meta["finished_utc"] = utc_now();

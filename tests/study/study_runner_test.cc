@@ -102,7 +102,7 @@ TEST_F(TinyStudy, WritesEveryFile) {
   EXPECT_EQ(count_lines(slurp(out / "servos.csv")), 1 + 12 * trials);
   EXPECT_EQ(count_lines(slurp(out / "runs.csv")), 1 + 4);
   EXPECT_EQ(count_lines(slurp(out / "summary.csv")), 1 + 2);
-  EXPECT_NE(slurp(out / "meta.json").find("\"spec_fnv1a64\""), std::string::npos);
+  EXPECT_NE(slurp(out / "meta.json").find("\"spec_sha256\""), std::string::npos);
 
   // pandas reads the tables with the columns of DESIGN.md (skipped where pandas is missing)
   if (fs::exists("/usr/bin/python3")) {

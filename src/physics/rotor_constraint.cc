@@ -17,8 +17,10 @@ int island_of(const btMultiBody* body) {
 
 }  // namespace
 
+// the row acts on body A alone: with no body B, the solver does not compute a second (zero)
+// articulated-body response per row, which halves the row's setup cost
 RotorConstraint::RotorConstraint(btMultiBody* body, int link)
-    : btMultiBodyConstraint(body, body, link, link, 1, false, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+    : btMultiBodyConstraint(body, nullptr, link, -1, 1, false, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
   finalizeMultiDof();
 }
 
@@ -43,13 +45,16 @@ void RotorConstraint::finalizeMultiDof() {
 }
 
 int RotorConstraint::getIslandIdA() const { return island_of(m_bodyA); }
-int RotorConstraint::getIslandIdB() const { return island_of(m_bodyB); }
+int RotorConstraint::getIslandIdB() const { return island_of(m_bodyA); }
 
 void RotorConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                            btMultiBodyJacobianData& data,
                                            const btContactSolverInfo& info) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+  // the other side of the row is the solver's fixed body
+  row.m_solverBodyIdA = data.m_fixedBodyId;
+  row.m_solverBodyIdB = data.m_fixedBodyId;
   row.m_orgConstraint = this;
   row.m_orgDofIndex = 0;
   const btVector3 zero(0, 0, 0);

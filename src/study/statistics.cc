@@ -94,23 +94,30 @@ Interval percentile_interval(double estimate, std::vector<double> replicates, do
   return {estimate, sorted_quantile(replicates, tail), sorted_quantile(replicates, 1.0 - tail)};
 }
 
-// exact null distribution of U for sample sizes (small, large): counts[u] is the number of ways
-// to give `small` of the ranks 1..N (N = small + large) to one sample so that its U is u,
-// counted as a knapsack over the ranks; U = rank sum - small (small + 1) / 2
-std::vector<double> exact_u_counts(std::size_t small, std::size_t large) {
-  const std::size_t n = small + large;
-  const std::size_t max_sum = small * n - small * (small - 1) / 2;
-  // ways[k][s]: subsets of size k of the ranks seen so far with rank sum s
-  std::vector<std::vector<double>> ways(small + 1, std::vector<double>(max_sum + 1, 0.0));
-  ways[0][0] = 1.0;
-  for (std::size_t rank = 1; rank <= n; ++rank) {
-    for (std::size_t k = std::min(rank, small); k >= 1; --k) {
-      for (std::size_t s = max_sum; s >= rank; --s) ways[k][s] += ways[k - 1][s - rank];
+// exact null distribution of the signed-rank statistic R+ for n differences without zeros:
+// pmf[r] = P(R+ = r), r = 0..n(n+1)/2, every sign pattern equally likely; built by adding one
+// rank k at a time (its sign + moves the mass up by k), as scipy's _get_wilcoxon_distr does
+std::vector<double> signed_rank_pmf(std::size_t n) {
+  std::vector<double> pmf{1.0};
+  for (std::size_t k = 1; k <= n; ++k) {
+    std::vector<double> next(k * (k + 1) / 2 + 1, 0.0);
+    for (std::size_t r = 0; r < pmf.size(); ++r) {
+      next[r] += 0.5 * pmf[r];
+      next[r + k] += 0.5 * pmf[r];
     }
+    pmf = std::move(next);
   }
-  const std::size_t min_sum = small * (small + 1) / 2;
-  return std::vector<double>(ways[small].begin() + static_cast<long>(min_sum), ways[small].end());
+  return pmf;
 }
+
+// the paired difference x - y: both infinite with the same sign is no difference
+double paired_difference(double x, double y) {
+  if (std::isinf(x) && std::isinf(y) && (x > 0.0) == (y > 0.0)) return 0.0;
+  return x - y;
+}
+
+// the standard normal survival function 1 - Phi(z)
+double normal_sf(double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); }
 
 }  // namespace
 
@@ -185,79 +192,109 @@ Interval bootstrap_median_interval(std::span<const double> values, std::mt19937_
   return bootstrap_interval(values, statistic, rng, resamples, confidence);
 }
 
-MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y,
-                                 MannWhitneyMethod method) {
-  require_sample("mann_whitney_u", "x", x);
-  require_sample("mann_whitney_u", "y", y);
-  const std::size_t nx = x.size();
-  const std::size_t ny = y.size();
-  const std::size_t n = nx + ny;
-
-  // midranks of the pooled sample, and the tie term sum(t^3 - t)
-  std::vector<std::pair<double, bool>> pooled;  // (value, from x)
-  pooled.reserve(n);
-  for (double v : x) pooled.emplace_back(v, true);
-  for (double v : y) pooled.emplace_back(v, false);
-  std::sort(pooled.begin(), pooled.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  double rank_sum_x = 0.0;
-  double tie_term = 0.0;
-  for (std::size_t i = 0; i < n;) {
-    std::size_t end = i + 1;
-    while (end < n && pooled[end].first == pooled[i].first) ++end;
-    const double t = static_cast<double>(end - i);
-    const double midrank = static_cast<double>(i + 1 + end) / 2.0;  // mean of ranks i+1..end
-    for (std::size_t k = i; k < end; ++k) {
-      if (pooled[k].second) rank_sum_x += midrank;
+WilcoxonResult wilcoxon_signed_rank(std::span<const double> x, std::span<const double> y,
+                                    Alternative alternative, WilcoxonMethod method) {
+  require_sample("wilcoxon_signed_rank", "x", x);
+  require_sample("wilcoxon_signed_rank", "y", y);
+  if (x.size() != y.size()) {
+    fail("wilcoxon_signed_rank", "x has " + std::to_string(x.size()) + " values and y has " +
+                                     std::to_string(y.size()) + " (expected paired samples of equal size)");
+  }
+  WilcoxonResult result;
+  std::vector<double> d;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double diff = paired_difference(x[i], y[i]);
+    if (diff == 0.0) {
+      ++result.zeros;
+    } else {
+      d.push_back(diff);
     }
-    tie_term += t * t * t - t;
-    i = end;
   }
+  result.n = static_cast<int>(d.size());
 
-  MannWhitneyResult result;
-  const double nxd = static_cast<double>(nx);
-  const double nyd = static_cast<double>(ny);
-  result.u_x = rank_sum_x - nxd * (nxd + 1.0) / 2.0;
-  result.u_y = nxd * nyd - result.u_x;
-  result.a12 = result.u_x / (nxd * nyd);
-  result.ties = tie_term > 0.0;
-  const double u_max = std::max(result.u_x, result.u_y);
-
-  if (method == MannWhitneyMethod::kAuto) {
-    method = (!result.ties && std::min(nx, ny) <= 8) ? MannWhitneyMethod::kExact
-                                                     : MannWhitneyMethod::kNormal;
+  if (method == WilcoxonMethod::kAuto) {
+    method = x.size() <= kWilcoxonExactLimit ? WilcoxonMethod::kExact : WilcoxonMethod::kNormal;
   }
-  if (method == MannWhitneyMethod::kExact && result.ties) {
-    fail("mann_whitney_u",
-         "the exact distribution was asked for but the samples have ties (expected no tied "
-         "values; use the normal approximation)");
-  }
+  if (method == WilcoxonMethod::kExact && result.zeros > 0) method = WilcoxonMethod::kNormal;
   result.method = method;
-
-  if (method == MannWhitneyMethod::kExact) {
-    // P(U >= u_max) from the counted null distribution; U is an integer without ties
-    const std::vector<double> counts = exact_u_counts(std::min(nx, ny), std::max(nx, ny));
-    const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
-    const auto u_index = static_cast<std::size_t>(std::llround(u_max));
-    double upper = 0.0;
-    for (std::size_t u = u_index; u < counts.size(); ++u) upper += counts[u];
-    result.z = 0.0;
-    result.p_value = std::min(1.0, 2.0 * upper / total);
-    return result;
-  }
-
-  // normal approximation with tie and continuity correction
-  const double nd = static_cast<double>(n);
-  const double mu = nxd * nyd / 2.0;
-  const double variance = nxd * nyd / 12.0 * ((nd + 1.0) - tie_term / (nd * (nd - 1.0)));
-  if (!(variance > 0.0)) {
-    result.z = 0.0;
+  if (d.empty()) {
+    // every difference is zero: no evidence either way (scipy raises here)
     result.p_value = 1.0;
     return result;
   }
-  result.z = (u_max - mu - 0.5) / std::sqrt(variance);
-  result.p_value = std::min(1.0, std::erfc(result.z / std::sqrt(2.0)));
+
+  // midranks of |d| (an infinite difference ranks above every finite one), and the tie term
+  const std::size_t n = d.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return std::abs(d[a]) < std::abs(d[b]); });
+  double tie_term = 0.0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t end = i + 1;
+    while (end < n && std::abs(d[order[end]]) == std::abs(d[order[i]])) ++end;
+    const double t = static_cast<double>(end - i);
+    const double midrank = static_cast<double>(i + 1 + end) / 2.0;  // mean of ranks i+1..end
+    for (std::size_t k = i; k < end; ++k) {
+      (d[order[k]] > 0.0 ? result.r_plus : result.r_minus) += midrank;
+    }
+    tie_term += t * (t * t - 1.0);
+    i = end;
+  }
+  result.statistic = alternative == Alternative::kTwoSided
+                         ? std::min(result.r_plus, result.r_minus)
+                         : result.r_plus;
+
+  if (method == WilcoxonMethod::kExact) {
+    const std::vector<double> pmf = signed_rank_pmf(n);
+    // scipy 1.10 truncates R+ to an integer here, also when midranks make it a half
+    const auto r = static_cast<std::size_t>(result.r_plus);
+    double p_less = 0.0;
+    double p_greater = 0.0;
+    for (std::size_t k = 0; k < pmf.size(); ++k) {
+      if (k <= r) p_less += pmf[k];
+      if (k >= r) p_greater += pmf[k];
+    }
+    if (alternative == Alternative::kTwoSided) {
+      result.p_value = r == (pmf.size() - 1) / 2 ? 1.0 : 2.0 * std::min(p_less, p_greater);
+    } else {
+      result.p_value = alternative == Alternative::kGreater ? p_greater : p_less;
+    }
+    result.p_value = std::clamp(result.p_value, 0.0, 1.0);
+    return result;
+  }
+
+  // normal approximation with the tie correction and no continuity correction
+  const double nd = static_cast<double>(n);
+  const double mean = nd * (nd + 1.0) / 4.0;
+  const double variance = (nd * (nd + 1.0) * (2.0 * nd + 1.0) - 0.5 * tie_term) / 24.0;
+  if (!(variance > 0.0)) {
+    result.p_value = 1.0;
+    return result;
+  }
+  result.z = (result.statistic - mean) / std::sqrt(variance);
+  if (alternative == Alternative::kTwoSided) {
+    result.p_value = std::min(1.0, 2.0 * normal_sf(std::abs(result.z)));
+  } else if (alternative == Alternative::kGreater) {
+    result.p_value = normal_sf(result.z);
+  } else {
+    result.p_value = normal_sf(-result.z);
+  }
   return result;
+}
+
+double a12(std::span<const double> x, std::span<const double> y) {
+  require_sample("a12", "x", x);
+  require_sample("a12", "y", y);
+  double wins = 0.0;
+  for (double a : x) {
+    for (double b : y) wins += a > b ? 1.0 : (a == b ? 0.5 : 0.0);
+  }
+  return wins / (static_cast<double>(x.size()) * static_cast<double>(y.size()));
+}
+
+double a12_better(std::span<const double> x, std::span<const double> reference, Better better) {
+  return better == Better::kHigher ? a12(x, reference) : a12(reference, x);
 }
 
 std::vector<double> holm_adjust(std::span<const double> p_values) {

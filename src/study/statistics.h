@@ -1,10 +1,11 @@
 #pragma once
 /// Statistics for comparing learners over seeded runs: quantiles, percentile-bootstrap
-/// intervals, the Mann–Whitney U test with Holm's correction, COCO's runtime to a target
+/// intervals, the Wilcoxon signed-rank test for paired seeds with Holm's correction, the
+/// Vargha–Delaney effect size, COCO's runtime to a target
 /// (aRT and simulated restarts) and empirical distribution functions.
 ///
 /// Conventions follow ../shared/references/learners-and-reporting.md §3 ("Statistical tests":
-/// Mann–Whitney U, Holm–Bonferroni, percentile-bootstrap 95% intervals; "COCO/BBOB": aRT,
+/// paired seeds, Holm–Bonferroni, percentile-bootstrap 95% intervals; "COCO/BBOB": aRT,
 /// simulated run-lengths, runtime ECDFs). Every random draw comes from the `std::mt19937_64`
 /// passed in, through `uniform_index`, so results are identical on every standard library.
 ///
@@ -69,37 +70,74 @@ Interval bootstrap_interval(std::span<const double> values, const Statistic& sta
 Interval bootstrap_median_interval(std::span<const double> values, std::mt19937_64& rng,
                                    int resamples = 10000, double confidence = 0.95);
 
-/// How the Mann–Whitney p-value is computed.
-enum class MannWhitneyMethod {
-  kAuto,    ///< kExact when there are no ties and min(n_x, n_y) <= 8, else kNormal
-            ///< (the rule of scipy.stats.mannwhitneyu 1.10, method="auto")
-  kExact,   ///< exact null distribution of U by counting; requires no ties
-  kNormal,  ///< normal approximation with tie and continuity correction
+/// The alternative hypothesis of a paired test on the differences d = x - y.
+enum class Alternative {
+  kTwoSided,  ///< the distribution of d is not symmetric about zero
+  kGreater,   ///< d tends to be positive (x tends to exceed y)
+  kLess,      ///< d tends to be negative
 };
 
-/// Result of a two-sided Mann–Whitney U (Wilcoxon rank-sum) test.
-struct MannWhitneyResult {
-  double u_x = 0.0;     ///< U of the first sample: R_x - n_x (n_x + 1)/2, ties as midranks;
-                        ///< equals #{x_i > y_j} + #{x_i == y_j}/2 (scipy's `statistic`)
-  double u_y = 0.0;     ///< U of the second sample, n_x n_y - u_x
-  double p_value = 1.0; ///< two-sided p-value, in (0, 1]
-  double z = 0.0;       ///< standardised statistic of the normal approximation (0 when exact)
-  double a12 = 0.5;     ///< Vargha–Delaney effect size u_x / (n_x n_y): probability that a
-                        ///< random x exceeds a random y, ties counting one half
-  bool ties = false;    ///< true when the pooled sample has tied values
-  MannWhitneyMethod method = MannWhitneyMethod::kExact;  ///< kExact or kNormal, as used
+/// How the Wilcoxon signed-rank p-value is computed.
+enum class WilcoxonMethod {
+  kAuto,    ///< kExact for at most kWilcoxonExactLimit pairs, else kNormal (scipy 1.10's
+            ///< mode="auto"; the count is of all pairs, zero differences included)
+  kExact,   ///< exact null distribution of R+; falls back to kNormal when a difference is zero
+  kNormal,  ///< normal approximation with the tie correction, no continuity correction
 };
 
-/// Two-sided Mann–Whitney U test of H0 "x and y come from the same distribution".
-/// Exact: p = min(1, 2 P(U >= max(u_x, u_y))) under the permutation distribution of U, which
-/// is counted exactly (every split of the ranks 1..n_x+n_y equally likely).
-/// Normal: mu = n_x n_y / 2, sigma^2 = n_x n_y / 12 * ((N + 1) - sum_t (t^3 - t) / (N (N - 1)))
-/// over tie groups of size t, z = (max(u_x, u_y) - mu - 1/2) / sigma (continuity correction),
-/// p = min(1, 2 (1 - Phi(z))); p = 1 when every value is tied (sigma = 0).
-/// @param[in] x, y samples, each of size >= 1, no NaN (infinities rank as extreme values)
-/// @param[in] method kAuto, or force one; kExact with ties throws std::invalid_argument
-MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y,
-                                 MannWhitneyMethod method = MannWhitneyMethod::kAuto);
+/// Largest number of pairs for which kAuto uses the exact distribution (scipy 1.10: 50).
+inline constexpr std::size_t kWilcoxonExactLimit = 50;
+
+/// Result of a Wilcoxon signed-rank test.
+struct WilcoxonResult {
+  double statistic = 0.0;  ///< scipy's `statistic`: min(R+, R-) two-sided, R+ one-sided
+  double r_plus = 0.0;     ///< sum of the midranks of |d| over positive differences
+  double r_minus = 0.0;    ///< the same over negative differences
+  double p_value = 1.0;    ///< in [0, 1]
+  double z = 0.0;          ///< standardised statistic of the normal approximation (0 when exact)
+  int n = 0;               ///< nonzero differences ranked
+  int zeros = 0;           ///< zero differences, dropped (zero_method "wilcox")
+  WilcoxonMethod method = WilcoxonMethod::kExact;  ///< kExact or kNormal, as used
+};
+
+/// Wilcoxon signed-rank test of paired samples, mirroring scipy.stats.wilcoxon 1.10 with its
+/// defaults (zero_method="wilcox", correction=False, mode="auto"):
+/// - d_i = x_i - y_i; zero differences are dropped. Both x_i and y_i infinite with the same
+///   sign (a run of each learner that never reached a target) counts as a zero difference;
+///   one of them infinite gives an infinite difference, which ranks above every finite one.
+/// - |d| is ranked with midranks for ties; R+ and R- sum the ranks of positive and negative d.
+/// - Exact: p from the null distribution of R+ (every sign pattern equally likely) at
+///   r = floor(R+) (scipy truncates half-integer R+ from ties the same way); two-sided
+///   p = min(1, 2 min(P(R+ <= r), P(R+ >= r))), and 1 when r = floor(n(n+1)/4);
+///   greater: P(R+ >= r); less: P(R+ <= r). Any zero difference switches to the normal
+///   approximation, as scipy does.
+/// - Normal: mu = n(n+1)/4, sigma^2 = (n(n+1)(2n+1) - sum_t t(t^2-1)/2)/24 over tie groups of
+///   size t, z = (T - mu)/sigma with T = min(R+, R-) two-sided (p = 2(1 - Phi(|z|))) and
+///   T = R+ one-sided (greater: 1 - Phi(z), less: Phi(z)).
+/// - When every difference is zero, p = 1 (scipy raises an error instead).
+/// @param[in] x, y paired samples of equal size >= 1, no NaN
+/// @param[in] alternative two-sided, or the direction of x - y under the alternative
+/// @param[in] method kAuto, or force one
+WilcoxonResult wilcoxon_signed_rank(std::span<const double> x, std::span<const double> y,
+                                    Alternative alternative = Alternative::kTwoSided,
+                                    WilcoxonMethod method = WilcoxonMethod::kAuto);
+
+/// Vargha–Delaney A12: the probability that a random value of x exceeds a random value of y,
+/// ties counting one half, over all n_x n_y pairs: #{x_i > y_j} + #{x_i == y_j}/2, divided by
+/// n_x n_y. Infinities compare as extreme values (two +inf are tied).
+/// @param[in] x, y samples of size >= 1, no NaN
+double a12(std::span<const double> x, std::span<const double> y);
+
+/// Which direction of a metric is better.
+enum class Better {
+  kHigher,  ///< e.g. speed
+  kLower,   ///< e.g. trials to target, life used
+};
+
+/// A12 oriented so that above 0.5 means x is better than `reference`: the probability that a
+/// random value of x is better than a random value of `reference`, ties counting one half.
+/// kHigher: a12(x, reference); kLower: a12(reference, x).
+double a12_better(std::span<const double> x, std::span<const double> reference, Better better);
 
 /// Holm–Bonferroni adjusted p-values, in the input order. With the p-values sorted ascending,
 /// p_(1) <= ... <= p_(m): adj_(i) = max_{j <= i} min(1, (m - j + 1) p_(j)). Rejecting every

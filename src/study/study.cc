@@ -234,14 +234,13 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   }
 
   // the tables, written whole
-  const double target = target_speed_cm_s(spec, outcome.runs);
-  const std::vector<RunMetrics> metrics = run_metrics(spec, outcome.runs, target);
-  const std::vector<LearnerSummary> summaries = summarize(spec, metrics, target);
+  const std::vector<RunMetrics> metrics = run_metrics(spec, outcome.runs);
+  const std::vector<LearnerSummary> summaries = summarize(spec, metrics);
   write_file_atomically(options.out_dir / "trials.csv", trials_csv(spec, outcome.runs));
   write_file_atomically(options.out_dir / "servos.csv", servos_csv(spec, outcome.runs));
-  write_file_atomically(options.out_dir / "runs.csv", runs_csv(spec, metrics, target));
+  write_file_atomically(options.out_dir / "runs.csv", runs_csv(spec, metrics));
   write_file_atomically(options.out_dir / "summary.csv", summary_csv(spec, summaries));
-  outcome.table = summary_table(summaries);
+  outcome.table = summary_table(spec, summaries);
 
   nlohmann::json meta;
   meta["study"] = spec.name;
@@ -253,7 +252,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   nlohmann::json seeds = nlohmann::json::array();
   for (int s = 1; s <= spec.seeds; ++s) seeds.push_back({{"seed", s}, {"run_seed", context.run_seed(s)}});
   meta["seeds"] = seeds;
-  meta["target_speed_cm_s"] = target;
+  meta["targets_cm_s"] = spec.targets_cm_s;
   meta["robot"] = {{"urdf", spec.urdf.string()}, {"servos", spec.servos.string()},
                    {"params", spec.params.string()}, {"mass_kg", context.robot().robot().total_mass_kg()}};
   meta["libraries"] = {{"bullet", btGetVersion()},

@@ -1,6 +1,7 @@
 #include "study/study_report.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -46,17 +47,7 @@ std::uint64_t summary_seed(const StudySpec& spec, const std::string& learner, co
 
 }  // namespace
 
-double target_speed_cm_s(const StudySpec& spec, const std::vector<RunRecord>& runs) {
-  if (spec.target.speed_cm_s) return *spec.target.speed_cm_s;
-  double best = 0.0;
-  for (const RunRecord& run : runs) {
-    for (const ProposalRecord& p : run.proposals) best = std::max(best, p.best_true_speed_cm_s);
-  }
-  return spec.target.fraction_of_best.value_or(1.0) * best;
-}
-
-std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<RunRecord>& runs,
-                                    double target_cm_s) {
+std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<RunRecord>& runs) {
   std::vector<RunMetrics> out;
   for (const RunRecord& run : runs) {
     RunMetrics m;
@@ -64,6 +55,7 @@ std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<Run
     m.seed = run.seed;
     m.run_seed = run.run_seed;
     m.finished = run.finished;
+    for (double target : spec.targets_cm_s) m.targets.push_back({target, false, 0, 0.0});
     for (const ProposalRecord& p : run.proposals) {
       ++m.proposals;
       if (!p.trial) {
@@ -78,14 +70,27 @@ std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<Run
       m.life_used_final = p.life_used_max;
       m.life_used_final_low = p.life_used_max_low;
       m.life_used_final_high = p.life_used_max_high;
-      if (!m.reached_target && target_cm_s > 0.0 && p.best_true_speed_cm_s >= target_cm_s) {
-        m.reached_target = true;
-        m.trials_to_target = *p.trial;
-        m.life_used_to_target = p.life_used_max;
+      for (TargetOutcome& t : m.targets) {
+        if (!t.reached && p.best_true_speed_cm_s >= t.target_cm_s) {
+          t.reached = true;
+          t.trials_to_target = *p.trial;
+          t.life_used_to_target = p.life_used_max;
+        }
       }
     }
     out.push_back(m);
   }
+  // learner in spec order, then seed (targets are already ascending within a run)
+  auto learner_index = [&](const std::string& label) {
+    std::size_t i = 0;
+    while (i < spec.learners.size() && spec.learners[i].label != label) ++i;
+    return i;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const RunMetrics& a, const RunMetrics& b) {
+    const std::size_t ia = learner_index(a.learner);
+    const std::size_t ib = learner_index(b.learner);
+    return ia != ib ? ia < ib : a.seed < b.seed;
+  });
   return out;
 }
 
@@ -139,46 +144,87 @@ std::string servos_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
   return out.str();
 }
 
-std::string runs_csv(const StudySpec& spec, const std::vector<RunMetrics>& metrics, double target_cm_s) {
+std::string runs_csv(const StudySpec& spec, const std::vector<RunMetrics>& metrics) {
   std::ostringstream out;
   out << "study,learner,seed,run_seed,trials,proposals,rejected,falls,finished,best_speed_cm_s,"
-         "best_true_speed_cm_s,target_speed_cm_s,reached_target,trials_to_target,"
+         "best_true_speed_cm_s,target_cm_s,reached_target,trials_to_target,"
          "life_used_to_target,life_used_final,energy_j,life_used_max_low,life_used_max_high\n";
   for (const RunMetrics& m : metrics) {
-    out << csv_field(spec.name) << "," << csv_field(m.learner) << "," << m.seed << "," << m.run_seed
-        << "," << m.trials << "," << m.proposals << "," << m.rejected << "," << m.falls << ","
-        << (m.finished ? "true" : "false") << "," << format_number(m.best_speed_cm_s) << ","
-        << format_number(m.best_true_speed_cm_s) << "," << format_number(target_cm_s) << ","
-        << (m.reached_target ? "true" : "false") << ","
-        << (m.reached_target ? std::to_string(m.trials_to_target) : "") << ","
-        << (m.reached_target ? format_number(m.life_used_to_target) : "") << ","
-        << format_number(m.life_used_final) << "," << format_number(m.energy_j) << ","
-        << format_number(m.life_used_final_low) << "," << format_number(m.life_used_final_high)
-        << "\n";
+    for (const TargetOutcome& t : m.targets) {
+      out << csv_field(spec.name) << "," << csv_field(m.learner) << "," << m.seed << ","
+          << m.run_seed << "," << m.trials << "," << m.proposals << "," << m.rejected << ","
+          << m.falls << "," << (m.finished ? "true" : "false") << ","
+          << format_number(m.best_speed_cm_s) << "," << format_number(m.best_true_speed_cm_s)
+          << "," << format_number(t.target_cm_s) << "," << (t.reached ? "true" : "false") << ","
+          << (t.reached ? std::to_string(t.trials_to_target) : "") << ","
+          << (t.reached ? format_number(t.life_used_to_target) : "") << ","
+          << format_number(m.life_used_final) << "," << format_number(m.energy_j) << ","
+          << format_number(m.life_used_final_low) << "," << format_number(m.life_used_final_high)
+          << "\n";
+    }
   }
   return out.str();
 }
 
-std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<RunMetrics>& metrics,
-                                      double target_cm_s) {
-  // the samples of each learner
-  struct Samples {
-    std::vector<double> best, to_target, life_to_target, life_final, trials;
-    std::vector<RunToTarget> art_trials, art_life;
-    int proposals = 0, rejected = 0;
-  };
+namespace {
+
+// one learner's runs, by seed index
+struct Samples {
+  std::vector<int> seeds;
+  std::vector<double> best, life_final, trials;
+  std::vector<std::vector<double>> to_target, life_to_target;  // [target][run], +inf: never
+  std::vector<std::vector<RunToTarget>> art_trials, art_life;  // [target][run]
+  int proposals = 0, rejected = 0;
+};
+
+// the values of `x` and `reference` at the seeds both have, in seed order
+std::pair<std::vector<double>, std::vector<double>> paired(const Samples& x, const std::vector<double>& xv,
+                                                           const Samples& ref,
+                                                           const std::vector<double>& rv) {
+  std::pair<std::vector<double>, std::vector<double>> out;
+  for (std::size_t i = 0; i < x.seeds.size(); ++i) {
+    for (std::size_t j = 0; j < ref.seeds.size(); ++j) {
+      if (x.seeds[i] != ref.seeds[j]) continue;
+      out.first.push_back(xv[i]);
+      out.second.push_back(rv[j]);
+    }
+  }
+  return out;
+}
+
+Comparison compare(const Samples& x, const std::vector<double>& xv, const Samples& ref,
+                   const std::vector<double>& rv, Better better) {
+  const auto [a, b] = paired(x, xv, ref, rv);
+  if (a.empty()) return {kNaN, kNaN, kNaN};
+  return {wilcoxon_signed_rank(a, b).p_value, kNaN, a12_better(a, b, better)};
+}
+
+}  // namespace
+
+std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<RunMetrics>& metrics) {
+  const std::size_t targets = spec.targets_cm_s.size();
   std::vector<Samples> samples(spec.learners.size());
+  for (Samples& s : samples) {
+    s.to_target.resize(targets);
+    s.life_to_target.resize(targets);
+    s.art_trials.resize(targets);
+    s.art_life.resize(targets);
+  }
   for (const RunMetrics& m : metrics) {
     std::size_t i = 0;
     while (i < spec.learners.size() && spec.learners[i].label != m.learner) ++i;
     Samples& s = samples.at(i);
+    s.seeds.push_back(m.seed);
     s.best.push_back(m.best_true_speed_cm_s);
-    s.to_target.push_back(m.reached_target ? m.trials_to_target : kInf);
-    s.life_to_target.push_back(m.reached_target ? m.life_used_to_target : kInf);
     s.life_final.push_back(m.life_used_final);
     s.trials.push_back(m.trials);
-    s.art_trials.push_back({m.reached_target ? double(m.trials_to_target) : double(m.trials), m.reached_target});
-    s.art_life.push_back({m.reached_target ? m.life_used_to_target : m.life_used_final, m.reached_target});
+    for (std::size_t k = 0; k < targets; ++k) {
+      const TargetOutcome& t = m.targets.at(k);
+      s.to_target[k].push_back(t.reached ? t.trials_to_target : kInf);
+      s.life_to_target[k].push_back(t.reached ? t.life_used_to_target : kInf);
+      s.art_trials[k].push_back({t.reached ? double(t.trials_to_target) : double(m.trials), t.reached});
+      s.art_life[k].push_back({t.reached ? t.life_used_to_target : m.life_used_final, t.reached});
+    }
     s.proposals += m.proposals;
     s.rejected += m.rejected;
   }
@@ -187,82 +233,76 @@ std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<R
   for (std::size_t i = 0; i < spec.learners.size(); ++i) {
     const std::string& label = spec.learners[i].label;
     const Samples& s = samples[i];
-    LearnerSummary r;
-    r.learner = label;
-    r.runs = static_cast<int>(s.best.size());
-    r.reached = static_cast<int>(std::count_if(s.art_trials.begin(), s.art_trials.end(),
-                                               [](const RunToTarget& t) { return t.reached; }));
-    r.target_speed_cm_s = target_cm_s;
-    r.best_true_speed_cm_s = median_interval(s.best, summary_seed(spec, label, "best"));
-    r.trials_to_target = median_interval(s.to_target, summary_seed(spec, label, "to_target"));
-    r.life_used_to_target = median_interval(s.life_to_target, summary_seed(spec, label, "life_to_target"));
-    r.life_used_final = median_interval(s.life_final, summary_seed(spec, label, "life_final"));
-    r.trials = median_interval(s.trials, summary_seed(spec, label, "trials"));
-    if (!s.art_trials.empty()) {
-      std::mt19937_64 rng_t(summary_seed(spec, label, "art_trials"));
-      r.trials_to_target_art = bootstrap_average_runtime_interval(s.art_trials, rng_t, kBootstrapResamples);
-      std::mt19937_64 rng_l(summary_seed(spec, label, "art_life"));
-      r.life_used_to_target_art = bootstrap_average_runtime_interval(s.art_life, rng_l, kBootstrapResamples);
+    const Interval best = median_interval(s.best, summary_seed(spec, label, "best"));
+    const Interval life_final = median_interval(s.life_final, summary_seed(spec, label, "life_final"));
+    const Interval trials = median_interval(s.trials, summary_seed(spec, label, "trials"));
+    for (std::size_t k = 0; k < targets; ++k) {
+      const std::string at = label + "/" + format_number(spec.targets_cm_s[k]);
+      LearnerSummary r;
+      r.learner = label;
+      r.target_cm_s = spec.targets_cm_s[k];
+      r.runs = static_cast<int>(s.best.size());
+      r.reached = static_cast<int>(std::count_if(s.art_trials[k].begin(), s.art_trials[k].end(),
+                                                 [](const RunToTarget& t) { return t.reached; }));
+      r.best_true_speed_cm_s = best;
+      r.life_used_final = life_final;
+      r.trials = trials;
+      r.trials_to_target = median_interval(s.to_target[k], summary_seed(spec, at, "to_target"));
+      r.life_used_to_target = median_interval(s.life_to_target[k], summary_seed(spec, at, "life_to_target"));
+      if (!s.art_trials[k].empty()) {
+        std::mt19937_64 rng_t(summary_seed(spec, at, "art_trials"));
+        r.trials_to_target_art = bootstrap_average_runtime_interval(s.art_trials[k], rng_t, kBootstrapResamples);
+        std::mt19937_64 rng_l(summary_seed(spec, at, "art_life"));
+        r.life_used_to_target_art = bootstrap_average_runtime_interval(s.art_life[k], rng_l, kBootstrapResamples);
+      } else {
+        r.trials_to_target_art = r.life_used_to_target_art = {kNaN, kNaN, kNaN};
+      }
+      r.rejected_fraction = s.proposals > 0 ? double(s.rejected) / s.proposals : 0.0;
+      r.vs_trials_to_target = r.vs_life_used_to_target = r.vs_best_speed = r.vs_life_used_final =
+          {kNaN, kNaN, kNaN};
+      out.push_back(r);
     }
-    r.rejected_fraction = s.proposals > 0 ? double(s.rejected) / s.proposals : 0.0;
-    out.push_back(r);
   }
 
-  // each learner against DEAL, Holm-adjusted across the learners compared
-  std::size_t deal = spec.learners.size();
+  // every learner against the reference, paired by seed; then Holm over the whole family
+  const std::size_t ref = reference_index(spec);
+  std::vector<double> p_values;
+  std::vector<std::vector<Comparison*>> rows_of;  // the summary fields each p-value fills
+  auto add = [&](const Comparison& c, std::vector<Comparison*> fields) {
+    for (Comparison* f : fields) *f = c;
+    if (std::isnan(c.p)) return;
+    p_values.push_back(c.p);
+    rows_of.push_back(std::move(fields));
+  };
   for (std::size_t i = 0; i < spec.learners.size(); ++i) {
-    if (spec.learners[i].name == "deal") {
-      deal = i;
-      break;
+    if (i == ref) continue;
+    LearnerSummary* rows = &out[i * targets];
+    std::vector<Comparison*> best_fields, final_fields;
+    for (std::size_t k = 0; k < targets; ++k) {
+      best_fields.push_back(&rows[k].vs_best_speed);
+      final_fields.push_back(&rows[k].vs_life_used_final);
+    }
+    add(compare(samples[i], samples[i].best, samples[ref], samples[ref].best, Better::kHigher), best_fields);
+    add(compare(samples[i], samples[i].life_final, samples[ref], samples[ref].life_final, Better::kLower),
+        final_fields);
+    for (std::size_t k = 0; k < targets; ++k) {
+      add(compare(samples[i], samples[i].to_target[k], samples[ref], samples[ref].to_target[k], Better::kLower),
+          {&rows[k].vs_trials_to_target});
+      add(compare(samples[i], samples[i].life_to_target[k], samples[ref], samples[ref].life_to_target[k],
+                  Better::kLower),
+          {&rows[k].vs_life_used_to_target});
     }
   }
-  struct Metric {
-    std::vector<double> Samples::*sample;
-    double LearnerSummary::*p;
-    double LearnerSummary::*p_holm;
-    double LearnerSummary::*a12;
-  };
-  const std::array<Metric, 3> tests = {{
-      {&Samples::best, &LearnerSummary::p_best_true_speed, &LearnerSummary::p_holm_best_true_speed,
-       &LearnerSummary::a12_best_true_speed},
-      {&Samples::to_target, &LearnerSummary::p_trials_to_target,
-       &LearnerSummary::p_holm_trials_to_target, &LearnerSummary::a12_trials_to_target},
-      {&Samples::life_final, &LearnerSummary::p_life_used_final,
-       &LearnerSummary::p_holm_life_used_final, &LearnerSummary::a12_life_used_final},
-  }};
-  for (const Metric& metric : tests) {
-    std::vector<double> p_values;
-    std::vector<std::size_t> compared;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      out[i].*metric.p = kNaN;
-      out[i].*metric.p_holm = kNaN;
-      out[i].*metric.a12 = kNaN;
-      if (deal == spec.learners.size() || i == deal) continue;
-      const auto& x = samples[i].*metric.sample;
-      const auto& y = samples[deal].*metric.sample;
-      if (x.empty() || y.empty()) continue;
-      // unreached targets rank as the largest values, tied with one another
-      std::vector<double> xs(x), ys(y);
-      for (auto* vec : {&xs, &ys}) {
-        for (double& v : *vec) {
-          if (std::isinf(v)) v = std::numeric_limits<double>::max();
-        }
-      }
-      const MannWhitneyResult test = mann_whitney_u(xs, ys);
-      out[i].*metric.p = test.p_value;
-      out[i].*metric.a12 = test.a12;
-      p_values.push_back(test.p_value);
-      compared.push_back(i);
-    }
-    const std::vector<double> adjusted = holm_adjust(p_values);
-    for (std::size_t k = 0; k < compared.size(); ++k) out[compared[k]].*metric.p_holm = adjusted[k];
+  const std::vector<double> adjusted = holm_adjust(p_values);
+  for (std::size_t h = 0; h < adjusted.size(); ++h) {
+    for (Comparison* f : rows_of[h]) f->p_holm = adjusted[h];
   }
   return out;
 }
 
 std::string summary_csv(const StudySpec& spec, const std::vector<LearnerSummary>& summaries) {
   std::ostringstream out;
-  out << "study,learner,runs,reached_target,target_speed_cm_s,"
+  out << "study,learner,target_cm_s,runs,reached_target,reference,"
          "best_true_speed_cm_s_median,best_true_speed_cm_s_ci_low,best_true_speed_cm_s_ci_high,"
          "trials_to_target_median,trials_to_target_ci_low,trials_to_target_ci_high,"
          "trials_to_target_art,trials_to_target_art_ci_low,trials_to_target_art_ci_high,"
@@ -270,28 +310,30 @@ std::string summary_csv(const StudySpec& spec, const std::vector<LearnerSummary>
          "life_used_to_target_art,life_used_to_target_art_ci_low,life_used_to_target_art_ci_high,"
          "life_used_final_median,life_used_final_ci_low,life_used_final_ci_high,"
          "trials_median,rejected_fraction,"
-         "best_true_speed_p_vs_deal,best_true_speed_p_holm,best_true_speed_a12,"
-         "trials_to_target_p_vs_deal,trials_to_target_p_holm,trials_to_target_a12,"
-         "life_used_final_p_vs_deal,life_used_final_p_holm,life_used_final_a12\n";
+         "p_wilcoxon,p_wilcoxon_holm,a12_vs_deal,"
+         "p_wilcoxon_life_to_target,p_wilcoxon_holm_life_to_target,a12_vs_deal_life_to_target,"
+         "p_wilcoxon_best_speed,p_wilcoxon_holm_best_speed,a12_vs_deal_best_speed,"
+         "p_wilcoxon_life_final,p_wilcoxon_holm_life_final,a12_vs_deal_life_final\n";
   auto interval = [](const Interval& i) {
     return cell(i.estimate) + "," + cell(i.low) + "," + cell(i.high);
   };
+  auto comparison = [](const Comparison& c) {
+    return cell(c.p) + "," + cell(c.p_holm) + "," + cell(c.a12);
+  };
   for (const LearnerSummary& s : summaries) {
-    out << csv_field(spec.name) << "," << csv_field(s.learner) << "," << s.runs << "," << s.reached
-        << "," << format_number(s.target_speed_cm_s) << "," << interval(s.best_true_speed_cm_s)
-        << "," << interval(s.trials_to_target) << "," << interval(s.trials_to_target_art) << ","
-        << interval(s.life_used_to_target) << "," << interval(s.life_used_to_target_art) << ","
-        << interval(s.life_used_final) << "," << cell(s.trials.estimate) << ","
-        << format_number(s.rejected_fraction) << "," << cell(s.p_best_true_speed) << ","
-        << cell(s.p_holm_best_true_speed) << "," << cell(s.a12_best_true_speed) << ","
-        << cell(s.p_trials_to_target) << "," << cell(s.p_holm_trials_to_target) << ","
-        << cell(s.a12_trials_to_target) << "," << cell(s.p_life_used_final) << ","
-        << cell(s.p_holm_life_used_final) << "," << cell(s.a12_life_used_final) << "\n";
+    out << csv_field(spec.name) << "," << csv_field(s.learner) << "," << format_number(s.target_cm_s)
+        << "," << s.runs << "," << s.reached << "," << csv_field(spec.reference) << ","
+        << interval(s.best_true_speed_cm_s) << "," << interval(s.trials_to_target) << ","
+        << interval(s.trials_to_target_art) << "," << interval(s.life_used_to_target) << ","
+        << interval(s.life_used_to_target_art) << "," << interval(s.life_used_final) << ","
+        << cell(s.trials.estimate) << "," << format_number(s.rejected_fraction) << ","
+        << comparison(s.vs_trials_to_target) << "," << comparison(s.vs_life_used_to_target) << ","
+        << comparison(s.vs_best_speed) << "," << comparison(s.vs_life_used_final) << "\n";
   }
   return out.str();
 }
 
-std::string summary_table(const std::vector<LearnerSummary>& summaries) {
+std::string summary_table(const StudySpec& spec, const std::vector<LearnerSummary>& summaries) {
   std::ostringstream out;
   auto fixed = [](double v, int digits) {
     std::ostringstream s;
@@ -303,12 +345,13 @@ std::string summary_table(const std::vector<LearnerSummary>& summaries) {
   auto span = [&](const Interval& i, int digits) {
     return fixed(i.estimate, digits) + " [" + fixed(i.low, digits) + ", " + fixed(i.high, digits) + "]";
   };
-  const double target = summaries.empty() ? 0.0 : summaries.front().target_speed_cm_s;
-  out << "target: best true speed >= " << fixed(target, 2) << " cm/s; medians with 95% bootstrap intervals\n";
-  out << std::left << std::setw(22) << "learner" << std::setw(7) << "runs" << std::setw(9) << "reached"
+  out << "targets: best true speed >= the target; medians with 95% bootstrap intervals; p: paired "
+         "Wilcoxon against "
+      << spec.reference << ", Holm-adjusted; A12 > 0.5: better than " << spec.reference << "\n";
+  out << std::left << std::setw(22) << "learner" << std::setw(8) << "target" << std::setw(9) << "reached"
       << std::setw(26) << "best true speed [cm/s]" << std::setw(24) << "trials to target"
       << std::setw(12) << "aRT trials" << std::setw(30) << "life used to target [%]"
-      << "life used at end [%]\n";
+      << std::setw(30) << "life used at end [%]" << "p trials  A12\n";
   for (const LearnerSummary& s : summaries) {
     Interval life_target = s.life_used_to_target;
     Interval life_final = s.life_used_final;
@@ -317,10 +360,12 @@ std::string summary_table(const std::vector<LearnerSummary>& summaries) {
       i->low *= 100.0;
       i->high *= 100.0;
     }
-    out << std::left << std::setw(22) << s.learner << std::setw(7) << s.runs << std::setw(9)
-        << s.reached << std::setw(26) << span(s.best_true_speed_cm_s, 2) << std::setw(24)
+    out << std::left << std::setw(22) << s.learner << std::setw(8) << fixed(s.target_cm_s, 1)
+        << std::setw(9) << (std::to_string(s.reached) + "/" + std::to_string(s.runs)) << std::setw(26) << span(s.best_true_speed_cm_s, 2) << std::setw(24)
         << span(s.trials_to_target, 0) << std::setw(12) << fixed(s.trials_to_target_art.estimate, 1)
-        << std::setw(30) << span(life_target, 4) << span(life_final, 4) << "\n";
+        << std::setw(30) << span(life_target, 4) << std::setw(30) << span(life_final, 4)
+        << std::setw(10) << fixed(s.vs_trials_to_target.p_holm, 3)
+        << fixed(s.vs_trials_to_target.a12, 2) << "\n";
   }
   return out.str();
 }

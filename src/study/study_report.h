@@ -1,6 +1,6 @@
 #pragma once
 /// From a study's runs to its tidy tables (DESIGN.md, "A study's output folder"): one CSV row
-/// per proposal, per trial × servo, per run, per learner; all computed from the run records
+/// per proposal, per trial × servo, per run and target, per learner and target; all computed from the run records
 /// alone, so the same runs give the same bytes.
 
 #include <string>
@@ -12,7 +12,15 @@
 
 namespace wearlab::study {
 
-/// Per-run outcome (a row of runs.csv).
+/// A run's outcome with respect to one target.
+struct TargetOutcome {
+  double target_cm_s = 0.0;          ///< the target speed [cm/s]
+  bool reached = false;              ///< best true speed reached the target within the budget
+  int trials_to_target = 0;          ///< first trial whose best true speed >= target (if reached)
+  double life_used_to_target = 0.0;  ///< robot life used at that trial [-] (if reached)
+};
+
+/// Per-run outcome; with its targets, the rows of runs.csv.
 struct RunMetrics {
   std::string learner;
   int seed = 0;
@@ -24,36 +32,38 @@ struct RunMetrics {
   bool finished = false;
   double best_speed_cm_s = 0.0;        ///< final best measured speed [cm/s]
   double best_true_speed_cm_s = 0.0;   ///< noise-free speed of the final best [cm/s]
-  bool reached_target = false;
-  int trials_to_target = 0;            ///< trials until best true speed >= target (if reached)
-  double life_used_to_target = 0.0;    ///< robot life used when the target was reached [-]
   double life_used_final = 0.0;        ///< robot life used at the end of the budget [-]
   double life_used_final_low = 0.0;    ///< the same with the band's least-damage parameters [-]
   double life_used_final_high = 0.0;   ///< the same with the band's most-damage parameters [-]
   double energy_j = 0.0;               ///< electrical energy over all trials [J]
+  std::vector<TargetOutcome> targets;  ///< one per spec target, in the spec's (ascending) order
 };
 
-/// The convergence target speed of the study [cm/s]: the spec's speed, or its fraction of the
-/// best true speed any run found.
-double target_speed_cm_s(const StudySpec& spec, const std::vector<RunRecord>& runs);
-
-/// Metrics of every run against `target_cm_s`.
-std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<RunRecord>& runs,
-                                    double target_cm_s);
+/// Metrics of every run against every target of the spec (spec.targets_cm_s).
+std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<RunRecord>& runs);
 
 /// trials.csv text.
 std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs);
 /// servos.csv text.
 std::string servos_csv(const StudySpec& spec, const std::vector<RunRecord>& runs);
-/// runs.csv text.
-std::string runs_csv(const StudySpec& spec, const std::vector<RunMetrics>& metrics, double target_cm_s);
+/// runs.csv text: one row per run and target, sorted by learner (spec order), seed, target;
+/// the target-independent columns repeat on each of a run's rows.
+std::string runs_csv(const StudySpec& spec, const std::vector<RunMetrics>& metrics);
 
-/// One learner's summary (a row of summary.csv).
+/// A paired comparison of one learner with the reference learner on one metric.
+struct Comparison {
+  double p = 0.0;       ///< two-sided Wilcoxon signed-rank p over the paired seeds
+  double p_holm = 0.0;  ///< p Holm-adjusted over every comparison of the study
+  double a12 = 0.0;     ///< probability that this learner is better than the reference (> 0.5:
+                        ///< better), oriented per metric (higher speed, fewer trials, less life)
+};
+
+/// One learner's summary at one target (a row of summary.csv).
 struct LearnerSummary {
   std::string learner;
+  double target_cm_s = 0.0;
   int runs = 0;
   int reached = 0;
-  double target_speed_cm_s = 0.0;
   Interval best_true_speed_cm_s;   ///< median and 95% bootstrap interval
   Interval trials_to_target;       ///< median (unreached runs count as never: +inf)
   Interval trials_to_target_art;   ///< COCO aRT and its bootstrap interval
@@ -62,21 +72,21 @@ struct LearnerSummary {
   Interval life_used_final;        ///< median life used at the end of the budget
   Interval trials;                 ///< median physical trials spent
   double rejected_fraction = 0.0;  ///< rejected proposals / proposals
-  /// Mann–Whitney U against DEAL (NaN for DEAL itself or without DEAL), Holm-adjusted across
-  /// the learners, for best true speed, trials to target and final life used.
-  double p_best_true_speed = 0.0, p_holm_best_true_speed = 0.0, a12_best_true_speed = 0.0;
-  double p_trials_to_target = 0.0, p_holm_trials_to_target = 0.0, a12_trials_to_target = 0.0;
-  double p_life_used_final = 0.0, p_holm_life_used_final = 0.0, a12_life_used_final = 0.0;
+  /// Against the reference learner (every field NaN for the reference itself).
+  Comparison vs_trials_to_target, vs_life_used_to_target, vs_best_speed, vs_life_used_final;
 };
 
-/// Summaries per learner, in spec order; bootstrap draws seeded from the study seed.
-std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<RunMetrics>& metrics,
-                                      double target_cm_s);
+/// Summaries per learner (spec order) and target (ascending); bootstrap draws seeded from the
+/// study seed. The comparisons pair runs by seed index. Holm's correction runs over every
+/// distinct hypothesis of the study: per learner other than the reference, trials to target
+/// and life used to target at each target, best true speed and final life used once (they do
+/// not depend on the target; their rows repeat the same numbers).
+std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<RunMetrics>& metrics);
 
 /// summary.csv text.
 std::string summary_csv(const StudySpec& spec, const std::vector<LearnerSummary>& summaries);
 
 /// The comparison table printed at the end of a study.
-std::string summary_table(const std::vector<LearnerSummary>& summaries);
+std::string summary_table(const StudySpec& spec, const std::vector<LearnerSummary>& summaries);
 
 }  // namespace wearlab::study

@@ -9,6 +9,7 @@
 
 #include "aibo/walk/gait_genes.h"
 #include "deal/deal_history.h"
+#include "deal/genetic_learner.h"
 #include "deal/history_csv.h"
 #include "deal/learner_factory.h"
 #include "deal/random.h"
@@ -235,7 +236,7 @@ class RunExecutor {
 
   RunRecord run(const std::filesystem::path& journal, const std::atomic<bool>* stop,
                 const std::function<void(const ProposalRecord&)>& on_trial) {
-    const bool paid_history = entry_.name == "deal" && spec_.history == HistoryMode::kFirstPhase;
+    const bool paid_history = pays_first_phase(spec_, entry_);
     const int total_budget = budget_of(spec_, entry_);
     std::vector<JournalEntry> replay = read_journal(journal, context_.robot().servo_table());
     std::size_t next = 0;
@@ -263,6 +264,7 @@ class RunExecutor {
         ++stage_proposals;
         if (record_.proposals.back().trial) ++stage_trials;
       }
+      carry_incumbent(stage);
       stage_learners_done_.push_back(std::move(stage));
     }
     record_.finished = true;
@@ -277,10 +279,21 @@ class RunExecutor {
     if (phase == "history") {
       stage.learner = deal::make_learner("ga", effective_settings(spec_, "ga", {}), context_.space(), population_,
                                          deal::derive_seed(run_seed_, "history-learner"));
+    } else if (entry_.name == "deal" && !stage_learners_done_.empty()) {
+      // DEAL continues from the first phase's final population with its known speeds, so
+      // none of those individuals is walked again
+      const auto* ga = dynamic_cast<const deal::GeneticLearner*>(stage_learners_done_.back().learner.get());
+      if (ga == nullptr) throw std::logic_error("DEAL's first phase is not a GA");
+      deal::LearnerExtras extras;
+      extras.initial_values.assign(ga->fitness().data(), ga->fitness().data() + ga->fitness().size());
+      extras.history = deal_history(*ga);
+      stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
+                                         context_.space(), ga->population(),
+                                         deal::derive_seed(run_seed_, "learner"), extras);
     } else if (entry_.name == "deal") {
       stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
                                          context_.space(), population_,
-                                         deal::derive_seed(run_seed_, "learner"), deal_history());
+                                         deal::derive_seed(run_seed_, "learner"), context_.prior_history());
     } else {
       stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
                                          context_.space(), population_,
@@ -289,21 +302,31 @@ class RunExecutor {
     return stage;
   }
 
-  deal::DealHistory deal_history() const {
-    if (spec_.history == HistoryMode::kPrior) {
-      return context_.prior_history();
-    }
+  // DEAL's history chosen from the paid first phase as the thesis did; with fewer than two
+  // local maxima above the average, the GA's final population stands in
+  // (deal::run_on_test_function makes the same choice)
+  deal::DealHistory deal_history(const deal::GeneticLearner& ga) const {
     std::vector<deal::RunRecord> first_phase;
     for (const ProposalRecord& r : record_.proposals) {
       if (r.phase != "history" || !r.trial) continue;
       first_phase.push_back({r.genes, r.speed_cm_s, !r.fell && r.end_reason == "completed"});
     }
     deal::DealHistory history = deal::select_history(first_phase);
-    if (history.individuals.empty()) {
-      // no local maximum above the average: fall back on the prior history
-      return context_.prior_history();
+    if (history.individuals.size() < 2) {
+      history = deal::DealHistory{};
+      history.individuals = ga.population();
     }
     return history;
+  }
+
+  // the run's incumbent after a stage: the better of the stage learner's best and the one
+  // carried from earlier stages (a tie keeps the earlier), so a phase switch never resets it
+  void carry_incumbent(const Stage& stage) { carried_ = incumbent(stage); }
+
+  deal::Best incumbent(const Stage& stage) const {
+    const deal::Best& best = stage.learner->best();
+    if (carried_.evaluated && (!best.evaluated || carried_.value >= best.value)) return carried_;
+    return best;
   }
 
   // the noise-free speed of an incumbent: nominal conditions, an unworn robot, no noise
@@ -320,7 +343,7 @@ class RunExecutor {
   }
 
   void fill_best(Stage& stage, ProposalRecord& r) {
-    const deal::Best& best = stage.learner->best();
+    const deal::Best best = incumbent(stage);
     r.best_speed_cm_s = best.evaluated ? best.value : 0.0;
     r.best_true_speed_cm_s = best.evaluated ? true_speed(best.genes) : 0.0;
   }
@@ -342,7 +365,7 @@ class RunExecutor {
       stage.learner->tell(c, e.record.speed_cm_s);
       if (e.bank) bank_.restore(*e.bank);
       ++trials_;
-      const deal::Best& best = stage.learner->best();
+      const deal::Best best = incumbent(stage);
       if (best.evaluated) true_speed_cache_.emplace_back(best.genes, e.record.best_true_speed_cm_s);
     }
     record_.proposals.push_back(e.record);
@@ -404,6 +427,7 @@ class RunExecutor {
   int trials_ = 0;
   RunRecord record_;
   std::vector<Stage> stage_learners_done_;
+  deal::Best carried_;  // the incumbent of the stages before the current one
   std::vector<std::pair<Eigen::VectorXd, double>> true_speed_cache_;
 };
 
@@ -440,8 +464,7 @@ StudyContext::StudyContext(StudySpec spec) : spec_(std::move(spec)), protocol_(s
     } catch (const std::invalid_argument& err) {
       throw std::invalid_argument(where + ": " + err.what());
     }
-    if (e.name == "deal" && spec_.history == HistoryMode::kFirstPhase &&
-        budget_of(spec_, e) <= spec_.first_phase_trials) {
+    if (pays_first_phase(spec_, e) && budget_of(spec_, e) <= spec_.first_phase_trials) {
       throw std::invalid_argument(where + ": budget " + std::to_string(budget_of(spec_, e)) +
                                   " must exceed history.first_phase_trials " +
                                   std::to_string(spec_.first_phase_trials));

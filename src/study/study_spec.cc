@@ -1,5 +1,6 @@
 #include "study/study_spec.h"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -97,7 +98,7 @@ std::filesystem::path path_of(const std::string& source, const toml::node& node,
 void parse_study_table(const std::string& src, const toml::table& t, StudySpec& spec) {
   check_keys(src, t, "study.",
              {"name", "seed", "seeds", "budget", "max_proposals_factor", "rest_s",
-              "wear_feedback", "population", "start_spread", "start_gait"});
+              "wear_feedback", "population", "start_spread", "start_gait", "reference"});
   for (const auto& [k, node] : t) {
     const std::string key = "study." + std::string(k.str());
     const std::string name(k.str());
@@ -112,6 +113,7 @@ void parse_study_table(const std::string& src, const toml::table& t, StudySpec& 
     if (name == "population") spec.population = static_cast<int>(integer_in(src, node, key, 2, 10000));
     if (name == "start_spread") spec.start_spread = number_in(src, node, key, 0.0, 1.0);
     if (name == "start_gait") spec.start_gait = string_of(src, node, key);
+    if (name == "reference") spec.reference = string_of(src, node, key);
   }
   if (spec.name.empty() || spec.name.find_first_of(",\"\n") != std::string::npos) {
     throw std::invalid_argument(src + ": key 'study.name': must be non-empty without commas or quotes");
@@ -119,12 +121,35 @@ void parse_study_table(const std::string& src, const toml::table& t, StudySpec& 
 }
 
 void parse_target_table(const std::string& src, const toml::table& t, StudySpec& spec) {
-  check_keys(src, t, "target.", {"speed_cm_s", "fraction_of_best"});
-  if (const auto* n = t.get("speed_cm_s")) spec.target.speed_cm_s = number_in(src, *n, "target.speed_cm_s", 1e-6, 1000.0);
-  if (const auto* n = t.get("fraction_of_best"))
-    spec.target.fraction_of_best = number_in(src, *n, "target.fraction_of_best", 1e-6, 1.0);
-  if (spec.target.speed_cm_s && spec.target.fraction_of_best) {
-    fail(src, t, "target", "give either speed_cm_s or fraction_of_best, not both");
+  for (const auto& [k, node] : t) {
+    const std::string name(k.str());
+    if (name == "fraction_of_best") {
+      fail(src, node, "target.fraction_of_best",
+           "not supported: targets must be absolute speeds fixed in the spec, as "
+           "speeds_cm_s = [28.0, 30.0, 32.0, 34.0] (no target may depend on the results)");
+    }
+    if (name == "speed_cm_s") {
+      fail(src, node, "target.speed_cm_s",
+           "not supported: give the absolute targets as a list, speeds_cm_s = [30.0]");
+    }
+  }
+  check_keys(src, t, "target.", {"speeds_cm_s"});
+  const auto* n = t.get("speeds_cm_s");
+  if (n == nullptr) return;
+  const auto* array = n->as_array();
+  if (array == nullptr || array->empty()) {
+    fail(src, *n, "target.speeds_cm_s", "expected a non-empty array of speeds [cm/s]");
+  }
+  spec.targets_cm_s.clear();
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const std::string key = "target.speeds_cm_s[" + std::to_string(i) + "]";
+    const double v = number_in(src, *array->get(i), key, 1e-6, 1000.0);
+    if (!spec.targets_cm_s.empty() && !(v > spec.targets_cm_s.back())) {
+      std::ostringstream msg;
+      msg << "value " << v << " (expected strictly ascending speeds)";
+      fail(src, *array->get(i), key, msg.str());
+    }
+    spec.targets_cm_s.push_back(v);
   }
 }
 
@@ -167,19 +192,17 @@ void parse_robot_table(const std::string& src, const toml::table& t, StudySpec& 
   if (const auto* v = t.get("params")) spec.params = path_of(src, *v, "robot.params", base_dir);
 }
 
+HistoryMode history_mode_of(const std::string& src, const toml::node& node, const std::string& key) {
+  const std::string mode = string_of(src, node, key);
+  if (mode == "prior") return HistoryMode::kPrior;
+  if (mode == "first-phase") return HistoryMode::kFirstPhase;
+  fail(src, node, key, "'" + mode + "' is not a mode (expected prior or first-phase)");
+}
+
 void parse_history_table(const std::string& src, const toml::table& t, StudySpec& spec,
                          const std::filesystem::path& base_dir) {
   check_keys(src, t, "history.", {"mode", "deviation_reference", "individuals", "first_phase_trials"});
-  if (const auto* v = t.get("mode")) {
-    const std::string mode = string_of(src, *v, "history.mode");
-    if (mode == "prior") {
-      spec.history = HistoryMode::kPrior;
-    } else if (mode == "first-phase") {
-      spec.history = HistoryMode::kFirstPhase;
-    } else {
-      fail(src, *v, "history.mode", "'" + mode + "' is not a mode (expected prior or first-phase)");
-    }
-  }
+  if (const auto* v = t.get("mode")) spec.history = history_mode_of(src, *v, "history.mode");
   if (const auto* v = t.get("deviation_reference"))
     spec.deviation_reference = path_of(src, *v, "history.deviation_reference", base_dir);
   if (const auto* v = t.get("individuals"))
@@ -190,7 +213,7 @@ void parse_history_table(const std::string& src, const toml::table& t, StudySpec
 
 LearnerEntry parse_learner(const std::string& src, const toml::table& t, std::size_t index) {
   const std::string prefix = "learner[" + std::to_string(index) + "].";
-  check_keys(src, t, prefix, {"name", "label", "budget", "settings"});
+  check_keys(src, t, prefix, {"name", "label", "budget", "history", "settings"});
   LearnerEntry entry;
   const auto* name = t.get("name");
   if (name == nullptr) fail(src, t, prefix + "name", "missing (expected a learner name)");
@@ -201,6 +224,7 @@ LearnerEntry parse_learner(const std::string& src, const toml::table& t, std::si
     fail(src, t, prefix + "label", "must be non-empty without commas or quotes");
   }
   if (const auto* v = t.get("budget")) entry.budget = static_cast<int>(integer_in(src, *v, prefix + "budget", 1, 100000));
+  if (const auto* v = t.get("history")) entry.history = history_mode_of(src, *v, prefix + "history");
   if (const auto* v = t.get("settings")) {
     for (const auto& [k, node] : table_of(src, *v, prefix + "settings")) {
       const std::string key(k.str());
@@ -256,7 +280,15 @@ StudySpec parse_study_spec(const std::string& toml_text, const std::string& sour
     }
     spec.learners.push_back(std::move(entry));
   }
-  if (!spec.target.speed_cm_s && !spec.target.fraction_of_best) spec.target.fraction_of_best = 0.95;
+  if (spec.reference.empty()) {
+    const auto deal = std::find_if(spec.learners.begin(), spec.learners.end(),
+                                   [](const LearnerEntry& e) { return e.label == "deal"; });
+    spec.reference = deal != spec.learners.end() ? deal->label : spec.learners.front().label;
+  } else if (labels.count(spec.reference) == 0) {
+    const toml::node& node = *root.get("study")->as_table()->get("reference");
+    fail(source_name, node, "study.reference",
+         "'" + spec.reference + "' is not the label of a [[learner]] (expected one of the labels)");
+  }
   return spec;
 }
 
@@ -270,6 +302,22 @@ StudySpec load_study_spec(const std::filesystem::path& path, const std::filesyst
 
 int budget_of(const StudySpec& spec, const LearnerEntry& learner) {
   return learner.budget.value_or(spec.budget);
+}
+
+HistoryMode history_of(const StudySpec& spec, const LearnerEntry& learner) {
+  return learner.history.value_or(spec.history);
+}
+
+bool pays_first_phase(const StudySpec& spec, const LearnerEntry& learner) {
+  return learner.name == "deal" && history_of(spec, learner) == HistoryMode::kFirstPhase;
+}
+
+std::size_t reference_index(const StudySpec& spec) {
+  for (std::size_t i = 0; i < spec.learners.size(); ++i) {
+    if (spec.learners[i].label == spec.reference) return i;
+  }
+  throw std::invalid_argument(spec.source_path.string() + ": key 'study.reference': '" + spec.reference +
+                              "' is not the label of a learner");
 }
 
 }  // namespace wearlab::study

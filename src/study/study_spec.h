@@ -1,6 +1,6 @@
 #pragma once
-/// A study's description: which learners, how many seeded runs, the trial budget, the target
-/// that defines convergence, the noise model and the robot. Immutable once loaded; a run is a
+/// A study's description: which learners, how many seeded runs, the trial budget, the fixed
+/// targets that define convergence, the noise model and the robot. Immutable once loaded; a run is a
 /// pure function of (spec, learner, seed).
 
 #include <cstdint>
@@ -14,26 +14,23 @@
 
 namespace wearlab::study {
 
+/// How DEAL's Database History is accounted for.
+enum class HistoryMode {
+  kPrior,       ///< given as prior experience (the thesis's deviation reference), no wear charged
+  kFirstPhase,  ///< paid for: a first-phase GA on the same robot, its trials and wear charged
+};
+
 /// One learner of a study, with the settings given to the learner factory.
 struct LearnerEntry {
   std::string name;                                      ///< factory name (`deal`, `ga`, ...)
   std::string label;                                     ///< name in outputs (defaults to `name`)
   std::vector<std::pair<std::string, double>> settings;  ///< passed to the factory as given
   std::optional<int> budget;  ///< physical trials per run, overriding the study's budget
+  std::optional<HistoryMode> history;  ///< DEAL's history accounting, overriding the study's
 };
 
-/// Convergence target: a speed, or a fraction of the best true speed any run of the study found.
-struct Target {
-  std::optional<double> speed_cm_s;        ///< absolute target [cm/s]
-  std::optional<double> fraction_of_best;  ///< relative target in (0, 1]
-};
-
-
-/// How DEAL's Database History is accounted for.
-enum class HistoryMode {
-  kPrior,       ///< given as prior experience (the thesis's deviation reference), no wear charged
-  kFirstPhase,  ///< paid for: a first-phase GA on the same robot, its trials and wear charged
-};
+/// The default convergence targets [cm/s] when a spec has no [target] table.
+inline const std::vector<double> kDefaultTargetsCmS = {28.0, 30.0, 32.0, 34.0};
 
 /// The whole study.
 struct StudySpec {
@@ -47,10 +44,13 @@ struct StudySpec {
   int population = 12;         ///< initial population size for population learners
   double start_spread = 0.25;  ///< initial individuals spread around the start gait (fraction of range)
   std::string start_gait = "thesis-gen002";  ///< preset the initial population is drawn around
-  Target target;
+  /// absolute convergence targets, ascending, each > 0 [cm/s]; fixed before any run, so no
+  /// target depends on results
+  std::vector<double> targets_cm_s = kDefaultTargetsCmS;
+  std::string reference;        ///< label of the learner every other is compared with
   aibo::TrialNoise noise;       ///< how trials vary
   aibo::TrialProtocol protocol; ///< the trial (default: the thesis's two laps of 1.8 m)
-  HistoryMode history = HistoryMode::kPrior;
+  HistoryMode history = HistoryMode::kPrior;  ///< default of the learners' `history`
   int first_phase_trials = 30;            ///< GA trials of the first phase (kFirstPhase)
   std::filesystem::path deviation_reference;  ///< CSV of DEAL's deviation reference (kPrior)
   std::filesystem::path history_individuals;  ///< lap log whose gaits give the prior's mean (kPrior)
@@ -74,5 +74,14 @@ StudySpec load_study_spec(const std::filesystem::path& path,
 
 /// The physical-trial budget of a learner in this study.
 int budget_of(const StudySpec& spec, const LearnerEntry& learner);
+
+/// The history accounting of a learner: its own `history`, else the study's [history] mode.
+HistoryMode history_of(const StudySpec& spec, const LearnerEntry& learner);
+
+/// Whether a learner runs DEAL's paid first phase (a `deal` learner in kFirstPhase).
+bool pays_first_phase(const StudySpec& spec, const LearnerEntry& learner);
+
+/// Index of the reference learner in spec.learners (the label in spec.reference).
+std::size_t reference_index(const StudySpec& spec);
 
 }  // namespace wearlab::study

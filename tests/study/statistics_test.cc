@@ -17,39 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// exact two-sided p-value by enumerating every split of the pooled values (no ties)
-double brute_force_p(const std::vector<double>& x, const std::vector<double>& y) {
-  std::vector<double> pooled = x;
-  pooled.insert(pooled.end(), y.begin(), y.end());
-  const std::size_t n = pooled.size();
-  const std::size_t nx = x.size();
-  auto u_of = [&](const std::vector<bool>& in_x) {
-    double u = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) {
-        if (in_x[i] && !in_x[j] && pooled[i] > pooled[j]) u += 1.0;
-      }
-    }
-    return u;
-  };
-  std::vector<bool> observed(n, false);
-  std::fill(observed.begin(), observed.begin() + static_cast<long>(nx), true);
-  const double u_obs = u_of(observed);
-  const double nxny = static_cast<double>(nx * y.size());
-  const double u_max = std::max(u_obs, nxny - u_obs);
-  std::vector<bool> mask(n, false);
-  std::fill(mask.begin(), mask.begin() + static_cast<long>(nx), true);
-  double extreme = 0.0;
-  double total = 0.0;
-  std::sort(mask.begin(), mask.end());
-  do {
-    const double u = u_of(mask);
-    total += 1.0;
-    if (u >= u_max) extreme += 1.0;
-  } while (std::next_permutation(mask.begin(), mask.end()));
-  return std::min(1.0, 2.0 * extreme / total);
-}
-
 // type-7 quantiles of {1, 2, 3, 4} by hand: h = 3q, e.g. q = 0.25 gives 1 + 0.75 = 1.75
 TEST(Quantile, LinearInterpolationMatchesHandComputedValues) {
   const std::vector<double> v = {3.0, 1.0, 4.0, 2.0};
@@ -191,103 +158,136 @@ TEST(Bootstrap, RejectsBadSettings) {
   EXPECT_THROW(bootstrap_interval(v, Statistic{}, rng), std::invalid_argument);
 }
 
-// complete separation of 3 and 3: U = 0, and only 2 of the C(6,3) = 20 splits are as extreme,
-// so p = 2/20 = 0.1 (scipy.stats.mannwhitneyu([1,2,3],[4,5,6]) gives the same)
-TEST(MannWhitney, CompleteSeparationOfThreeAndThree) {
-  const std::vector<double> x = {1.0, 2.0, 3.0};
-  const std::vector<double> y = {4.0, 5.0, 6.0};
-  const MannWhitneyResult r = mann_whitney_u(x, y);
-  EXPECT_EQ(r.method, MannWhitneyMethod::kExact);
-  EXPECT_EQ(r.u_x, 0.0);
-  EXPECT_EQ(r.u_y, 9.0);
-  EXPECT_EQ(r.a12, 0.0);
-  EXPECT_NEAR(r.p_value, 0.1, 1e-15);
+// Reference values below are printed by tests/study/wilcoxon_reference.py
+// (/usr/bin/python3, scipy 1.10.1, scipy.stats.wilcoxon with its defaults).
+constexpr double kPTolerance = 1e-12;
+
+// y = 1 everywhere, d = 0.8 2.1 -0.6 1.7 4.2 3.4 5.1 -0.1: R- = 1 + 2 = 3, exact (n = 8)
+TEST(Wilcoxon, ExactPMatchesScipyWithoutTies) {
+  const std::vector<double> x = {1.8, 3.1, 0.4, 2.7, 5.2, 4.4, 6.1, 0.9};
+  const std::vector<double> y(8, 1.0);
+  const WilcoxonResult two = wilcoxon_signed_rank(x, y);
+  EXPECT_EQ(two.method, WilcoxonMethod::kExact);
+  EXPECT_DOUBLE_EQ(two.statistic, 3.0);
+  EXPECT_DOUBLE_EQ(two.r_plus, 33.0);
+  EXPECT_NEAR(two.p_value, 0.0390625, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kGreater).p_value, 0.01953125, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kLess).p_value, 0.98828125, kPTolerance);
 }
 
-// scipy's documented example (males [19,22,16,29,24] vs females [20,11,17,12]): U = 17; the
-// exact p is 2 * 7/126 (7 of the 126 splits have U <= 3) = 0.1111..., the asymptotic one
-// 0.11134688653314041 as printed in the scipy.stats.mannwhitneyu documentation
-TEST(MannWhitney, MatchesScipyDocumentedExample) {
-  const std::vector<double> males = {19, 22, 16, 29, 24};
-  const std::vector<double> females = {20, 11, 17, 12};
-  const MannWhitneyResult exact = mann_whitney_u(males, females);
-  EXPECT_EQ(exact.method, MannWhitneyMethod::kExact);
-  EXPECT_EQ(exact.u_x, 17.0);
-  EXPECT_NEAR(exact.p_value, 14.0 / 126.0, 1e-15);
-  const MannWhitneyResult normal = mann_whitney_u(males, females, MannWhitneyMethod::kNormal);
-  EXPECT_EQ(normal.method, MannWhitneyMethod::kNormal);
-  EXPECT_NEAR(normal.p_value, 0.11134688653314041, 1e-14);
-  EXPECT_NEAR(normal.z, (17.0 - 10.0 - 0.5) / std::sqrt(20.0 * 10.0 / 12.0), 1e-14);
+// exact p by hand: with 8 pairs all positive, P(R+ >= 36) = 1/256, two-sided 2/256
+TEST(Wilcoxon, AllPositiveExactPIsOneOverTwoToTheN) {
+  const std::vector<double> x = {2, 3, 4, 5, 6, 7, 8, 9};
+  const std::vector<double> y(8, 0.0);
+  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank(x, y, Alternative::kGreater).p_value, 1.0 / 256.0);
+  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank(x, y).p_value, 2.0 / 256.0);
+  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank(x, y, Alternative::kLess).p_value, 1.0);
 }
 
-// published critical value for n1 = n2 = 6, two-sided alpha = 0.05, is U = 5: by partition
-// counts P(U <= 5) = 19/924 and P(U <= 6) = 30/924, so p(U=5) = 38/924 < 0.05 < p(U=6) = 60/924
-TEST(MannWhitney, SixAndSixMatchesCriticalValueTable) {
-  const std::vector<double> x5 = {1, 2, 3, 4, 5, 11};
-  const std::vector<double> y5 = {6, 7, 8, 9, 10, 12};
-  const std::vector<double> x6 = {1, 2, 3, 4, 5, 13};
-  const std::vector<double> y6 = {6, 7, 8, 9, 10, 11};
-  const MannWhitneyResult r5 = mann_whitney_u(x5, y5);
-  const MannWhitneyResult r6 = mann_whitney_u(x6, y6);
-  EXPECT_EQ(r5.u_x, 5.0);
-  EXPECT_EQ(r6.u_x, 6.0);
-  EXPECT_NEAR(r5.p_value, 38.0 / 924.0, 1e-15);
-  EXPECT_NEAR(r6.p_value, 60.0 / 924.0, 1e-15);
-  EXPECT_LT(r5.p_value, 0.05);
-  EXPECT_GT(r6.p_value, 0.05);
+// tied |d| (2, 2, 2 and 4, 4) take midranks 3 and 6.5: R+ = 24, R- = 4, exact as in scipy
+TEST(Wilcoxon, TiesTakeMidranksAndMatchScipy) {
+  const std::vector<double> x = {3, 5, 2, 7, 4, 6, 9};
+  const std::vector<double> y = {1, 2, 4, 3, 2, 7, 5};
+  const WilcoxonResult two = wilcoxon_signed_rank(x, y);
+  EXPECT_DOUBLE_EQ(two.r_plus, 24.0);
+  EXPECT_DOUBLE_EQ(two.r_minus, 4.0);
+  EXPECT_NEAR(two.p_value, 0.109375, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kGreater).p_value, 0.0546875, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kLess).p_value, 0.9609375, kPTolerance);
 }
 
-// the counted null distribution agrees with enumerating all C(13,6) = 1716 splits
-TEST(MannWhitney, ExactPValueMatchesEnumeration) {
-  const std::vector<double> x = {0.3, 1.7, 2.2, 4.9, 5.1, 8.8};
-  const std::vector<double> y = {1.1, 3.3, 6.0, 6.5, 7.2, 9.4, 9.9};
-  const MannWhitneyResult r = mann_whitney_u(x, y, MannWhitneyMethod::kExact);
-  EXPECT_NEAR(r.p_value, brute_force_p(x, y), 1e-14);
-  const MannWhitneyResult swapped = mann_whitney_u(y, x, MannWhitneyMethod::kExact);
-  EXPECT_NEAR(swapped.p_value, r.p_value, 1e-15);
-  EXPECT_EQ(swapped.u_x, r.u_y);
+// d = 1 -1 2 3 4 5: R+ = 19.5; scipy's exact branch evaluates at floor(R+) = 19
+// (P(R+ >= 19) = 3/64, where 19.5 itself would give 2/64)
+TEST(Wilcoxon, HalfIntegerRankSumIsTruncatedAsScipyDoes) {
+  const std::vector<double> x = {2, 0, 3, 4, 5, 6};
+  const std::vector<double> y(6, 1.0);
+  const WilcoxonResult two = wilcoxon_signed_rank(x, y);
+  EXPECT_DOUBLE_EQ(two.statistic, 1.5);
+  EXPECT_NEAR(two.p_value, 0.09375, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kGreater).p_value, 0.046875, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kLess).p_value, 0.96875, kPTolerance);
 }
 
-// ties by hand: x = {1,2,2,3}, y = {2,3,3,4,5}; midranks 1,3,3,3,6,6,6,8,9 give R_x = 13,
-// U_x = 3, U_y = 17; tie term 24 + 24 = 48, sigma^2 = 20/12 (10 - 48/72), z = 6.5/sigma,
-// p = erfc(z/sqrt 2) = 0.0993422478534653 (scipy gives 0.09934224785346528)
-TEST(MannWhitney, TiesUseNormalApproximationWithTieCorrection) {
-  const std::vector<double> x = {1, 2, 2, 3};
-  const std::vector<double> y = {2, 3, 3, 4, 5};
-  const MannWhitneyResult r = mann_whitney_u(x, y);
-  EXPECT_TRUE(r.ties);
-  EXPECT_EQ(r.method, MannWhitneyMethod::kNormal);
-  EXPECT_EQ(r.u_x, 3.0);
-  EXPECT_EQ(r.u_y, 17.0);
-  const double sigma = std::sqrt(20.0 / 12.0 * (10.0 - 48.0 / 72.0));
-  EXPECT_NEAR(r.z, 6.5 / sigma, 1e-14);
-  EXPECT_NEAR(r.p_value, std::erfc(6.5 / sigma / std::sqrt(2.0)), 1e-15);
-  EXPECT_NEAR(r.p_value, 0.09934224785346528, 1e-14);
-  EXPECT_THROW(mann_whitney_u(x, y, MannWhitneyMethod::kExact), std::invalid_argument);
+// two zero differences are dropped and switch the exact mode to the normal approximation
+TEST(Wilcoxon, ZerosAreDroppedAndSwitchToNormalAsScipyDoes) {
+  const std::vector<double> x = {4, 6, 3, 8, 5, 7, 10, 2};
+  const std::vector<double> y = {4, 3, 3, 5, 1, 9, 4, 5};
+  const WilcoxonResult two = wilcoxon_signed_rank(x, y);
+  EXPECT_EQ(two.method, WilcoxonMethod::kNormal);
+  EXPECT_EQ(two.zeros, 2);
+  EXPECT_EQ(two.n, 6);
+  EXPECT_DOUBLE_EQ(two.statistic, 4.0);
+  EXPECT_NEAR(two.p_value, 0.16820413904818, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kGreater).p_value, 0.08410206952409,
+              kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kLess).p_value, 0.9158979304759101,
+              kPTolerance);
 }
 
-// the automatic choice is exact up to a smaller sample of 8 without ties, normal beyond
-TEST(MannWhitney, AutoChoosesExactForSmallSamplesWithoutTies) {
-  std::vector<double> a;
-  std::vector<double> b;
-  for (int i = 0; i < 9; ++i) a.push_back(2.0 * i);
-  for (int i = 0; i < 20; ++i) b.push_back(2.0 * i + 1.0);
-  const std::vector<double> a8(a.begin(), a.begin() + 8);
-  EXPECT_EQ(mann_whitney_u(a8, b).method, MannWhitneyMethod::kExact);
-  const std::vector<double> b9(b.begin(), b.begin() + 9);
-  EXPECT_EQ(mann_whitney_u(a, b9).method, MannWhitneyMethod::kNormal);
+// 60 pairs are above scipy's exact limit of 50: normal approximation with tied |d|
+TEST(Wilcoxon, LargeSampleUsesNormalApproximationAsScipyDoes) {
+  const std::vector<double> x = {
+      0.8,  5.8,  -0.5, -3.8, 3.3,  4.8,  -2.7, -2.3, 5.1,  2.8,  -4.0, 0.1,  5.8,  0.3,  -4.1,
+      2.6,  5.2,  -2.1, -2.8, 4.7,  3.4,  -3.7, -0.7, 5.7,  1.0,  -4.2, 1.9,  5.5,  -1.5, -3.3,
+      4.2,  4.0,  -3.4, -1.4, 5.5,  1.7,  -4.2, 1.1,  5.7,  -0.8, -3.7, 3.6,  4.6,  -2.9, -2.0,
+      5.3,  2.5,  -4.1, 0.4,  5.8,  -0.1, -4.0, 2.9,  5.0,  -2.4, -2.6, 4.9,  3.2,  -3.9, -0.3};
+  const std::vector<double> y(60, 0.0);
+  const WilcoxonResult two = wilcoxon_signed_rank(x, y);
+  EXPECT_EQ(two.method, WilcoxonMethod::kNormal);
+  EXPECT_DOUBLE_EQ(two.statistic, 669.0);
+  EXPECT_NEAR(two.p_value, 0.07012513079642096, kPTolerance);
+  const WilcoxonResult greater = wilcoxon_signed_rank(x, y, Alternative::kGreater);
+  EXPECT_DOUBLE_EQ(greater.statistic, 1161.0);
+  EXPECT_NEAR(greater.p_value, 0.03506256539821048, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kLess).p_value, 0.9649374346017895,
+              kPTolerance);
 }
 
-// identical samples: U = n_x n_y / 2 and p = 1; all values tied: p = 1
-TEST(MannWhitney, IdenticalSamplesGivePOne) {
-  const std::vector<double> x = {1, 2, 3, 4};
-  const MannWhitneyResult same = mann_whitney_u(x, x);
-  EXPECT_EQ(same.u_x, 8.0);
-  EXPECT_EQ(same.p_value, 1.0);
-  const std::vector<double> flat(5, 3.0);
-  const MannWhitneyResult tied = mann_whitney_u(flat, flat);
-  EXPECT_EQ(tied.p_value, 1.0);
-  EXPECT_EQ(tied.a12, 0.5);
+// both infinite: a zero difference; one infinite: ranks above every finite difference
+// (scipy, given the differences with 1e6 for infinity, prints these p-values)
+TEST(Wilcoxon, InfiniteValuesRankAboveEveryFiniteDifference) {
+  const std::vector<double> x = {kInf, kInf, 1, 5, kInf, 6, 2, 9, 10, 11};
+  const std::vector<double> y = {kInf, 3, 3, 2, 4, 2, 3, 4, 4, 4};
+  const WilcoxonResult two = wilcoxon_signed_rank(x, y);
+  EXPECT_EQ(two.zeros, 1);
+  EXPECT_DOUBLE_EQ(two.r_plus, 42.0);
+  EXPECT_DOUBLE_EQ(two.statistic, 3.0);
+  EXPECT_NEAR(two.p_value, 0.020767228881243147, kPTolerance);
+  EXPECT_NEAR(wilcoxon_signed_rank(x, y, Alternative::kGreater).p_value, 0.010383614440621573,
+              kPTolerance);
+}
+
+// identical samples (every difference zero) give p = 1; unequal sizes and NaN are rejected
+TEST(Wilcoxon, AllZeroDifferencesGivePOneAndBadInputThrows) {
+  const std::vector<double> x = {1, 2, kInf};
+  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank(x, x).p_value, 1.0);
+  const std::vector<double> shorter = {1, 2};
+  EXPECT_THROW(wilcoxon_signed_rank(x, shorter), std::invalid_argument);
+  const std::vector<double> nan = {1, std::numeric_limits<double>::quiet_NaN(), 3};
+  EXPECT_THROW(wilcoxon_signed_rank(x, nan), std::invalid_argument);
+}
+
+// A12 by hand: x = {3, 5, 7}, y = {1, 5, 6}: of 9 pairs x wins 3>1, 5>1, 7>1, 7>5, 7>6 and
+// ties 5=5, so A12 = (5 + 0.5)/9; reversed: (3 + 0.5)/9
+TEST(A12, CountsWinsAndHalfTiesOverAllPairs) {
+  const std::vector<double> x = {3, 5, 7};
+  const std::vector<double> y = {1, 5, 6};
+  EXPECT_DOUBLE_EQ(a12(x, y), 5.5 / 9.0);
+  EXPECT_DOUBLE_EQ(a12(y, x), 3.5 / 9.0);
+}
+
+// oriented A12: for speeds, higher x is better (5.5/9); for trials to target, lower is better,
+// so the same numbers give 3.5/9, and a learner that never reaches the target (+inf) against
+// one that always does scores 0
+TEST(A12, OrientationMakesAboveOneHalfMeanBetter) {
+  const std::vector<double> x = {3, 5, 7};
+  const std::vector<double> y = {1, 5, 6};
+  EXPECT_DOUBLE_EQ(a12_better(x, y, Better::kHigher), 5.5 / 9.0);
+  EXPECT_DOUBLE_EQ(a12_better(x, y, Better::kLower), 3.5 / 9.0);
+  const std::vector<double> never = {kInf, kInf};
+  const std::vector<double> fast = {10, 20};
+  EXPECT_DOUBLE_EQ(a12_better(never, fast, Better::kLower), 0.0);
+  EXPECT_DOUBLE_EQ(a12_better(fast, never, Better::kLower), 1.0);
 }
 
 // Holm by hand: sorted 0.005, 0.01, 0.03, 0.04 times 4, 3, 2, 1 give 0.02, 0.03, 0.06, 0.04,

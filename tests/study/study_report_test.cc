@@ -1,5 +1,6 @@
 #include "study/study_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -17,7 +18,9 @@ StudySpec two_learner_spec() {
   spec.seed = 3;
   spec.seeds = 2;
   spec.budget = 3;
-  spec.learners = {{"deal", "deal", {}, {}}, {"ga", "ga", {}, {}}};
+  spec.learners = {{"deal", "deal", {}, {}, {}}, {"ga", "ga", {}, {}, {}}};
+  spec.targets_cm_s = {34.0, 38.0};
+  spec.reference = "deal";
   return spec;
 }
 
@@ -58,54 +61,117 @@ std::vector<RunRecord> hand_runs() {
   return {a, b, c, d};
 }
 
-// the relative target is the given fraction of the best true speed of any run (0.9 × 40)
-TEST(StudyReport, RelativeTargetUsesTheBestRun) {
-  StudySpec spec = two_learner_spec();
-  spec.target.fraction_of_best = 0.9;
-  EXPECT_DOUBLE_EQ(target_speed_cm_s(spec, hand_runs()), 36.0);
-  spec.target.speed_cm_s = 33.0;
-  EXPECT_DOUBLE_EQ(target_speed_cm_s(spec, hand_runs()), 33.0);
-}
-
-// trials and life used to target are read at the first trial whose best true speed reaches it
-TEST(StudyReport, RunMetricsMatchHandCount) {
+// trials and life used to each target are read at the first trial whose best true speed
+// reaches it; a run that never does is not reached
+TEST(StudyReport, RunMetricsMatchHandCountAtEveryTarget) {
   const StudySpec spec = two_learner_spec();
-  const std::vector<RunMetrics> m = run_metrics(spec, hand_runs(), 34.0);
+  const std::vector<RunMetrics> m = run_metrics(spec, hand_runs());
   ASSERT_EQ(m.size(), 4u);
-  EXPECT_TRUE(m[0].reached_target);
-  EXPECT_EQ(m[0].trials_to_target, 2);
-  EXPECT_DOUBLE_EQ(m[0].life_used_to_target, 0.2);
+  ASSERT_EQ(m[0].targets.size(), 2u);
+  EXPECT_DOUBLE_EQ(m[0].targets[0].target_cm_s, 34.0);
+  EXPECT_TRUE(m[0].targets[0].reached);
+  EXPECT_EQ(m[0].targets[0].trials_to_target, 2);
+  EXPECT_DOUBLE_EQ(m[0].targets[0].life_used_to_target, 0.2);
+  EXPECT_FALSE(m[0].targets[1].reached);
   EXPECT_DOUBLE_EQ(m[0].life_used_final, 0.3);
   EXPECT_EQ(m[1].proposals, 4);
   EXPECT_EQ(m[1].rejected, 1);
   EXPECT_EQ(m[1].trials, 3);
-  EXPECT_EQ(m[1].trials_to_target, 2);
-  EXPECT_FALSE(m[2].reached_target);
-  EXPECT_EQ(m[3].trials_to_target, 2);
-  EXPECT_DOUBLE_EQ(m[3].life_used_to_target, 0.3);
+  EXPECT_EQ(m[1].targets[0].trials_to_target, 2);
+  EXPECT_EQ(m[1].targets[1].trials_to_target, 2);
+  EXPECT_FALSE(m[2].targets[0].reached);
+  EXPECT_EQ(m[3].targets[0].trials_to_target, 2);
+  EXPECT_DOUBLE_EQ(m[3].targets[0].life_used_to_target, 0.3);
+  EXPECT_FALSE(m[3].targets[1].reached);
 }
 
-// medians and COCO's aRT per learner match the hand computation
+// runs.csv has one row per run and target, sorted by learner, seed, target, with target_cm_s
+TEST(StudyReport, RunsCsvHasOneRowPerRunAndTarget) {
+  const StudySpec spec = two_learner_spec();
+  const std::string csv = runs_csv(spec, run_metrics(spec, hand_runs()));
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_NE(line.find(",target_cm_s,reached_target,trials_to_target,"), std::string::npos) << line;
+  std::vector<std::string> keys;
+  while (std::getline(lines, line)) {
+    std::istringstream cells(line);
+    std::vector<std::string> c;
+    std::string cell;
+    while (std::getline(cells, cell, ',')) c.push_back(cell);
+    ASSERT_GT(c.size(), 13u) << line;
+    keys.push_back(c[1] + "/" + c[2] + "/" + c[11] + "/" + c[13]);
+  }
+  EXPECT_EQ(keys, (std::vector<std::string>{"deal/1/34/2", "deal/1/38/", "deal/2/34/2", "deal/2/38/2",
+                                            "ga/1/34/", "ga/1/38/", "ga/2/34/2", "ga/2/38/"}));
+}
+
+// medians, COCO's aRT, and the paired comparison with DEAL per target, by hand:
+// best speed ga {22, 36} vs deal {35, 40}: d = -13, -4, exact n = 2, R+ = 0, p = 2 P(R+ <= 0)
+// = 0.5; A12 = P(ga > deal) = 1/4. Final life ga {0.6, 0.5} vs deal {0.3, 0.5}: one zero
+// difference, normal approximation with n = 1: z = -1, p = erfc(1/sqrt 2); A12 (less is
+// better) = P(ga < deal) + ties/2 = 0.5/4. Trials to 34: ga {inf, 2} vs deal {2, 2}: the same
+// p; A12 = (0.5 + 0.5)/4. Holm over the six hypotheses (p 0.5, 0.317 x4, 0.5) gives 1 for all.
 TEST(StudyReport, SummaryMatchesHandComputation) {
   const StudySpec spec = two_learner_spec();
-  const auto metrics = run_metrics(spec, hand_runs(), 34.0);
-  const auto s = summarize(spec, metrics, 34.0);
-  ASSERT_EQ(s.size(), 2u);
-  // deal: best true 35 and 40; both reach the target at trial 2
+  const auto s = summarize(spec, run_metrics(spec, hand_runs()));
+  ASSERT_EQ(s.size(), 4u);
+  // deal at 34: best true 35 and 40; both reach the target at trial 2
+  EXPECT_EQ(s[0].learner, "deal");
+  EXPECT_DOUBLE_EQ(s[0].target_cm_s, 34.0);
   EXPECT_DOUBLE_EQ(s[0].best_true_speed_cm_s.estimate, 37.5);
   EXPECT_DOUBLE_EQ(s[0].trials_to_target.estimate, 2.0);
   EXPECT_DOUBLE_EQ(s[0].trials_to_target_art.estimate, 2.0);
-  EXPECT_TRUE(std::isnan(s[0].p_best_true_speed));
-  // ga: one run never reaches it (3 trials spent), one at trial 2: aRT = (3 + 2) / 1
-  EXPECT_EQ(s[1].reached, 1);
+  EXPECT_TRUE(std::isnan(s[0].vs_trials_to_target.p));
+  EXPECT_TRUE(std::isnan(s[0].vs_best_speed.a12));
+  // deal at 38: one run reaches it at trial 2, the other spends 3: aRT = 5
+  EXPECT_DOUBLE_EQ(s[1].target_cm_s, 38.0);
   EXPECT_DOUBLE_EQ(s[1].trials_to_target_art.estimate, 5.0);
-  EXPECT_TRUE(std::isinf(s[1].trials_to_target.estimate));
-  // life-used aRT: (0.6 final + 0.3 at target) / 1
-  EXPECT_NEAR(s[1].life_used_to_target_art.estimate, 0.9, 1e-12);
-  // one comparison against DEAL, so Holm leaves its p-value as it is
-  EXPECT_FALSE(std::isnan(s[1].p_best_true_speed));
-  EXPECT_DOUBLE_EQ(s[1].p_holm_best_true_speed, s[1].p_best_true_speed);
+  // ga at 34: one run never reaches it (3 trials spent), one at trial 2: aRT = (3 + 2) / 1
+  EXPECT_EQ(s[2].learner, "ga");
+  EXPECT_EQ(s[2].reached, 1);
+  EXPECT_DOUBLE_EQ(s[2].trials_to_target_art.estimate, 5.0);
+  EXPECT_TRUE(std::isinf(s[2].trials_to_target.estimate));
+  EXPECT_NEAR(s[2].life_used_to_target_art.estimate, 0.9, 1e-12);  // (0.6 + 0.3) / 1
+  // ga at 38: never reached
+  EXPECT_EQ(s[3].reached, 0);
+  EXPECT_TRUE(std::isinf(s[3].trials_to_target_art.estimate));
+  // the paired comparisons
+  const double p_one = std::erfc(1.0 / std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(s[2].vs_best_speed.p, 0.5);
+  EXPECT_DOUBLE_EQ(s[2].vs_best_speed.a12, 0.25);
+  EXPECT_DOUBLE_EQ(s[3].vs_best_speed.p, 0.5);  // target-independent: the same on every row
+  EXPECT_NEAR(s[2].vs_life_used_final.p, p_one, 1e-12);
+  EXPECT_DOUBLE_EQ(s[2].vs_life_used_final.a12, 0.125);
+  EXPECT_NEAR(s[2].vs_trials_to_target.p, p_one, 1e-12);
+  EXPECT_DOUBLE_EQ(s[2].vs_trials_to_target.a12, 0.25);
+  EXPECT_DOUBLE_EQ(s[2].vs_life_used_to_target.p, 0.5);
+  for (const LearnerSummary& row : {s[2], s[3]}) {
+    for (const Comparison& c : {row.vs_best_speed, row.vs_life_used_final, row.vs_trials_to_target,
+                                row.vs_life_used_to_target}) {
+      EXPECT_DOUBLE_EQ(c.p_holm, 1.0);
+    }
+  }
   EXPECT_DOUBLE_EQ(s[0].rejected_fraction, 1.0 / 7.0);
+}
+
+// summary.csv has one row per learner and target with the column names of docs/study.md, and
+// empty comparison cells for the reference learner
+TEST(StudyReport, SummaryCsvHasDocumentedColumns) {
+  const StudySpec spec = two_learner_spec();
+  const std::string csv = summary_csv(spec, summarize(spec, run_metrics(spec, hand_runs())));
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* column :
+       {"study,learner,target_cm_s,", ",p_wilcoxon_holm,a12_vs_deal,", ",p_wilcoxon_holm_life_to_target,",
+        ",a12_vs_deal_life_to_target,", ",p_wilcoxon_holm_best_speed,", ",a12_vs_deal_best_speed,",
+        ",p_wilcoxon_holm_life_final,", ",a12_vs_deal_life_final"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  const std::size_t deal_row = csv.find("\nhand,deal,34,");
+  ASSERT_NE(deal_row, std::string::npos);
+  const std::string row = csv.substr(deal_row + 1, csv.find('\n', deal_row + 1) - deal_row - 1);
+  EXPECT_EQ(row.substr(row.size() - 11), ",,,,,,,,,,,") << row;
 }
 
 // trials.csv has DESIGN.md's columns first, one row per proposal, and an empty trial index for

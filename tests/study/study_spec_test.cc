@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -33,8 +34,9 @@ budget = 50
 rest_s = 12.5
 wear_feedback = false
 population = 6
+reference = "ga-big"
 [target]
-speed_cm_s = 33.0
+speeds_cm_s = [25.0, 33]
 [noise]
 lap_time_sd_s = 0.1
 start_yaw_sd_deg = 2.0
@@ -51,6 +53,9 @@ name = "ga"
 label = "ga-big"
 budget = 60
 settings = { population_size = 20, mutation_probability = 0.5 }
+[[learner]]
+name = "deal"
+history = "prior"
 )");
   EXPECT_EQ(spec.name, "s");
   EXPECT_EQ(spec.seed, 7u);
@@ -59,8 +64,8 @@ settings = { population_size = 20, mutation_probability = 0.5 }
   EXPECT_DOUBLE_EQ(spec.rest_s, 12.5);
   EXPECT_FALSE(spec.wear_feedback);
   EXPECT_EQ(spec.population, 6);
-  ASSERT_TRUE(spec.target.speed_cm_s.has_value());
-  EXPECT_DOUBLE_EQ(*spec.target.speed_cm_s, 33.0);
+  EXPECT_EQ(spec.targets_cm_s, (std::vector<double>{25.0, 33.0}));
+  EXPECT_EQ(spec.reference, "ga-big");
   EXPECT_DOUBLE_EQ(spec.noise.lap_time_sd_s, 0.1);
   EXPECT_NEAR(spec.noise.start_yaw_sd_rad, 2.0 * 3.14159265358979 / 180.0, 1e-12);
   EXPECT_EQ(spec.protocol.laps, 1);
@@ -69,7 +74,11 @@ settings = { population_size = 20, mutation_probability = 0.5 }
   EXPECT_EQ(spec.servos, std::filesystem::path("/base/robots/aibo_ers7/servos.toml"));
   EXPECT_EQ(spec.history, HistoryMode::kFirstPhase);
   EXPECT_EQ(spec.first_phase_trials, 20);
-  ASSERT_EQ(spec.learners.size(), 1u);
+  ASSERT_EQ(spec.learners.size(), 2u);
+  EXPECT_EQ(history_of(spec, spec.learners[0]), HistoryMode::kFirstPhase);
+  EXPECT_EQ(history_of(spec, spec.learners[1]), HistoryMode::kPrior);
+  EXPECT_FALSE(pays_first_phase(spec, spec.learners[1]));
+  EXPECT_EQ(reference_index(spec), 0u);
   EXPECT_EQ(spec.learners[0].label, "ga-big");
   EXPECT_EQ(budget_of(spec, spec.learners[0]), 60);
   const auto& settings = spec.learners[0].settings;
@@ -80,12 +89,52 @@ settings = { population_size = 20, mutation_probability = 0.5 }
   EXPECT_DOUBLE_EQ(population->second, 20.0);
 }
 
-// with no target given, convergence means 95% of the best true speed found
-TEST(StudySpec, DefaultTargetIsAFractionOfTheBest) {
-  const StudySpec spec = parse("[[learner]]\nname = \"deal\"\n");
-  EXPECT_FALSE(spec.target.speed_cm_s.has_value());
-  ASSERT_TRUE(spec.target.fraction_of_best.has_value());
-  EXPECT_DOUBLE_EQ(*spec.target.fraction_of_best, 0.95);
+// with no [target] table the targets are the fixed list 28, 30, 32, 34 cm/s
+TEST(StudySpec, DefaultTargetsAreFixedSpeeds) {
+  const StudySpec spec = parse("[[learner]]\nname = \"ga\"\n");
+  EXPECT_EQ(spec.targets_cm_s, (std::vector<double>{28.0, 30.0, 32.0, 34.0}));
+}
+
+// a relative target fails naming the file, line and key and saying targets must be absolute
+TEST(StudySpec, FractionOfBestIsAnErrorNamingLineAndKey) {
+  const std::string e = error_of([] { parse("[target]\nfraction_of_best = 0.95\n[[learner]]\nname = \"ga\"\n"); });
+  EXPECT_NE(e.find("spec.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("target.fraction_of_best"), std::string::npos) << e;
+  EXPECT_NE(e.find("absolute speeds"), std::string::npos) << e;
+}
+
+// targets must be an ascending list of positive speeds
+TEST(StudySpec, RejectsBadTargetLists) {
+  EXPECT_NE(error_of([] { parse("[target]\nspeeds_cm_s = [30, 28]\n[[learner]]\nname = \"ga\"\n"); })
+                .find("target.speeds_cm_s[1]"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse("[target]\nspeeds_cm_s = []\n[[learner]]\nname = \"ga\"\n"); })
+                .find("non-empty"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse("[target]\nspeeds_cm_s = [0.0]\n[[learner]]\nname = \"ga\"\n"); })
+                .find("out of range"),
+            std::string::npos);
+}
+
+// the reference is the learner labelled deal, else the first; a label that is not a learner fails
+TEST(StudySpec, ReferenceDefaultsToDealElseTheFirstLearner) {
+  EXPECT_EQ(parse("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"deal\"\n").reference, "deal");
+  EXPECT_EQ(parse("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"deal\"\nlabel = \"d2\"\n").reference,
+            "ga");
+  const std::string e = error_of([] { parse("[study]\nreference = \"cmaes\"\n[[learner]]\nname = \"ga\"\n"); });
+  EXPECT_NE(e.find("spec.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("study.reference"), std::string::npos) << e;
+}
+
+// a learner's history overrides the study's mode; a bad one names the learner's key
+TEST(StudySpec, HistoryIsPerLearner) {
+  const StudySpec spec = parse(
+      "[[learner]]\nname = \"deal\"\n[[learner]]\nname = \"deal\"\nlabel = \"deal-first-phase\"\n"
+      "history = \"first-phase\"\n");
+  EXPECT_FALSE(pays_first_phase(spec, spec.learners[0]));
+  EXPECT_TRUE(pays_first_phase(spec, spec.learners[1]));
+  const std::string e = error_of([] { parse("[[learner]]\nname = \"deal\"\nhistory = \"later\"\n"); });
+  EXPECT_NE(e.find("learner[0].history"), std::string::npos) << e;
 }
 
 // an unknown key fails naming the file, its line and the key, and lists the keys expected
@@ -114,8 +163,8 @@ TEST(StudySpec, RejectsMalformedSpecs) {
             std::string::npos);
   EXPECT_NE(error_of([] { parse("[study]\nseeds = 2\n"); }).find("learner"), std::string::npos);
   EXPECT_NE(error_of([] { parse("[study\nseeds = 2\n"); }).find("spec.toml:1"), std::string::npos);
-  EXPECT_NE(error_of([] { parse("[target]\nspeed_cm_s = 30\nfraction_of_best = 0.9\n[[learner]]\nname = \"ga\"\n"); })
-                .find("not both"),
+  EXPECT_NE(error_of([] { parse("[target]\nspeed_cm_s = 30\n[[learner]]\nname = \"ga\"\n"); })
+                .find("speeds_cm_s"),
             std::string::npos);
 }
 

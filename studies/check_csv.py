@@ -10,15 +10,19 @@ Checks:
 - trials.csv, runs.csv and servos.csv exist, parse with pd.read_csv(path), and have every
   column DESIGN.md lists (g01..g20 included); summary.csv, when present (or required), parses
   and has a `learner` column; meta.json, when present, is valid JSON;
-- one row per key: (study, learner, seed, candidate) in trials.csv, (study, learner, seed) in
-  runs.csv, (study, learner, seed, trial, servo) in servos.csv;
+- one row per key: (study, learner, seed, candidate) in trials.csv, (study, learner, seed,
+  target_cm_s) in runs.csv (one row per run and target; without a target_cm_s column, one per
+  run), (study, learner, seed, trial, servo) in servos.csv, and (study, learner, target_cm_s)
+  in summary.csv when it has that column;
+- every run of runs.csv has a row for the same set of targets;
 - a candidate has a trial index exactly when it was evaluated, and a rejected one names its
   rejected_reason;
 - runs.csv has one row per (study, learner, seed) of trials.csv, and its `trials` equals the
   number of evaluated candidates of that run;
 - every evaluated trial has the same number of servos.csv rows (at least one), and servos.csv
   has no row for a trial that trials.csv does not have;
-- with --runs / --trials-per-run / --servos-per-trial, those counts exactly.
+- with --runs / --trials-per-run / --servos-per-trial, those counts exactly (--runs counts
+  runs, not rows).
 
 Prints a one-line summary on stdout. Exit code 0 when every check passes, 1 when one fails (each
 failure on its own line on stderr), 2 on bad usage, 77 when pandas is not installed (the ctest
@@ -112,6 +116,7 @@ def main(argv):
     runs = c.read(folder, "runs.csv")
     servos = c.read(folder, "servos.csv")
     summary_path = os.path.join(folder, "summary.csv")
+    summary = None
     if args.require_summary or os.path.exists(summary_path):
         summary = c.read(folder, "summary.csv")
         if summary is not None and "learner" not in summary.columns:
@@ -130,7 +135,16 @@ def main(argv):
         rpath = os.path.join(folder, "runs.csv")
         spath = os.path.join(folder, "servos.csv")
         c.unique(trials, tpath, RUN_KEY + ["candidate"])
-        c.unique(runs, rpath, RUN_KEY)
+        per_target = "target_cm_s" in runs.columns
+        c.unique(runs, rpath, RUN_KEY + (["target_cm_s"] if per_target else []))
+        if per_target:
+            target_sets = runs.groupby(RUN_KEY)["target_cm_s"].apply(lambda t: tuple(sorted(t)))
+            if target_sets.nunique() > 1:
+                c.fail("%s: runs have different targets: %s"
+                       % (rpath, sorted(set(target_sets.tolist()))))
+        if summary is not None and "target_cm_s" in summary.columns:
+            c.unique(summary, summary_path, ["study", "learner", "target_cm_s"])
+        runs_by_run = runs.drop_duplicates(subset=RUN_KEY)
         c.unique(servos, spath, RUN_KEY + ["trial", "servo"])
 
         # a trial index exactly for the evaluated candidates
@@ -160,7 +174,7 @@ def main(argv):
             for key in proposed.index:
                 if key not in run_keys:
                     c.fail("%s: no row for run %s of trials.csv" % (rpath, key))
-            for i, row in runs.iterrows():
+            for i, row in runs_by_run.iterrows():
                 key = tuple(row[k] for k in RUN_KEY)
                 n = int(done.get(key, 0))
                 if key not in proposed.index:
@@ -171,8 +185,8 @@ def main(argv):
                 if args.trials_per_run is not None and n != args.trials_per_run:
                     c.fail("%s: run %s has %d evaluated trials (expected %d)"
                            % (tpath, key, n, args.trials_per_run))
-            if args.runs is not None and len(runs) != args.runs:
-                c.fail("%s: %d runs (expected %d)" % (rpath, len(runs), args.runs))
+            if args.runs is not None and len(runs_by_run) != args.runs:
+                c.fail("%s: %d runs (expected %d)" % (rpath, len(runs_by_run), args.runs))
 
             # servos.csv: the same number of rows for every evaluated trial, and no others
             trial_keys = trials[evaluated.astype(bool)][RUN_KEY + ["trial"]].copy()

@@ -6,6 +6,7 @@ wearlab_add_test_suite(study_tests
     study_report_test.cc
     study_runner_test.cc
     thesis_data_test.cc
+    learner_versus_random_test.cc
   LIBS wearlab_study)
 add_dependencies(study_tests wearlab)
 

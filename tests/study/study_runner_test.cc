@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "study/study_runner.h"
 #include "study/study_spec.h"
 
 namespace wearlab::study {
@@ -86,7 +87,8 @@ class TinyStudy : public ::testing::Test {
 fs::path* TinyStudy::out_ = nullptr;
 StudyOutcome* TinyStudy::outcome_ = nullptr;
 
-// every output file is written, with one row per proposal, per trial x servo, per run, per learner
+// every output file is written, with one row per proposal, per trial x servo, per run and
+// target, per learner and target
 TEST_F(TinyStudy, WritesEveryFile) {
   const fs::path& out = *out_;
   const StudyOutcome& outcome = *outcome_;
@@ -100,8 +102,8 @@ TEST_F(TinyStudy, WritesEveryFile) {
   EXPECT_EQ(trials, 4 * 5);
   EXPECT_EQ(count_lines(slurp(out / "trials.csv")), 1 + proposals);
   EXPECT_EQ(count_lines(slurp(out / "servos.csv")), 1 + 12 * trials);
-  EXPECT_EQ(count_lines(slurp(out / "runs.csv")), 1 + 4);
-  EXPECT_EQ(count_lines(slurp(out / "summary.csv")), 1 + 2);
+  EXPECT_EQ(count_lines(slurp(out / "runs.csv")), 1 + 4 * 4);  // the four default targets
+  EXPECT_EQ(count_lines(slurp(out / "summary.csv")), 1 + 2 * 4);
   EXPECT_NE(slurp(out / "meta.json").find("\"spec_fnv1a64\""), std::string::npos);
 
   // pandas reads the tables with the columns of DESIGN.md (skipped where pandas is missing)
@@ -206,6 +208,54 @@ TEST(StudyRunner, RefusesToOverwriteWithoutResume) {
   fs::create_directories(out / "runs");
   std::ofstream(out / "runs" / "deal-seed1.jsonl") << "{}\n";
   EXPECT_THROW(run_tiny(out, 2), std::invalid_argument);
+}
+
+// DEAL with its history paid for: a GA walks 4 trials, then DEAL continues from the GA's final
+// population with their known speeds; nothing the GA walked is walked again, and the incumbent
+// carries over the switch (neither its measured nor its true speed drops)
+TEST(StudyRunner, FirstPhaseDealContinuesWithoutRewalkOrReset) {
+  const StudySpec spec = parse_study_spec(R"(
+[study]
+name = "phase"
+seed = 5
+seeds = 1
+budget = 7
+population = 3
+rest_s = 5.0
+[protocol]
+laps = 1
+box_gap_m = 0.9
+[history]
+first_phase_trials = 4
+[[learner]]
+name = "deal"
+history = "first-phase"
+)",
+                                          "phase.toml", WEARLAB_DATA_DIR);
+  const StudyContext context(spec);
+  const fs::path journal = tmp("first-phase") / "deal-seed1.jsonl";
+  const RunRecord run = execute_run(context, 0, 1, journal, nullptr);
+  ASSERT_TRUE(run.finished);
+  std::vector<const ProposalRecord*> history;
+  const ProposalRecord* first_learning = nullptr;
+  for (const ProposalRecord& p : run.proposals) {
+    if (p.phase == "history" && p.trial) history.push_back(&p);
+    if (p.phase == "learning" && first_learning == nullptr) first_learning = &p;
+  }
+  ASSERT_EQ(history.size(), 4u);
+  ASSERT_NE(first_learning, nullptr);
+  EXPECT_NE(first_learning->origin, "initial");
+  for (const ProposalRecord* h : history) {
+    EXPECT_FALSE((h->genes.array() == first_learning->genes.array()).all())
+        << "DEAL re-walks the first phase's trial " << *h->trial;
+  }
+  const ProposalRecord& last_history = *history.back();
+  EXPECT_GE(first_learning->best_speed_cm_s, last_history.best_speed_cm_s);
+  EXPECT_GE(first_learning->best_true_speed_cm_s, last_history.best_true_speed_cm_s);
+  // the learning phase spends exactly the rest of the budget
+  int trials = 0;
+  for (const ProposalRecord& p : run.proposals) trials += p.trial ? 1 : 0;
+  EXPECT_EQ(trials, 7);
 }
 
 }  // namespace

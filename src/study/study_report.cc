@@ -361,7 +361,8 @@ std::string summary_table(const StudySpec& spec, const std::vector<LearnerSummar
       i->high *= 100.0;
     }
     out << std::left << std::setw(22) << s.learner << std::setw(8) << fixed(s.target_cm_s, 1)
-        << std::setw(9) << (std::to_string(s.reached) + "/" + std::to_string(s.runs)) << std::setw(26) << span(s.best_true_speed_cm_s, 2) << std::setw(24)
+        << std::setw(9) << (std::to_string(s.reached) + "/" + std::to_string(s.runs))
+        << std::setw(26) << span(s.best_true_speed_cm_s, 2) << std::setw(24)
         << span(s.trials_to_target, 0) << std::setw(12) << fixed(s.trials_to_target_art.estimate, 1)
         << std::setw(30) << span(life_target, 4) << std::setw(30) << span(life_final, 4)
         << std::setw(10) << fixed(s.vs_trials_to_target.p_holm, 3)

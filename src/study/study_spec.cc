@@ -224,7 +224,13 @@ LearnerEntry parse_learner(const std::string& src, const toml::table& t, std::si
     fail(src, t, prefix + "label", "must be non-empty without commas or quotes");
   }
   if (const auto* v = t.get("budget")) entry.budget = static_cast<int>(integer_in(src, *v, prefix + "budget", 1, 100000));
-  if (const auto* v = t.get("history")) entry.history = history_mode_of(src, *v, prefix + "history");
+  if (const auto* v = t.get("history")) {
+    entry.history = history_mode_of(src, *v, prefix + "history");
+    if (entry.name != "deal") {
+      fail(src, *v, prefix + "history",
+           "learner '" + entry.name + "' has no history (expected the key only on a deal learner)");
+    }
+  }
   if (const auto* v = t.get("settings")) {
     for (const auto& [k, node] : table_of(src, *v, prefix + "settings")) {
       const std::string key(k.str());

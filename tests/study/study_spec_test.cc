@@ -126,7 +126,8 @@ TEST(StudySpec, ReferenceDefaultsToDealElseTheFirstLearner) {
   EXPECT_NE(e.find("study.reference"), std::string::npos) << e;
 }
 
-// a learner's history overrides the study's mode; a bad one names the learner's key
+// a learner's history overrides the study's mode; a bad one, or one on a learner other than
+// DEAL, names the learner's key
 TEST(StudySpec, HistoryIsPerLearner) {
   const StudySpec spec = parse(
       "[[learner]]\nname = \"deal\"\n[[learner]]\nname = \"deal\"\nlabel = \"deal-first-phase\"\n"
@@ -135,6 +136,9 @@ TEST(StudySpec, HistoryIsPerLearner) {
   EXPECT_TRUE(pays_first_phase(spec, spec.learners[1]));
   const std::string e = error_of([] { parse("[[learner]]\nname = \"deal\"\nhistory = \"later\"\n"); });
   EXPECT_NE(e.find("learner[0].history"), std::string::npos) << e;
+  const std::string ga = error_of([] { parse("[[learner]]\nname = \"ga\"\nhistory = \"prior\"\n"); });
+  EXPECT_NE(ga.find("spec.toml:3"), std::string::npos) << ga;
+  EXPECT_NE(ga.find("only on a deal learner"), std::string::npos) << ga;
 }
 
 // an unknown key fails naming the file, its line and the key, and lists the keys expected
@@ -166,6 +170,31 @@ TEST(StudySpec, RejectsMalformedSpecs) {
   EXPECT_NE(error_of([] { parse("[target]\nspeed_cm_s = 30\n[[learner]]\nname = \"ga\"\n"); })
                 .find("speeds_cm_s"),
             std::string::npos);
+}
+
+// the shipped specs: quick is 3 learners x 3 seeds x 30 trials, thesis runs DEAL three ways
+// among seven learners x 10 seeds x 108 trials; both have the fixed targets and DEAL as reference
+TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
+  const std::filesystem::path root = WEARLAB_DATA_DIR;
+  const StudySpec quick = load_study_spec(root / "studies/quick.toml", root);
+  EXPECT_EQ(quick.learners.size(), 3u);
+  EXPECT_EQ(quick.seeds, 3);
+  EXPECT_EQ(quick.budget, 30);
+  EXPECT_EQ(quick.targets_cm_s, (std::vector<double>{28.0, 30.0, 32.0, 34.0}));
+  EXPECT_EQ(quick.reference, "deal");
+  const StudySpec thesis = load_study_spec(root / "studies/thesis.toml", root);
+  std::vector<std::string> labels;
+  for (const LearnerEntry& e : thesis.learners) labels.push_back(e.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"deal", "deal-first-phase", "deal-no-screen", "ga",
+                                              "hill-climbing", "cmaes", "random-search"}));
+  EXPECT_EQ(thesis.seeds, 10);
+  EXPECT_EQ(thesis.budget, 108);
+  EXPECT_EQ(thesis.targets_cm_s, (std::vector<double>{28.0, 30.0, 32.0, 34.0}));
+  EXPECT_EQ(thesis.reference, "deal");
+  EXPECT_FALSE(pays_first_phase(thesis, thesis.learners[0]));
+  EXPECT_TRUE(pays_first_phase(thesis, thesis.learners[1]));
+  EXPECT_EQ(thesis.learners[2].settings,
+            (std::vector<std::pair<std::string, double>>{{"screening", 0.0}}));
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ def main():
     d = np.array([0.0, 1e6, -2.0, 3.0, 1e6, 4.0, -1.0, 5.0, 6.0, 7.0])
     for alternative in ("two-sided", "greater"):
         r = stats.wilcoxon(d, alternative=alternative)
-        print(f"infinite           {alternative:9s} statistic={r.statistic!r} p={r.pvalue!r}")
+        print(f"{'infinite':16s} {alternative:9s} statistic={r.statistic!r} p={r.pvalue!r}")
 
 
 if __name__ == "__main__":

@@ -64,7 +64,7 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
     std::cout << outcome.table;
     std::cout << "wrote " << (options.out_dir / "trials.csv").string() << ", servos.csv, runs.csv, summary.csv, meta.json\n";
     if (!o->no_plot && draw_study_figures(options.out_dir, std::cerr)) {
-      std::cout << "figures in " << options.out_dir.string() << " (PNG and SVG)\n";
+      std::cout << "figures in " << options.out_dir.string() << " (SVG, PDF and PNG)\n";
     }
     status.exit_code = 0;
   });

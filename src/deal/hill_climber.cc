@@ -8,8 +8,10 @@ namespace wearlab::deal {
 void HillClimbingSettings::validate(int dimension) const {
   require_setting(sweep_length >= 1, "hill-climbing", "sweep_length", sweep_length,
                   "an integer >= 1");
-  require_setting(perturbation_steps > 0.0, "hill-climbing", "perturbation_steps",
-                  perturbation_steps, "a number of steps > 0");
+  require_setting(min_steps >= 0.0, "hill-climbing", "min_steps", min_steps,
+                  "a number of steps >= 0");
+  require_setting(max_steps > min_steps, "hill-climbing", "max_steps", max_steps,
+                  "a number of steps > min_steps = " + std::to_string(min_steps));
   require_setting(genes_per_step >= 0 && genes_per_step <= dimension, "hill-climbing",
                   "genes_per_step", genes_per_step,
                   "0 (every gene) or a count up to the " + std::to_string(dimension) + " genes");
@@ -19,7 +21,8 @@ HillClimbingSettings parse_hill_climbing_settings(const SettingsList& list) {
   SettingsReader reader("hill-climbing", list);
   HillClimbingSettings s;
   reader.read("sweep_length", s.sweep_length);
-  reader.read("perturbation_steps", s.perturbation_steps);
+  reader.read("min_steps", s.min_steps);
+  reader.read("max_steps", s.max_steps);
   reader.read("genes_per_step", s.genes_per_step);
   reader.finish();
   return s;
@@ -30,8 +33,8 @@ HillClimber::HillClimber(const HillClimbingSettings& settings, const SearchSpace
                          const std::vector<double>& initial_values, std::uint64_t seed)
     : Learner(space, population_or_centre(space, initial_population), initial_values, seed),
       settings_(settings),
-      min_array_(-settings.perturbation_steps * space.step),
-      max_array_(settings.perturbation_steps * space.step) {
+      min_array_(settings.min_steps * space.step),
+      max_array_(settings.max_steps * space.step) {
   settings_.validate(space.dimension());
 }
 
@@ -52,20 +55,21 @@ void HillClimber::advance_counter() {
 }
 
 Candidate HillClimber::propose() {
-  // skip a counter position that would not perturb at all (the middle of an even sweep)
-  if (2 * counter_ == settings_.sweep_length) {
-    advance_counter();
-  }
   const double u = static_cast<double>(counter_) / settings_.sweep_length;
-  const Eigen::VectorXd perturbation = min_array_ + u * (max_array_ - min_array_);
+  const Eigen::VectorXd constant = min_array_ + u * (max_array_ - min_array_);
   const int n = space().dimension();
   Eigen::VectorXd genes = current_;
+  const auto perturb = [&](int g) {
+    const double sign = uniform01(rng()) < 0.5 ? -1.0 : 1.0;
+    genes[g] += sign * constant[g];
+  };
   if (settings_.genes_per_step == 0) {
-    genes += perturbation;
+    for (int g = 0; g < n; ++g) {
+      perturb(g);
+    }
   } else {
     for (int k = 0; k < settings_.genes_per_step; ++k) {
-      const int g = (gene_cursor_ + k) % n;
-      genes[g] += perturbation[g];
+      perturb((gene_cursor_ + k) % n);
     }
     gene_cursor_ = (gene_cursor_ + settings_.genes_per_step) % n;
   }

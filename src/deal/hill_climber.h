@@ -1,14 +1,16 @@
 #pragma once
 /// The thesis's hill-climbing search (`hill-climbing`, §3.3.2 and Figure 3.35 of
 /// ../shared/thesis/deal-thesis.txt): one individual; per gene an array of minimum and one of
-/// maximum perturbations; a constant that counts up linearly to its maximum and then down to
-/// its minimum, alternately; each generation the current individual is perturbed by the
-/// counted constant applied to the arrays, and a faster candidate replaces it.
+/// maximum values; a constant that counts up linearly to its maximum and then down to its
+/// minimum, alternately; one trial per generation; a faster candidate replaces the current
+/// individual, otherwise the same individual is modified again.
 ///
-/// Here the counter p runs 0, 1, ..., L, L-1, ..., 0, 1, ... (L = sweep_length) and the
-/// perturbation of gene g is min_g + (p / L) (max_g − min_g), with
-/// min_g = −perturbation_steps × step_g and max_g = +perturbation_steps × step_g; a counter
-/// position giving no perturbation at all is skipped. docs/learners.md gives the reading.
+/// Here the counter p runs 0, 1, ..., L, L-1, ..., 0, 1, ... (L = sweep_length). Gene g's
+/// constant is c_g(p) = min_g + (p / L) (max_g − min_g), with min_g = min_steps × step_g and
+/// max_g = max_steps × step_g (its own arrays, in the gene's own units). Each generation every
+/// perturbed gene moves by s_g c_g(p), with its own sign s_g = ±1 drawn from the learner's
+/// generator, so successive candidates span the gene space rather than one line.
+/// docs/learners.md gives the reading and the sentences it rests on.
 
 #include <cstdint>
 #include <memory>
@@ -24,9 +26,10 @@ namespace wearlab::deal {
 
 /// Settings of the hill-climber.
 struct HillClimbingSettings {
-  int sweep_length = 36;          ///< generations from minimum to maximum (Figures 4.37-4.39)
-  double perturbation_steps = 3.0;///< max array = +this × step, min array = −this × step
-  int genes_per_step = 0;         ///< 0: every gene each generation; k: k genes, cycling
+  int sweep_length = 36;    ///< generations from minimum to maximum (Figures 4.37-4.39)
+  double min_steps = 0.01;  ///< minimum array = this × step per gene, >= 0 [steps]
+  double max_steps = 3.0;   ///< maximum array = this × step per gene, > min_steps [steps]
+  int genes_per_step = 0;   ///< 0: every gene each generation; k: k genes, cycling
 
   /// Throws std::invalid_argument naming the setting and its value when impossible.
   void validate(int dimension) const;
@@ -50,6 +53,9 @@ class HillClimber final : public Learner {
   const Eigen::VectorXd& current() const { return current_; }
   double current_value() const { return current_value_; }
 
+  /// The counter p in [0, sweep_length] the next candidate will use.
+  int counter() const { return counter_; }
+
  protected:
   void start(const std::vector<Eigen::VectorXd>& population,
              const std::vector<double>& values) override;
@@ -61,8 +67,8 @@ class HillClimber final : public Learner {
   void advance_counter();
 
   HillClimbingSettings settings_;
-  Eigen::VectorXd min_array_;  // most negative perturbation per gene (n x 1)
-  Eigen::VectorXd max_array_;  // most positive perturbation per gene (n x 1)
+  Eigen::VectorXd min_array_;  // smallest constant per gene (n x 1), gene units
+  Eigen::VectorXd max_array_;  // largest constant per gene (n x 1), gene units
   Eigen::VectorXd current_;
   double current_value_ = 0.0;
   int counter_ = 0;            // p in [0, L]

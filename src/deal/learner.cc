@@ -94,7 +94,13 @@ ScreenResult Learner::screen(const Candidate& candidate) {
 
 ScreenResult Learner::judge(const Candidate&) { return ScreenResult::accept(); }
 
+void Learner::observe_cost(const Candidate&, double, double) {}
+
 void Learner::tell(const Candidate& candidate, double measured_value) {
+  tell(candidate, measured_value, 0.0);
+}
+
+void Learner::tell(const Candidate& candidate, double measured_value, double cost) {
   if (phase_ != Phase::kAccepted) {
     throw std::logic_error("tell: no accepted candidate awaits its value");
   }
@@ -104,11 +110,17 @@ void Learner::tell(const Candidate& candidate, double measured_value) {
                                 " measured value " + std::to_string(measured_value) +
                                 ", expected a finite value");
   }
+  if (!std::isfinite(cost) || cost < 0.0) {
+    throw std::invalid_argument("tell: candidate " + std::to_string(candidate.id) + " cost " +
+                                std::to_string(cost) +
+                                ", expected a finite robot life used >= 0");
+  }
   phase_ = Phase::kIdle;
   ++told_;
   if (!best_.evaluated || measured_value > best_.value) {
     best_ = {pending_.genes, measured_value, true};
   }
+  observe_cost(pending_, measured_value, cost);
   if (pending_initial_) {
     initial_values_.push_back(measured_value);
   } else {

@@ -6,7 +6,7 @@
 ///
 ///     Candidate c = learner.ask();
 ///     ScreenResult s = learner.screen(c);      // rejected: no trial, no wear
-///     if (s.accepted) learner.tell(c, trial(c.genes).speed_cm_s);
+///     if (s.accepted) learner.tell(c, trial(c.genes).speed_cm_s, trial_life_used);
 ///
 /// Values told are maximised (a walking speed: larger is better); a test function f is
 /// minimised by telling -f. A learner is a pure function of (settings, search space, initial
@@ -75,6 +75,12 @@ class Learner {
   /// and std::logic_error when `candidate` is not the accepted one awaiting its value.
   void tell(const Candidate& candidate, double measured_value);
 
+  /// As tell(candidate, measured_value), with `cost` >= 0 the robot life the trial used [-]
+  /// (wear; the two-argument tell means cost 0). Every learner is given the cost through
+  /// observe_cost(); those that ignore it behave as with the two-argument tell. Throws
+  /// std::invalid_argument for a negative or non-finite cost.
+  void tell(const Candidate& candidate, double measured_value, double cost);
+
   /// The best individual told so far (by told value; ties keep the earlier one).
   const Best& best() const { return best_; }
 
@@ -121,6 +127,10 @@ class Learner {
 
   /// Takes the value of one of the learner's own candidates.
   virtual void learn(const Candidate& candidate, double value) = 0;
+
+  /// Takes the cost [-] of every trial told, initial individuals included, before its value
+  /// reaches learn(); ignores it by default.
+  virtual void observe_cost(const Candidate& candidate, double value, double cost);
 
   /// Writes the derived learner's state (see state()).
   virtual void write_state(std::ostream& out) const = 0;

@@ -1,5 +1,6 @@
 #include "deal/learner.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -27,6 +28,24 @@ TEST(Learner, EnforcesAskScreenTellOrder) {
   EXPECT_EQ(rs.told(), 1);
   EXPECT_EQ(rs.best().value, 2.0);
   EXPECT_EQ(rs.best().genes, c.genes);
+}
+
+// a trial's cost must be a finite life used >= 0; a rejected cost leaves the candidate
+// awaiting its value, and a learner that ignores cost ends as with the two-argument tell
+TEST(Learner, ValidatesTheCostOfATrial) {
+  const SearchSpace space = uniform_box(2, 0.0, 1.0, 0.1);
+  RandomSearch with_cost(RandomSearchSettings{}, space, {}, {}, 1);
+  RandomSearch without(RandomSearchSettings{}, space, {}, {}, 1);
+  const Candidate c = with_cost.ask();
+  ASSERT_TRUE(with_cost.screen(c).accepted);
+  EXPECT_THROW(with_cost.tell(c, 1.0, -0.1), std::invalid_argument);
+  EXPECT_THROW(with_cost.tell(c, 1.0, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(with_cost.tell(c, 1.0, INFINITY), std::invalid_argument);
+  with_cost.tell(c, 1.0, 0.25);
+  const Candidate d = without.ask();
+  without.screen(d);
+  without.tell(d, 1.0);
+  EXPECT_EQ(with_cost.state(), without.state());
 }
 
 // initial individuals are checked: outside the box, wrong size, or a value count mismatch

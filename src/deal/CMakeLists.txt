@@ -9,6 +9,7 @@ add_library(wearlab_deal STATIC
   deal_history.cc
   history_csv.cc
   genetic_learner.cc
+  wear_aware_deal.cc
   hill_climber.cc
   bound_transform.cc
   cmaes.cc

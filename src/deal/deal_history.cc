@@ -82,6 +82,15 @@ HistoryStatistics history_statistics(const DealHistory& history, int dimension,
     throw std::invalid_argument("DEAL history: reference_count = " +
                                 std::to_string(history.reference_count) + ", expected >= 0");
   }
+  if (!history.deviation_reference && history.individuals.size() < 2) {
+    throw std::invalid_argument("DEAL history: " + std::to_string(history.individuals.size()) +
+                                " static-reference individual(s), expected at least 2 (a "
+                                "deviation reference needs two)");
+  }
+  if (history.reference_count == 1) {
+    throw std::invalid_argument("DEAL history: reference_count = 1, expected 0 (the "
+                                "individuals' count) or at least 2");
+  }
   HistoryStatistics stats;
   stats.count = history.reference_count > 0 ? history.reference_count
                 : history.individuals.empty() ? 7

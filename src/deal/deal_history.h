@@ -35,7 +35,8 @@ struct DealHistory {
   /// n, the number of individuals σ_ref was computed over; 0: `individuals.size()`, or 7 (the
   /// thesis's seven, §3.2.3) when only `deviation_reference` is given.
   int reference_count = 0;
-  /// The tolerant threshold's safe region (n_genes x 1 each); default: the search space.
+  /// The tolerant threshold's safe region (n_genes x 1 each), overriding DEAL's default (the
+  /// history's μ ± a multiple of σ_ref: DealSettings).
   std::optional<Eigen::VectorXd> safe_lower;
   std::optional<Eigen::VectorXd> safe_upper;
 
@@ -50,7 +51,7 @@ struct DealHistory {
 
 /// The sufficient statistics of a history: what the divergent threshold needs.
 struct HistoryStatistics {
-  int count = 0;              ///< n >= 1
+  int count = 0;              ///< n >= 2
   Eigen::VectorXd mean;       ///< μ (n_genes x 1)
   Eigen::VectorXd deviation;  ///< σ_ref (n_genes x 1), population standard deviation
 };
@@ -64,8 +65,9 @@ Eigen::VectorXd population_mean(const std::vector<Eigen::VectorXd>& individuals)
 
 /// Resolves `history` into (n, μ, σ_ref) for `dimension` genes, taking the mean from
 /// `fallback_population` when neither individuals nor a mean are given. Throws
-/// std::invalid_argument for wrong sizes, negative or non-finite deviations, or a history
-/// that gives neither individuals nor a deviation reference.
+/// std::invalid_argument for wrong sizes, negative or non-finite deviations, a history
+/// that gives neither individuals nor a deviation reference, fewer than two individuals
+/// without a deviation reference, or reference_count = 1.
 HistoryStatistics history_statistics(const DealHistory& history, int dimension,
                                      const std::vector<Eigen::VectorXd>& fallback_population);
 

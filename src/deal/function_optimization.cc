@@ -11,6 +11,7 @@
 #include "deal/learner_factory.h"
 #include "deal/random.h"
 #include "deal/test_functions.h"
+#include "deal/wear_aware_deal.h"
 
 namespace wearlab::deal {
 
@@ -89,14 +90,17 @@ FunctionRunResult run_on_test_function(const FunctionRunOptions& options) {
                                 std::to_string(options.max_proposals_factor) + ", expected >= 1");
   }
   const SearchSpace space = uniform_box(options.dimension, -5.0, 5.0, options.step_fraction);
-  const bool deal = options.learner == "deal";
+  const bool deal = options.learner == "deal" || options.learner == "deal-wear";
   const bool population_learner = deal || options.learner == "ga";
 
   // DEAL's settings: its diversity reference scales with the gene count when not given
   SettingsList settings = options.settings;
   SettingsList ga_settings;
+  const auto& deal_keys = deal_only_setting_keys();
+  const auto& wear_keys = wear_setting_keys();
   for (const auto& kv : settings) {
-    if (kv.first != "diversity_reference") {
+    if (std::find(deal_keys.begin(), deal_keys.end(), kv.first) == deal_keys.end() &&
+        std::find(wear_keys.begin(), wear_keys.end(), kv.first) == wear_keys.end()) {
       ga_settings.push_back(kv);
     }
   }
@@ -140,7 +144,7 @@ FunctionRunResult run_on_test_function(const FunctionRunOptions& options) {
     LearnerExtras extras;
     extras.initial_values = values;
     extras.history = history;
-    learner = make_learner("deal", settings, space, ga.population(),
+    learner = make_learner(options.learner, settings, space, ga.population(),
                            derive_seed(options.seed, "deal"), extras);
   } else {
     learner = make_learner(options.learner, settings, space, initial, options.seed);

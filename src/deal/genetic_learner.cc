@@ -1,5 +1,6 @@
 #include "deal/genetic_learner.h"
 
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -38,16 +39,29 @@ void GaSettings::read(SettingsReader& reader) {
   reader.read("inherit_replaced_fitness", inherit_replaced_fitness);
 }
 
-void DealSettings::validate(int dimension) const {
-  ga.validate(dimension, "deal");
-  require_setting(diversity_reference >= 1 && diversity_reference <= dimension, "deal",
+void DealSettings::validate(int dimension, const std::string& learner) const {
+  ga.validate(dimension, learner);
+  require_setting(diversity_reference >= 1 && diversity_reference <= dimension, learner,
                   "diversity_reference", diversity_reference,
                   "an integer from 1 to the gene count " + std::to_string(dimension));
+  require_setting(tolerant_sigmas > 0.0, learner, "tolerant_sigmas", tolerant_sigmas,
+                  "a number of deviations > 0");
+  require_setting(tolerant_min_fraction > 0.0 && tolerant_min_fraction <= 1.0, learner,
+                  "tolerant_min_fraction", tolerant_min_fraction, "a fraction in (0, 1]");
 }
 
 void DealSettings::read(SettingsReader& reader) {
   ga.read(reader);
   reader.read("diversity_reference", diversity_reference);
+  reader.read("screening", screening);
+  reader.read("tolerant_sigmas", tolerant_sigmas);
+  reader.read("tolerant_min_fraction", tolerant_min_fraction);
+}
+
+const std::vector<std::string>& deal_only_setting_keys() {
+  static const std::vector<std::string> keys = {"diversity_reference", "screening",
+                                                "tolerant_sigmas", "tolerant_min_fraction"};
+  return keys;
 }
 
 GaSettings parse_ga_settings(const SettingsList& list) {
@@ -135,24 +149,26 @@ GeneticLearner::GeneticLearner(const DealSettings& settings, const DealHistory& 
   stats_ = deal::history_statistics(
       history, n,
       population_or_sample(space, initial_population, settings.ga.population_size, seed, "deal"));
-  // the tolerant threshold: the safe region, inside the box
-  region_lower_ = space.lower;
-  region_upper_ = space.upper;
-  if (history.safe_lower) {
-    if (history.safe_lower->size() != n) {
-      throw std::invalid_argument("deal: safe_lower has " +
-                                  std::to_string(history.safe_lower->size()) +
-                                  " genes, expected " + std::to_string(n));
+  screening_ = settings.screening;
+  // the tolerant threshold: the safe region around the history, inside the box
+  const Eigen::VectorXd half_width =
+      (settings.tolerant_sigmas * stats_.deviation)
+          .cwiseMax(settings.tolerant_min_fraction * space.width());
+  region_lower_ = (stats_.mean - half_width).cwiseMax(space.lower);
+  region_upper_ = (stats_.mean + half_width).cwiseMin(space.upper);
+  const auto explicit_bound = [&](const std::optional<Eigen::VectorXd>& bound, const char* key) {
+    if (bound && bound->size() != n) {
+      throw std::invalid_argument(std::string("deal: ") + key + " has " +
+                                  std::to_string(bound->size()) + " genes, expected " +
+                                  std::to_string(n));
     }
-    region_lower_ = region_lower_.cwiseMax(*history.safe_lower);
+    return bound.has_value();
+  };
+  if (explicit_bound(history.safe_lower, "safe_lower")) {
+    region_lower_ = space.lower.cwiseMax(*history.safe_lower);
   }
-  if (history.safe_upper) {
-    if (history.safe_upper->size() != n) {
-      throw std::invalid_argument("deal: safe_upper has " +
-                                  std::to_string(history.safe_upper->size()) +
-                                  " genes, expected " + std::to_string(n));
-    }
-    region_upper_ = region_upper_.cwiseMin(*history.safe_upper);
+  if (explicit_bound(history.safe_upper, "safe_upper")) {
+    region_upper_ = space.upper.cwiseMin(*history.safe_upper);
   }
   for (int g = 0; g < n; ++g) {
     if (!(region_lower_[g] <= region_upper_[g])) {
@@ -194,7 +210,7 @@ Candidate GeneticLearner::propose() {
 }
 
 ScreenResult GeneticLearner::judge(const Candidate& candidate) {
-  if (!deal_) {
+  if (!deal_ || !screening_) {
     return ScreenResult::accept();
   }
   // the divergent threshold (thesis §3.2.2)

@@ -4,9 +4,10 @@
 /// roulette-wheel selection of two distinct parents; two-point crossover giving one child;
 /// mutation of the child by constants; one trial per child; a faster child replaces the
 /// slowest member. DEAL adds the Domain Range Prover: the tolerant threshold clamps the child
-/// into the safe region, and the divergent threshold accepts it for a trial only when at least
-/// `diversity_reference` genes have σ_tmp > σ_ref against the Database History
-/// (deal_history.h). docs/learners.md gives every choice and the sentence it rests on.
+/// into the safe region (narrower than the search box: see DealSettings), and the divergent
+/// threshold accepts it for a trial only when at least `diversity_reference` genes have
+/// σ_tmp > σ_ref against the Database History (deal_history.h). docs/learners.md gives every
+/// choice and the sentence it rests on.
 
 #include <cstdint>
 #include <memory>
@@ -47,16 +48,30 @@ struct GaSettings {
   void read(SettingsReader& reader);
 };
 
-/// Settings of DEAL: the GA's plus the diversity reference.
+/// Settings of DEAL: the GA's plus the Domain Range Prover's.
+///
+/// The tolerant threshold's safe region, unless the history gives one explicitly
+/// (DealHistory::safe_lower/safe_upper), is per gene g the interval
+/// μ_g ± max(tolerant_sigmas × σ_ref,g, tolerant_min_fraction × width_g) within the box,
+/// with μ and σ_ref the history's mean and deviation reference: the range the first-phase
+/// run showed to be walkable, widened to keep a gene with σ_ref = 0 searchable
+/// (tolerant_min_fraction = 1 makes it the whole box).
 struct DealSettings {
   GaSettings ga;  ///< the GA's settings, keys as in GaSettings
   int diversity_reference = 12;  ///< §3.3.3, "a minimum twelve-gene diversity value"
+  bool screening = true;         ///< false: no divergent threshold (every child is walked)
+  double tolerant_sigmas = 3.0;  ///< half-width of the safe region in σ_ref, > 0
+  double tolerant_min_fraction = 0.25;  ///< smallest half-width, fraction of the box width, (0, 1]
 
-  /// As GaSettings::validate, plus 1 <= diversity_reference <= dimension.
-  void validate(int dimension) const;
+  /// As GaSettings::validate, plus 1 <= diversity_reference <= dimension and the tolerant
+  /// threshold's ranges above.
+  void validate(int dimension, const std::string& learner = "deal") const;
   /// Reads the keys from `reader`.
   void read(SettingsReader& reader);
 };
+
+/// The keys DealSettings reads beyond GaSettings's.
+const std::vector<std::string>& deal_only_setting_keys();
 
 /// Parses GA settings from key/value pairs (unknown keys are errors).
 GaSettings parse_ga_settings(const SettingsList& list);
@@ -64,7 +79,7 @@ GaSettings parse_ga_settings(const SettingsList& list);
 DealSettings parse_deal_settings(const SettingsList& list);
 
 /// The steady-state GA, with or without DEAL's Domain Range Prover and Database History.
-class GeneticLearner final : public Learner {
+class GeneticLearner : public Learner {
  public:
   /// The standard GA. `initial_population` has population_size individuals, or none (then
   /// population_size are drawn uniformly in the box from the seed); `initial_values` are
@@ -73,7 +88,8 @@ class GeneticLearner final : public Learner {
                  const std::vector<Eigen::VectorXd>& initial_population,
                  const std::vector<double>& initial_values, std::uint64_t seed);
 
-  /// DEAL, with its history (and optional safe region) in `history`.
+  /// DEAL, with its history (and optional explicit safe region) in `history`. Throws
+  /// std::invalid_argument for a history of fewer than two individuals.
   GeneticLearner(const DealSettings& settings, const DealHistory& history,
                  const SearchSpace& space, const std::vector<Eigen::VectorXd>& initial_population,
                  const std::vector<double>& initial_values, std::uint64_t seed);
@@ -88,6 +104,11 @@ class GeneticLearner final : public Learner {
   /// DEAL's history statistics (n, μ, σ_ref); empty vectors for the GA.
   const HistoryStatistics& history_statistics() const { return stats_; }
 
+  /// The region children are clamped into (n x 1 each): the box for the GA, the tolerant
+  /// threshold's safe region for DEAL.
+  const Eigen::VectorXd& region_lower() const { return region_lower_; }
+  const Eigen::VectorXd& region_upper() const { return region_upper_; }
+
  protected:
   void start(const std::vector<Eigen::VectorXd>& population,
              const std::vector<double>& values) override;
@@ -99,6 +120,7 @@ class GeneticLearner final : public Learner {
  private:
   GaSettings settings_;
   bool deal_ = false;
+  bool screening_ = false;
   int diversity_reference_ = 0;
   DealHistory history_;
   HistoryStatistics stats_;

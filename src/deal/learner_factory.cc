@@ -9,13 +9,14 @@
 #include "deal/one_plus_one_es.h"
 #include "deal/policy_gradient.h"
 #include "deal/random_search.h"
+#include "deal/wear_aware_deal.h"
 
 namespace wearlab::deal {
 
 const std::vector<std::string>& learner_names() {
   static const std::vector<std::string> names = {
       "deal", "ga", "hill-climbing", "cmaes", "one-plus-one-es", "policy-gradient",
-      "bayesian-optimization", "random-search"};
+      "bayesian-optimization", "random-search", "deal-wear"};
   return names;
 }
 
@@ -33,6 +34,15 @@ std::unique_ptr<Learner> make_learner(const std::string& name, const SettingsLis
           "deviation reference (DealHistory)");
     }
     return std::make_unique<GeneticLearner>(s, *extras.history, space, pop, values, seed);
+  }
+  if (name == "deal-wear") {
+    const WearAwareDealSettings s = parse_wear_aware_deal_settings(settings);
+    if (!extras.history) {
+      throw std::invalid_argument(
+          "deal-wear: no Database History given, expected static-reference individuals or a "
+          "deviation reference (DealHistory)");
+    }
+    return std::make_unique<WearAwareDeal>(s, *extras.history, space, pop, values, seed);
   }
   if (name == "ga") {
     return std::make_unique<GeneticLearner>(parse_ga_settings(settings), space, pop, values, seed);

@@ -2,7 +2,8 @@
 /// Building any learner by name from the key/value settings of a study spec.
 ///
 /// Names: deal, ga, hill-climbing, cmaes, one-plus-one-es, policy-gradient,
-/// bayesian-optimization, random-search.
+/// bayesian-optimization, random-search, deal-wear (DEAL with a wear screen: it uses the cost
+/// told with Learner::tell(candidate, value, cost)).
 
 #include <cstdint>
 #include <memory>
@@ -26,7 +27,7 @@ struct LearnerExtras {
   /// Known values (speeds) of the initial population, one each; empty: the learner asks for
   /// them first.
   std::vector<double> initial_values;
-  /// DEAL's Database History (required for `deal`, ignored by the others).
+  /// DEAL's Database History (required for `deal` and `deal-wear`, ignored by the others).
   std::optional<DealHistory> history;
 };
 

@@ -7,6 +7,7 @@ wearlab_add_test_suite(deal_tests
     deal_history_test.cc
     history_csv_test.cc
     genetic_learner_test.cc
+    wear_aware_deal_test.cc
     hill_climber_test.cc
     bound_transform_test.cc
     cmaes_test.cc

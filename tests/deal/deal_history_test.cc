@@ -117,5 +117,26 @@ TEST(DealHistory, SelectionTakesValidLocalMaximaAboveAverage) {
   EXPECT_EQ(with_first.speeds[0], 40.0);
 }
 
+// a history of fewer than two individuals (and no deviation reference) is an error naming the
+// count, as is a reference count of one
+TEST(DealHistory, FewerThanTwoIndividualsIsAnError) {
+  for (const std::size_t size : {std::size_t{0}, std::size_t{1}}) {
+    DealHistory h;
+    h.individuals.assign(size, Eigen::Vector3d(1.0, 2.0, 3.0));
+    EXPECT_THROW(history_statistics(h, 3, {Eigen::Vector3d::Zero()}), std::invalid_argument);
+  }
+  DealHistory one = DealHistory::of_individuals({Eigen::Vector3d(1.0, 2.0, 3.0)});
+  try {
+    history_statistics(one, 3, {});
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("1 static-reference individual"), std::string::npos)
+        << e.what();
+  }
+  DealHistory direct = DealHistory::of_deviation_reference(Eigen::Vector3d::Ones(),
+                                                           Eigen::Vector3d::Zero(), 1);
+  EXPECT_THROW(history_statistics(direct, 3, {}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace wearlab::deal

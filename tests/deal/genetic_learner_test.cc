@@ -11,6 +11,9 @@ namespace {
 
 SearchSpace box(int n) { return uniform_box(n, 0.0, 100.0, 1.0); }
 
+// [0, 100]^n with every step 1, so the mutation constants are ±1, ..., ±6
+SearchSpace unit_step_box(int n) { return uniform_box(n, 0.0, 100.0, 0.01); }
+
 // a population whose member i has every gene equal to 10 (i + 1)
 std::vector<Eigen::VectorXd> striped_population(int size, int n) {
   std::vector<Eigen::VectorXd> pop;
@@ -203,6 +206,152 @@ TEST(GeneticLearner, DealClampsChildrenIntoTheSafeRegion) {
     }
   }
   EXPECT_GT(clamped, 0);
+}
+
+// the default safe region is the history's μ ± max(3 σ_ref, a quarter of the box): with
+// history genes 49 and 51 (μ 50, σ_ref 1) in a [0, 100] box it is [25, 75]; a population at
+// 70-92 makes children the GA walks unclamped (all within [64, 98]) but DEAL clamps to 75
+TEST(GeneticLearner, DealClampsAChildTheGaWouldNot) {
+  const int n = 6;
+  std::vector<Eigen::VectorXd> pop;
+  for (int i = 0; i < 12; ++i) {
+    pop.push_back(Eigen::VectorXd::Constant(n, 70.0 + 2.0 * i));
+  }
+  DealSettings s;
+  s.diversity_reference = 1;
+  s.screening = false;
+  const DealHistory h = DealHistory::of_individuals(
+      {Eigen::VectorXd::Constant(n, 49.0), Eigen::VectorXd::Constant(n, 51.0)});
+  GeneticLearner deal(s, h, unit_step_box(n), pop, speeds(12), 5);
+  GeneticLearner ga(s.ga, unit_step_box(n), pop, speeds(12), 5);
+  EXPECT_EQ(deal.region_lower(), Eigen::VectorXd::Constant(n, 25.0));
+  EXPECT_EQ(deal.region_upper(), Eigen::VectorXd::Constant(n, 75.0));
+  int deal_clamped = 0;
+  for (int k = 0; k < 50; ++k) {
+    const Candidate g = ga.ask();
+    const Candidate d = deal.ask();
+    ASSERT_FALSE(g.clamped) << "GA child " << k;
+    ASSERT_LE(d.genes.maxCoeff(), 75.0);
+    deal_clamped += d.clamped ? 1 : 0;
+    ga.screen(g);
+    ga.tell(g, 0.0);
+    ASSERT_TRUE(deal.screen(d).accepted);
+    deal.tell(d, 0.0);
+  }
+  EXPECT_GT(deal_clamped, 0);
+}
+
+// a gene whose σ_ref is 0 keeps a searchable safe region of half-width
+// tolerant_min_fraction × the box width, and the region never leaves the box
+TEST(GeneticLearner, DealSafeRegionHasAMinimumWidthInsideTheBox) {
+  const int n = 3;
+  DealSettings s;
+  s.diversity_reference = 1;
+  s.tolerant_min_fraction = 0.1;
+  const DealHistory h = DealHistory::of_individuals(
+      {Eigen::Vector3d(10.0, 50.0, 95.0), Eigen::Vector3d(10.0, 50.0, 85.0)});
+  GeneticLearner deal(s, h, box(n), striped_population(12, n), speeds(12), 1);
+  // gene 1: σ 0 → 10 ± 10; gene 2: σ 0 → 50 ± 10; gene 3: μ 90, σ 5 → 90 ± 15, capped at 100
+  EXPECT_EQ(deal.region_lower(), Eigen::Vector3d(0.0, 40.0, 75.0));
+  EXPECT_EQ(deal.region_upper(), Eigen::Vector3d(20.0, 60.0, 100.0));
+}
+
+// where the history is wide (genes 30 and 70: σ_ref 20) and the population sits at its mean
+// (50 ± 5.5), no child can reach |x − μ| > σ_ref √(3/2) ≈ 24.5 in any gene (the mutation
+// constants are at most ±6), so DEAL must reject every child; each verdict is checked
+// against σ_tmp computed directly from history ∪ {child} (Equation 3.2)
+TEST(GeneticLearner, DealRejectsChildrenThatCannotDiverge) {
+  const int n = 6;
+  std::vector<Eigen::VectorXd> pop;
+  for (int i = 0; i < 12; ++i) {
+    pop.push_back(Eigen::VectorXd::Constant(n, 44.5 + i));
+  }
+  DealSettings s;
+  s.diversity_reference = 1;
+  const std::vector<Eigen::VectorXd> history = {Eigen::VectorXd::Constant(n, 30.0),
+                                                Eigen::VectorXd::Constant(n, 70.0)};
+  GeneticLearner deal(s, DealHistory::of_individuals(history), unit_step_box(n), pop, speeds(12), 6);
+  const Eigen::VectorXd sigma_ref = population_deviation(history);
+  int rejected = 0;
+  for (int k = 0; k < 100; ++k) {
+    const Candidate c = deal.ask();
+    std::vector<Eigen::VectorXd> with_child = history;
+    with_child.push_back(c.genes);
+    const Eigen::VectorXd sigma_tmp = population_deviation(with_child);
+    const int count = static_cast<int>((sigma_tmp.array() > sigma_ref.array()).count());
+    const ScreenResult r = deal.screen(c);
+    ASSERT_EQ(r.accepted, count >= 1);
+    rejected += r.accepted ? 0 : 1;
+    if (r.accepted) {
+      deal.tell(c, 0.0);
+    }
+  }
+  EXPECT_EQ(rejected, 100);
+  // with the screen off, the same DEAL walks every child
+  s.screening = false;
+  GeneticLearner open(s, DealHistory::of_individuals(history), unit_step_box(n), pop, speeds(12), 6);
+  for (int k = 0; k < 100; ++k) {
+    const Candidate c = open.ask();
+    ASSERT_TRUE(open.screen(c).accepted);
+    open.tell(c, 0.0);
+  }
+  EXPECT_EQ(open.rejected(), 0);
+}
+
+// with the screen off and the safe region the whole box, DEAL proposes exactly the GA's
+// children: "DEAL's settings without screening" is the GA
+TEST(GeneticLearner, DealWithoutScreeningOrRegionIsTheGa) {
+  const int n = 6;
+  DealSettings s;
+  s.diversity_reference = 1;
+  s.screening = false;
+  s.tolerant_min_fraction = 1.0;
+  const DealHistory h = DealHistory::of_individuals(striped_population(7, n));
+  GeneticLearner deal(s, h, box(n), striped_population(12, n), speeds(12), 9);
+  GeneticLearner ga(s.ga, box(n), striped_population(12, n), speeds(12), 9);
+  for (int k = 0; k < 60; ++k) {
+    const Candidate d = deal.ask();
+    const Candidate g = ga.ask();
+    ASSERT_EQ(d.genes, g.genes) << "child " << k;
+    deal.screen(d);
+    ga.screen(g);
+    deal.tell(d, 10.0 + k);
+    ga.tell(g, 10.0 + k);
+  }
+}
+
+// DEAL continuing from a GA phase: built with 12 individuals and their known speeds, its
+// first ask is an offspring (no re-walk), and best() is the fastest known one from the start
+TEST(GeneticLearner, DealContinuesFromAGaPhaseWithoutReWalking) {
+  const int n = 6;
+  DealSettings s;
+  s.diversity_reference = 1;
+  const DealHistory h = DealHistory::of_individuals(striped_population(7, n));
+  std::vector<double> values = speeds(12);
+  values[4] = 50.0;
+  GeneticLearner deal(s, h, box(n), striped_population(12, n), values, 3);
+  EXPECT_TRUE(deal.best().evaluated);
+  EXPECT_EQ(deal.best().value, 50.0);
+  EXPECT_EQ(deal.best().genes, striped_population(12, n)[4]);
+  const Candidate c = deal.ask();
+  EXPECT_EQ(c.origin, "offspring");
+  EXPECT_EQ(c.id, 0);
+  EXPECT_EQ(deal.told(), 0);
+}
+
+// a history of one individual is an error naming the count, not a silent GA
+TEST(GeneticLearner, DealRejectsAHistoryOfOneIndividual) {
+  const int n = 6;
+  DealSettings s;
+  s.diversity_reference = 1;
+  try {
+    GeneticLearner(s, DealHistory::of_individuals({Eigen::VectorXd::Constant(n, 5.0)}), box(n),
+                   striped_population(12, n), speeds(12), 1);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("1 static-reference individual"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ SearchSpace contract_space() { return uniform_box(kGenes, -5.0, 5.0, 0.02); }
 
 std::vector<Eigen::VectorXd> contract_population(const std::string& name) {
   Rng rng(derive_seed(99, name));
-  const int size = (name == "deal" || name == "ga") ? 12 : 1;
+  const int size = (name == "deal" || name == "deal-wear" || name == "ga") ? 12 : 1;
   std::vector<Eigen::VectorXd> pop;
   for (int i = 0; i < size; ++i) {
     Eigen::VectorXd x(kGenes);
@@ -37,6 +37,9 @@ SettingsList contract_settings(const std::string& name) {
   if (name == "deal") {
     return {{"diversity_reference", 4}};
   }
+  if (name == "deal-wear") {
+    return {{"diversity_reference", 4}, {"wear_min_trials", 6}};
+  }
   if (name == "bayesian-optimization") {
     return {{"restarts", 2}, {"fit_iterations", 15}, {"acquisition_samples", 200}};
   }
@@ -45,7 +48,7 @@ SettingsList contract_settings(const std::string& name) {
 
 std::unique_ptr<Learner> build(const std::string& name, std::uint64_t seed) {
   LearnerExtras extras;
-  if (name == "deal") {
+  if (name == "deal" || name == "deal-wear") {
     DealHistory h;
     h.individuals = contract_population("history");
     Rng rng(5);
@@ -62,12 +65,21 @@ std::unique_ptr<Learner> build(const std::string& name, std::uint64_t seed) {
                       seed, extras);
 }
 
+// the smallest valid history
+DealHistory two_individual_history() {
+  return DealHistory::of_individuals({Eigen::VectorXd::Zero(kGenes), Eigen::VectorXd::Ones(kGenes)});
+}
+
 // one recorded step of a run
 struct Step {
   Candidate candidate;
   bool accepted = false;
   double value = 0.0;
+  double cost = 0.0;  // robot life used by the trial [-]
 };
+
+// a trial's cost: wear growing with the first gene, so a wear-aware learner's screen acts
+double contract_cost(const Eigen::VectorXd& genes) { return 0.01 * (1.0 + genes[0] + 5.0); }
 
 // runs `steps` proposals on the noisy sphere, recording them
 std::vector<Step> drive(Learner& learner, int steps, std::uint64_t noise_seed) {
@@ -80,7 +92,8 @@ std::vector<Step> drive(Learner& learner, int steps, std::uint64_t noise_seed) {
     s.accepted = learner.screen(s.candidate).accepted;
     if (s.accepted) {
       s.value = -f.measure(s.candidate.genes, noise);
-      learner.tell(s.candidate, s.value);
+      s.cost = contract_cost(s.candidate.genes);
+      learner.tell(s.candidate, s.value, s.cost);
     }
     record.push_back(s);
   }
@@ -112,8 +125,8 @@ TEST_P(LearnerContract, DeterministicUnderASeed) {
   EXPECT_EQ(a->state(), b->state());
 }
 
-// a fresh learner fed the recorded (ask, screen, tell) sequence reaches the identical state
-// and proposes the identical next candidate; so does a clone
+// a fresh learner fed the recorded (ask, screen, tell) sequence, costs included, reaches the
+// identical state and proposes the identical next candidate; so does a clone
 TEST_P(LearnerContract, ResumesByReplayToIdenticalState) {
   auto original = build(GetParam(), 11);
   const auto record = drive(*original, 50, 4);
@@ -124,7 +137,7 @@ TEST_P(LearnerContract, ResumesByReplayToIdenticalState) {
     ASSERT_EQ(c.genes, s.candidate.genes) << "candidate " << s.candidate.id;
     ASSERT_EQ(resumed->screen(c).accepted, s.accepted);
     if (s.accepted) {
-      resumed->tell(c, s.value);
+      resumed->tell(c, s.value, s.cost);
     }
   }
   EXPECT_EQ(resumed->state(), original->state());
@@ -161,7 +174,7 @@ TEST_P(LearnerContract, RejectsImpossibleSettings) {
   SettingsList bad = contract_settings(name);
   bad.emplace_back("no_such_setting", 1.0);
   try {
-    make_learner(name, bad, contract_space(), {}, 1, DealHistory::of_individuals({Eigen::VectorXd::Zero(kGenes)}));
+    make_learner(name, bad, contract_space(), {}, 1, two_individual_history());
     FAIL() << "expected an error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_setting"), std::string::npos) << e.what();
@@ -169,6 +182,7 @@ TEST_P(LearnerContract, RejectsImpossibleSettings) {
   // one impossible value per learner (random search has no settings at all)
   const SettingsList impossible =
       name == "deal" || name == "ga"     ? SettingsList{{"population_size", 1}}
+      : name == "deal-wear"              ? SettingsList{{"wear_quantile", 1.5}, {"diversity_reference", 4}}
       : name == "hill-climbing"          ? SettingsList{{"sweep_length", 0}}
       : name == "cmaes"                  ? SettingsList{{"sigma0", -0.1}}
       : name == "one-plus-one-es"        ? SettingsList{{"sigma0", 2}}
@@ -180,7 +194,7 @@ TEST_P(LearnerContract, RejectsImpossibleSettings) {
   }
   try {
     make_learner(name, impossible, contract_space(), {}, 1,
-                 DealHistory::of_individuals({Eigen::VectorXd::Zero(kGenes)}));
+                 two_individual_history());
     FAIL() << "expected an error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(impossible.front().first), std::string::npos)

@@ -130,8 +130,8 @@ TEST(HillClimber, RejectsMaximumBelowMinimum) {
 }
 
 // issue 11's target: on the 10-D sphere from a uniform random start, budget 2000, the median
-// best value over seeds 1-10 is below 1e-2 (a line search through the start stalls near the
-// start's distance from the line, f ~ 10)
+// best value over seeds 1-10 is below 1e-2 (the former line search stalled at the start's
+// squared distance from its line: f = 46-72 on seeds 1-3)
 TEST(HillClimber, TenDimensionalSphereMedianBelow1em2In2000) {
   std::vector<double> best;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {

@@ -8,8 +8,8 @@ namespace wearlab::deal {
 void HillClimbingSettings::validate(int dimension) const {
   require_setting(sweep_length >= 1, "hill-climbing", "sweep_length", sweep_length,
                   "an integer >= 1");
-  require_setting(min_steps >= 0.0, "hill-climbing", "min_steps", min_steps,
-                  "a number of steps >= 0");
+  require_setting(min_steps > 0.0, "hill-climbing", "min_steps", min_steps,
+                  "a number of steps > 0 (0 would walk the current individual again)");
   require_setting(max_steps > min_steps, "hill-climbing", "max_steps", max_steps,
                   "a number of steps > min_steps = " + std::to_string(min_steps));
   require_setting(genes_per_step >= 0 && genes_per_step <= dimension, "hill-climbing",

@@ -27,7 +27,7 @@ namespace wearlab::deal {
 /// Settings of the hill-climber.
 struct HillClimbingSettings {
   int sweep_length = 36;    ///< generations from minimum to maximum (Figures 4.37-4.39)
-  double min_steps = 0.01;  ///< minimum array = this × step per gene, >= 0 [steps]
+  double min_steps = 0.01;  ///< minimum array = this × step per gene, > 0 [steps]
   double max_steps = 3.0;   ///< maximum array = this × step per gene, > min_steps [steps]
   int genes_per_step = 0;   ///< 0: every gene each generation; k: k genes, cycling
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/SVD>
@@ -114,6 +116,19 @@ TEST(HillClimber, ClampsAtTheBox) {
   const Candidate c = hc.ask();  // ±10 steps on both genes
   EXPECT_TRUE(c.clamped);
   EXPECT_EQ(c.genes.cwiseAbs(), Eigen::Vector2d(5.0, 5.0));
+}
+
+// a minimum array of zero (a trial of the current individual itself) is an impossible
+// setting naming min_steps
+TEST(HillClimber, RejectsAZeroMinimum) {
+  HillClimbingSettings s;
+  s.min_steps = 0.0;
+  try {
+    HillClimber(s, uniform_box(2, -5.0, 5.0, 0.1), {}, {}, 1);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("min_steps = 0"), std::string::npos) << e.what();
+  }
 }
 
 // a maximum array not above the minimum is an impossible setting naming max_steps

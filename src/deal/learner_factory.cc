@@ -42,7 +42,8 @@ std::unique_ptr<Learner> make_learner(const std::string& name, const SettingsLis
           "deal-wear: no Database History given, expected static-reference individuals or a "
           "deviation reference (DealHistory)");
     }
-    return std::make_unique<WearAwareDeal>(s, *extras.history, space, pop, values, seed);
+    return std::make_unique<WearAwareDeal>(s, *extras.history, space, pop, values, seed,
+                                           extras.initial_costs);
   }
   if (name == "ga") {
     return std::make_unique<GeneticLearner>(parse_ga_settings(settings), space, pop, values, seed);

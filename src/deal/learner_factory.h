@@ -27,6 +27,9 @@ struct LearnerExtras {
   /// Known values (speeds) of the initial population, one each; empty: the learner asks for
   /// them first.
   std::vector<double> initial_values;
+  /// The robot life [-] the initial individuals with known values used, one each (empty:
+  /// unknown); used by `deal-wear`'s wear model, ignored by the others.
+  std::vector<double> initial_costs;
   /// DEAL's Database History (required for `deal` and `deal-wear`, ignored by the others).
   std::optional<DealHistory> history;
 };

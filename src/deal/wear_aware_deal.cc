@@ -90,10 +90,32 @@ const DealSettings& validated(const WearAwareDealSettings& settings, const Searc
 WearAwareDeal::WearAwareDeal(const WearAwareDealSettings& settings, const DealHistory& history,
                              const SearchSpace& space,
                              const std::vector<Eigen::VectorXd>& initial_population,
-                             const std::vector<double>& initial_values, std::uint64_t seed)
+                             const std::vector<double>& initial_values, std::uint64_t seed,
+                             const std::vector<double>& initial_costs)
     : GeneticLearner(validated(settings, space), history, space, initial_population,
                      initial_values, seed),
-      settings_(settings) {}
+      settings_(settings) {
+  if (initial_costs.empty()) {
+    return;
+  }
+  if (initial_values.empty() || initial_costs.size() != initial_population.size()) {
+    throw std::invalid_argument(
+        "deal-wear: " + std::to_string(initial_costs.size()) + " initial costs for " +
+        std::to_string(initial_population.size()) + " initial individuals with " +
+        std::to_string(initial_values.size()) +
+        " known values, expected none, or one per individual whose value is known");
+  }
+  for (std::size_t i = 0; i < initial_costs.size(); ++i) {
+    if (!std::isfinite(initial_costs[i]) || initial_costs[i] < 0.0) {
+      throw std::invalid_argument("deal-wear: initial cost " + std::to_string(i + 1) + " = " +
+                                  std::to_string(initial_costs[i]) +
+                                  ", expected a finite robot life used >= 0");
+    }
+    trial_points_.push_back(
+        (initial_population[i] - space.lower).cwiseQuotient(space.width()));
+    trial_costs_.push_back(initial_costs[i]);
+  }
+}
 
 std::unique_ptr<Learner> WearAwareDeal::clone() const {
   return std::make_unique<WearAwareDeal>(*this);

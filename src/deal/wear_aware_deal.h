@@ -53,10 +53,15 @@ double linear_quantile(std::vector<double> values, double q);
 /// DEAL with a wear screen.
 class WearAwareDeal final : public GeneticLearner {
  public:
-  /// As DEAL's constructor (GeneticLearner), with the wear settings.
+  /// As DEAL's constructor (GeneticLearner), with the wear settings. `initial_costs` are the
+  /// costs [-] of the initial individuals whose values are known (empty, or one per
+  /// individual of `initial_population` when `initial_values` is given): they enter the wear
+  /// model as trials, so a DEAL continuing from a GA phase screens wear from its first child.
+  /// Throws std::invalid_argument for a count mismatch or a negative or non-finite cost.
   WearAwareDeal(const WearAwareDealSettings& settings, const DealHistory& history,
                 const SearchSpace& space, const std::vector<Eigen::VectorXd>& initial_population,
-                const std::vector<double>& initial_values, std::uint64_t seed);
+                const std::vector<double>& initial_values, std::uint64_t seed,
+                const std::vector<double>& initial_costs = {});
 
   std::string name() const override { return "deal-wear"; }
   std::unique_ptr<Learner> clone() const override;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -40,6 +41,21 @@ TEST(LearnerFactory, DealNeedsAHistory) {
   h.deviation_reference = Eigen::VectorXd::Constant(20, 0.1);
   const auto deal = make_learner("deal", {}, space, {}, 1, h);
   EXPECT_EQ(deal->name(), "deal");
+}
+
+// deal-wear takes the initial individuals' costs through the extras: one per individual with
+// a known value, or an error
+TEST(LearnerFactory, DealWearTakesInitialCostsThroughTheExtras) {
+  const SearchSpace space = uniform_box(3, 0.0, 1.0, 0.05);
+  LearnerExtras extras;
+  extras.history = DealHistory::of_individuals({Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()});
+  std::vector<Eigen::VectorXd> pop(12, Eigen::Vector3d::Constant(0.5));
+  extras.initial_values.assign(12, 1.0);
+  extras.initial_costs.assign(12, 0.01);
+  const SettingsList settings = {{"diversity_reference", 1}};
+  EXPECT_EQ(make_learner("deal-wear", settings, space, pop, 1, extras)->name(), "deal-wear");
+  extras.initial_costs.assign(11, 0.01);
+  EXPECT_THROW(make_learner("deal-wear", settings, space, pop, 1, extras), std::invalid_argument);
 }
 
 // an unknown key lists the valid keys; a key given twice is an error

@@ -154,6 +154,51 @@ TEST(WearAwareDeal, WearScreenRejectsAPredictedCostlyChild) {
   EXPECT_EQ(learner.wear_rejected(), wear_rejections);
 }
 
+// continuing from a GA phase with the population's known speeds and costs, the wear screen
+// acts from the first child: individual i (genes all −4.5 + 0.8 i) cost i, so children of
+// the costly end are predicted above the median 5.5 and rejected before any tell; without
+// the costs no child can be (fewer than wear_min_trials trials are known)
+TEST(WearAwareDeal, InitialCostsLetTheScreenActFromTheFirstChild) {
+  const SearchSpace space = uniform_box(kGenes, -5.0, 5.0, 0.02);
+  std::vector<Eigen::VectorXd> population;
+  std::vector<double> values;
+  std::vector<double> costs;
+  for (int i = 0; i < 12; ++i) {
+    population.push_back(Eigen::VectorXd::Constant(kGenes, -4.5 + 0.8 * i));
+    values.push_back(10.0 + i);
+    costs.push_back(i);
+  }
+  const DealHistory history = DealHistory::of_individuals(
+      {Eigen::VectorXd::Constant(kGenes, -0.1), Eigen::VectorXd::Constant(kGenes, 0.1)});
+  WearAwareDealSettings s;
+  s.deal.diversity_reference = 1;
+  s.deal.screening = false;
+  s.deal.tolerant_min_fraction = 1.0;
+  WearAwareDeal with_costs(s, history, space, population, values, 2, costs);
+  WearAwareDeal without(s, history, space, population, values, 2);
+  // wear rejections while fewer than wear_min_trials = 12 trials of the learner's own are told
+  const auto early_wear_rejections = [](WearAwareDeal& learner) {
+    int early = 0;
+    for (int k = 0; k < 30; ++k) {
+      const Candidate c = learner.ask();
+      const ScreenResult r = learner.screen(c);
+      if (r.accepted) {
+        learner.tell(c, 0.0, 0.0);
+      } else if (learner.told() < 12) {
+        ++early;
+      }
+    }
+    return early;
+  };
+  EXPECT_GT(early_wear_rejections(with_costs), 0);
+  EXPECT_EQ(early_wear_rejections(without), 0);
+  EXPECT_THROW(WearAwareDeal(s, history, space, population, values, 2, {1.0}),
+               std::invalid_argument);
+  costs[3] = -1.0;
+  EXPECT_THROW(WearAwareDeal(s, history, space, population, values, 2, costs),
+               std::invalid_argument);
+}
+
 // impossible wear settings name their key
 TEST(WearAwareDeal, RejectsImpossibleWearSettings) {
   const SearchSpace space = uniform_box(kGenes, -5.0, 5.0, 0.02);

@@ -20,6 +20,10 @@ const std::vector<std::string>& learner_names() {
   return names;
 }
 
+bool uses_history(const std::string& name) { return name == "deal" || name == "deal-wear"; }
+
+bool has_population(const std::string& name) { return uses_history(name) || name == "ga"; }
+
 std::unique_ptr<Learner> make_learner(const std::string& name, const SettingsList& settings,
                                       const SearchSpace& space,
                                       const std::vector<Eigen::VectorXd>& initial_population,

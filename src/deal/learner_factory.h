@@ -22,6 +22,13 @@ namespace wearlab::deal {
 /// Every learner name the factory knows, in the order above.
 const std::vector<std::string>& learner_names();
 
+/// Whether learner `name` needs DEAL's Database History (`deal`, `deal-wear`).
+bool uses_history(const std::string& name);
+
+/// Whether learner `name` keeps a population whose size is the `population_size` setting
+/// (`deal`, `deal-wear`, `ga`).
+bool has_population(const std::string& name);
+
 /// What a learner may be given beyond the common arguments.
 struct LearnerExtras {
   /// Known values (speeds) of the initial population, one each; empty: the learner asks for

@@ -208,7 +208,7 @@ struct Stage {
 deal::SettingsList effective_settings(const StudySpec& spec, const std::string& name,
                                       const deal::SettingsList& given) {
   deal::SettingsList settings = given;
-  const bool population_learner = name == "deal" || name == "ga";
+  const bool population_learner = deal::has_population(name);
   const bool has = std::any_of(settings.begin(), settings.end(),
                                [](const auto& kv) { return kv.first == "population_size"; });
   if (population_learner && !has) settings.emplace_back("population_size", spec.population);
@@ -279,18 +279,19 @@ class RunExecutor {
     if (phase == "history") {
       stage.learner = deal::make_learner("ga", effective_settings(spec_, "ga", {}), context_.space(), population_,
                                          deal::derive_seed(run_seed_, "history-learner"));
-    } else if (entry_.name == "deal" && !stage_learners_done_.empty()) {
-      // DEAL continues from the first phase's final population with its known speeds, so
-      // none of those individuals is walked again
+    } else if (deal::uses_history(entry_.name) && !stage_learners_done_.empty()) {
+      // DEAL continues from the first phase's final population with its known speeds (and,
+      // for a wear-aware DEAL, the life each of them cost), so none of them is walked again
       const auto* ga = dynamic_cast<const deal::GeneticLearner*>(stage_learners_done_.back().learner.get());
       if (ga == nullptr) throw std::logic_error("DEAL's first phase is not a GA");
       deal::LearnerExtras extras;
       extras.initial_values.assign(ga->fitness().data(), ga->fitness().data() + ga->fitness().size());
+      for (const Eigen::VectorXd& genes : ga->population()) extras.initial_costs.push_back(cost_of(genes));
       extras.history = deal_history(*ga);
       stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
                                          context_.space(), ga->population(),
                                          deal::derive_seed(run_seed_, "learner"), extras);
-    } else if (entry_.name == "deal") {
+    } else if (deal::uses_history(entry_.name)) {
       stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
                                          context_.space(), population_,
                                          deal::derive_seed(run_seed_, "learner"), context_.prior_history());
@@ -348,6 +349,24 @@ class RunExecutor {
     r.best_true_speed_cm_s = best.evaluated ? true_speed(best.genes) : 0.0;
   }
 
+  // the robot life a trial used [-]: the rise of the most-worn servo's life used over the
+  // trial and the rest before it (what a wear-aware learner is told)
+  double trial_cost(const ProposalRecord& r) const {
+    const double before = record_.proposals.empty() ? 0.0 : record_.proposals.back().life_used_max;
+    return std::max(0.0, r.life_used_max - before);
+  }
+
+  // the life used by the trial of the most recent walked proposal with these genes [-]
+  double cost_of(const Eigen::VectorXd& genes) const {
+    double previous = 0.0;
+    double cost = 0.0;
+    for (const ProposalRecord& r : record_.proposals) {
+      if (r.trial && same_genes(r.genes, genes)) cost = std::max(0.0, r.life_used_max - previous);
+      previous = r.life_used_max;
+    }
+    return cost;
+  }
+
   void replay_one(Stage& stage, const JournalEntry& e) {
     const deal::Candidate c = stage.learner->ask();
     if (!same_genes(c.genes, e.record.genes) || e.record.phase != stage.phase) {
@@ -362,7 +381,7 @@ class RunExecutor {
                                   " screened differently on replay");
     }
     if (screen.accepted) {
-      stage.learner->tell(c, e.record.speed_cm_s);
+      stage.learner->tell(c, e.record.speed_cm_s, trial_cost(e.record));
       if (e.bank) bank_.restore(*e.bank);
       ++trials_;
       const deal::Best best = incumbent(stage);
@@ -398,7 +417,8 @@ class RunExecutor {
       const aibo::TrialResult t = aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(c.genes),
                                                   context_.protocol(), conditions, bank_,
                                                   spec_.wear_feedback);
-      stage.learner->tell(c, t.speed_cm_s);
+      r.life_used_max = t.life_used_max;
+      stage.learner->tell(c, t.speed_cm_s, trial_cost(r));
       r.speed_cm_s = t.speed_cm_s;
       r.true_speed_cm_s = t.true_speed_cm_s;
       r.fell = t.fell;
@@ -455,7 +475,7 @@ StudyContext::StudyContext(StudySpec spec) : spec_(std::move(spec)), protocol_(s
     const LearnerEntry& e = spec_.learners[i];
     const std::string where = (spec_.source_path.string()) + ": learner[" + std::to_string(i) + "] '" + e.name + "'";
     try {
-      if (e.name == "deal") {
+      if (deal::uses_history(e.name)) {
         deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_, population, 1,
                            prior_history_);
       } else {

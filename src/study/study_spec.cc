@@ -8,6 +8,8 @@
 
 #include <toml++/toml.h>
 
+#include "deal/learner_factory.h"
+
 namespace wearlab::study {
 namespace {
 
@@ -226,9 +228,9 @@ LearnerEntry parse_learner(const std::string& src, const toml::table& t, std::si
   if (const auto* v = t.get("budget")) entry.budget = static_cast<int>(integer_in(src, *v, prefix + "budget", 1, 100000));
   if (const auto* v = t.get("history")) {
     entry.history = history_mode_of(src, *v, prefix + "history");
-    if (entry.name != "deal") {
+    if (!deal::uses_history(entry.name)) {
       fail(src, *v, prefix + "history",
-           "learner '" + entry.name + "' has no history (expected the key only on a deal learner)");
+           "learner '" + entry.name + "' has no history (expected the key only on deal or deal-wear)");
     }
   }
   if (const auto* v = t.get("settings")) {
@@ -315,7 +317,7 @@ HistoryMode history_of(const StudySpec& spec, const LearnerEntry& learner) {
 }
 
 bool pays_first_phase(const StudySpec& spec, const LearnerEntry& learner) {
-  return learner.name == "deal" && history_of(spec, learner) == HistoryMode::kFirstPhase;
+  return deal::uses_history(learner.name) && history_of(spec, learner) == HistoryMode::kFirstPhase;
 }
 
 std::size_t reference_index(const StudySpec& spec) {

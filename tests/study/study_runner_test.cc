@@ -258,5 +258,40 @@ history = "first-phase"
   EXPECT_EQ(trials, 7);
 }
 
+// a wear-aware DEAL is told each trial's life used: its wear screen rejects children, and the
+// journal replays to the same screening (the costs told on replay are the ones told live)
+TEST(StudyRunner, WearAwareDealIsToldTheLifeEachTrialUsed) {
+  const StudySpec spec = parse_study_spec(R"(
+[study]
+name = "wear"
+seed = 5
+seeds = 1
+budget = 9
+population = 3
+rest_s = 5.0
+[protocol]
+laps = 1
+box_gap_m = 0.9
+[[learner]]
+name = "deal-wear"
+settings = { wear_min_trials = 3, wear_neighbours = 1, diversity_reference = 1 }
+)",
+                                          "wear.toml", WEARLAB_DATA_DIR);
+  const StudyContext context(spec);
+  const fs::path journal = tmp("deal-wear") / "deal-wear-seed1.jsonl";
+  const RunRecord run = execute_run(context, 0, 1, journal, nullptr);
+  ASSERT_TRUE(run.finished);
+  int wear_rejections = 0;
+  for (const ProposalRecord& p : run.proposals) {
+    wear_rejections += p.rejected_reason.rfind("wear screen", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_GT(wear_rejections, 0);
+  const RunRecord replayed = execute_run(context, 0, 1, journal, nullptr);
+  ASSERT_EQ(replayed.proposals.size(), run.proposals.size());
+  for (std::size_t i = 0; i < run.proposals.size(); ++i) {
+    EXPECT_EQ(replayed.proposals[i].rejected_reason, run.proposals[i].rejected_reason) << i;
+  }
+}
+
 }  // namespace
 }  // namespace wearlab::study

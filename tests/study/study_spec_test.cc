@@ -138,7 +138,7 @@ TEST(StudySpec, HistoryIsPerLearner) {
   EXPECT_NE(e.find("learner[0].history"), std::string::npos) << e;
   const std::string ga = error_of([] { parse("[[learner]]\nname = \"ga\"\nhistory = \"prior\"\n"); });
   EXPECT_NE(ga.find("spec.toml:3"), std::string::npos) << ga;
-  EXPECT_NE(ga.find("only on a deal learner"), std::string::npos) << ga;
+  EXPECT_NE(ga.find("only on deal or deal-wear"), std::string::npos) << ga;
 }
 
 // an unknown key fails naming the file, its line and the key, and lists the keys expected
@@ -186,7 +186,7 @@ TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
   std::vector<std::string> labels;
   for (const LearnerEntry& e : thesis.learners) labels.push_back(e.label);
   EXPECT_EQ(labels, (std::vector<std::string>{"deal", "deal-first-phase", "deal-no-screen", "ga",
-                                              "hill-climbing", "cmaes", "random-search"}));
+                                              "hill-climbing", "cmaes", "random-search", "deal-wear"}));
   EXPECT_EQ(thesis.seeds, 10);
   EXPECT_EQ(thesis.budget, 108);
   EXPECT_EQ(thesis.targets_cm_s, (std::vector<double>{28.0, 30.0, 32.0, 34.0}));

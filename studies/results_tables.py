@@ -65,10 +65,10 @@ def number(text, digits):
 
 
 def percent(text, digits=3):
-    """A life-used fraction as a percentage."""
+    """A life-used fraction in percent (the column header says [%])."""
     if text is None or text == "" or math.isinf(float(text)) or math.isnan(float(text)):
         return number(text, digits)
-    return "%.*f %%" % (digits, 100.0 * float(text))
+    return "%.*f" % (digits, 100.0 * float(text))
 
 
 def interval(row, stem, digits, as_percent=False):
@@ -102,7 +102,7 @@ def tables(rows):
     out.append("Per learner (reference: `%s`; p: Wilcoxon signed-rank, Holm-adjusted; A12 > 0.5: "
                "better than the reference):" % reference)
     out.append("")
-    out.append("| learner | runs | best true speed [cm/s] | life used at the end | rejected | "
+    out.append("| learner | runs | best true speed [cm/s] | life used at the end [%] | rejected [%] | "
                "p speed | A12 speed | p life | A12 life |")
     out.append("|---|---|---|---|---|---|---|---|---|")
     for row in learners:
@@ -117,7 +117,7 @@ def tables(rows):
                "reaches the target; aRT: COCO's average runtime):")
     out.append("")
     out.append("| learner | target [cm/s] | reached | trials to target | aRT [trials] | "
-               "life used to target | p trials | A12 trials | p life | A12 life |")
+               "life used to target [%] | p trials | A12 trials | p life | A12 life |")
     out.append("|---|---|---|---|---|---|---|---|---|---|")
     for row in rows:
         out.append("| %s | %s | %s/%s | %s | %s | %s | %s | %s | %s | %s |" % (

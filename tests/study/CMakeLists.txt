@@ -20,4 +20,8 @@ if(EXISTS ${study_python})
       --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/plot_study)
   set_tests_properties(StudyScripts.PlotAndCheckSyntheticStudy PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "MPLBACKEND=Agg")
+  # studies/results_tables.py: docs/results.md's tables are the ones its summary.csv gives
+  add_test(NAME StudyScripts.ResultsTablesCarryTheCsvNumbers
+    COMMAND ${study_python} ${CMAKE_CURRENT_SOURCE_DIR}/results_tables_test.py
+      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/results_tables)
 endif()

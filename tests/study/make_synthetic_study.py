@@ -131,7 +131,7 @@ def main():
             rows = [r for r in runs_rows if r["learner"] == learner and r["target_cm_s"] == t]
             reached = [r for r in rows if r["reached_target"] == "true"]
             row = {"study": "synthetic", "learner": learner, "target_cm_s": t, "runs": len(rows),
-                   "reached_target": len(reached)}
+                   "reached_target": len(reached), "reference": "deal"}
             columns = {
                 "best_true_speed_cm_s": [r["best_true_speed_cm_s"] for r in rows],
                 "trials_to_target": [r["trials_to_target"] for r in reached],
@@ -142,11 +142,16 @@ def main():
                 row.update({name + "_median": m,
                             name + "_ci_low": min(values) if values else "",
                             name + "_ci_high": max(values) if values else ""})
+            # aRT: the trials of every run (to the target, or all of them) over the successes
+            spent = sum(r["trials_to_target"] if r["reached_target"] == "true" else r["trials"]
+                        for r in rows)
+            row["trials_to_target_art"] = spent / len(reached) if reached else "inf"
             row["trials_median"] = median([r["trials"] for r in rows])
             row["rejected_fraction"] = sum(r["rejected"] for r in rows) / max(
                 1, sum(r["proposals"] for r in rows))
             is_deal = learner == "deal"
             for suffix in ("", "_life_to_target", "_best_speed", "_life_final"):
+                row["p_wilcoxon" + suffix] = "" if is_deal else 0.03125
                 row["p_wilcoxon_holm" + suffix] = "" if is_deal else 0.125
                 row["a12_vs_deal" + suffix] = "" if is_deal else 0.25
             summary_rows.append(row)

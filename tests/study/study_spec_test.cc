@@ -172,8 +172,9 @@ TEST(StudySpec, RejectsMalformedSpecs) {
             std::string::npos);
 }
 
-// the shipped specs: quick is 3 learners x 3 seeds x 30 trials, thesis runs DEAL three ways
-// among seven learners x 10 seeds x 108 trials; both have the fixed targets and DEAL as reference
+// the shipped specs: quick is 3 learners x 3 seeds x 30 trials, thesis runs DEAL three ways among
+// six learners x 10 seeds x 108 trials, baselines DEAL and five modern learners on the same
+// setup; all have the fixed targets and DEAL as reference
 TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
   const std::filesystem::path root = WEARLAB_DATA_DIR;
   const StudySpec quick = load_study_spec(root / "studies/quick.toml", root);
@@ -186,7 +187,7 @@ TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
   std::vector<std::string> labels;
   for (const LearnerEntry& e : thesis.learners) labels.push_back(e.label);
   EXPECT_EQ(labels, (std::vector<std::string>{"deal", "deal-first-phase", "deal-no-screen", "ga",
-                                              "hill-climbing", "cmaes", "random-search", "deal-wear"}));
+                                              "hill-climbing", "deal-wear"}));
   EXPECT_EQ(thesis.seeds, 10);
   EXPECT_EQ(thesis.budget, 108);
   EXPECT_EQ(thesis.targets_cm_s, (std::vector<double>{28.0, 30.0, 32.0, 34.0}));
@@ -195,6 +196,12 @@ TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
   EXPECT_TRUE(pays_first_phase(thesis, thesis.learners[1]));
   EXPECT_EQ(thesis.learners[2].settings,
             (std::vector<std::pair<std::string, double>>{{"screening", 0.0}}));
+  const StudySpec baselines = load_study_spec(root / "studies/baselines.toml", root);
+  EXPECT_EQ(baselines.learners.size(), 6u);
+  EXPECT_EQ(baselines.seeds, thesis.seeds);
+  EXPECT_EQ(baselines.budget, thesis.budget);
+  EXPECT_EQ(baselines.seed, thesis.seed);
+  EXPECT_EQ(baselines.reference, "deal");
 }
 
 }  // namespace

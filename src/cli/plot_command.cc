@@ -7,27 +7,18 @@
 #include <sys/wait.h>
 
 #include "cli/commands.h"
+#include "study/shell_command.h"
 
 namespace wearlab::cli {
 namespace {
 
 constexpr const char* kPython = "/usr/bin/python3";
 
-// quotes a path for the shell
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out.push_back(c);
-  }
-  return out + "'";
-}
-
 // runs the script on `dir`; an empty `formats` leaves the script's default (svg,pdf,png)
 int run_plot_script(const std::filesystem::path& dir, const std::string& formats) {
   const std::filesystem::path script = data_dir() / "studies" / "plot_study.py";
-  std::string command = std::string(kPython) + " " + shell_quote(script.string()) + " " + shell_quote(dir.string());
-  if (!formats.empty()) command += " --formats " + shell_quote(formats);
+  std::string command = std::string(kPython) + " " + study::shell_quote(script.string()) + " " + study::shell_quote(dir.string());
+  if (!formats.empty()) command += " --formats " + study::shell_quote(formats);
   const int raw = std::system(command.c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : 1;
 }

@@ -17,6 +17,7 @@
 #include "aibo/validation/validation.h"
 #include "cli/commands.h"
 #include "study/output_files.h"
+#include "study/shell_command.h"
 
 namespace wearlab::cli {
 namespace {
@@ -153,16 +154,6 @@ void print_table(const aibo::ValidationReport& report) {
             << s.spearman << "\n";
 }
 
-// quotes a path for the shell
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out.push_back(c);
-  }
-  return out + "'";
-}
-
 // draws DIR/validation.{png,svg} with studies/plot_validation.py; false (and a note on
 // stderr) when that is not possible
 bool draw_figure(const fs::path& dir) {
@@ -171,8 +162,8 @@ bool draw_figure(const fs::path& dir) {
     return false;
   }
   const fs::path script = data_dir() / "studies" / "plot_validation.py";
-  const std::string command = std::string(kPython) + " " + shell_quote(script.string()) + " " +
-                              shell_quote(dir.string()) + " > /dev/null";
+  const std::string command = std::string(kPython) + " " + study::shell_quote(script.string()) + " " +
+                              study::shell_quote(dir.string()) + " > /dev/null";
   const int raw = std::system(command.c_str());
   const int code = WIFEXITED(raw) ? WEXITSTATUS(raw) : 1;
   if (code != 0) {

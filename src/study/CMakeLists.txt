@@ -3,6 +3,7 @@ add_library(wearlab_study STATIC
   statistics.cc
   study_spec.cc
   output_files.cc
+  shell_command.cc
   study_runner.cc
   study_report.cc
   study.cc

@@ -10,7 +10,6 @@
 #include <thread>
 
 #include <sys/utsname.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/Version.hpp>
@@ -19,6 +18,8 @@
 #include <assimp/version.h>
 #include <sundials/sundials_config.h>
 #include <toml++/toml.h>
+
+#include "study/shell_command.h"
 
 #ifndef WEARLAB_SOURCE_DIR
 #error "WEARLAB_SOURCE_DIR must be defined by the build (src/study/CMakeLists.txt)"
@@ -98,27 +99,6 @@ std::string trim(const std::string& s) {
   if (begin == std::string::npos) return {};
   const auto end = s.find_last_not_of(" \t\r\n");
   return s.substr(begin, end - begin + 1);
-}
-
-// runs a shell command, returning its exit code and standard output (stderr discarded)
-int run_capture(const std::string& command, std::string& output) {
-  output.clear();
-  FILE* pipe = ::popen((command + " 2>/dev/null").c_str(), "r");
-  if (pipe == nullptr) return -1;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
-  const int raw = ::pclose(pipe);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out.push_back(c);
-  }
-  return out + "'";
 }
 
 }  // namespace

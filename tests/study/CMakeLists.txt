@@ -7,6 +7,7 @@ wearlab_add_test_suite(study_tests
     study_runner_test.cc
     thesis_data_test.cc
     provenance_test.cc
+    shell_command_test.cc
     learner_versus_random_test.cc
   LIBS wearlab_study)
 add_dependencies(study_tests wearlab)

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 namespace wearlab::physics {
@@ -92,6 +95,31 @@ std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vecto
   vertices.reserve(static_cast<std::size_t>(hull.vertices.size()));
   for (int i = 0; i < hull.vertices.size(); ++i) {
     vertices.emplace_back(hull.vertices[i].x(), hull.vertices[i].y(), hull.vertices[i].z());
+  }
+  return vertices;
+}
+
+std::vector<Eigen::Vector3d> simplify_hull(const std::vector<Eigen::Vector3d>& points, int budget) {
+  constexpr int kShapeHullDirections = 42;
+  if (budget < 0 || (budget > 0 && budget < kShapeHullDirections)) {
+    throw std::invalid_argument("hull vertex budget " + std::to_string(budget) +
+                                "; expected 0 (keep every vertex) or at least " +
+                                std::to_string(kShapeHullDirections));
+  }
+  if (budget == 0 || static_cast<int>(points.size()) <= budget) return points;
+
+  // btShapeHull samples the shape's support vertex (margin included), so give it none
+  btConvexHullShape exact;
+  for (const Eigen::Vector3d& p : points) exact.addPoint(btVector3(p.x(), p.y(), p.z()), false);
+  exact.recalcLocalAabb();
+  exact.setMargin(0.0);
+  btShapeHull simplified(&exact);
+  if (!simplified.buildHull(0.0)) return points;
+  std::vector<Eigen::Vector3d> vertices;
+  vertices.reserve(static_cast<std::size_t>(simplified.numVertices()));
+  for (int i = 0; i < simplified.numVertices(); ++i) {
+    const btVector3& v = simplified.getVertexPointer()[i];
+    vertices.emplace_back(v.x(), v.y(), v.z());
   }
   return vertices;
 }

@@ -39,4 +39,13 @@ Mesh load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale);
 ///   coplanar within 1e-9 m).
 std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vector3d>& points);
 
+/// Simplified convex hull of `points` for collision: the vertices of Bullet's btShapeHull of
+/// their hull (the support vertices in 42 fixed directions), when the points are more than
+/// `budget`; the points unchanged otherwise. The result's hull lies inside the input's.
+/// @param[in] points  hull vertices [m] (n x 3).
+/// @param[in] budget  largest vertex count kept unchanged (0: never simplify; else >= 42).
+/// @return at most max(budget, 42) vertices [m].
+/// @throws std::invalid_argument when budget is negative or between 1 and 41.
+std::vector<Eigen::Vector3d> simplify_hull(const std::vector<Eigen::Vector3d>& points, int budget);
+
 }  // namespace wearlab::physics

@@ -292,7 +292,8 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 
 // mesh file name in the URDF -> file on disk
 std::filesystem::path resolve_mesh_path(const std::filesystem::path& urdf,
-                                        const std::string& filename) {
+                                        const std::string& filename,
+                                        const std::vector<std::filesystem::path>& package_paths) {
   namespace fs = std::filesystem;
   const fs::path folder = urdf.parent_path();
   constexpr std::string_view kFile = "file://";
@@ -307,6 +308,10 @@ std::filesystem::path resolve_mesh_path(const std::filesystem::path& urdf,
   const std::string package = rest_text.substr(0, slash);
   const fs::path rest = slash == std::string::npos ? fs::path() : fs::path(rest_text.substr(slash + 1));
   std::vector<fs::path> candidates;
+  for (const fs::path& dir : package_paths) {
+    if (dir.filename() == package) candidates.push_back(dir / rest);
+    candidates.push_back(dir / package / rest);
+  }
   for (fs::path dir = fs::absolute(folder); !dir.empty(); dir = dir.parent_path()) {
     if (dir.filename() == package) candidates.push_back(dir / rest);
     candidates.push_back(dir / package / rest);
@@ -324,7 +329,8 @@ std::filesystem::path resolve_mesh_path(const std::filesystem::path& urdf,
 // a URDF <visual>/<collision> geometry as a Geometry, meshes loaded
 Geometry make_geometry(const urdf::Geometry& source, const urdf::Pose& origin, bool collision,
                        const std::filesystem::path& urdf, const Where& at,
-                       const std::string& owner) {
+                       const std::string& owner, const LoadOptions& options,
+                       std::vector<std::string>& warnings) {
   const std::string role = collision ? "<collision>" : "<visual>";
   Geometry out;
   out.origin = to_isometry(origin);
@@ -366,7 +372,17 @@ Geometry make_geometry(const urdf::Geometry& source, const urdf::Pose& origin, b
         fail(at, owner + ": " + role + " mesh '" + mesh.filename +
                      "' has a scale component <= 0; expected positive scale factors");
       }
-      out.mesh_file = resolve_mesh_path(urdf, mesh.filename);
+      out.mesh_file = resolve_mesh_path(urdf, mesh.filename, options.package_paths);
+      if (!collision && !options.load_visual_meshes) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(out.mesh_file, ec)) {
+          warnings.push_back(at.file + ":" + std::to_string(at.line) + ": " + owner +
+                             ": <visual> mesh '" + mesh.filename + "' not found (looked for " +
+                             out.mesh_file.string() +
+                             "); accepted because visual meshes are not loaded");
+        }
+        break;
+      }
       try {
         out.mesh = load_mesh(out.mesh_file, scale);
       } catch (const std::invalid_argument& error) {
@@ -378,6 +394,8 @@ Geometry make_geometry(const urdf::Geometry& source, const urdf::Pose& origin, b
           fail(at, owner + ": <collision> mesh '" + mesh.filename +
                        "' spans no volume; expected a solid for its convex hull");
         }
+        out.exact_hull_vertex_count = static_cast<int>(out.hull_vertices_m.size());
+        out.hull_vertices_m = simplify_hull(out.hull_vertices_m, options.hull_vertex_budget);
       }
       break;
     }
@@ -385,9 +403,31 @@ Geometry make_geometry(const urdf::Geometry& source, const urdf::Pose& origin, b
   return out;
 }
 
-// mass, centre of mass and inertia of a link from urdfdom, validated
-void fill_inertial(const urdf::Link& source, const std::string& file, int line, Link& link) {
-  if (!source.inertial) return;
+// what is wrong with an inertia tensor, or "" when it is positive definite and physically
+// realisable (each principal moment <= the sum of the others, relative tolerance 1e-9)
+std::string inertia_problem(const Eigen::Matrix3d& inertia) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+  const Eigen::Vector3d moments = solver.eigenvalues();
+  const std::string listed = format_number(moments[0]) + ", " + format_number(moments[1]) +
+                             ", " + format_number(moments[2]);
+  if (!(moments.minCoeff() > 0.0)) {
+    return "the inertia tensor is not positive definite (principal moments " + listed +
+           " kg m^2); expected all > 0";
+  }
+  const double tolerance = 1e-9 * moments.sum();
+  for (int i = 0; i < 3; ++i) {
+    if (moments[i] > moments.sum() - moments[i] + tolerance) {
+      return "the inertia tensor's principal moments " + listed +
+             " kg m^2 violate the triangle inequality; expected each <= the sum of the other two";
+    }
+  }
+  return "";
+}
+
+// mass, centre of mass and inertia of a link from urdfdom; the tensor is checked on the
+// merged body, so its problem is returned rather than thrown
+std::string fill_inertial(const urdf::Link& source, const std::string& file, int line, Link& link) {
+  if (!source.inertial) return "";
   const Where at{file, line};
   const std::string owner = "link '" + link.name + "'";
   const urdf::Inertial& inertial = *source.inertial;
@@ -401,25 +441,8 @@ void fill_inertial(const urdf::Link& source, const std::string& file, int line, 
   inertia << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz,
       inertial.ixz, inertial.iyz, inertial.izz;
   link.inertia_kg_m2 = frame.linear() * inertia * frame.linear().transpose();
-  if (link.mass_kg == 0.0) return;
-
-  // positive definite, and physically realisable (each principal moment <= sum of the others)
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
-  const Eigen::Vector3d moments = solver.eigenvalues();
-  const std::string listed = format_number(moments[0]) + ", " + format_number(moments[1]) +
-                             ", " + format_number(moments[2]);
-  if (!(moments.minCoeff() > 0.0)) {
-    fail(at, owner + ": the inertia tensor is not positive definite (principal moments " + listed +
-                 " kg m^2); expected all > 0");
-  }
-  const double tolerance = 1e-9 * moments.sum();
-  for (int i = 0; i < 3; ++i) {
-    if (moments[i] > moments.sum() - moments[i] + tolerance) {
-      fail(at, owner + ": the inertia tensor's principal moments " + listed +
-                   " kg m^2 violate the triangle inequality; expected each <= the sum of the "
-                   "other two");
-    }
-  }
+  if (link.mass_kg == 0.0 && inertia.isZero(0.0)) return "";
+  return inertia_problem(inertia);
 }
 
 std::string read_file(const std::filesystem::path& path) {
@@ -475,8 +498,30 @@ int RobotModel::actuated_index(std::string_view name) const {
   return joint.actuated_index;
 }
 
-RobotModel load_robot_model(const std::filesystem::path& urdf) {
+std::vector<std::filesystem::path> split_package_path(std::string_view list) {
+  std::vector<std::filesystem::path> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t colon = std::min(list.find(':', start), list.size());
+    if (colon > start) out.emplace_back(std::string(list.substr(start, colon - start)));
+    start = colon + 1;
+  }
+  return out;
+}
+
+RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions& options) {
   const std::string file = urdf.string();
+  if (options.hull_vertex_budget < 0 ||
+      (options.hull_vertex_budget > 0 && options.hull_vertex_budget < 42)) {
+    throw std::invalid_argument(file + ": load option hull_vertex_budget = " +
+                                std::to_string(options.hull_vertex_budget) +
+                                "; expected 0 (no simplification) or at least 42");
+  }
+  if (!(options.placeholder_mass_fraction >= 0.0 && options.placeholder_mass_fraction < 1.0)) {
+    throw std::invalid_argument(file + ": load option placeholder_mass_fraction = " +
+                                format_number(options.placeholder_mass_fraction) +
+                                "; expected in [0, 1)");
+  }
   const std::string text = read_file(urdf);
   const XmlRobot xml = check_xml(file, text);
 
@@ -490,25 +535,28 @@ RobotModel load_robot_model(const std::filesystem::path& urdf) {
   model.name_ = parsed->getName();
   model.source_file_ = urdf;
 
-  // links in document order
+  // links in document order, with what is wrong with each one's own inertia tensor
   std::map<std::string, int> link_of;
+  std::vector<std::string> link_inertia_problem;
   for (const XmlLink& record : xml.links) {
     const urdf::LinkConstSharedPtr source = parsed->getLink(record.name);
     Link link;
     link.name = record.name;
     link.line = record.line;
     link.lateral_friction = record.lateral_friction;
-    fill_inertial(*source, file, record.line, link);
+    link_inertia_problem.push_back(fill_inertial(*source, file, record.line, link));
     const std::string owner = "link '" + link.name + "'";
     for (std::size_t i = 0; i < source->collision_array.size(); ++i) {
       const urdf::Collision& collision = *source->collision_array[i];
       link.collisions.push_back(make_geometry(*collision.geometry, collision.origin, true, urdf,
-                                              {file, record.collision_lines.at(i)}, owner));
+                                              {file, record.collision_lines.at(i)}, owner,
+                                              options, model.warnings_));
     }
     for (std::size_t i = 0; i < source->visual_array.size(); ++i) {
       const urdf::Visual& visual = *source->visual_array[i];
       link.visuals.push_back(make_geometry(*visual.geometry, visual.origin, false, urdf,
-                                           {file, record.visual_lines.at(i)}, owner));
+                                           {file, record.visual_lines.at(i)}, owner, options,
+                                           model.warnings_));
     }
     link_of[link.name] = static_cast<int>(model.links_.size());
     model.total_mass_kg_ += link.mass_kg;
@@ -565,6 +613,14 @@ RobotModel load_robot_model(const std::filesystem::path& urdf) {
       }
       joint.velocity_limit = limits.velocity;
       joint.effort_limit = limits.effort;
+    }
+    if (joint.type == JointType::kContinuous) {
+      model.warnings_.push_back(file + ":" + std::to_string(record.line) + ": " + owner +
+                                " is continuous: no position limits");
+    }
+    if (joint.type != JointType::kFixed && !source->limits) {
+      model.warnings_.push_back(file + ":" + std::to_string(record.line) + ": " + owner +
+                                " has no <limit>: no effort or velocity limit");
     }
     if (joint.type != JointType::kFixed) {
       joint.actuated_index = static_cast<int>(model.actuated_joints_.size());
@@ -652,22 +708,74 @@ RobotModel load_robot_model(const std::filesystem::path& urdf) {
                                  offset * offset.transpose());
     }
     body.inertia_kg_m2 = 0.5 * (inertia + inertia.transpose());
+  }
 
-    // a body that moves needs mass
+  // inertia checked on the merged bodies: every offender at once, placeholders repaired on
+  // request
+  std::vector<std::string> offenders;
+  for (RigidBody& body : model.bodies_) {
+    const Link& head = model.links_[body.head_link];
     const bool moves = body.joint >= 0 || !model.fixed_base_;
-    if (moves && !(mass_kg > 0.0)) {
-      const Link& head = model.links_[body.head_link];
-      if (body.joint >= 0) {
-        const Joint& joint = model.joints_[body.joint];
-        fail({file, joint.line}, "joint '" + joint.name + "' moves link '" + head.name +
-                                     "' whose mass (with every link fixed to it) is 0 kg; "
-                                     "expected an <inertial> with mass > 0");
+    const std::string body_problem =
+        body.mass_kg > 0.0 ? inertia_problem(body.inertia_kg_m2) : std::string();
+    const bool massless = moves && !(body.mass_kg > 0.0);
+    std::vector<std::string> invalid_links;  // "FILE:LINE: link 'x': problem"
+    for (int index : body.links) {
+      if (link_inertia_problem[index].empty()) continue;
+      const Link& link = model.links_[index];
+      invalid_links.push_back(file + ":" + std::to_string(link.line) + ": link '" + link.name +
+                              "': " + link_inertia_problem[index]);
+    }
+    const std::string merged = body.links.size() > 1
+                                   ? " (merged with every link fixed to it)"
+                                   : std::string();
+    if (body_problem.empty() && !massless) {
+      for (const std::string& problem : invalid_links) {
+        model.warnings_.push_back(problem + "; accepted: merged into the body of link '" +
+                                  head.name + "', whose combined inertia is valid");
       }
-      fail({file, head.line}, "root link '" + head.name +
-                                  "' (with every link fixed to it) has mass 0 kg; a floating "
-                                  "base needs mass > 0 (or name the root 'world' to fix it)");
+      continue;
+    }
+    std::string what;
+    if (massless) {
+      what = body.joint >= 0
+                 ? "joint '" + model.joints_[body.joint].name + "' moves link '" + head.name +
+                       "' whose mass" + merged + " is 0 kg; expected an <inertial> with mass > 0"
+                 : "root link '" + head.name + "'" + merged +
+                       " has mass 0 kg; a floating base needs mass > 0 (or name the root "
+                       "'world' to fix it)";
+    } else {
+      what = "link '" + head.name + "'" + merged + ": " + body_problem;
+    }
+    const int line = massless && body.joint >= 0 ? model.joints_[body.joint].line : head.line;
+    const double placeholder_kg = options.placeholder_mass_fraction * model.total_mass_kg_;
+    if (options.repair_placeholder_inertia && body.mass_kg < placeholder_kg) {
+      const double min_mass_kg = 1e-4 * model.total_mass_kg_;
+      const double mass_kg = std::max(body.mass_kg, min_mass_kg);
+      if (!(body.mass_kg > 0.0)) body.com_m = head.com_m;
+      model.links_[body.head_link].mass_kg += mass_kg - body.mass_kg;
+      const double moment_kg_m2 =
+          std::max(body.inertia_kg_m2.trace() / 3.0, 0.4 * mass_kg * 0.01 * 0.01);
+      body.mass_kg = mass_kg;
+      body.inertia_kg_m2 = moment_kg_m2 * Eigen::Matrix3d::Identity();
+      model.warnings_.push_back(file + ":" + std::to_string(line) + ": " + what +
+                                "; repaired as a placeholder (repair_placeholder_inertia): mass " +
+                                format_number(mass_kg) + " kg, isotropic inertia " +
+                                format_number(moment_kg_m2) + " kg m^2");
+      continue;
+    }
+    offenders.push_back(file + ":" + std::to_string(line) + ": " + what);
+    if (body.links.size() > 1) {
+      for (const std::string& problem : invalid_links) offenders.push_back("  " + problem);
     }
   }
+  if (!offenders.empty()) {
+    std::string message;
+    for (const std::string& line : offenders) message += (message.empty() ? "" : "\n") + line;
+    throw std::invalid_argument(message);
+  }
+  model.total_mass_kg_ = 0.0;
+  for (const Link& link : model.links_) model.total_mass_kg_ += link.mass_kg;
   return model;
 }
 

@@ -41,8 +41,10 @@ struct Geometry {
   /// Mesh as loaded and scaled, in the geometry frame (mesh only).
   Mesh mesh;
   /// Convex hull vertices of `mesh` [m], in the geometry frame (collision meshes only; this is
-  /// what collides).
+  /// what collides), simplified to `LoadOptions::hull_vertex_budget`.
   std::vector<Eigen::Vector3d> hull_vertices_m;
+  /// Vertices of the exact convex hull before simplification (collision meshes only).
+  int exact_hull_vertex_count = 0;
 };
 
 /// One URDF `<link>`.
@@ -61,7 +63,8 @@ struct Link {
   Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();
   /// Collision geometry, URDF order.
   std::vector<Geometry> collisions;
-  /// Visual geometry, URDF order (meshes are loaded so that a bad file is an error).
+  /// Visual geometry, URDF order. Visual meshes are loaded only with
+  /// `LoadOptions::load_visual_meshes`; otherwise `mesh` stays empty and only `mesh_file` is set.
   std::vector<Geometry> visuals;
   /// Coulomb friction coefficient of this link's colliders from the Bullet-style URDF extension
   /// `<contact><lateral_friction value="..."/></contact>`; empty when not given.
@@ -132,6 +135,33 @@ struct RigidBody {
   std::optional<double> lateral_friction;
 };
 
+/// How `load_robot_model` reads a URDF file beyond what the file says.
+struct LoadOptions {
+  /// Folders searched first, in order, for `package://NAME/rest` mesh names: `DIR/NAME/rest`,
+  /// or `DIR/rest` when DIR itself is called NAME (the ROS_PACKAGE_PATH convention; see
+  /// `split_package_path`). Not searched recursively.
+  std::vector<std::filesystem::path> package_paths{};
+  /// Load visual meshes (for something that draws them). When false they are not read: a
+  /// missing visual mesh file is then a warning, not an error (the physics never uses it).
+  /// When true, a missing or unreadable visual mesh is an error, as for collision meshes.
+  bool load_visual_meshes = false;
+  /// Largest number of vertices a collision hull keeps; a hull with more is replaced by
+  /// Bullet's btShapeHull of it (support vertices in 42 directions, so at most 42 vertices).
+  /// 0 keeps every vertex of the exact hull. Must be 0 or at least 42.
+  int hull_vertex_budget = 64;
+  /// Repair placeholder bodies instead of rejecting them: a body (a link with every link fixed
+  /// to it) whose inertia is invalid, or that moves with no mass, and whose mass is below
+  /// `placeholder_mass_fraction` of the robot's total, gets mass max(m, 1e-4·M_total) and an
+  /// isotropic inertia max(trace(I)/3, 0.4·m·(0.01 m)²) (a 1 cm solid sphere at least). Every
+  /// repair is reported in `RobotModel::warnings()`. Off: such a body is an error.
+  bool repair_placeholder_inertia = false;
+  /// Mass fraction of the robot below which a body counts as a placeholder (see above).
+  double placeholder_mass_fraction = 1e-3;
+};
+
+/// Folders of a ROS_PACKAGE_PATH-style list (separated by ':'; empty entries skipped).
+std::vector<std::filesystem::path> split_package_path(std::string_view list);
+
 /// The robot as loaded from URDF. Immutable; build it with `load_robot_model`.
 ///
 /// Fixed joints are merged into their parent: the child's mass and inertia are added to the
@@ -160,8 +190,13 @@ class RobotModel {
   int root_link() const { return root_link_; }
   /// True when the root link is `world`: the base is welded to the world.
   bool fixed_base() const { return fixed_base_; }
-  /// Sum of all link masses [kg].
+  /// Sum of all link masses [kg] (after any placeholder repair).
   double total_mass_kg() const { return total_mass_kg_; }
+  /// What the loader found questionable but accepted, each "FILE:LINE: what; why it is
+  /// accepted": link inertias that are invalid on their own but harmless once merged,
+  /// repaired placeholder inertias, visual meshes not found, joints without position limits
+  /// or without effort/velocity limits. Empty for a clean file.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// Index in `links()` of the link called `name`.
   /// @throws std::invalid_argument naming the robot file when there is no such link.
@@ -180,7 +215,8 @@ class RobotModel {
   const Joint& actuated_joint(int i) const { return joints_[actuated_joints_.at(i)]; }
 
  private:
-  friend RobotModel load_robot_model(const std::filesystem::path& urdf);
+  friend RobotModel load_robot_model(const std::filesystem::path& urdf,
+                                     const LoadOptions& options);
   RobotModel() = default;
 
   std::string name_;
@@ -192,23 +228,28 @@ class RobotModel {
   int root_link_ = -1;
   bool fixed_base_ = false;
   double total_mass_kg_ = 0.0;
+  std::vector<std::string> warnings_;
 };
 
 /// Reads and validates a URDF file (urdfdom), loading every mesh it names (assimp).
 ///
 /// Mesh file names are resolved relative to the URDF file's folder; `file://` names are taken
-/// as absolute paths; `package://NAME/rest` is looked up as `rest` under the first ancestor
-/// folder of the URDF file called NAME, then under `ANCESTOR/NAME/` for each ancestor, then
-/// relative to the URDF file's folder and its parent.
+/// as absolute paths; `package://NAME/rest` is looked up in `options.package_paths` first,
+/// then as `rest` under the first ancestor folder of the URDF file called NAME, then under
+/// `ANCESTOR/NAME/` for each ancestor, then relative to the URDF file's folder and its parent.
 ///
 /// Checked, each failing with a message naming file, line and element: well-formed XML; the
-/// elements and attributes urdfdom needs; masses >= 0; inertia tensors positive definite and
-/// satisfying the triangle inequality; positive sphere/cylinder/box sizes; unit-normalisable
-/// joint axes; lower <= upper, velocity > 0 and effort > 0 for limited joints; every mesh
-/// readable (collision meshes spanning a volume); a positive mass on every moving body;
-/// no two merged links with different `lateral_friction`.
+/// elements and attributes urdfdom needs; masses >= 0; positive sphere/cylinder/box sizes;
+/// unit-normalisable joint axes; lower <= upper, velocity > 0 and effort > 0 for limited
+/// joints; every collision mesh readable and spanning a volume (visual meshes too when
+/// loaded); no two merged links with different `lateral_friction`. Inertia is checked on
+/// the merged bodies: each body's tensor positive definite and satisfying the triangle
+/// inequality, and a positive mass on every moving body; every offending body is listed in
+/// one error, one line per offending link (`FILE:LINE: ...`), unless repaired as a
+/// placeholder (`LoadOptions::repair_placeholder_inertia`).
 /// @param[in] urdf  URDF file.
-/// @throws std::invalid_argument on any of the above.
-RobotModel load_robot_model(const std::filesystem::path& urdf);
+/// @param[in] options  search path, visual meshes, hull budget, inertia repair.
+/// @throws std::invalid_argument on any of the above, or for options out of range.
+RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions& options = {});
 
 }  // namespace wearlab::physics

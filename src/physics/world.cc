@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -68,6 +69,25 @@ class TableCollider final : public btMultiBodyLinkCollider {
   int num_bodies_;
 };
 
+// deepest penetration [m] (negative) between two colliders, 0 when they do not overlap
+class OverlapCallback final : public btCollisionWorld::ContactResultCallback {
+ public:
+  bool needsCollision(btBroadphaseProxy*) const override { return true; }
+  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    deepest_m = std::min(deepest_m, static_cast<double>(point.getDistance()));
+    return 0;
+  }
+  double deepest_m = 0.0;
+};
+
+// a length [m] in millimetres with one decimal
+std::string format_mm(double length_m) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f", 1000.0 * length_m);
+  return text;
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("world settings: " + what);
 }
@@ -108,6 +128,7 @@ struct World::Impl {
   }
 
   void build(const InitialState& initial);
+  void exclude_overlapping_pairs();
   void refresh();
 
   const RobotModel* model;
@@ -130,6 +151,8 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> friction_motors;  // per actuated joint
   std::vector<std::unique_ptr<RotorConstraint>> rotors;                  // per actuated joint
   std::vector<std::uint8_t> allowed_pairs;                              // bodies x bodies
+  std::vector<std::string> warnings;
+  std::vector<std::pair<std::string, std::string>> overlapping;
 
   // per body: pose of bullet's frame (centre of mass, principal axes) in the body frame,
   // and which link each compound child belongs to
@@ -365,6 +388,9 @@ void World::Impl::build(const InitialState& initial) {
     }
     colliders[b] = std::move(collider);
   }
+  if (settings.self_collision != SelfCollision::kOff && settings.exclude_overlapping_pairs) {
+    exclude_overlapping_pairs();
+  }
   mb.forwardKinematics(scratch_rotation, scratch_origin);
   mb.updateCollisionObjectWorldTransforms(scratch_rotation, scratch_origin);
 
@@ -393,6 +419,42 @@ void World::Impl::build(const InitialState& initial) {
   scratch_omega.resize(num_bodies);
   scratch_velocity.resize(num_bodies);
   refresh();
+}
+
+void World::Impl::exclude_overlapping_pairs() {
+  btMultiBody& mb = *multi_body;
+  const auto& bodies = model->bodies();
+  const auto& links = model->links();
+  const int num_bodies = static_cast<int>(bodies.size());
+
+  // the reference pose: every joint at 0, then back to the initial positions
+  std::vector<double> initial_q(static_cast<std::size_t>(mb.getNumLinks()));
+  for (int i = 0; i < mb.getNumLinks(); ++i) {
+    initial_q[static_cast<std::size_t>(i)] = mb.getJointPos(i);
+    mb.setJointPos(i, 0.0);
+  }
+  mb.forwardKinematics(scratch_rotation, scratch_origin);
+  mb.updateCollisionObjectWorldTransforms(scratch_rotation, scratch_origin);
+  for (int a = 0; a < num_bodies; ++a) {
+    for (int b = a + 1; b < num_bodies; ++b) {
+      if (!colliders[a] || !colliders[b] ||
+          allowed_pairs[static_cast<std::size_t>(a * num_bodies + b)] == 0) {
+        continue;
+      }
+      OverlapCallback overlap;
+      dynamics.contactPairTest(colliders[a].get(), colliders[b].get(), overlap);
+      if (!(overlap.deepest_m < 0.0)) continue;
+      allowed_pairs[static_cast<std::size_t>(a * num_bodies + b)] = 0;
+      allowed_pairs[static_cast<std::size_t>(b * num_bodies + a)] = 0;
+      const std::string& first = links[bodies[a].head_link].name;
+      const std::string& second = links[bodies[b].head_link].name;
+      overlapping.emplace_back(first, second);
+      warnings.push_back("links '" + first + "' and '" + second +
+                         "' (with the links fixed to them) overlap at the reference pose by " +
+                         format_mm(-overlap.deepest_m) + " mm; their collision is filtered out");
+    }
+  }
+  for (int i = 0; i < mb.getNumLinks(); ++i) mb.setJointPos(i, initial_q[static_cast<std::size_t>(i)]);
 }
 
 void World::Impl::refresh() {
@@ -528,6 +590,10 @@ World& World::operator=(World&& other) noexcept = default;
 
 const RobotModel& World::model() const { return *impl_->model; }
 const WorldSettings& World::settings() const { return impl_->settings; }
+const std::vector<std::string>& World::warnings() const { return impl_->warnings; }
+const std::vector<std::pair<std::string, std::string>>& World::overlapping_pairs() const {
+  return impl_->overlapping;
+}
 
 void World::set_joint_torques(std::span<const double> torques) {
   if (torques.size() != impl_->torque.size()) {

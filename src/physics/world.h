@@ -64,6 +64,11 @@ struct WorldSettings {
   double max_joint_speed = 100.0;
   /// Which link pairs of the robot collide.
   SelfCollision self_collision = SelfCollision::kNonAdjacent;
+  /// With self-collision on, also never let two bodies collide whose collision shapes already
+  /// overlap at the URDF's reference pose (every joint at 0), as MuJoCo's and Drake's filters
+  /// do: such a pair (a trunk hull around the upper legs) would otherwise push the robot apart.
+  /// The pairs are listed in `World::warnings()`.
+  bool exclude_overlapping_pairs = true;
   /// Further link pairs (by URDF link name) that never collide with each other.
   std::vector<std::pair<std::string, std::string>> excluded_collision_pairs{};
   /// Reflected rotor inertia N²·J_rotor of each actuated joint [kg·m²] (num_actuated, actuated
@@ -131,6 +136,13 @@ class World {
   const RobotModel& model() const;
   /// The settings this world was built with.
   const WorldSettings& settings() const;
+  /// What building the world changed on its own, each a sentence: the body pairs excluded
+  /// from self-collision because they overlap at the reference pose
+  /// (`WorldSettings::exclude_overlapping_pairs`), naming both bodies' head links and the depth.
+  const std::vector<std::string>& warnings() const;
+  /// The body pairs excluded because they overlap at the reference pose, as pairs of the
+  /// bodies' head link names (index order).
+  const std::vector<std::pair<std::string, std::string>>& overlapping_pairs() const;
 
   /// Sets every joint's torque [N·m] or force [N] (num_actuated); held and re-applied at every
   /// step until changed.

@@ -113,7 +113,8 @@ TEST(RobotModel, InertialOriginRotatesTensor) {
 // a package:// visual mesh is found under the ancestor folder of that name, and a collision
 // mesh becomes the 8-corner hull of the scaled cube
 TEST(RobotModel, MeshGeometryResolvesAndBecomesHull) {
-  const RobotModel model = load_robot_model(data_path("mesh_box.urdf"));
+  const RobotModel model =
+      load_robot_model(data_path("mesh_box.urdf"), LoadOptions{.load_visual_meshes = true});
   const Link& cube = model.links()[0];
   ASSERT_EQ(cube.visuals.size(), 1u);
   ASSERT_EQ(cube.collisions.size(), 1u);
@@ -196,14 +197,19 @@ TEST(RobotModel, MissingMeshNamesLinkAndMesh) {
   EXPECT_NE(error.find("not found"), std::string::npos) << error;
 }
 
-// a visual mesh that assimp cannot read is an error too
+// a visual mesh that assimp cannot read is an error too when visual meshes are loaded
 TEST(RobotModel, BadVisualMeshNamesLink) {
   const auto path = write_temp(
       "bad_visual.urdf",
       robot_with(kGoodInertial + "    <visual><geometry><mesh filename=\"" +
                      data_path("meshes/garbage.stl").string() + "\"/></geometry></visual>\n",
                  ""));
-  const std::string error = load_error(path);
+  std::string error;
+  try {
+    load_robot_model(path, LoadOptions{.load_visual_meshes = true});
+  } catch (const std::invalid_argument& e) {
+    error = e.what();
+  }
   EXPECT_NE(error.find("bad_visual.urdf:5"), std::string::npos) << error;
   EXPECT_NE(error.find("<visual> mesh"), std::string::npos) << error;
   EXPECT_NE(error.find("garbage.stl"), std::string::npos) << error;

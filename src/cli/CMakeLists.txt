@@ -11,6 +11,7 @@ set(cli_sources
   validate_command.cc
   calibrate_command.cc
   aibo_command.cc
+  robot_command.cc
 )
 # the default study, embedded so that `wearlab study` runs without a spec file
 file(READ ${PROJECT_SOURCE_DIR}/studies/quick.toml QUICK_TOML)

@@ -22,6 +22,7 @@ void add_plot_command(CLI::App& root, CommandStatus& status);
 void add_validate_command(CLI::App& root, CommandStatus& status);
 void add_calibrate_command(CLI::App& root, CommandStatus& status);
 void add_aibo_command(CLI::App& root, CommandStatus& status);
+void add_robot_command(CLI::App& root, CommandStatus& status);
 
 /// Draws the figures of a study folder with studies/plot_study.py (/usr/bin/python3); returns
 /// false, saying why on `log`, when plotting is not available or fails.

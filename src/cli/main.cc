@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, status);
   add_calibrate_command(app, status);
   add_aibo_command(app, status);
+  add_robot_command(app, status);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@ add_library(wearlab_physics STATIC
   rotor_constraint.cc
   pd_servo.cc
   health.cc
+  stand_check.cc
 )
 target_include_directories(wearlab_physics PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wearlab_physics

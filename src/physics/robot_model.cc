@@ -731,8 +731,9 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
                                    : std::string();
     if (body_problem.empty() && !massless) {
       for (const std::string& problem : invalid_links) {
-        model.warnings_.push_back(problem + "; accepted: merged into the body of link '" +
-                                  head.name + "', whose combined inertia is valid");
+        model.warnings_.push_back(problem + "; accepted: the body it is fixed in (head link '" +
+                                  head.name + "', " + std::to_string(body.links.size()) +
+                                  " links) has a valid combined inertia");
       }
       continue;
     }

@@ -449,8 +449,8 @@ void World::Impl::exclude_overlapping_pairs() {
       const std::string& first = links[bodies[a].head_link].name;
       const std::string& second = links[bodies[b].head_link].name;
       overlapping.emplace_back(first, second);
-      warnings.push_back("links '" + first + "' and '" + second +
-                         "' (with the links fixed to them) overlap at the reference pose by " +
+      warnings.push_back("the bodies of links '" + first + "' and '" + second +
+                         "' overlap at the reference pose by " +
                          format_mm(-overlap.deepest_m) + " mm; their collision is filtered out");
     }
   }

@@ -6,4 +6,5 @@ wearlab_add_test_suite(physics_tests
     pd_servo_test.cc
     rotor_constraint_test.cc
     health_test.cc
+    stand_check_test.cc
   LIBS wearlab_physics)

@@ -1,6 +1,9 @@
 #include "physics/mesh_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -53,6 +56,36 @@ TEST(MeshLoader, MissingOrBadFileNamesTheFile) {
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("garbage.stl"), std::string::npos) << error.what();
   }
+}
+
+// a 2000-point sphere is simplified to at most 42 of its own points, spread over the sphere;
+// a hull within the budget is kept as it is
+TEST(MeshLoader, SimplifiedHullKeepsAtMost42OfItsPoints) {
+  std::vector<Eigen::Vector3d> sphere;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < 2000; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / 2000.0;
+    const double r = std::sqrt(1.0 - z * z);
+    sphere.emplace_back(0.1 * r * std::cos(golden * i), 0.1 * r * std::sin(golden * i), 0.1 * z);
+  }
+  const std::vector<Eigen::Vector3d> simplified = simplify_hull(sphere, 64);
+  ASSERT_GE(simplified.size(), 12u);
+  ASSERT_LE(simplified.size(), 42u);
+  Eigen::Vector3d lowest = Eigen::Vector3d::Zero();
+  Eigen::Vector3d highest = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : simplified) {
+    double nearest_m = 1.0;
+    for (const Eigen::Vector3d& p : sphere) nearest_m = std::min(nearest_m, (p - v).norm());
+    EXPECT_LT(nearest_m, 1e-12);
+    lowest = lowest.cwiseMin(v);
+    highest = highest.cwiseMax(v);
+  }
+  // every axis is within 18 degrees of one of the 42 directions: extent >= 0.1 cos(18 deg)
+  EXPECT_GT(highest.minCoeff(), 0.1 * std::cos(18.0 * M_PI / 180.0));
+  EXPECT_LT(lowest.maxCoeff(), -0.1 * std::cos(18.0 * M_PI / 180.0));
+  EXPECT_EQ(simplify_hull(sphere, 0).size(), sphere.size());
+  EXPECT_EQ(simplify_hull(sphere, 2000).size(), sphere.size());
+  EXPECT_THROW(simplify_hull(sphere, 41), std::invalid_argument);
 }
 
 }  // namespace

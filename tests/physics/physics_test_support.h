@@ -19,6 +19,11 @@ inline std::filesystem::path data_path(const std::string& name) {
   return std::filesystem::path(WEARLAB_DATA_DIR) / "tests" / "physics" / "data" / name;
 }
 
+/// A file of tests/physics/robots (the synthetic robots of make_test_robots.py).
+inline std::filesystem::path robot_path(const std::string& name) {
+  return std::filesystem::path(WEARLAB_DATA_DIR) / "tests" / "physics" / "robots" / name;
+}
+
 /// Writes `text` to a file called `name` in the test temporary folder and returns its path.
 inline std::filesystem::path write_temp(const std::string& name, const std::string& text) {
   const std::filesystem::path folder = std::filesystem::path(WEARLAB_TEST_TMP) / "physics";

@@ -1,8 +1,10 @@
 #include "physics/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -13,7 +15,15 @@ namespace wearlab::physics {
 namespace {
 
 using testing::data_path;
+using testing::robot_path;
 using testing::write_temp;
+
+// how many of `texts` contain `part`
+int count_containing(const std::vector<std::string>& texts, const std::string& part) {
+  int count = 0;
+  for (const std::string& text : texts) count += text.find(part) != std::string::npos ? 1 : 0;
+  return count;
+}
 
 // message of the std::invalid_argument `load_robot_model(path)` throws, or "" when none
 std::string load_error(const std::filesystem::path& path) {
@@ -276,6 +286,171 @@ TEST(RobotModel, ConflictingFrictionOfMergedLinksIsRejected) {
   const std::string error = load_error(write_temp("friction.urdf", robot_with(body, rest)));
   EXPECT_NE(error.find("link 'paw'"), std::string::npos) << error;
   EXPECT_NE(error.find("'body'"), std::string::npos) << error;
+}
+
+// a placeholder root (inertia not positive definite) and a camera (triangle inequality
+// violated), each fixed to a valid trunk, load: the check is on the merged body, and both are
+// reported as warnings with their lines
+TEST(RobotModel, InvalidInertiaOfFixedLinksIsCheckedOnTheMergedBody) {
+  const RobotModel model = load_robot_model(robot_path("sensor_quadruped.urdf"));
+  EXPECT_EQ(model.bodies().size(), 13u);
+  EXPECT_EQ(model.bodies()[0].links.size(), 3u);
+  const std::vector<std::string>& warnings = model.warnings();
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("sensor_quadruped.urdf:7: link 'base_link'"), std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[0].find("positive definite"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("sensor_quadruped.urdf:23: link 'depth_camera_front_camera'"),
+            std::string::npos)
+      << warnings[1];
+  EXPECT_NE(warnings[1].find("triangle inequality"), std::string::npos) << warnings[1];
+}
+
+// a body whose merged inertia is invalid lists every offending link, each with its line
+TEST(RobotModel, EveryInvalidMergedBodyIsListedInOneError) {
+  const std::string bad_link =
+      "    <inertial><mass value=\"0.5\"/><inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" "
+      "iyy=\"0.001\" iyz=\"0\" izz=\"0.05\"/></inertial>\n";
+  const std::string rest =
+      "  <link name=\"sensor\">\n" + bad_link + "  </link>\n"
+      "  <joint name=\"mount\" type=\"fixed\">\n    <parent link=\"body\"/><child link=\"sensor\"/>\n"
+      "  </joint>\n"
+      "  <link name=\"leg\">\n" + bad_link + "  </link>\n"
+      "  <joint name=\"hip\" type=\"continuous\">\n    <parent link=\"body\"/><child link=\"leg\"/>\n"
+      "  </joint>\n";
+  // the body's own inertia is valid but small, so the sensor spoils the merged body
+  const std::string body =
+      "    <inertial><mass value=\"0.5\"/><inertia ixx=\"0.0001\" ixy=\"0\" ixz=\"0\" "
+      "iyy=\"0.0001\" iyz=\"0\" izz=\"0.0001\"/></inertial>\n";
+  const std::string error = load_error(write_temp("two_offenders.urdf", robot_with(body, rest)));
+  EXPECT_NE(error.find("two_offenders.urdf:3: link 'body' (merged"), std::string::npos) << error;
+  EXPECT_NE(error.find("two_offenders.urdf:6: link 'sensor'"), std::string::npos) << error;
+  EXPECT_NE(error.find("two_offenders.urdf:12: link 'leg'"), std::string::npos) << error;
+}
+
+// four massless moving hip links are all named in one error; with the repair option they
+// load, each repair reported, with the documented mass and inertia
+TEST(RobotModel, PlaceholderBodiesAreRejectedTogetherOrRepairedAndReported) {
+  const std::string error = load_error(robot_path("placeholder_quadruped.urdf"));
+  for (const char* joint : {"'lf_hip_roll'", "'rf_hip_roll'", "'lh_hip_roll'", "'rh_hip_roll'"}) {
+    EXPECT_NE(error.find(joint), std::string::npos) << error;
+  }
+  EXPECT_NE(error.find("placeholder_quadruped.urdf:14:"), std::string::npos) << error;
+  const RobotModel model = load_robot_model(robot_path("placeholder_quadruped.urdf"),
+                                            LoadOptions{.repair_placeholder_inertia = true});
+  EXPECT_EQ(count_containing(model.warnings(), "repaired as a placeholder"), 4);
+  const double unrepaired_kg = 6.0 + 4 * (0.8 + 0.3 + 0.05);
+  const double floor_kg = 1e-4 * unrepaired_kg;
+  const RigidBody& hip = model.bodies()[static_cast<std::size_t>(model.links()[model.link_index("lf_hip")].body)];
+  EXPECT_NEAR(hip.mass_kg, floor_kg, 1e-15);
+  EXPECT_NEAR(hip.inertia_kg_m2(0, 0), 0.4 * floor_kg * 1e-4, 1e-18);
+  EXPECT_NEAR(hip.inertia_kg_m2(0, 1), 0.0, 0.0);
+  EXPECT_NEAR(model.total_mass_kg(), unrepaired_kg + 4 * floor_kg, 1e-12);
+}
+
+// a massive body with an invalid inertia is not a placeholder: the repair does not touch it
+TEST(RobotModel, RepairLeavesMassiveBodiesRejected) {
+  const auto path = write_temp(
+      "massive_bad.urdf",
+      robot_with("    <inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+                 "iyy=\"0.01\" iyz=\"0\" izz=\"0.05\"/></inertial>\n",
+                 ""));
+  EXPECT_THROW(load_robot_model(path, LoadOptions{.repair_placeholder_inertia = true}),
+               std::invalid_argument);
+}
+
+// package:// meshes in OBJ, STL and DAE (millimetres) resolve through the search path only
+TEST(RobotModel, PackageMeshesResolveThroughTheSearchPath) {
+  const std::string error = load_error(robot_path("mesh_quadruped.urdf"));
+  EXPECT_NE(error.find("mesh_quadruped.urdf:15: link 'trunk'"), std::string::npos) << error;
+  EXPECT_NE(error.find("not found"), std::string::npos) << error;
+  const RobotModel model = load_robot_model(
+      robot_path("mesh_quadruped.urdf"), LoadOptions{.package_paths = {robot_path("packages")}});
+  const Link& shank = model.links()[model.link_index("lf_shank")];
+  ASSERT_EQ(shank.collisions.size(), 1u);
+  EXPECT_EQ(shank.collisions[0].mesh_file.extension(), ".dae");
+  // the DAE is written in millimetres: the capsule spans z from 0 to -0.2 m once scaled
+  double lowest_m = 0.0;
+  for (const Eigen::Vector3d& v : shank.collisions[0].mesh.vertices_m) lowest_m = std::min(lowest_m, v.z());
+  EXPECT_NEAR(lowest_m, -0.2, 1e-6);
+  EXPECT_EQ(model.links()[model.link_index("lf_thigh")].collisions[0].mesh_file.extension(), ".stl");
+  EXPECT_EQ(model.links()[model.link_index("trunk")].collisions[0].mesh_file.extension(), ".obj");
+  // the package folder itself may be on the path too
+  const RobotModel direct = load_robot_model(
+      robot_path("mesh_quadruped.urdf"),
+      LoadOptions{.package_paths = {robot_path("packages/anyleg_meshes")}});
+  EXPECT_EQ(direct.links().size(), model.links().size());
+}
+
+// ROS_PACKAGE_PATH splits at ':' and skips empty entries
+TEST(RobotModel, PackagePathSplitsAtColons) {
+  const std::vector<std::filesystem::path> dirs = split_package_path("/a/b::/c:");
+  ASSERT_EQ(dirs.size(), 2u);
+  EXPECT_EQ(dirs[0], std::filesystem::path("/a/b"));
+  EXPECT_EQ(dirs[1], std::filesystem::path("/c"));
+  EXPECT_TRUE(split_package_path("").empty());
+}
+
+// visual meshes are not loaded unless asked; a missing one is then a warning, and an error
+// when they are loaded
+TEST(RobotModel, MissingVisualMeshIsAWarningUnlessVisualsAreLoaded) {
+  const LoadOptions packages{.package_paths = {robot_path("packages")}};
+  const RobotModel model = load_robot_model(robot_path("mesh_quadruped.urdf"), packages);
+  const Link& trunk = model.links()[model.link_index("trunk")];
+  ASSERT_EQ(trunk.visuals.size(), 2u);
+  EXPECT_TRUE(trunk.visuals[0].mesh.triangles.empty());
+  EXPECT_EQ(count_containing(model.warnings(), "trunk_decals.obj' not found"), 1);
+  EXPECT_EQ(model.warnings().size(), 1u);
+  LoadOptions visuals = packages;
+  visuals.load_visual_meshes = true;
+  const std::string error = [&] {
+    try {
+      load_robot_model(robot_path("mesh_quadruped.urdf"), visuals);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(error.find("trunk_decals.obj"), std::string::npos) << error;
+}
+
+// collision hulls above the budget are simplified to btShapeHull's at most 42 vertices;
+// budget 0 keeps the exact hull
+TEST(RobotModel, CollisionHullsAreSimplifiedToTheBudget) {
+  const LoadOptions packages{.package_paths = {robot_path("packages")}};
+  const RobotModel model = load_robot_model(robot_path("mesh_quadruped.urdf"), packages);
+  const Geometry& trunk = model.links()[model.link_index("trunk")].collisions[0];
+  EXPECT_GT(trunk.exact_hull_vertex_count, 1000);
+  EXPECT_LE(trunk.hull_vertices_m.size(), 42u);
+  LoadOptions exact = packages;
+  exact.hull_vertex_budget = 0;
+  const RobotModel full = load_robot_model(robot_path("mesh_quadruped.urdf"), exact);
+  const Geometry& full_trunk = full.links()[full.link_index("trunk")].collisions[0];
+  EXPECT_EQ(static_cast<int>(full_trunk.hull_vertices_m.size()), full_trunk.exact_hull_vertex_count);
+  LoadOptions bad = packages;
+  bad.hull_vertex_budget = 10;
+  EXPECT_THROW(load_robot_model(robot_path("mesh_quadruped.urdf"), bad), std::invalid_argument);
+}
+
+// a continuous joint and a joint without <limit> are reported
+TEST(RobotModel, JointsWithoutLimitsAreReported) {
+  const std::string rest =
+      "  <link name=\"leg\">\n" + kGoodInertial + "  </link>\n"
+      "  <joint name=\"hip\" type=\"continuous\">\n    <parent link=\"body\"/><child link=\"leg\"/>\n"
+      "  </joint>\n";
+  const RobotModel model = load_robot_model(write_temp("unlimited.urdf", robot_with(kGoodInertial, rest)));
+  ASSERT_EQ(model.warnings().size(), 2u);
+  EXPECT_NE(model.warnings()[0].find("unlimited.urdf:9: joint 'hip' is continuous"), std::string::npos)
+      << model.warnings()[0];
+  EXPECT_NE(model.warnings()[1].find("no effort or velocity limit"), std::string::npos)
+      << model.warnings()[1];
+}
+
+// the shipped ERS-7 loads without a single warning
+TEST(RobotModel, ShippedErs7HasNoWarnings) {
+  const RobotModel model = load_robot_model(std::filesystem::path(WEARLAB_DATA_DIR) / "robots" /
+                                            "aibo_ers7" / "aibo_ers7.urdf");
+  EXPECT_TRUE(model.warnings().empty()) << model.warnings().front();
 }
 
 }  // namespace

@@ -309,6 +309,26 @@ TEST(World, ExcludedPairDoesNotCollide) {
   EXPECT_NEAR(world.joint_position(0), -1.5, 1e-2);
 }
 
+// bodies whose shapes overlap at the reference pose (every joint at 0) are excluded and
+// listed, even when the world starts elsewhere; without the filter they are not
+TEST(World, OverlappingPairsAtTheReferencePoseAreFiltered) {
+  const RobotModel model = load_robot_model(
+      testing::robot_path("mesh_quadruped.urdf"),
+      LoadOptions{.package_paths = {testing::robot_path("packages")}});
+  const World world(model, {}, InitialState{.base_position_m = {0, 0, 1}});
+  ASSERT_EQ(world.overlapping_pairs().size(), 4u);
+  EXPECT_EQ(world.overlapping_pairs()[0], std::make_pair(std::string("trunk"), std::string("lf_thigh")));
+  ASSERT_EQ(world.warnings().size(), 4u);
+  EXPECT_NE(world.warnings()[0].find("'trunk' and 'lf_thigh' overlap"), std::string::npos)
+      << world.warnings()[0];
+  const World unfiltered(model, WorldSettings{.exclude_overlapping_pairs = false},
+                         InitialState{.base_position_m = {0, 0, 1}});
+  EXPECT_TRUE(unfiltered.overlapping_pairs().empty());
+  const World off(model, WorldSettings{.self_collision = SelfCollision::kOff},
+                  InitialState{.base_position_m = {0, 0, 1}});
+  EXPECT_TRUE(off.warnings().empty());
+}
+
 // the quadruped held by PD servos stands on its four paws, which carry its weight
 TEST(World, QuadrupedStandsOnItsPaws) {
   const RobotModel model = load_robot_model(data_path("quadruped.urdf"));

@@ -32,8 +32,9 @@ struct StandReport {
   bool healthy = true;
   /// For an unhealthy stand, the first problem (HealthMonitor::describe) and when [s].
   std::string problem;
-  /// Height of the root link's origin above the floor at the start and at the end [m].
+  /// Height of the root link's origin above the floor at the start [m].
   double base_height_start_m = 0.0;
+  /// Height of the root link's origin above the floor at the end [m].
   double base_height_end_m = 0.0;
   /// Steps simulated per second of wall-clock time, servos included [1/s].
   double steps_per_s = 0.0;

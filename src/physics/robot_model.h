@@ -152,8 +152,9 @@ struct LoadOptions {
   /// Repair placeholder bodies instead of rejecting them: a body (a link with every link fixed
   /// to it) whose inertia is invalid, or that moves with no mass, and whose mass is below
   /// `placeholder_mass_fraction` of the robot's total, gets mass max(m, 1e-4·M_total) and an
-  /// isotropic inertia max(trace(I)/3, 0.4·m·(0.01 m)²) (a 1 cm solid sphere at least). Every
-  /// repair is reported in `RobotModel::warnings()`. Off: such a body is an error.
+  /// isotropic inertia max(trace(I)/3, 0.4·m·(0.01 m)²) (a 1 cm solid sphere at least); the
+  /// added mass is booked on the body's head link, the links' own tensors stay as in the file.
+  /// Every repair is reported in `RobotModel::warnings()`. Off: such a body is an error.
   bool repair_placeholder_inertia = false;
   /// Mass fraction of the robot below which a body counts as a placeholder (see above).
   double placeholder_mass_fraction = 1e-3;

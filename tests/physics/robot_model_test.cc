@@ -420,7 +420,7 @@ TEST(RobotModel, CollisionHullsAreSimplifiedToTheBudget) {
   const LoadOptions packages{.package_paths = {robot_path("packages")}};
   const RobotModel model = load_robot_model(robot_path("mesh_quadruped.urdf"), packages);
   const Geometry& trunk = model.links()[model.link_index("trunk")].collisions[0];
-  EXPECT_GT(trunk.exact_hull_vertex_count, 1000);
+  EXPECT_GT(trunk.exact_hull_vertex_count, 500);
   EXPECT_LE(trunk.hull_vertices_m.size(), 42u);
   LoadOptions exact = packages;
   exact.hull_vertex_budget = 0;

@@ -7,6 +7,7 @@ Every file it writes is checked in; rerun it only to change the robots.
 """
 import math
 import os
+import struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 MESHES = os.path.join(HERE, "packages", "anyleg_meshes", "meshes")
@@ -93,15 +94,16 @@ def write_obj(path, mesh):
 
 
 def write_stl(path, mesh):
+    """Binary STL (normals left zero; loaders recompute them)."""
     vertices, triangles = mesh
-    with open(path, "w") as out:
-        out.write("solid capsule\n")
+    with open(path, "wb") as out:
+        out.write(b"binary STL written by make_test_robots.py".ljust(80, b" "))
+        out.write(struct.pack("<I", len(triangles)))
         for t in triangles:
-            out.write("  facet normal 0 0 0\n    outer loop\n")
+            out.write(struct.pack("<3f", 0.0, 0.0, 0.0))
             for i in t:
-                out.write("      vertex %.6f %.6f %.6f\n" % vertices[i])
-            out.write("    endloop\n  endfacet\n")
-        out.write("endsolid capsule\n")
+                out.write(struct.pack("<3f", *vertices[i]))
+            out.write(struct.pack("<H", 0))
 
 
 def write_dae(path, mesh):
@@ -225,7 +227,7 @@ MEDIUM = dict(hip_x=0.16, hip_y=0.12, thigh=0.2, thigh_radius=0.025, thigh_mass=
 
 def main():
     os.makedirs(MESHES, exist_ok=True)
-    write_obj(os.path.join(MESHES, "trunk.obj"), rounded_box(0.22, 0.15, 0.07))
+    write_obj(os.path.join(MESHES, "trunk.obj"), rounded_box(0.22, 0.15, 0.07, n_lat=24, n_lon=48))
     write_stl(os.path.join(MESHES, "thigh.stl"), capsule(0.025, 0.2))
     write_dae(os.path.join(MESHES, "shank.dae"), capsule(0.02, 0.2, segments=40, rings=10))
 

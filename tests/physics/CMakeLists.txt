@@ -7,4 +7,5 @@ wearlab_add_test_suite(physics_tests
     rotor_constraint_test.cc
     joint_limit_constraint_test.cc
     health_test.cc
+    stand_check_test.cc
   LIBS wearlab_physics)

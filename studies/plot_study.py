@@ -76,14 +76,16 @@ SUMMARY_COLUMNS = [
     "a12_vs_deal_life_to_target",
 ]
 
-# learner names of DESIGN.md, in the order that fixes their colours
+# learner names of DESIGN.md and the labels of the shipped specs, in the order that fixes their
+# colours; eighteen distinct colours (matplotlib's tab10, then ColorBrewer's Dark2)
 LEARNER_ORDER = [
     "deal", "ga", "hill-climbing", "cmaes", "one-plus-one-es", "policy-gradient",
-    "bayesian-optimization", "random-search",
+    "bayesian-optimization", "random-search", "deal-wear", "deal-first-phase", "deal-no-screen",
 ]
 PALETTE = [
     "#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
-    "#bcbd22", "#17becf",
+    "#bcbd22", "#17becf", "#e7298a", "#d95f02", "#7570b3", "#1b9e77", "#66a61e", "#e6ab02",
+    "#a6761d", "#666666",
 ]
 SERVO_ORDER = ["leg%s%d" % (leg, j) for leg in ("LF", "RF", "LH", "RH") for j in (1, 2, 3)]
 FORMATS = ("svg", "pdf", "png")

@@ -26,3 +26,10 @@ if(EXISTS ${study_python})
     COMMAND ${study_python} ${CMAKE_CURRENT_SOURCE_DIR}/results_tables_test.py
       --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/results_tables)
 endif()
+
+# docs/results.md's tables are the ones docs/results/summary.csv gives
+if(EXISTS ${study_python})
+  add_test(NAME StudyScripts.ResultsMdMatchesItsSummary
+    COMMAND ${study_python} ${PROJECT_SOURCE_DIR}/studies/results_tables.py
+      ${PROJECT_SOURCE_DIR}/docs/results/summary.csv --check ${PROJECT_SOURCE_DIR}/docs/results.md)
+endif()

@@ -75,6 +75,19 @@ def check_bootstrap(plot, failures):
         failures.append("bootstrap of constant data is not the constant")
 
 
+def check_colours(plot, failures):
+    # every learner name and shipped label gets its own colour, whatever else the study holds
+    names = plot.LEARNER_ORDER + ["my-learner", "zz-other"]
+    order, colours = plot.learner_colours(names)
+    if sorted(order) != sorted(names):
+        failures.append("learner_colours lost or added learners: %s" % order)
+    if len(set(colours.values())) != len(names):
+        failures.append("two learners share a colour: %s" % colours)
+    _, alone = plot.learner_colours(["deal-wear", "deal"])
+    if alone["deal-wear"] != colours["deal-wear"]:
+        failures.append("a learner's colour depends on the other learners of the study")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--source", required=True)
@@ -95,18 +108,12 @@ def main():
         print("make_synthetic_study.py failed: %s" % err)
         return 1
 
-    # its CSVs pass the column and consistency checks, with the right counts; runs.csv has a
-    # row per run and target, which check_csv.py accepts once it keys runs by target_cm_s
-    with open(check) as f:
-        check_knows_targets = "target_cm_s" in f.read()
-    if check_knows_targets:
-        code, out, err = run([check, study, "--runs", "12", "--trials-per-run", "12",
-                              "--servos-per-trial", "12", "--require-summary"], env)
-        if code != 0:
-            failures.append("check_csv.py rejected the synthetic study: %s" % err)
-    else:
-        print("note: studies/check_csv.py does not know runs.csv's target_cm_s yet; "
-              "its consistency check of the synthetic study is left out")
+    # its CSVs pass the column and consistency checks, with the right counts (runs.csv has a
+    # row per run and target)
+    code, out, err = run([check, study, "--runs", "12", "--trials-per-run", "12",
+                          "--servos-per-trial", "12", "--require-summary"], env)
+    if code != 0:
+        failures.append("check_csv.py rejected the synthetic study: %s" % err)
 
     # every figure is written as SVG, PDF and PNG (the default formats)
     figures = os.path.join(args.tmp, "figures")
@@ -158,6 +165,7 @@ def main():
     # the Pareto front and the bootstrap interval, called directly
     module = load_plot_module(plot)
     check_pareto_front(module, failures)
+    check_colours(module, failures)
     check_bootstrap(module, failures)
 
     # a missing column in runs.csv, servos.csv or summary.csv exits 2 naming file and column

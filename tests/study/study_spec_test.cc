@@ -173,7 +173,7 @@ TEST(StudySpec, RejectsMalformedSpecs) {
 }
 
 // the shipped specs: quick is 3 learners x 3 seeds x 30 trials, thesis runs DEAL three ways among
-// six learners x 10 seeds x 108 trials, baselines DEAL and five modern learners on the same
+// six learners x 10 seeds x 108 trials, baselines DEAL and three modern learners on the same
 // setup; all have the fixed targets and DEAL as reference
 TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
   const std::filesystem::path root = WEARLAB_DATA_DIR;
@@ -197,7 +197,7 @@ TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
   EXPECT_EQ(thesis.learners[2].settings,
             (std::vector<std::pair<std::string, double>>{{"screening", 0.0}}));
   const StudySpec baselines = load_study_spec(root / "studies/baselines.toml", root);
-  EXPECT_EQ(baselines.learners.size(), 6u);
+  EXPECT_EQ(baselines.learners.size(), 4u);
   EXPECT_EQ(baselines.seeds, thesis.seeds);
   EXPECT_EQ(baselines.budget, thesis.budget);
   EXPECT_EQ(baselines.seed, thesis.seed);

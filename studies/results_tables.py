@@ -8,7 +8,9 @@ Usage:
   /usr/bin/python3 studies/results_tables.py SUMMARY_CSV --check DOC   # exit 1 if they differ
 
 The tables sit in DOC between the lines `<!-- results-tables:begin -->` and
-`<!-- results-tables:end -->`; everything else in DOC is left alone.
+`<!-- results-tables:end -->`; everything else in DOC is left alone. With `--name NAME` the
+lines are `<!-- results-tables:begin NAME -->` and `<!-- results-tables:end NAME -->`, so one
+document can hold the tables of several studies.
 
 Tables:
 - per learner (target-independent): runs, median best true speed with its 95 % bootstrap
@@ -30,8 +32,10 @@ import csv
 import math
 import sys
 
-BEGIN = "<!-- results-tables:begin -->"
-END = "<!-- results-tables:end -->"
+def markers(name):
+    """The lines around the tables of study `name` ('' for a document's only study)."""
+    suffix = " " + name if name else ""
+    return "<!-- results-tables:begin%s -->" % suffix, "<!-- results-tables:end%s -->" % suffix
 
 LEARNER_COLUMNS = [
     "learner", "runs", "reference",
@@ -129,17 +133,18 @@ def tables(rows):
     return "\n".join(out) + "\n"
 
 
-def split_document(path):
+def split_document(path, name):
     try:
         with open(path) as f:
             text = f.read()
     except OSError as e:
         raise BadInput("%s: cannot read (%s)" % (path, e.strerror))
-    begin = text.find(BEGIN)
-    end = text.find(END)
+    first, last = markers(name)
+    begin = text.find(first + "\n")
+    end = text.find(last + "\n")
     if begin < 0 or end < begin:
-        raise BadInput("%s: expected the lines '%s' and '%s' around the tables" % (path, BEGIN, END))
-    return text[:begin + len(BEGIN)] + "\n", text[begin + len(BEGIN):end].strip("\n") + "\n", text[end:]
+        raise BadInput("%s: expected the lines '%s' and '%s' around the tables" % (path, first, last))
+    return text[:begin + len(first)] + "\n", text[begin + len(first):end].strip("\n") + "\n", text[end:]
 
 
 def main(argv):
@@ -148,16 +153,17 @@ def main(argv):
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--update", metavar="DOC")
     group.add_argument("--check", metavar="DOC")
+    parser.add_argument("--name", default="", help="which tables of DOC (see the markers)")
     args = parser.parse_args(argv)
     try:
         made = tables(read_summary(args.summary))
         if args.update:
-            head, _, tail = split_document(args.update)
+            head, _, tail = split_document(args.update, args.name)
             with open(args.update, "w") as f:
                 f.write(head + made + tail)
             print(args.update)
         elif args.check:
-            _, present, _ = split_document(args.check)
+            _, present, _ = split_document(args.check, args.name)
             if present != made:
                 sys.stderr.write("%s: its tables differ from those of %s; run --update\n" %
                                  (args.check, args.summary))

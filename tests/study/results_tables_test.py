@@ -65,6 +65,20 @@ def main():
     if code != 0:
         failures.append("--check after --update failed: " + err)
 
+    # named tables: two studies in one document, each updated and checked on its own
+    both = os.path.join(args.tmp, "both.md")
+    with open(both, "w") as f:
+        f.write("<!-- results-tables:begin a -->\n<!-- results-tables:end a -->\nmiddle\n"
+                "<!-- results-tables:begin b -->\nold b\n<!-- results-tables:end b -->\n")
+    run([script, summary, "--update", both, "--name", "a"])
+    code_a, _, _ = run([script, summary, "--check", both, "--name", "a"])
+    code_b, _, _ = run([script, summary, "--check", both, "--name", "b"])
+    with open(both) as f:
+        both_text = f.read()
+    if code_a != 0 or code_b != 1 or "middle" not in both_text or "old b" not in both_text:
+        failures.append("named tables: a %d (want 0), b %d (want 1), the rest kept: %s" %
+                        (code_a, code_b, "middle" in both_text and "old b" in both_text))
+
     # a number changed by hand in the document fails the check
     with open(doc, "w") as f:
         f.write(text.replace(expected, expected.replace("| ga | 30 |", "| ga | 31 |")))

@@ -32,4 +32,8 @@ if(EXISTS ${study_python})
   add_test(NAME StudyScripts.ResultsMdMatchesItsSummary
     COMMAND ${study_python} ${PROJECT_SOURCE_DIR}/studies/results_tables.py
       ${PROJECT_SOURCE_DIR}/docs/results/summary.csv --check ${PROJECT_SOURCE_DIR}/docs/results.md)
+  add_test(NAME StudyScripts.ResultsMdMatchesItsBaselinesSummary
+    COMMAND ${study_python} ${PROJECT_SOURCE_DIR}/studies/results_tables.py
+      ${PROJECT_SOURCE_DIR}/docs/results/baselines/summary.csv --check
+      ${PROJECT_SOURCE_DIR}/docs/results.md --name baselines)
 endif()

@@ -5,11 +5,12 @@
 namespace wearlab::physics {
 
 JointLimitConstraint::JointLimitConstraint(btMultiBody* body, int link, double lower, double upper)
-    : btMultiBodyJointLimitConstraint(body, link, lower, upper), lower_(lower), upper_(upper) {}
+    : btMultiBodyJointLimitConstraint(body, link, lower, upper) {}
 
 bool JointLimitConstraint::within_reach(double position, double speed, double dt_s) const {
   const double reach = kReachRad + kReachSteps * std::abs(speed) * dt_s;
-  return position - lower_ <= reach || upper_ - position <= reach;
+  // the bounds are the ones Bullet's limit keeps (m_lowerBound, m_upperBound)
+  return position - m_lowerBound <= reach || m_upperBound - position <= reach;
 }
 
 void JointLimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
@@ -18,9 +19,7 @@ void JointLimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows
   const double position = m_bodyA->getJointPos(m_linkA);
   const double speed = m_bodyA->getJointVel(m_linkA);
   if (!within_reach(position, speed, info.m_timeStep)) return;
-  const int before = rows.size();
   btMultiBodyJointLimitConstraint::createConstraintRows(rows, data, info);
-  rows_created_ += rows.size() - before;
 }
 
 }  // namespace wearlab::physics

@@ -30,16 +30,8 @@ class JointLimitConstraint final : public btMultiBodyJointLimitConstraint {
   /// Whether the rows exist for a joint at `position` moving at `speed` over a step `dt_s` [s].
   bool within_reach(double position, double speed, double dt_s) const;
 
-  /// Rows created in the steps so far (for tests and benchmarks).
-  long rows_created() const { return rows_created_; }
-
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
-
- private:
-  double lower_;
-  double upper_;
-  long rows_created_ = 0;
 };
 
 }  // namespace wearlab::physics

@@ -14,7 +14,6 @@ struct StanceAccount {
   double slip_m = 0.0;  // in the current stance
   bool in_stance = false;
   bool was_in_contact = false;
-  std::array<double, 2> last_xy{};
 };
 
 // closes a stance: its extra touchdowns and its slip
@@ -35,7 +34,6 @@ void account_paws(const std::vector<PlausibilityFrame>& frames, Plausibility& ou
       if (!stance) {
         if (a.in_stance) close_stance(a, out);
         a.was_in_contact = f.paw_contact[leg];
-        a.last_xy = f.paw_xy_m[leg];
         continue;
       }
       const bool contact = f.paw_contact[leg];
@@ -46,12 +44,8 @@ void account_paws(const std::vector<PlausibilityFrame>& frames, Plausibility& ou
       ++a.stance_frames;
       if (contact) ++a.contact_frames;
       if (contact && !a.was_in_contact) ++a.touchdowns;
-      if (contact && a.was_in_contact) {
-        a.slip_m +=
-            std::hypot(f.paw_xy_m[leg][0] - a.last_xy[0], f.paw_xy_m[leg][1] - a.last_xy[1]);
-      }
+      if (contact && a.was_in_contact) a.slip_m += f.paw_contact_travel_m[leg];
       a.was_in_contact = contact;
-      a.last_xy = f.paw_xy_m[leg];
     }
   }
   out.stance_contact_fraction_min = 1.0;
@@ -106,6 +100,14 @@ void account_body(const std::vector<PlausibilityFrame>& frames, double mass_kg, 
 }
 
 }  // namespace
+
+double contact_point_travel_m(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                              double radius_m) {
+  // the lowest point in `from`, fixed in the ball, followed to `to`
+  const Eigen::Vector3d local = from.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -radius_m);
+  const Eigen::Vector3d travel = to * local - from * local;
+  return std::hypot(travel.x(), travel.y());
+}
 
 Plausibility plausibility_of(const std::vector<PlausibilityFrame>& frames, double mass_kg,
                              double gravity_m_s2) {

@@ -7,6 +7,8 @@
 #include <array>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 namespace wearlab::aibo {
 
 /// One 8 ms joint frame of a simulated trial, as the plausibility measures need it.
@@ -15,7 +17,9 @@ struct PlausibilityFrame {
   bool standing = false;                            ///< a stand or settle frame
   std::array<bool, 4> intended_stance{};            ///< the walk's stance per paw (LF, RF, LH, RH)
   std::array<bool, 4> paw_contact{};                ///< paw on the ground at the frame's end
-  std::array<std::array<double, 2>, 4> paw_xy_m{};  ///< paw position on the ground plane [m]
+  /// per paw, the horizontal travel over the frame of the paw ball's material point that was
+  /// lowest at the frame's start (`contact_point_travel_m`) [m]: slip, not rolling
+  std::array<double, 4> paw_contact_travel_m{};
   std::array<double, 12> joint_speed_peak_rad_s{};  ///< largest |q̇| within the frame [rad/s]
   std::array<double, 12> no_load_speed_rad_s{};     ///< each motor's no-load speed now [rad/s]
   int servo_steps = 0;                              ///< servo commands in the frame (12 per step)
@@ -32,7 +36,8 @@ struct Plausibility {
   double stance_contact_fraction_min = 1.0;
   /// Touchdowns beyond the first within one intended stance (a paw that bounces), all paws.
   int double_touchdowns = 0;
-  /// Largest horizontal paw travel while in contact within one stance [mm].
+  /// Largest horizontal travel of the paw's contact point while in contact within one stance
+  /// (slip; a ball rolling on the ground does not count) [mm].
   double slip_per_stance_mm_max = 0.0;
   /// Largest |joint speed| in any frame [rad/s].
   double joint_speed_max_rad_s = 0.0;
@@ -45,6 +50,13 @@ struct Plausibility {
   /// Electrical energy / (m g × horizontal distance walked) [-]; 0 when nothing was walked.
   double cost_of_transport = 0.0;
 };
+
+/// Horizontal travel [m] of the material point of a ball of radius `radius_m` that is its lowest
+/// point (world −z) in pose `from`, when the ball moves to pose `to`. A ball rolling without
+/// slipping travels 0 to first order in the rotation; a ball sliding without turning travels as
+/// far as its centre.
+double contact_point_travel_m(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                              double radius_m);
 
 /// The measures of `frames` for a robot of mass `mass_kg` [kg] under gravity `gravity_m_s2`.
 Plausibility plausibility_of(const std::vector<PlausibilityFrame>& frames, double mass_kg,

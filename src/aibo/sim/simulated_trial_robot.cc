@@ -163,8 +163,10 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
   const std::span<const double> q = world_.joint_positions();
   for (int leg = 0; leg < 4; ++leg) {
     p.paw_contact[leg] = world_.link_in_ground_contact(robot_.paw_link(leg));
-    const Eigen::Vector3d paw = world_.link_pose(robot_.paw_link(leg)).translation();
-    p.paw_xy_m[leg] = {paw.x(), paw.y()};
+    const Eigen::Isometry3d paw = world_.link_pose(robot_.paw_link(leg));
+    if (!plausibility_.empty())
+      p.paw_contact_travel_m[leg] = contact_point_travel_m(last_paw_pose_[leg], paw, paw_radius_m());
+    last_paw_pose_[leg] = paw;
   }
   for (int s = 0; s < 12; ++s) {
     p.joint_speed_peak_rad_s[s] = speed_peak_[s];

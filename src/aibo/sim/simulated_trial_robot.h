@@ -89,6 +89,7 @@ class SimulatedTrialRobot final : public TrialRobot {
   int frame_limited_steps_ = 0;
   bool fallen_ = false;  // the last health check found the robot on the ground
   Eigen::Vector3d frame_acceleration_m_s2_ = Eigen::Vector3d::Zero();
+  std::array<Eigen::Isometry3d, 4> last_paw_pose_{};  // each paw ball at the last frame
   SimulatedTrialAccount account_;
   std::vector<PlausibilityFrame> plausibility_;
 };

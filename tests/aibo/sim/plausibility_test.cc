@@ -1,5 +1,7 @@
 #include "aibo/sim/plausibility.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace wearlab::aibo {
@@ -37,12 +39,34 @@ TEST(Plausibility, BounceWithinStanceIsOneDoubleTouchdown) {
   EXPECT_EQ(p.double_touchdowns, 1);
 }
 
-// A paw dragged 1 mm per frame over 5 frames in contact slips 4 mm (4 intervals); the
-// largest stance counts.
-TEST(Plausibility, SlipIsPawTravelWhileInContact) {
+// A paw whose contact point travels 1 mm per frame over 5 frames in contact slips 4 mm (the
+// first frame's travel precedes the stance's first contact); the largest stance counts.
+TEST(Plausibility, SlipIsContactPointTravelWhileInContact) {
   std::vector<PlausibilityFrame> frames(5, walking_frame());
-  for (int i = 0; i < 5; ++i) frames[i].paw_xy_m[1] = {0.001 * i, 0.0};
+  for (int i = 0; i < 5; ++i) frames[i].paw_contact_travel_m[1] = 0.001;
   EXPECT_NEAR(plausibility_of(frames, 2.0).slip_per_stance_mm_max, 4.0, 1e-9);
+}
+
+// A ball of radius 12 mm rolling 0.2 rad about y without slipping (its centre 2.4 mm along x)
+// leaves its old contact point in place to second order: travel r·(θ − sin θ) by hand.
+TEST(Plausibility, RollingBallContactPointDoesNotTravel) {
+  const double r = 0.012, theta = 0.2;
+  Eigen::Isometry3d from = Eigen::Isometry3d::Identity();
+  from.translation() = Eigen::Vector3d(0.0, 0.0, r);
+  Eigen::Isometry3d to = Eigen::Isometry3d::Identity();
+  to.linear() = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  to.translation() = Eigen::Vector3d(r * theta, 0.0, r);
+  // the old contact point, (0, 0, −r) in the ball, goes to x = rθ − r·sin θ, z = r − r·cos θ
+  EXPECT_NEAR(contact_point_travel_m(from, to, r), r * (theta - std::sin(theta)), 1e-15);
+  EXPECT_LT(contact_point_travel_m(from, to, r), 0.01 * r * theta);
+}
+
+// A ball sliding 3 mm along x and 4 mm along y without turning slips its centre's 5 mm.
+TEST(Plausibility, SlidingBallContactPointTravelsWithItsCentre) {
+  Eigen::Isometry3d from = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d to = Eigen::Isometry3d::Identity();
+  to.translation() = Eigen::Vector3d(0.003, 0.004, 0.0);
+  EXPECT_NEAR(contact_point_travel_m(from, to, 0.012), 0.005, 1e-15);
 }
 
 // Joint speed: the largest peak, and the share of (frame, joint) samples over no-load.

@@ -25,6 +25,26 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# MPI (Debian's Open MPI: libopenmpi-dev, openmpi-bin) for studies over many machines
+# (docs/scaling.md). AUTO: on when found; ON: required; OFF: never. Without it `wearlab study`
+# runs on one machine (threads, or --shard I/N for job arrays).
+set(WEARLAB_MPI "AUTO" CACHE STRING "build the MPI study runner: AUTO (when found), ON or OFF")
+set_property(CACHE WEARLAB_MPI PROPERTY STRINGS AUTO ON OFF)
+set(WEARLAB_HAVE_MPI OFF)
+if(NOT WEARLAB_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND)
+    set(WEARLAB_HAVE_MPI ON)
+    message(STATUS "wearlab: MPI study runner on (${MPI_C_LIBRARIES}; mpiexec: ${MPIEXEC_EXECUTABLE})")
+  elseif(WEARLAB_MPI STREQUAL "ON")
+    message(FATAL_ERROR "wearlab: WEARLAB_MPI=ON but no MPI was found: install libopenmpi-dev and "
+      "openmpi-bin (scripts/install-deps.sh), or configure with -DWEARLAB_MPI=OFF or AUTO")
+  else()
+    message(STATUS "wearlab: MPI not found, the MPI study runner is off (install libopenmpi-dev "
+      "openmpi-bin for it; --shard I/N works without)")
+  endif()
+endif()
+
 # Bullet: Debian's double-precision build, linked by name (its BulletConfig.cmake uses
 # relative paths; see ../shared/references/physics-performance.md §3.1, §7)
 find_path(BULLET_DOUBLE_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet REQUIRED)

@@ -7,6 +7,9 @@
 
 #include "cli/commands.h"
 #include "quick_spec.h"
+#include "study/merge.h"
+#include "study/mpi_runner.h"
+#include "study/shard.h"
 #include "study/study.h"
 #include "study/study_spec.h"
 
@@ -25,7 +28,18 @@ struct StudyCommandOptions {
   int jobs = 0;
   bool resume = false;
   bool no_plot = false;
+  std::string shard;
+  std::vector<std::string> merge;
 };
+
+// the tables, where they were written, and the figures
+void report(const StudyCommandOptions& o, const std::filesystem::path& out, const study::StudyOutcome& outcome) {
+  std::cout << outcome.table;
+  std::cout << "wrote " << (out / "trials.csv").string() << ", servos.csv, runs.csv, summary.csv, meta.json\n";
+  if (!o.no_plot && draw_study_figures(out, std::cerr)) {
+    std::cout << "figures in " << out.string() << " (SVG, PDF and PNG)\n";
+  }
+}
 
 }  // namespace
 
@@ -37,35 +51,89 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)");
   cmd->add_flag("--resume", o->resume, "continue the study already in the output folder");
   cmd->add_flag("--no-plot", o->no_plot, "do not draw the figures at the end");
+  cmd->add_option("--shard", o->shard,
+                  "run only the I-th of N disjoint slices of the runs (I/N, for job arrays; combine with --merge)");
+  cmd->add_option("--merge", o->merge,
+                  "combine the finished shard folders given into --out (SPEC: theirs, when not given)")
+      ->expected(1, -1);
   cmd->callback([o, &status] {
     const std::filesystem::path base = data_dir();
+    const std::string launcher = study::mpi_launcher_variable();
+    if (!o->merge.empty() && (!o->shard.empty() || o->resume)) {
+      throw std::invalid_argument("--merge takes neither --shard nor --resume");
+    }
+    if (!o->merge.empty() && !launcher.empty()) {
+      throw std::invalid_argument("--merge runs as one process, not under an MPI launcher (" + launcher + ")");
+    }
     const study::StudySpec spec =
-        o->spec.empty() ? study::parse_study_spec(kQuickStudyToml, "studies/quick.toml (embedded)", base)
-                        : study::load_study_spec(o->spec, base);
+        !o->spec.empty() ? study::load_study_spec(o->spec, base)
+        : !o->merge.empty()
+            ? study::parse_study_spec(study::shard_spec_text(o->merge.front()),
+                                      (std::filesystem::path(o->merge.front()) / "spec.toml").string(), base)
+            : study::parse_study_spec(kQuickStudyToml, "studies/quick.toml (embedded)", base);
     study::StudyOptions options;
     options.out_dir = o->out.empty() ? std::filesystem::path("wearlab-out") / spec.name : std::filesystem::path(o->out);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    options.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(cores);
+    // under MPI --jobs is threads per rank, one unless given (ranks are placed one per core)
+    options.jobs = o->jobs > 0 ? o->jobs : launcher.empty() ? static_cast<int>(cores) : 1;
     if (o->jobs < 0) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o->jobs));
+    if (!o->merge.empty()) {
+      study::MergeOptions merge;
+      merge.out_dir = options.out_dir;
+      merge.shard_dirs.assign(o->merge.begin(), o->merge.end());
+      merge.jobs = options.jobs;
+      merge.git_commit = WEARLAB_GIT_COMMIT;
+      std::cerr << "wearlab study: merging " << o->merge.size() << " shards of " << spec.name << " -> "
+                << options.out_dir.string() << "\n";
+      report(*o, options.out_dir, study::merge_shards(spec, merge, std::cerr));
+      status.exit_code = 0;
+      return;
+    }
+    if (!o->shard.empty()) {
+      const study::Shard shard = study::parse_shard(o->shard);
+      options.runs = study::shard_runs(spec, shard);
+      options.meta_extra["shard"] = study::shard_meta(spec, shard);
+    }
     options.resume = o->resume;
     options.git_commit = WEARLAB_GIT_COMMIT;
     options.stop = &interrupted;
     std::signal(SIGINT, on_study_interrupt);
     std::signal(SIGTERM, on_study_interrupt);
 
-    std::cerr << "wearlab study: " << spec.name << " — " << spec.learners.size() << " learners x "
-              << spec.seeds << " seeds, " << spec.budget << " trials per run, " << options.jobs
-              << " jobs -> " << options.out_dir.string() << "\n";
+    const std::string what = std::to_string(spec.learners.size()) + " learners x " + std::to_string(spec.seeds) +
+                             " seeds, " + std::to_string(spec.budget) + " trials per run" +
+                             (o->shard.empty() ? "" : ", shard " + o->shard);
+    if (!launcher.empty()) {
+      // under mpirun/srun: every rank runs this; rank 0 alone prints and writes
+      const study::MpiSession session;
+      if (session.rank() == 0) {
+        std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << session.size() << " MPI ranks x "
+                  << options.jobs << " threads -> " << options.out_dir.string() << "\n";
+      }
+      const study::StudyOutcome outcome = study::run_study_mpi(session, spec, options, std::cerr);
+      status.exit_code = session.rank() != 0 || outcome.complete ? 0 : 130;
+      if (session.rank() != 0 || !outcome.complete) return;
+      if (!o->shard.empty()) {
+        std::cout << "shard " << o->shard << " done in " << options.out_dir.string() << "\n";
+      } else {
+        report(*o, options.out_dir, outcome);
+      }
+      return;
+    }
+    std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << options.jobs << " jobs -> "
+              << options.out_dir.string() << "\n";
     const study::StudyOutcome outcome = study::run_study(spec, options, std::cerr);
     if (!outcome.complete) {
       status.exit_code = 130;
       return;
     }
-    std::cout << outcome.table;
-    std::cout << "wrote " << (options.out_dir / "trials.csv").string() << ", servos.csv, runs.csv, summary.csv, meta.json\n";
-    if (!o->no_plot && draw_study_figures(options.out_dir, std::cerr)) {
-      std::cout << "figures in " << options.out_dir.string() << " (SVG, PDF and PNG)\n";
+    if (!o->shard.empty()) {
+      std::cout << "shard " << o->shard << " done in " << options.out_dir.string()
+                << " (combine every shard with wearlab study --out DIR --merge SHARD_DIR...)\n";
+      status.exit_code = 0;
+      return;
     }
+    report(*o, options.out_dir, outcome);
     status.exit_code = 0;
   });
 }

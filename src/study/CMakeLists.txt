@@ -8,10 +8,18 @@ add_library(wearlab_study STATIC
   study_report.cc
   study.cc
   provenance.cc
+  shard.cc
+  merge.cc
+  mpi_runner.cc
 )
 target_include_directories(wearlab_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wearlab_study PUBLIC wearlab_aibo nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE wearlab_warnings tomlplusplus::tomlplusplus CLI11::CLI11 assimp::assimp)
+if(WEARLAB_HAVE_MPI)
+  target_link_libraries(wearlab_study PRIVATE MPI::MPI_C)
+  set_property(SOURCE mpi_runner.cc APPEND PROPERTY COMPILE_DEFINITIONS
+    WEARLAB_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)  # the C API only
+endif()
 
 # provenance.cc: how this build was made, for meta.json. urdfdom installs no version file, so
 # its version comes from pkg-config at configure time ("unknown" without pkg-config).

@@ -45,11 +45,6 @@ std::string duration_text(double seconds) {
   return out.str();
 }
 
-std::filesystem::path journal_path(const std::filesystem::path& out, const StudySpec& spec,
-                                   std::size_t learner, int seed) {
-  return out / "runs" / (spec.learners[learner].label + "-seed" + std::to_string(seed) + ".jsonl");
-}
-
 // progress shared by the workers and the display
 struct Progress {
   std::mutex mutex;
@@ -60,7 +55,35 @@ struct Progress {
   std::vector<std::string> lines;           // finished-run lines for the plain log
 };
 
+// indices into the learner-major list of runs, in the order they start; every run when `runs`
+// is empty
+std::vector<std::size_t> run_order(const StudySpec& spec, const std::vector<RunId>& runs) {
+  const std::size_t count = spec.learners.size() * static_cast<std::size_t>(spec.seeds);
+  std::vector<std::size_t> order;
+  if (runs.empty()) {
+    for (std::size_t i = 0; i < count; ++i) order.push_back(i);
+    return order;
+  }
+  std::vector<bool> taken(count, false);
+  for (const RunId& r : runs) {
+    if (r.learner >= spec.learners.size() || r.seed < 1 || r.seed > spec.seeds) {
+      throw std::invalid_argument("run (learner " + std::to_string(r.learner) + ", seed " + std::to_string(r.seed) +
+                                  ") is not a run of study " + spec.name);
+    }
+    const std::size_t i = r.learner * static_cast<std::size_t>(spec.seeds) + static_cast<std::size_t>(r.seed - 1);
+    if (taken[i]) throw std::invalid_argument("run " + spec.learners[r.learner].label + " seed " + std::to_string(r.seed) + " asked for twice");
+    taken[i] = true;
+    order.push_back(i);
+  }
+  return order;
+}
+
 }  // namespace
+
+std::filesystem::path journal_path(const std::filesystem::path& out, const StudySpec& spec,
+                                   std::size_t learner, int seed) {
+  return out / "runs" / (spec.learners[learner].label + "-seed" + std::to_string(seed) + ".jsonl");
+}
 
 StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::ostream& log) {
   if (options.jobs < 1) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(options.jobs));
@@ -94,13 +117,13 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
     int seed;
   };
   std::vector<Task> tasks;
-  long total_trials = 0;
   for (std::size_t l = 0; l < spec.learners.size(); ++l) {
-    for (int s = 1; s <= spec.seeds; ++s) {
-      tasks.push_back({l, s});
-      total_trials += budget_of(spec, spec.learners[l]);
-    }
+    for (int s = 1; s <= spec.seeds; ++s) tasks.push_back({l, s});
   }
+  // the runs asked for, by index into `tasks`, in the order they start
+  const std::vector<std::size_t> order = run_order(spec, options.runs);
+  long total_trials = 0;
+  for (const std::size_t i : order) total_trials += budget_of(spec, spec.learners[tasks[i].learner]);
 
   const std::string started = utc_now();
   const auto t0 = Clock::now();
@@ -116,22 +139,26 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
 
   auto worker = [&] {
     while (true) {
-      const std::size_t i = next_task.fetch_add(1);
-      if (i >= tasks.size() || failed.load()) return;
+      const std::size_t n = next_task.fetch_add(1);
+      if (n >= order.size() || failed.load()) return;
+      const std::size_t i = order[n];
       const Task task = tasks[i];
       const std::string& label = spec.learners[task.learner].label;
       try {
         long new_trials = 0;
-        RunRecord record = execute_run(
-            context, task.learner, task.seed, journal_path(options.out_dir, spec, task.learner, task.seed),
-            options.stop != nullptr ? options.stop : &stop_all, [&](const ProposalRecord& p) {
-              ++new_trials;
-              std::lock_guard lock(progress.mutex);
-              ++progress.trials_done;
-              double& best = progress.best_true[label];
-              best = std::max(best, p.best_true_speed_cm_s);
-              progress.changed.notify_all();
-            });
+        const std::filesystem::path journal = journal_path(options.out_dir, spec, task.learner, task.seed);
+        const std::atomic<bool>* stop = options.stop != nullptr ? options.stop : &stop_all;
+        const auto on_trial = [&](const ProposalRecord& p) {
+          ++new_trials;
+          std::lock_guard lock(progress.mutex);
+          ++progress.trials_done;
+          double& best = progress.best_true[label];
+          best = std::max(best, p.best_true_speed_cm_s);
+          progress.changed.notify_all();
+        };
+        RunRecord record = options.run_function
+                               ? options.run_function(context, {task.learner, task.seed}, journal, stop, on_trial)
+                               : execute_run(context, task.learner, task.seed, journal, stop, on_trial);
         int trials = 0;
         double best = 0.0;
         for (const ProposalRecord& p : record.proposals) {
@@ -165,7 +192,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   };
 
   std::vector<std::thread> pool;
-  const int threads = std::min<int>(options.jobs, static_cast<int>(tasks.size()));
+  const int threads = std::min<int>(options.jobs, static_cast<int>(order.size()));
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
 
   // the display: a live line on a terminal, plain lines otherwise
@@ -173,7 +200,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   {
     std::unique_lock lock(progress.mutex);
     std::size_t printed = 0;
-    while (progress.runs_done < static_cast<int>(tasks.size()) && !failed.load()) {
+    while (progress.runs_done < static_cast<int>(order.size()) && !failed.load()) {
       progress.changed.wait_for(lock, std::chrono::milliseconds(500));
       if (options.stop != nullptr && options.stop->load()) break;
       const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -185,7 +212,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
       }
       if (tty) {
         std::ostringstream line;
-        line << "\r\x1b[K[" << progress.runs_done << "/" << tasks.size() << " runs] " << std::fixed
+        line << "\r\x1b[K[" << progress.runs_done << "/" << order.size() << " runs] " << std::fixed
              << std::setprecision(1) << rate << " trials/s, "
              << duration_text(rate > 0 ? remaining / rate : NAN) << " left |";
         for (const auto& l : spec.learners) {
@@ -195,7 +222,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
       } else {
         for (; printed < progress.lines.size(); ++printed) {
           log << "wearlab study: " << progress.lines[printed] << " (" << progress.runs_done << "/"
-              << tasks.size() << " runs, " << std::fixed << std::setprecision(1) << rate
+              << order.size() << " runs, " << std::fixed << std::setprecision(1) << rate
               << " trials/s, " << duration_text(rate > 0 ? remaining / rate : NAN) << " left)\n";
         }
       }
@@ -207,7 +234,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
 
   StudyOutcome outcome;
   outcome.complete = true;
-  for (const RunRecord& r : results) outcome.complete = outcome.complete && r.finished;
+  for (const std::size_t i : order) outcome.complete = outcome.complete && results[i].finished;
   outcome.runs = std::move(results);
   if (!outcome.complete) {
     log << "wearlab study: interrupted; every finished trial is kept in " << runs_dir.string()
@@ -215,14 +242,16 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
     return outcome;
   }
 
-  // the tables, written whole
-  const std::vector<RunMetrics> metrics = run_metrics(spec, outcome.runs);
-  const std::vector<LearnerSummary> summaries = summarize(spec, metrics);
-  write_file_atomically(options.out_dir / "trials.csv", trials_csv(spec, outcome.runs));
-  write_file_atomically(options.out_dir / "servos.csv", servos_csv(spec, outcome.runs));
-  write_file_atomically(options.out_dir / "runs.csv", runs_csv(spec, metrics));
-  write_file_atomically(options.out_dir / "summary.csv", summary_csv(spec, summaries));
-  outcome.table = summary_table(spec, summaries);
+  // the tables, written whole (a shard, part of the runs, has none: they come from the merge)
+  if (order.size() == tasks.size()) {
+    const std::vector<RunMetrics> metrics = run_metrics(spec, outcome.runs);
+    const std::vector<LearnerSummary> summaries = summarize(spec, metrics);
+    write_file_atomically(options.out_dir / "trials.csv", trials_csv(spec, outcome.runs));
+    write_file_atomically(options.out_dir / "servos.csv", servos_csv(spec, outcome.runs));
+    write_file_atomically(options.out_dir / "runs.csv", runs_csv(spec, metrics));
+    write_file_atomically(options.out_dir / "summary.csv", summary_csv(spec, summaries));
+    outcome.table = summary_table(spec, summaries);
+  }
 
   nlohmann::json meta;
   meta["study"] = spec.name;
@@ -251,6 +280,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   meta["finished_utc"] = utc_now();
   meta["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
   meta["trials_this_session"] = progress.trials_done;
+  for (const auto& [key, value] : options.meta_extra.items()) meta[key] = value;
   write_file_atomically(options.out_dir / "meta.json", meta.dump(2) + "\n");
   return outcome;
 }

@@ -3,14 +3,31 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "study/study_runner.h"
 #include "study/study_spec.h"
 
 namespace wearlab::study {
+
+/// One run of a study: a learner (index into the spec's learners) and a 1-based seed index.
+struct RunId {
+  std::size_t learner = 0;
+  int seed = 1;
+  bool operator==(const RunId&) const = default;
+};
+
+/// How one run is executed: `execute_run`'s signature (the default), or a stand-in that has the
+/// run done elsewhere (an MPI rank) and returns its record, the journal at `journal` complete.
+using RunFunction = std::function<RunRecord(const StudyContext& context, RunId run,
+                                            const std::filesystem::path& journal,
+                                            const std::atomic<bool>* stop,
+                                            const std::function<void(const ProposalRecord&)>& on_trial)>;
 
 /// Options of a whole study.
 struct StudyOptions {
@@ -19,14 +36,26 @@ struct StudyOptions {
   bool resume = false;             ///< continue the journals already in out_dir
   std::string git_commit = "unknown";  ///< recorded in meta.json
   const std::atomic<bool>* stop = nullptr;  ///< set to interrupt (Ctrl-C)
+  /// The runs to do, in the order they start; empty: every run, learner-major. When they are
+  /// not every run of the spec (a shard), no CSV is written, only meta.json.
+  std::vector<RunId> runs;
+  /// Executes one run; empty: `execute_run` on this machine.
+  RunFunction run_function;
+  /// Keys added to meta.json (e.g. the shard, the MPI ranks), replacing any of the same name.
+  nlohmann::json meta_extra = nlohmann::json::object();
 };
 
 /// Outcome of `run_study`.
 struct StudyOutcome {
-  bool complete = false;           ///< every run reached its budget
-  std::vector<RunRecord> runs;     ///< in spec order: learner-major, then seed
+  bool complete = false;           ///< every run asked for reached its budget
+  std::vector<RunRecord> runs;     ///< in spec order: learner-major, then seed (runs not in
+                                   ///< `StudyOptions::runs` are left empty and unfinished)
   std::string table;               ///< the comparison table (empty when incomplete)
 };
+
+/// The journal of a run in a study folder: out/runs/<label>-seed<seed>.jsonl.
+std::filesystem::path journal_path(const std::filesystem::path& out, const StudySpec& spec,
+                                   std::size_t learner, int seed);
 
 /// Runs every run of the study on `options.jobs` threads and writes the output folder
 /// (DESIGN.md): trials.csv, servos.csv, runs.csv, summary.csv, meta.json. The CSVs depend only

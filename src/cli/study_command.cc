@@ -90,9 +90,7 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
       return;
     }
     if (!o->shard.empty()) {
-      const study::Shard shard = study::parse_shard(o->shard);
-      options.runs = study::shard_runs(spec, shard);
-      options.meta_extra["shard"] = study::shard_meta(spec, shard);
+      study::select_shard(spec, study::parse_shard(o->shard), options);
     }
     options.resume = o->resume;
     options.git_commit = WEARLAB_GIT_COMMIT;

@@ -29,7 +29,7 @@ std::string shard_spec_text(const std::filesystem::path& shard_dir);
 /// this binary's, then copies their journals into `out_dir/runs` and writes the study's files
 /// from them. Throws std::invalid_argument naming the shard folder, the key and both values
 /// for a shard of another spec or provenance, a missing or repeated shard, an unfinished shard
-/// and an `out_dir` that already holds journals; nothing is written to `out_dir` then.
+/// and an `out_dir` that already holds journals; no journal or table is left in `out_dir` then.
 StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, std::ostream& log);
 
 }  // namespace wearlab::study

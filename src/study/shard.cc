@@ -78,4 +78,9 @@ nlohmann::json shard_meta(const StudySpec& spec, Shard shard) {
   return {{"index", shard.index}, {"count", shard.count}, {"runs", runs}};
 }
 
+void select_shard(const StudySpec& spec, Shard shard, StudyOptions& options) {
+  options.runs = shard_runs(spec, shard);
+  options.meta_extra["shard"] = shard_meta(spec, shard);
+}
+
 }  // namespace wearlab::study

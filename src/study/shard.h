@@ -42,4 +42,8 @@ std::vector<RunId> shard_runs(const StudySpec& spec, Shard shard);
 /// meta.json's "shard": {"index", "count", "runs": [{"learner": label, "seed": s}, ...]}.
 nlohmann::json shard_meta(const StudySpec& spec, Shard shard);
 
+/// Makes `options` run only `shard`: its runs, and its "shard" in meta.json (which
+/// merge_shards reads).
+void select_shard(const StudySpec& spec, Shard shard, StudyOptions& options);
+
 }  // namespace wearlab::study

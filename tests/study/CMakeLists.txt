@@ -9,8 +9,13 @@ wearlab_add_test_suite(study_tests
     provenance_test.cc
     shell_command_test.cc
     learner_versus_random_test.cc
+    shard_test.cc
+    merge_test.cc
+    mpi_runner_test.cc
   LIBS wearlab_study)
 add_dependencies(study_tests wearlab)
+# the MPI tests start mpirun (skipped, with a message, where MPI or mpirun is missing)
+target_compile_definitions(study_tests PRIVATE WEARLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 
 # studies/plot_study.py and studies/check_csv.py on a synthetic study folder; needs
 # /usr/bin/python3 with matplotlib and pandas (the driver exits 77, a skip, without them)

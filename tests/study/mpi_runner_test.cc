@@ -1,0 +1,189 @@
+#include "study/mpi_runner.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "study/study.h"
+#include "study/study_spec.h"
+
+namespace wearlab::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+// two learners x two seeds x five trials on a one-lap course of 0.3 m
+constexpr const char* kTinySpec = R"(
+[study]
+name = "tiny"
+seed = 5
+seeds = 2
+budget = 5
+population = 3
+rest_s = 5.0
+[protocol]
+laps = 1
+box_gap_m = 0.9
+[[learner]]
+name = "deal"
+[[learner]]
+name = "hill-climbing"
+)";
+
+const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv", "summary.csv"};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int count_lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+// mpirun's arguments for `ranks` ranks on this machine only, over loopback
+std::vector<std::string> mpirun(int ranks) {
+  return {WEARLAB_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "--mca", "btl_tcp_if_include", "lo",
+          "--mca", "oob_tcp_if_include", "lo", "-n", std::to_string(ranks)};
+}
+
+std::vector<std::string> study_args(const fs::path& spec, const fs::path& out) {
+  return {WEARLAB_BINARY, "study", spec.string(), "--out", out.string(), "--no-plot"};
+}
+
+std::string shell_line(const std::vector<std::string>& args) {
+  std::string line;
+  for (const std::string& a : args) line += "'" + a + "' ";
+  return line;
+}
+
+// runs a command line; its exit code (-1 when it did not exit)
+int run(const std::vector<std::string>& args, const std::string& redirect = "> /dev/null 2>&1") {
+  const int raw = std::system((shell_line(args) + redirect).c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// the tiny study on one thread in this process: the bytes every MPI run must give
+class MpiStudy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!built_with_mpi()) GTEST_SKIP() << "wearlab was built without MPI (WEARLAB_MPI): MPI tests skipped";
+    if (std::string(WEARLAB_MPIEXEC).empty() || !fs::exists(WEARLAB_MPIEXEC)) {
+      GTEST_SKIP() << "no mpirun (install openmpi-bin): MPI tests skipped";
+    }
+    // ctest runs each test in its own process, possibly at the same time: one folder each
+    root_ = fs::path(WEARLAB_TEST_TMP) / "mpi_runner" / std::to_string(getpid());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    spec_ = root_ / "tiny.toml";
+    std::ofstream(spec_) << kTinySpec;
+    StudyOptions options;
+    options.out_dir = root_ / "one-thread";
+    std::ostringstream log;
+    ASSERT_TRUE(run_study(parse_study_spec(kTinySpec, "tiny.toml", WEARLAB_DATA_DIR), options, log).complete);
+  }
+  void TearDown() override {
+    if (!root_.empty()) fs::remove_all(root_);
+  }
+
+  void expect_same_csvs(const fs::path& out) {
+    for (const char* f : kCsvFiles) EXPECT_EQ(slurp(out / f), slurp(root_ / "one-thread" / f)) << f;
+  }
+
+  fs::path root_;
+  fs::path spec_;
+};
+
+// two ranks of two threads give the CSVs of one thread, and meta.json says how it ran
+TEST_F(MpiStudy, TwoRanksGiveTheBytesOfOneThread) {
+  const fs::path out = root_ / "two";
+  ASSERT_EQ(run(mpirun(2) + study_args(spec_, out) + std::vector<std::string>{"--jobs", "2"}), 0);
+  expect_same_csvs(out);
+  const nlohmann::json meta = nlohmann::json::parse(slurp(out / "meta.json"));
+  EXPECT_EQ(meta.at("mpi_ranks"), 2);
+  EXPECT_EQ(meta.at("threads_per_rank"), 2);
+}
+
+// three ranks on two cores (oversubscribed) give the CSVs of one thread
+TEST_F(MpiStudy, ThreeRanksGiveTheBytesOfOneThread) {
+  const fs::path out = root_ / "three";
+  ASSERT_EQ(run(mpirun(3) + study_args(spec_, out)), 0);
+  expect_same_csvs(out);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "meta.json")).at("mpi_ranks"), 3);
+}
+
+// an MPI job killed with SIGKILL mid-study, resumed with --resume, gives the CSVs of one thread
+TEST_F(MpiStudy, KilledJobResumesToTheSameBytes) {
+  const fs::path out = root_ / "killed";
+  const std::vector<std::string> args = mpirun(2) + study_args(spec_, out);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  // wait for the first journalled trials (of either rank: rank 0 writes them all), then kill -9
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  bool journalled = false;
+  while (!journalled && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!fs::exists(out / "runs")) continue;
+    int lines = 0;
+    for (const auto& e : fs::directory_iterator(out / "runs")) lines += count_lines(slurp(e.path()));
+    journalled = lines >= 3;
+  }
+  kill(pid, SIGKILL);
+  int wstatus = 0;
+  waitpid(pid, &wstatus, 0);
+  ASSERT_TRUE(journalled) << "the MPI job journalled no trial within the deadline";
+  EXPECT_FALSE(fs::exists(out / "summary.csv")) << "the study finished before it was killed";
+  // the ranks notice their mpirun is gone and leave; none may still write when the resume starts
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+
+  ASSERT_EQ(run(args + std::vector<std::string>{"--resume"}), 0);
+  expect_same_csvs(out);
+}
+
+// a run that fails on a worker rank stops the job, and rank 0 names the rank, the run and why
+TEST_F(MpiStudy, FailingRankStopsTheJobNamingTheRun) {
+  const fs::path out = root_ / "failing";
+  // rank 1's scratch folder cannot be made: every run it is given fails
+  const std::vector<std::string> args = mpirun(1) + study_args(spec_, out) + std::vector<std::string>{":", "-n", "1", "env",
+      "TMPDIR=/dev/null/no-such-folder"} + study_args(spec_, out);
+  const fs::path log = root_ / "failing.log";
+  EXPECT_NE(run(args, "> /dev/null 2> '" + log.string() + "'"), 0);
+  const std::string text = slurp(log);
+  EXPECT_TRUE(std::regex_search(text, std::regex(R"(rank 1 \([^)]*\): run (deal|hill-climbing) seed [12]: .*no-such-folder)")))
+      << text;
+  EXPECT_FALSE(fs::exists(out / "summary.csv"));
+}
+
+}  // namespace
+}  // namespace wearlab::study

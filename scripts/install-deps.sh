@@ -7,6 +7,7 @@ packages=(
   libbullet-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev
   libsundials-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-pandas
 )
 

@@ -24,14 +24,20 @@ command -v mpirun > /dev/null || { echo "mpi_scaling: no mpirun (install openmpi
 work="$(mktemp -d "${TMPDIR:-/tmp}/wearlab-mpi-scaling.XXXXXX")"
 trap 'rm -rf "${work}"' EXIT
 
-# the quick study's learners on the thesis course: 3 learners x 4 seeds x 6 trials, 12 runs
+# the quick study's learners, 3 x 4 seeds x 5 trials (12 runs), on a one-lap course of 0.3 m so
+# that it takes seconds: a trial is about a quarter of the thesis course's, which makes rank 0's
+# share of the work four times larger than in a real study (a conservative ratio)
 cat > "${work}/spec.toml" <<'EOF'
 [study]
 name = "mpi-scaling"
 seed = 1
 seeds = 4
-budget = 6
-population = 4
+budget = 5
+population = 3
+rest_s = 5.0
+[protocol]
+laps = 1
+box_gap_m = 0.9
 [[learner]]
 name = "deal"
 [[learner]]

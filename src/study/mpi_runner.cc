@@ -59,11 +59,10 @@ StudyOutcome run_study_mpi(const MpiSession&, const StudySpec&, const StudyOptio
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 // how long the communication thread sleeps when nothing happened: Open MPI's blocking calls
-// spin, which would steal a core from the trials, so every rank polls instead
-constexpr std::chrono::milliseconds kPollSleep{2};
+// spin, which would steal a core from the trials, so every rank polls instead (a message waits at most this long; a trial takes hundreds of ms)
+constexpr std::chrono::milliseconds kPollSleep{10};
 
 enum Tag : int {
   kTask = 1,   // 0 -> worker: slot, learner, seed; text = the run's journal so far
@@ -211,8 +210,6 @@ class Coordinator {
 
   // the communication thread: until finish() and every worker has left
   void communicate() {
-    std::vector<bool> left(static_cast<std::size_t>(ranks_), false);
-    left[0] = true;
     bool halted = false;
     bool stopping = false;
     int remaining = ranks_ - 1;
@@ -230,7 +227,6 @@ class Coordinator {
       while (std::optional<Envelope> e = postbox_.receive()) {
         busy = true;
         if (e->tag == kBye) {
-          left[static_cast<std::size_t>(e->peer)] = true;
           --remaining;
           continue;
         }

@@ -85,6 +85,18 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
   return a;
 }
 
+// an Open MPI launch is recognised by its size variable, and no variable means no launcher
+TEST(MpiLauncher, NamesTheVariableTheLauncherSet) {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"}) unsetenv(name);
+  EXPECT_EQ(mpi_launcher_variable(), "");
+  setenv("OMPI_COMM_WORLD_SIZE", "4", 1);
+  EXPECT_EQ(mpi_launcher_variable(), "OMPI_COMM_WORLD_SIZE=4");
+  unsetenv("OMPI_COMM_WORLD_SIZE");
+  setenv("PMI_SIZE", "16", 1);
+  EXPECT_EQ(mpi_launcher_variable(), "PMI_SIZE=16");
+  unsetenv("PMI_SIZE");
+}
+
 // the tiny study on one thread in this process: the bytes every MPI run must give
 class MpiStudy : public ::testing::Test {
  protected:

@@ -1,11 +1,16 @@
 #include "study/shard.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +110,33 @@ TEST(Shard, SelectShardSetsRunsAndMeta) {
   EXPECT_EQ(meta.at("index"), 2);
   EXPECT_EQ(meta.at("count"), 4);
   EXPECT_EQ(meta.at("runs"), nlohmann::json::parse(R"([{"learner":"ga","seed":2},{"learner":"hill-climbing","seed":2}])"));
+}
+
+// run_study refuses a run the spec does not have, and a run asked for twice, before any trial
+TEST(Shard, RunStudyRefusesRunsOutsideTheSpecOrTwice) {
+  const std::filesystem::path out = std::filesystem::path(WEARLAB_TEST_TMP) / "shard" / "refused";
+  std::filesystem::remove_all(out);
+  std::ostringstream log;
+  StudyOptions options;
+  options.out_dir = out;
+  options.runs = {{0, 3}};
+  EXPECT_THROW(run_study(spec(), options, log), std::invalid_argument);
+  options.runs = {{3, 1}};
+  EXPECT_THROW(run_study(spec(), options, log), std::invalid_argument);
+  options.runs = {{1, 2}, {0, 1}, {1, 2}};
+  EXPECT_THROW(run_study(spec(), options, log), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(out / "runs" / "ga-seed1.jsonl"));
+}
+
+// `wearlab study --shard` with a malformed shard exits 2 (bad input) before any trial
+TEST(Shard, CommandRefusesAMalformedShard) {
+  const std::filesystem::path out = std::filesystem::path(WEARLAB_TEST_TMP) / "shard" / "command";
+  std::filesystem::remove_all(out);
+  const std::string command = std::string(WEARLAB_BINARY) + " study --out " + out.string() +
+                              " --shard 3/2 --no-plot > /dev/null 2>&1";
+  const int raw = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 2) << raw;
+  EXPECT_FALSE(std::filesystem::exists(out / "runs"));
 }
 
 }  // namespace

@@ -42,8 +42,8 @@ bool built_with_mpi() { return false; }
 
 MpiSession::MpiSession() {
   const std::string launcher = mpi_launcher_variable();
-  throw std::invalid_argument("this wearlab was built without MPI" +
-                              (launcher.empty() ? std::string() : " but was started by an MPI launcher (" + launcher + ")") +
+  const std::string how = launcher.empty() ? std::string() : " but was started by an MPI launcher (" + launcher + ")";
+  throw std::invalid_argument("this wearlab was built without MPI" + how +
                               ": install libopenmpi-dev and openmpi-bin and configure with -DWEARLAB_MPI=ON, "
                               "or run it without mpirun (use --shard I/N for job arrays)");
 }
@@ -61,7 +61,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // how long the communication thread sleeps when nothing happened: Open MPI's blocking calls
-// spin, which would steal a core from the trials, so every rank polls instead (a message waits at most this long; a trial takes hundreds of ms)
+// spin, which would steal a core from the trials, so every rank polls instead (a message
+// waits at most this long; a trial takes hundreds of milliseconds)
 constexpr std::chrono::milliseconds kPollSleep{10};
 
 enum Tag : int {
@@ -96,7 +97,9 @@ std::string encode(const Packet& p) {
 }
 
 Packet decode(const std::string& bytes) {
-  if (bytes.size() < kHeaderBytes) throw std::runtime_error("MPI message of " + std::to_string(bytes.size()) + " bytes: too short");
+  if (bytes.size() < kHeaderBytes) {
+    throw std::runtime_error("MPI message of " + std::to_string(bytes.size()) + " bytes: too short");
+  }
   Packet p;
   std::memcpy(&p.slot, bytes.data(), 8);
   std::memcpy(&p.a, bytes.data() + 8, 8);

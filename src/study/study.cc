@@ -71,7 +71,10 @@ std::vector<std::size_t> run_order(const StudySpec& spec, const std::vector<RunI
                                   ") is not a run of study " + spec.name);
     }
     const std::size_t i = r.learner * static_cast<std::size_t>(spec.seeds) + static_cast<std::size_t>(r.seed - 1);
-    if (taken[i]) throw std::invalid_argument("run " + spec.learners[r.learner].label + " seed " + std::to_string(r.seed) + " asked for twice");
+    if (taken[i]) {
+      throw std::invalid_argument("run " + spec.learners[r.learner].label + " seed " + std::to_string(r.seed) +
+                                  " asked for twice");
+    }
     taken[i] = true;
     order.push_back(i);
   }

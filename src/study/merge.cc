@@ -32,10 +32,10 @@ json digests_only(const json& inputs) {
   return out;
 }
 
-// the meta.json keys every shard must share with the others and with this binary
+// the meta.json keys every shard must share with this binary: what made its numbers (the
+// source tree's state at run time, `git_commit` and `git_dirty`, is not: the tree may move
+// while the same binary runs; each shard's is kept in merged_from)
 const char* const kSameEverywhere[] = {"spec_sha256", "seed", "build_git_commit", "build", "libraries"};
-// and those that only the shards must share (the source tree's state when each ran)
-const char* const kSameAmongShards[] = {"git_commit", "git_dirty"};
 
 void require_same(const fs::path& dir, const std::string& key, const json& value, const std::string& other_name,
                   const json& other) {
@@ -123,9 +123,6 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
     for (const char* key : kSameEverywhere) {
       require_same(s.dir, key, s.meta.value(key, json()), "this binary", mine.at(key));
     }
-    for (const char* key : kSameAmongShards) {
-      require_same(s.dir, key, s.meta.value(key, json()), first.dir.string(), first.meta.value(key, json()));
-    }
     require_same(s.dir, "inputs_sha256", digests_only(s.meta.value("inputs_sha256", json::object())),
                  "this binary", digests_only(input_digests(spec)));
     if (s.shard.count != first.shard.count) {
@@ -153,7 +150,8 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
       fs::copy_file(from, journal_path(options.out_dir, spec, r.learner, r.seed));
     }
     json entry = {{"dir", fs::absolute(s.dir).string()}, {"shard", shard_text(s.shard)}};
-    for (const char* key : {"host", "jobs", "started_utc", "finished_utc", "wall_s", "trials_this_session"}) {
+    for (const char* key :
+         {"host", "jobs", "started_utc", "finished_utc", "wall_s", "trials_this_session", "git_commit", "git_dirty"}) {
       if (s.meta.contains(key)) entry[key] = s.meta.at(key);
     }
     merged_from.push_back(entry);

@@ -24,9 +24,9 @@ struct MergeOptions {
 /// when it has none.
 std::string shard_spec_text(const std::filesystem::path& shard_dir);
 
-/// Checks that the shards are the N shards of `spec`, each finished, all of one provenance
-/// (spec, input files, build, libraries, source commit: the keys of their meta.json) and of
-/// this binary's, then copies their journals into `out_dir/runs` and writes the study's files
+/// Checks that the shards are the N shards of `spec`, each finished, all of this binary's
+/// provenance (the meta.json keys spec_sha256, seed, build_git_commit, build, libraries and
+/// the digests of inputs_sha256), then copies their journals into `out_dir/runs` and writes the study's files
 /// from them. Throws std::invalid_argument naming the shard folder, the key and both values
 /// for a shard of another spec or provenance, a missing or repeated shard, an unfinished shard
 /// and an `out_dir` that already holds journals; no journal or table is left in `out_dir` then.

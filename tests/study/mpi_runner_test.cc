@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <sys/wait.h>
@@ -78,6 +79,35 @@ std::string shell_line(const std::vector<std::string>& args) {
 int run(const std::vector<std::string>& args, const std::string& redirect = "> /dev/null 2>&1") {
   const int raw = std::system((shell_line(args) + redirect).c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// the state letter and parent of a process from /proc/PID/stat; state "" when it is gone
+std::pair<std::string, pid_t> process_state(const std::string& pid) {
+  const std::string stat = slurp(fs::path("/proc") / pid / "stat");
+  const std::size_t close = stat.rfind(')');  // the command name may hold spaces
+  if (close == std::string::npos) return {"", 0};
+  std::istringstream fields(stat.substr(close + 1));
+  std::string state;
+  pid_t ppid = 0;
+  fields >> state >> ppid;
+  return {state, ppid};
+}
+
+// the processes whose parent is `parent`
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> children;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (process_state(name).second == parent) children.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  return children;
+}
+
+// a process that has not yet exited (a zombie has)
+bool running(pid_t pid) {
+  const std::string state = process_state(std::to_string(pid)).first;
+  return !state.empty() && state != "Z" && state != "X";
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -171,13 +201,18 @@ TEST_F(MpiStudy, KilledJobResumesToTheSameBytes) {
     for (const auto& e : fs::directory_iterator(out / "runs")) lines += count_lines(slurp(e.path()));
     journalled = lines >= 3;
   }
+  // the whole job at once, as a node failure would: mpirun and the ranks it started
+  const std::vector<pid_t> ranks = children_of(pid);
   kill(pid, SIGKILL);
+  for (const pid_t rank : ranks) kill(rank, SIGKILL);
   int wstatus = 0;
   waitpid(pid, &wstatus, 0);
   ASSERT_TRUE(journalled) << "the MPI job journalled no trial within the deadline";
+  EXPECT_EQ(ranks.size(), 2u) << "mpirun -n 2 should have started two ranks";
   EXPECT_FALSE(fs::exists(out / "summary.csv")) << "the study finished before it was killed";
-  // the ranks notice their mpirun is gone and leave; none may still write when the resume starts
-  std::this_thread::sleep_for(std::chrono::seconds(2));
+  for (const pid_t rank : ranks) {
+    while (running(rank)) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 
   ASSERT_EQ(run(args + std::vector<std::string>{"--resume"}), 0);
   expect_same_csvs(out);
@@ -187,13 +222,13 @@ TEST_F(MpiStudy, KilledJobResumesToTheSameBytes) {
 TEST_F(MpiStudy, FailingRankStopsTheJobNamingTheRun) {
   const fs::path out = root_ / "failing";
   // rank 1's scratch folder cannot be made: every run it is given fails
-  const std::vector<std::string> args = mpirun(1) + study_args(spec_, out) + std::vector<std::string>{":", "-n", "1", "env",
-      "TMPDIR=/dev/null/no-such-folder"} + study_args(spec_, out);
+  const std::vector<std::string> other_rank = {":", "-n", "1", "env", "TMPDIR=/dev/null/no-such-folder"};
+  const std::vector<std::string> args = mpirun(1) + study_args(spec_, out) + other_rank + study_args(spec_, out);
   const fs::path log = root_ / "failing.log";
   EXPECT_NE(run(args, "> /dev/null 2> '" + log.string() + "'"), 0);
   const std::string text = slurp(log);
-  EXPECT_TRUE(std::regex_search(text, std::regex(R"(rank 1 \([^)]*\): run (deal|hill-climbing) seed [12]: .*no-such-folder)")))
-      << text;
+  const std::regex named(R"(rank 1 \([^)]*\): run (deal|hill-climbing) seed [12]: .*no-such-folder)");
+  EXPECT_TRUE(std::regex_search(text, named)) << text;
   EXPECT_FALSE(fs::exists(out / "summary.csv"));
 }
 

@@ -81,16 +81,20 @@ int run(const std::vector<std::string>& args, const std::string& redirect = "> /
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
-// the state letter and parent of a process from /proc/PID/stat; state "" when it is gone
-std::pair<std::string, pid_t> process_state(const std::string& pid) {
+// a process's state letter and parent, from /proc/PID/stat; state '\0' when it is gone
+struct ProcessState {
+  char state = '\0';
+  pid_t parent = 0;
+};
+
+ProcessState process_state(const std::string& pid) {
   const std::string stat = slurp(fs::path("/proc") / pid / "stat");
   const std::size_t close = stat.rfind(')');  // the command name may hold spaces
-  if (close == std::string::npos) return {"", 0};
+  ProcessState p;
+  if (close == std::string::npos) return p;
   std::istringstream fields(stat.substr(close + 1));
-  std::string state;
-  pid_t ppid = 0;
-  fields >> state >> ppid;
-  return {state, ppid};
+  fields >> p.state >> p.parent;
+  return p;
 }
 
 // the processes whose parent is `parent`
@@ -99,15 +103,15 @@ std::vector<pid_t> children_of(pid_t parent) {
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (process_state(name).second == parent) children.push_back(static_cast<pid_t>(std::stol(name)));
+    if (process_state(name).parent == parent) children.push_back(static_cast<pid_t>(std::stol(name)));
   }
   return children;
 }
 
 // a process that has not yet exited (a zombie has)
 bool running(pid_t pid) {
-  const std::string state = process_state(std::to_string(pid)).first;
-  return !state.empty() && state != "Z" && state != "X";
+  const char state = process_state(std::to_string(pid)).state;
+  return state != '\0' && state != 'Z' && state != 'X';
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {

@@ -8,6 +8,9 @@
 #
 #   bench/mpi_scaling.sh [--wearlab build/src/cli/wearlab] [RANKS...]
 #
+# Then the same study without MPI with --jobs 1 and --jobs 2 (rows `jobs1`, `jobs2`, ratio to
+# one rank): the thread pool's scaling, the ceiling of what two ranks can reach on this machine.
+#
 # The target is a ratio of at least 1.9 at two ranks on two free cores. The numbers are only
 # comparable within one invocation: it runs every rank count back to back on the same load.
 set -euo pipefail
@@ -54,10 +57,15 @@ if [ "$(id -u)" -eq 0 ]; then as_root=(--allow-run-as-root); fi
 
 printf '%-6s %8s %8s %10s %8s %8s %12s\n' ranks trials wall_s trials_s ratio cpu_s trials_cpu_s
 base=""
-for r in "${ranks[@]}"; do
+for r in "${ranks[@]}" jobs1 jobs2; do
   out="${work}/ranks-${r}"
-  /usr/bin/time -f '%U %S' -o "${work}/cpu-${r}" mpirun "${as_root[@]}" --oversubscribe --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo -n "${r}" \
-    "${wearlab}" study "${work}/spec.toml" --out "${out}" --jobs 1 --no-plot > /dev/null 2> "${work}/log-${r}"
+  case "${r}" in
+    jobs*) launch=() threads="${r#jobs}" ;;
+    *) launch=(mpirun "${as_root[@]}" --oversubscribe --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo -n "${r}")
+       threads=1 ;;
+  esac
+  /usr/bin/time -f '%U %S' -o "${work}/cpu-${r}" "${launch[@]}" \
+    "${wearlab}" study "${work}/spec.toml" --out "${out}" --jobs "${threads}" --no-plot > /dev/null 2> "${work}/log-${r}"
   read -r trials wall < <(/usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); print(m["trials_this_session"], m["wall_s"])' "${out}/meta.json")
   rate=$(/usr/bin/python3 -c "print(f'{${trials}/${wall}:.3f}')")
   if [ -z "${base}" ]; then base="${rate}"; fi

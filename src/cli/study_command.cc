@@ -48,7 +48,7 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
   CLI::App* cmd = root.add_subcommand("study", "run a study: learners x seeds x trial budget, in parallel, resumable");
   cmd->add_option("spec", o->spec, "study spec (TOML); default: the embedded studies/quick.toml");
   cmd->add_option("--out", o->out, "output folder (default: wearlab-out/<study name>)");
-  cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)");
+  cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores; under mpirun: threads per rank, default 1)");
   cmd->add_flag("--resume", o->resume, "continue the study already in the output folder");
   cmd->add_flag("--no-plot", o->no_plot, "do not draw the figures at the end");
   cmd->add_option("--shard", o->shard,

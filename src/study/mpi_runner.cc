@@ -12,6 +12,7 @@
 #include <deque>
 #include <fstream>
 #include <list>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <ostream>
@@ -329,11 +330,14 @@ class Coordinator {
 // ---- the other ranks -------------------------------------------------------------------------
 
 // A worker rank: `threads` threads, each running the runs rank 0 sends to its slot with a
-// scratch journal of its own, sending rank 0 every new journal byte after each trial.
+// scratch journal of its own, sending rank 0 every new journal byte after each trial. Without
+// a context (the study would not load here) it answers every run with `context_error`.
 class Worker {
  public:
-  Worker(const StudyContext& context, int rank, int threads, const std::atomic<bool>* stop)
-      : context_(context), rank_(rank), threads_(threads), stop_(stop), queues_(static_cast<std::size_t>(threads)) {
+  Worker(const StudySpec& spec, const StudyContext* context, std::string context_error, int rank, int threads,
+         const std::atomic<bool>* stop)
+      : spec_(spec), context_(context), context_error_(std::move(context_error)), rank_(rank), threads_(threads),
+        stop_(stop), queues_(static_cast<std::size_t>(threads)) {
     const char* tmp = std::getenv("TMPDIR");
     scratch_ = fs::path(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") /
                ("wearlab-rank" + std::to_string(rank) + "-" + std::to_string(::getpid()));
@@ -410,9 +414,10 @@ class Worker {
     const std::int64_t slot = task.slot;
     std::string label = "learner-";
     label += std::to_string(learner);
-    if (learner < context_.spec().learners.size()) label = context_.spec().learners[learner].label;
+    if (learner < spec_.learners.size()) label = spec_.learners[learner].label;
     const fs::path journal = scratch_ / (label + "-seed" + std::to_string(seed) + ".jsonl");
     try {
+      if (context_ == nullptr) throw std::invalid_argument(context_error_);
       fs::create_directories(scratch_);
       write_file_atomically(journal, task.text);
       std::size_t sent = task.text.size();
@@ -426,7 +431,7 @@ class Worker {
         postbox_.post(0, kChunk, {slot, trials, 0, best_true, std::move(bytes)});
         trials = 0;
       };
-      const RunRecord record = execute_run(context_, learner, seed, journal, &halt_, [&](const ProposalRecord& p) {
+      const RunRecord record = execute_run(*context_, learner, seed, journal, &halt_, [&](const ProposalRecord& p) {
         ++trials;
         best_true = std::max(best_true, p.best_true_speed_cm_s);
         flush();
@@ -441,7 +446,9 @@ class Worker {
     }
   }
 
-  const StudyContext& context_;
+  const StudySpec& spec_;
+  const StudyContext* context_;
+  const std::string context_error_;
   const int rank_;
   const int threads_;
   const std::atomic<bool>* stop_;
@@ -474,8 +481,16 @@ StudyOutcome run_study_mpi(const MpiSession& session, const StudySpec& spec, con
                            std::ostream& log) {
   if (options.jobs < 1) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(options.jobs));
   if (session.rank() != 0) {
-    const StudyContext context(spec);
-    Worker worker(context, session.rank(), options.jobs, options.stop);
+    // a rank that cannot load the study still serves rank 0 (which, loading the same spec,
+    // most likely fails first and sends everyone home), so that every rank reaches MPI_Finalize
+    std::unique_ptr<StudyContext> context;
+    std::string why;
+    try {
+      context = std::make_unique<StudyContext>(spec);
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    Worker worker(spec, context.get(), why, session.rank(), options.jobs, options.stop);
     worker.serve();
     return {};
   }

@@ -236,5 +236,23 @@ TEST_F(MpiStudy, FailingRankStopsTheJobNamingTheRun) {
   EXPECT_FALSE(fs::exists(out / "summary.csv"));
 }
 
+// a spec that fails to load ends the MPI job with its error and exit code 2, rather than
+// leaving rank 0 waiting for ranks that gave up
+TEST(MpiSpec, BadSpecEndsTheJobWithItsError) {
+  if (!built_with_mpi() || std::string(WEARLAB_MPIEXEC).empty()) GTEST_SKIP() << "no MPI: MPI tests skipped";
+  const fs::path dir = fs::path(WEARLAB_TEST_TMP) / "mpi_runner" / ("bad-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.toml") << "[study]\nname = \"bad\"\nseeds = 1\nbudget = 3\n[[learner]]\nname = \"nope\"\n";
+  const fs::path log = dir / "log";
+  const std::vector<std::string> args =
+      std::vector<std::string>{"timeout", "60"} + mpirun(2) + study_args(dir / "bad.toml", dir / "out");
+  const int code = run(args, "> /dev/null 2> '" + log.string() + "'");
+  EXPECT_NE(code, 124) << "the MPI job hung";
+  EXPECT_NE(code, 0);
+  EXPECT_NE(slurp(log).find("unknown learner 'nope'"), std::string::npos) << slurp(log);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace wearlab::study

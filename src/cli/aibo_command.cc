@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +21,8 @@
 #include "aibo/protocol/course.h"
 #include "aibo/sim/live_simulation.h"
 #include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
+#include "deal/random.h"
 #include "cli/commands.h"
 
 namespace wearlab::cli {
@@ -89,7 +92,8 @@ struct TrialCommandOptions {
   double turn_rad_per_cycle = 0.35;
   double turn_efficiency = 1.0;
   double steering_trim = 0.0;
-  std::string pwm_attribute = "PWM";
+  std::string pwm_attribute;
+  bool no_vision = false;
   bool keep_motors_on = false;
   bool json = false;
 };
@@ -190,7 +194,8 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--turn-rad-per-cycle", o->turn_rad_per_cycle, "steering of the turn between laps [rad per trot cycle] (0.35)");
   cmd->add_option("--turn-efficiency", o->turn_efficiency, "achieved / commanded yaw of the turn, measured on your carpet (1)");
   cmd->add_option("--steering-trim", o->steering_trim, "steering while walking a lap, against drift [rad per trot cycle] (0)");
-  cmd->add_option("--pwm-attribute", o->pwm_attribute, "URBI attribute of a joint's PWM duty (PWM)");
+  cmd->add_option("--pwm-attribute", o->pwm_attribute, "read each joint's PWM duty from this URBI attribute, e.g. PWM (not read unless given: the ERS-7's device list has no such attribute)");
+  cmd->add_flag("--no-vision", o->no_vision, "do not read the colour recognition (ball.visible, ball.x): laps by the steering trim, the turn by dead reckoning");
   cmd->add_flag("--keep-motors-on", o->keep_motors_on, "leave the motors powered after a completed trial");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
   cmd->callback([o, &status] {
@@ -232,7 +237,10 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     options.protocol.steering_trim_rad_per_cycle = o->steering_trim;
     options.reply_timeout_s = o->timeout_s;
     options.pace_s = o->pace_s;
-    options.pwm_attribute = o->pwm_attribute;
+    options.read_pwm = !o->pwm_attribute.empty();
+    if (options.read_pwm) options.pwm_attribute = o->pwm_attribute;
+    options.vision = !o->no_vision;
+    options.protocol.turn_until_aimed = options.vision;
     options.motors_off_at_end = !o->keep_motors_on;
 
     std::cerr << "wearlab aibo trial: " << trial_id << " on " << o->host << ":" << o->port
@@ -277,6 +285,7 @@ struct ServeOptions {
   double box_gap_m = 2.2;
   double box_width_m = 0.15;
   double start_gap_m = 0.2;
+  std::optional<std::uint64_t> seed;
 };
 
 // `drop-after:N`, `delay:SECONDS`, `delay-after:N`, `garbage-after:N`
@@ -321,6 +330,7 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--box-gap-m", o->box_gap_m, "distance between the boxes' facing sides [m] (2.2)");
   cmd->add_option("--box-width-m", o->box_width_m, "width of each box [m] (0.15)");
   cmd->add_option("--start-gap-m", o->start_gap_m, "first box to the robot's body origin at the start [m] (0.2)");
+  cmd->add_option("--seed", o->seed, "draw the start pose (heading, lateral offset) and the paw friction from this seed (default: the nominal start)");
   cmd->callback([o, &status] {
     aibo::UrbiServerOptions options;
     options.bind_address = o->bind;
@@ -348,7 +358,15 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
     course.box_gap_m = o->box_gap_m;
     course.box_width_m = o->box_width_m;
     course.start_gap_m = o->start_gap_m;
-    aibo::LiveSimulation simulation(robot, course, aibo::TrialConditions{});
+    aibo::TrialConditions conditions;
+    if (o->seed) {
+      deal::Rng rng(*o->seed);
+      conditions = aibo::draw_conditions(aibo::TrialNoise{}, 2, rng);
+      std::cerr << "wearlab aibo serve-sim: seed " << *o->seed << ": start heading "
+                << conditions.start_yaw_rad << " rad, lateral offset " << conditions.start_offset_m
+                << " m, friction x" << conditions.friction_scale << "\n";
+    }
+    aibo::LiveSimulation simulation(robot, course, conditions);
     SimulationBackend backend(simulation);
 
     aibo::UrbiServer server(backend, options);

@@ -16,6 +16,9 @@ namespace wearlab::aibo {
 /// Forward offset of the ERS-7's chest infrared sensor from the body-frame origin [m]
 /// (aibo-ers7.md §1.2, [TK-KIN] "Chest IR: r=109.136, d=-3.384" mm).
 inline constexpr double kChestIrForwardM = 0.109136;
+/// Longest distance the ERS-7's chest infrared sensor reports [m] (aibo-ers7.md §2
+/// [SONY-MI7 3.2.5]: 100–900 mm); nothing in range reads this.
+inline constexpr double kChestIrMaxM = 0.9;
 /// Height of the chest infrared sensor below the body-frame origin [m] (same source).
 inline constexpr double kChestIrBelowM = 0.003384;
 
@@ -44,6 +47,14 @@ void validate_course(const Course& course);
 /// at the other box, box_gap - 2 (stop + chest offset) + 2 turn_centre_forward. Throws
 /// std::invalid_argument for lap < 1.
 double lap_distance_m(const Course& course, int lap);
+
+/// Distance [m] the body origin walks in lap `lap` (1-based) when the robot, standing still
+/// before the turn that starts it, read `standing_chest_m` [m] on its chest sensor: a robot
+/// coasts past the stop reading while it blends to its stand pose, and the lap after the turn
+/// is longer by what it coasted, box_gap - (standing_chest + chest offset) - (stop + chest
+/// offset) + 2 turn_centre_forward. Lap 1 is lap_distance_m(course, 1). Throws
+/// std::invalid_argument for lap < 1 or a reading that is not > 0.
+double lap_distance_m(const Course& course, int lap, double standing_chest_m);
 
 /// The distances of laps 1..laps [m].
 std::vector<double> lap_distances_m(const Course& course, int laps);

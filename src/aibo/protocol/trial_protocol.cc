@@ -219,7 +219,10 @@ class ProtocolRun {
     }
     if (below_count_ >= p_.box_confirm_frames) {
       result_.lap_times_s.push_back(box_seen_s_ - phase_start_s_);
-      result_.lap_distances_m.push_back(lap_distance_m(p_.course, lap_number() - 1));
+      const int lap = lap_number() - 1;
+      result_.lap_distances_m.push_back(
+          standing_chest_m_ ? lap_distance_m(p_.course, lap, *standing_chest_m_)
+                            : lap_distance_m(p_.course, lap));
       note(box_seen_s_, "box");
       after_settle_ = lap_number() <= p_.laps ? TrialPhase::kTurn : TrialPhase::kStand;
       start_phase(TrialPhase::kSettle);
@@ -238,7 +241,8 @@ class ProtocolRun {
     const double turned_rad = heading_rad_ * p_.turn_efficiency;
     const bool aimed = last_.box_bearing_rad && turned_rad >= 0.5 * p_.turn_angle_rad &&
                        std::abs(*last_.box_bearing_rad) <= p_.turn_aim_tolerance_rad;
-    if (aimed || turned_rad >= p_.turn_angle_rad) {
+    const bool reckoned = !p_.turn_until_aimed && turned_rad >= p_.turn_angle_rad;
+    if (aimed || reckoned) {
       after_settle_ = TrialPhase::kWalk;
       start_phase(TrialPhase::kSettle);
       return std::nullopt;
@@ -252,13 +256,29 @@ class ProtocolRun {
   }
 
   void advance_settle() {
+    const bool turn_next = after_settle_ == TrialPhase::kTurn;
+    if (turn_next && phase_elapsed_s() >= p_.stop_blend_s) standing_.push_back(last_.ir_chest_m);
     if (phase_elapsed_s() < p_.stop_blend_s + p_.settle_s) return;
+    if (turn_next) note_standing_chest();
     if (after_settle_ == TrialPhase::kStand) {
       note(last_.time_s, "done");
       done_ = true;
     } else {
       start_phase(after_settle_);
     }
+  }
+
+  // the median chest reading of the standing frames before a turn; none when the box was out
+  // of the sensor's range (the next lap then counts the stop distance)
+  void note_standing_chest() {
+    standing_chest_m_.reset();
+    if (!standing_.empty()) {
+      std::sort(standing_.begin(), standing_.end());
+      const double median_m = standing_[standing_.size() / 2];
+      result_.standing_chest_m.push_back(median_m);
+      if (median_m > 0.0 && median_m < kChestIrMaxM) standing_chest_m_ = median_m;
+    }
+    standing_.clear();
   }
 
   ProtocolResult end(ProtocolEnd how, const std::string& reason, bool stop_robot) {
@@ -298,6 +318,8 @@ class ProtocolRun {
   double heading_rad_ = 0.0;  // commanded heading change of this turn [rad]
   int below_count_ = 0;
   double box_seen_s_ = 0.0;
+  std::vector<double> standing_;             // chest readings standing before a turn [m]
+  std::optional<double> standing_chest_m_;   // their median, for the next lap [m]
   Eigen::Vector3d gravity_sum_ = Eigen::Vector3d::Zero();
   std::optional<double> tilted_since_s_;
   bool done_ = false;

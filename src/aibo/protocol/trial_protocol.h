@@ -5,12 +5,18 @@
 /// robot then blends back to its stand pose, stands, turns on the spot by half a turn and sets
 /// off again. The lap time runs on the robot's clock from the lap's first frame to the first
 /// of the confirming box readings; each lap's distance comes from the course geometry
-/// (course.h); the trial's speed is the distance of its laps over their time.
+/// (course.h) and, for a lap after a turn, from the chest reading while the robot stood before
+/// that turn (the median of the settle's standing frames: what the robot coasted past the stop
+/// reading is walked again in the next lap); the trial's speed is the distance of its laps
+/// over their time.
 ///
 /// The turn ends by dead reckoning (the walk engine's commanded heading change times the turn
 /// efficiency reaching the turn angle) or, on a robot that sees the boxes, once more than half
-/// turned, when the box ahead is centred within turn_aim_tolerance_rad. On such a robot the
-/// laps steer toward the box; on one that does not, by the steering trim alone.
+/// turned, when the box ahead is centred within turn_aim_tolerance_rad. With turn_until_aimed
+/// the dead reckoning only says when to start looking: the turn goes on until the box is
+/// centred (a closed-loop turn, bounded by turn_time_limit_s), so a turn that slips on the
+/// carpet cannot leave the robot aimed past the box. On a seeing robot the laps steer toward
+/// the box; on one that does not, by the steering trim alone.
 ///
 /// The walk engine is stepped to keep up with the robot's clock: one frame per exchange when
 /// the robot advances one frame per exchange (the simulation, a lock-step loopback robot),
@@ -51,6 +57,8 @@ struct TrialProtocol {
                                          ///< carpet) [-]
   double turn_aim_tolerance_rad = 0.05;  ///< a seeing robot's turn ends with the box this
                                          ///< close to its heading [rad]
+  bool turn_until_aimed = false;  ///< the turn ends only with the box centred, never by dead
+                                  ///< reckoning alone (robots that see the boxes)
   double steering_trim_rad_per_cycle = 0.0;  ///< steering while walking a lap [rad per cycle]
   double steering_gain = 1.5;       ///< steering per rad of box bearing (seeing robots) [-]
   double lap_time_limit_s = 30.0;   ///< a lap without the box for this long ends the trial [s]
@@ -89,7 +97,9 @@ struct ProtocolResult {
   std::string reason;                   ///< why it ended early (empty when completed)
   RobotFault fault;                     ///< the robot's fault (end == kRobotFault)
   std::vector<double> lap_times_s;      ///< each completed lap, robot clock [s]
-  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry) [m]
+  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry and
+                                        ///< the standing chest reading before it) [m]
+  std::vector<double> standing_chest_m; ///< chest reading standing before each turn [m]
   std::optional<double> speed_cm_s;     ///< Σ lap distances / Σ lap times (when completed) [cm/s]
   int end_lap = 0;                      ///< lap (1-based) walked when the run ended; 0 outside
   long frames = 0;                      ///< joint frames sent

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aibo/sim/course_scene.h"
+#include "aibo/walk/leg_kinematics.h"
 #include "aibo/walk/walk_engine.h"
 #include "physics/health.h"
 #include "physics/world.h"
@@ -148,6 +149,10 @@ void LiveSimulation::advance(double dt_s) {
   for (long k = 0; k < static_cast<long>(steps); ++k) state_->step();
 }
 
+Eigen::Isometry3d LiveSimulation::body_pose() const {
+  return state_->world.link_pose(state_->robot->body_link());
+}
+
 SensorReadings LiveSimulation::sensors() const {
   const State& s = *state_;
   SensorReadings r;
@@ -171,6 +176,14 @@ SensorReadings LiveSimulation::sensors() const {
   r.ir_chest_m = ir.chest_m;
   r.ir_head_near_m = ir.head_near_m;
   r.ir_head_far_m = ir.head_far_m;
+
+  // the box ahead as the robot's colour recognition would see it (the loopback robot's camera)
+  const Eigen::Isometry3d body = s.world.link_pose(s.robot->body_link());
+  const Eigen::Vector3d forward = body.linear().col(0);
+  const double heading = std::atan2(forward.y(), forward.x());
+  const Eigen::Vector2d position = body.translation().head<2>();
+  const Eigen::Vector2d to_box = s.scene.box_ahead_m(position, heading) - position;
+  r.box_bearing_rad = wrap_angle(std::atan2(to_box.y(), to_box.x()) - heading);
 
   r.fallen = !s.health.check(s.world).ok();
   return r;

@@ -4,10 +4,13 @@
 /// (`wearlab aibo serve-sim`). The course is the thesis's (§3.3.1, protocol/course.h): two
 /// boxes facing each other across the track, the robot set down in front of the first, facing
 /// the second; its infrared sensors see the boxes through the same Bullet ray test as the
-/// simulated trial's (sim/course_scene.h).
+/// simulated trial's (sim/course_scene.h), and its readings carry the bearing of the box ahead
+/// (what the robot's colour recognition sees; the loopback robot's camera decides visibility).
 
 #include <array>
 #include <memory>
+
+#include <Eigen/Geometry>
 
 #include "aibo/protocol/course.h"
 #include "aibo/protocol/trial_robot.h"
@@ -42,6 +45,9 @@ class LiveSimulation {
   void advance(double dt_s);
   /// The sensors now.
   SensorReadings sensors() const;
+  /// The body link's pose in the course frame (course.h), the ground truth that a real robot
+  /// cannot report: for checking what the robot walked [m].
+  Eigen::Isometry3d body_pose() const;
 
  private:
   struct State;

@@ -19,8 +19,14 @@ using Joints = std::array<double, kUrbiLegJointCount>;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kMPerCm = 0.01;
-// values per sensor reply: 12 angles, 12 duties, 3 accelerations, 4 paws, 3 IR distances
-constexpr std::size_t kSampleValues = 2 * kUrbiLegJointCount + 3 + 4 + 3;
+
+// what one sensor read asks for, in order: 12 angles, 12 duties (if read), 3 accelerations,
+// 4 paws, 3 IR distances, then ball.visible and ball.x (if the robot sees the boxes)
+struct SampleLayout {
+  bool pwm = false;
+  bool vision = false;
+  std::vector<UrbiRef> refs;
+};
 
 // one sensor reply, in SI
 struct Sample {
@@ -32,21 +38,32 @@ struct Sample {
   double ir_chest_m = 0.0;
   double ir_near_m = 0.0;
   double ir_far_m = 0.0;
+  std::optional<double> box_bearing_rad;  // + = left [rad]; empty when no box is seen
 };
 
-std::vector<UrbiRef> sample_refs(const std::string& pwm_attribute) {
-  std::vector<UrbiRef> refs;
+SampleLayout sample_layout(const RobotTrialOptions& o) {
+  SampleLayout layout;
+  layout.pwm = o.read_pwm;
+  layout.vision = o.vision;
+  auto& refs = layout.refs;
   for (auto j : kUrbiLegJoints) refs.push_back({std::string(j), "val"});
-  for (auto j : kUrbiLegJoints) refs.push_back({std::string(j), pwm_attribute});
+  if (layout.pwm) {
+    for (auto j : kUrbiLegJoints) refs.push_back({std::string(j), o.pwm_attribute});
+  }
   for (auto a : kUrbiAccelerometers) refs.push_back({std::string(a), "val"});
   for (auto p : kUrbiPawSwitches) refs.push_back({std::string(p), "val"});
   for (auto d : kUrbiDistanceSensors) refs.push_back({std::string(d), "val"});
-  return refs;
+  if (layout.vision) {
+    refs.push_back({std::string(kUrbiVisionObject), "visible"});
+    refs.push_back({std::string(kUrbiVisionObject), "x"});
+  }
+  return layout;
 }
 
 // converts a reply to a sample, checking every value is plausible
-std::optional<Sample> parse_sample(const UrbiReply& reply, const std::vector<UrbiRef>& refs,
+std::optional<Sample> parse_sample(const UrbiReply& reply, const SampleLayout& layout,
                                    std::string* error) {
+  const std::vector<UrbiRef>& refs = layout.refs;
   auto values = parse_urbi_number_list(reply.text, error);
   if (!values) return std::nullopt;
   const auto bad = [&](std::size_t k, const std::string& expected) {
@@ -54,9 +71,9 @@ std::optional<Sample> parse_sample(const UrbiReply& reply, const std::vector<Urb
              format_urbi_number((*values)[k]) + ", expected " + expected;
     return std::nullopt;
   };
-  if (values->size() != kSampleValues) {
+  if (values->size() != refs.size()) {
     *error = "reply [" + reply.tag + "]: " + std::to_string(values->size()) +
-             " values, expected " + std::to_string(kSampleValues);
+             " values, expected " + std::to_string(refs.size());
     return std::nullopt;
   }
   Sample s;
@@ -66,9 +83,11 @@ std::optional<Sample> parse_sample(const UrbiReply& reply, const std::vector<Urb
     if (std::abs((*values)[k]) > 360.0) return bad(k, "an angle within ±360 deg");
     s.joint_rad[j] = (*values)[k] * kRadPerDeg;
   }
-  for (int j = 0; j < kUrbiLegJointCount; ++j, ++k) {
-    if (std::abs((*values)[k]) > 1.0) return bad(k, "a duty in [-1, 1]");
-    s.duty[j] = (*values)[k];
+  if (layout.pwm) {
+    for (int j = 0; j < kUrbiLegJointCount; ++j, ++k) {
+      if (std::abs((*values)[k]) > 1.0) return bad(k, "a duty in [-1, 1]");
+      s.duty[j] = (*values)[k];
+    }
   }
   for (int a = 0; a < 3; ++a, ++k) s.accel_m_s2[a] = (*values)[k];
   for (int p = 0; p < 4; ++p, ++k) {
@@ -79,6 +98,14 @@ std::optional<Sample> parse_sample(const UrbiReply& reply, const std::vector<Urb
   for (int d = 0; d < 3; ++d, ++k) {
     if ((*values)[k] < 0.0) return bad(k, "a distance >= 0 cm");
     *ir[d] = (*values)[k] * kMPerCm;
+  }
+  if (layout.vision) {
+    const double visible = (*values)[k];
+    if (visible != 0.0 && visible != 1.0) return bad(k, "0 or 1");
+    const double x = (*values)[++k];
+    if (std::abs(x) > 0.5) return bad(k, "an image position in [-0.5, 0.5]");
+    // + x is right of the image centre; + bearing is to the left
+    if (visible == 1.0) s.box_bearing_rad = -x * kErs7CameraXFovRad;
   }
   return s;
 }
@@ -103,14 +130,14 @@ void check_options(const RobotTrialOptions& o) {
                                                                     std::to_string(o.reply_timeout_s));
   require(o.pace_s >= 0.0 && o.pace_s < 1.0, "pace_s must lie in [0, 1) s");
   require(o.trial_time_limit_s > 0.0, "trial_time_limit_s must be > 0");
-  require(!o.pwm_attribute.empty(), "pwm_attribute must not be empty");
+  require(!o.read_pwm || !o.pwm_attribute.empty(), "pwm_attribute must not be empty");
 }
 
 }  // namespace
 
 // the connection to the robot and the record of its exchanges
 struct UrbiTrialRobot::Link {
-  explicit Link(const RobotTrialOptions& options) : o(options), refs(sample_refs(options.pwm_attribute)) {
+  explicit Link(const RobotTrialOptions& options) : o(options), layout(sample_layout(options)) {
     result.telemetry.has_targets = true;
     result.telemetry.has_paws = true;
     result.telemetry.has_ir_chest = true;
@@ -136,7 +163,7 @@ struct UrbiTrialRobot::Link {
     tag += std::to_string(next_tag++);
     std::string line = prefix;
     if (targets) line += format_urbi_joint_targets(*targets) + " ";
-    line += format_urbi_read(tag, refs) + "\n";
+    line += format_urbi_read(tag, layout.refs) + "\n";
     last_send = Clock::now();
     LinkResult r = client.send(line, o.reply_timeout_s);
     if (r.ok() && targets) ++result.frames;
@@ -149,7 +176,7 @@ struct UrbiTrialRobot::Link {
     }
     latency_sum_s += std::chrono::duration<double>(Clock::now() - last_send).count();
     std::string error;
-    auto sample = parse_sample(reply, refs, &error);
+    auto sample = parse_sample(reply, layout, &error);
     if (!sample) {
       fault = {"malformed: " + error, false, false};
       return false;
@@ -195,6 +222,7 @@ struct UrbiTrialRobot::Link {
     r.ir_chest_m = last.ir_chest_m;
     r.ir_head_near_m = last.ir_near_m;
     r.ir_head_far_m = last.ir_far_m;
+    r.box_bearing_rad = last.box_bearing_rad;
     return r;
   }
 
@@ -216,7 +244,7 @@ struct UrbiTrialRobot::Link {
   }
 
   const RobotTrialOptions& o;
-  std::vector<UrbiRef> refs;
+  SampleLayout layout;
   UrbiClient client;
   RobotTrialResult result;
   Clock::time_point wall_start = Clock::now();
@@ -298,6 +326,7 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
   result.abort_reason = run.reason;
   result.lap_times_s = run.lap_times_s;
   result.lap_distances_m = run.lap_distances_m;
+  result.standing_chest_m = run.standing_chest_m;
   result.speed_cm_s = run.speed_cm_s;
   result.unreachable_frames = run.unreachable_frames;
   result.events = run.events;

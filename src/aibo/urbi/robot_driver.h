@@ -49,8 +49,13 @@ struct RobotTrialOptions {
                                       ///< as the reply is in (lock-step robots) [s]
   double trial_time_limit_s = 300.0;  ///< wall-clock bound on the whole trial [s]
   bool motors_off_at_end = true;      ///< send `motors off` after a completed trial
+  bool read_pwm = false;              ///< read each joint's PWM duty (the attribute is not in
+                                      ///< the ERS-7's URBI device list; 0 duties when off)
   std::string pwm_attribute = "PWM";  ///< URBI attribute read for the PWM duty (UNCONFIRMED name,
                                       ///< docs/real-robot.md)
+  bool vision = true;                 ///< read the colour recognition's bearing of the box
+                                      ///< (kUrbiVisionObject): laps steer toward the box and the
+                                      ///< turn ends with it centred (closed loop)
   TrialProtocol protocol;             ///< the trial, as the simulated robot walks it
 };
 
@@ -62,7 +67,9 @@ struct RobotTrialResult {
   TrialStatus status = TrialStatus::kAborted;  ///< ok, fell or aborted
   std::string abort_reason;           ///< why it ended early (empty when ok)
   std::vector<double> lap_times_s;    ///< each completed lap, robot clock [s]
-  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry) [m]
+  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry and
+                                        ///< the standing chest reading before it) [m]
+  std::vector<double> standing_chest_m;  ///< chest reading standing before each turn [m]
   std::optional<double> speed_cm_s;   ///< Σ lap distances / Σ lap times (when ok) [cm/s]
   long frames = 0;                    ///< joint frames sent
   long exchanges = 0;                 ///< replies received

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -51,6 +52,16 @@ inline constexpr std::array<std::string_view, 3> kUrbiAccelerometers = {"accelX"
 /// (aibo-ers7.md §4.1; the cm unit is UNCONFIRMED there and checked against the ranges of §2).
 inline constexpr std::array<std::string_view, 3> kUrbiDistanceSensors = {
     "distanceChest", "distanceNear", "distance"};
+
+/// The URBI object of the robot's colour-blob recognition, read for the bearing of the box
+/// ahead (the thesis's "vision-based colour recognition guides the walking pathway", §3.3.1):
+/// `ball.visible` (0 or 1) and `ball.x`, the blob's horizontal place in the image in
+/// [-0.5, 0.5], + = right of the centre. The object is URBI for AIBO's ball tracker; that it
+/// is tuned to the boxes' colours, and the sign of `x`, are ASSUMPTIONS (docs/real-robot.md).
+inline constexpr std::string_view kUrbiVisionObject = "ball";
+
+/// Horizontal field of view of the ERS-7 camera [rad] (56.9°, aibo-ers7.md §2 [SONY-MI7 3.2.1]).
+inline constexpr double kErs7CameraXFovRad = 56.9 * std::numbers::pi / 180.0;
 
 /// What a reply line carries.
 enum class UrbiReplyKind {

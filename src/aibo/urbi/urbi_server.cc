@@ -149,6 +149,17 @@ std::string UrbiServer::evaluate_read(const UrbiStatement& st, std::string* erro
       const double m[3] = {s.ir_chest_m, s.ir_head_near_m, s.ir_head_far_m};
       values.push_back(m[d] * kCmPerM);
       continue;
+    } else if (ref.device == kUrbiVisionObject &&
+               (ref.attribute == "visible" || ref.attribute == "x")) {
+      // the camera sees the box ahead within half its field of view
+      const bool visible =
+          s.box_bearing_rad && std::abs(*s.box_bearing_rad) <= 0.5 * kErs7CameraXFovRad;
+      if (ref.attribute == "visible") {
+        values.push_back(visible ? 1.0 : 0.0);
+      } else {
+        values.push_back(visible ? -*s.box_bearing_rad / kErs7CameraXFovRad : 0.0);
+      }
+      continue;
     }
     *error = "unknown device attribute " + ref.device + "." + ref.attribute;
     return {};

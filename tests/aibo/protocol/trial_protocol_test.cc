@@ -61,8 +61,9 @@ std::vector<std::string> event_names(const ProtocolResult& r) {
   return names;
 }
 
-// A robot walking 0.25 m/s is timed to the box and scored by the course's lap distances:
-// its speed comes out as 25 cm/s (within the 3-frame box confirmation), the steps in order.
+// A robot walking 0.25 m/s is timed to the box and scored by the course's lap distances, lap 2
+// lengthened by what the robot coasted past the stop reading (read standing before the turn):
+// each lap's time is its distance at 0.25 m/s, the speed 25 cm/s, the steps in order.
 TEST(TrialProtocol, TimesLapsToBoxAndScoresGeometryDistances) {
   ScriptedRobot robot;
   const TrialProtocol protocol;
@@ -70,9 +71,12 @@ TEST(TrialProtocol, TimesLapsToBoxAndScoresGeometryDistances) {
   ASSERT_EQ(r.end, ProtocolEnd::kCompleted) << r.reason;
   ASSERT_EQ(r.lap_times_s.size(), 2u);
   EXPECT_DOUBLE_EQ(r.lap_distances_m[0], lap_distance_m(protocol.course, 1));
-  EXPECT_DOUBLE_EQ(r.lap_distances_m[1], lap_distance_m(protocol.course, 2));
+  ASSERT_EQ(r.standing_chest_m.size(), 1u);
+  EXPECT_LT(r.standing_chest_m[0], protocol.course.stop_distance_m);
+  EXPECT_DOUBLE_EQ(r.lap_distances_m[1],
+                   lap_distance_m(protocol.course, 2) + 0.25 - r.standing_chest_m[0]);
   EXPECT_NEAR(r.lap_times_s[0], lap_distance_m(protocol.course, 1) / 0.25, kFrameS);
-  EXPECT_NEAR(r.lap_times_s[1], lap_distance_m(protocol.course, 2) / 0.25, 0.05);
+  EXPECT_NEAR(r.lap_times_s[1], r.lap_distances_m[1] / 0.25, 1.5 * kFrameS);
   EXPECT_NEAR(*r.speed_cm_s, 25.0, 0.2);
   EXPECT_EQ(event_names(r), (std::vector<std::string>{"stand", "lap 1", "box", "settle", "turn",
                                                       "settle", "lap 2", "box", "settle", "done"}));

@@ -117,10 +117,13 @@ TEST(RobotDriver, TimesLapsOnRobotClockAndTurnsHalfCircle) {
   EXPECT_NEAR(event_time(r, "lap 1"), 1.504, 1e-9);
   EXPECT_NEAR(r.lap_times_s[0], 5.0 - 1.504, 1e-9);
   EXPECT_NEAR(r.lap_times_s[1], 20.0 - event_time(r, "lap 2"), 1e-9);
-  // each lap scored by its distance from the course geometry (1.641 m, then 1.482 m)
+  // each lap scored by its distance from the course geometry (1.641 m, then 1.482 m and the
+  // 5 cm that the standing chest reading, 20 cm, lies inside the 25 cm stop)
   const Course course;
+  ASSERT_EQ(r.standing_chest_m.size(), 1u);
+  EXPECT_NEAR(r.standing_chest_m[0], 0.2, 1e-12);
   EXPECT_NEAR(*r.speed_cm_s,
-              100.0 * (lap_distance_m(course, 1) + lap_distance_m(course, 2)) /
+              100.0 * (lap_distance_m(course, 1) + lap_distance_m(course, 2) + 0.05) /
                   (r.lap_times_s[0] + r.lap_times_s[1]),
               1e-9);
   // yaw per frame = turn × frame / period; the turn ends on the frame reaching π
@@ -254,12 +257,35 @@ TEST(RobotDriver, ImplausibleReadingAborts) {
   robot.pwm_duty = 3.0;
   Running running(robot, {});
   std::atomic<bool> stop{false};
-  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.read_pwm = true;
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
   EXPECT_EQ(r.status, TrialStatus::kAborted);
   EXPECT_NE(r.abort_reason.find("legLF1.PWM = 3.000000, expected a duty in [-1, 1]"),
             std::string::npos)
       << r.abort_reason;
   EXPECT_TRUE(r.stop_sent);
+}
+
+// PWM is not read unless asked for: a robot that has no PWM attribute walks the trial, and the
+// duties are logged as 0.
+TEST(RobotDriver, PwmIsNotReadByDefault) {
+  TrackRobot robot;
+  robot.box_windows = {{4.0, 1e9}};
+  UrbiServerOptions server;
+  server.pwm_attribute = "noSuchAttribute";  // a read of legLF1.PWM answers !!!
+  Running running(robot, server);
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.laps = 1;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_FALSE(r.telemetry.frames.empty());
+  for (double d : r.telemetry.frames.back().duty) EXPECT_EQ(d, 0.0);
+  o.read_pwm = true;
+  const RobotTrialResult asked = run_robot_trial(genes(), o, stop);
+  EXPECT_EQ(asked.status, TrialStatus::kAborted);
+  EXPECT_NE(asked.abort_reason.find("legLF1.PWM"), std::string::npos) << asked.abort_reason;
 }
 
 // A lap that never reaches a box ends at its time limit.
@@ -356,16 +382,31 @@ TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
 // The simulator as the loopback robot.
 class SimulationBackend final : public UrbiRobotBackend {
  public:
-  explicit SimulationBackend(LiveSimulation& simulation) : simulation_(simulation) {}
+  explicit SimulationBackend(LiveSimulation& simulation) : simulation_(simulation) {
+    record();
+  }
   void set_joint_target(int joint, double target_rad) override {
     simulation_.set_joint_target(joint, target_rad);
   }
   void set_motors(bool on) override { simulation_.set_motors(on); }
-  void advance(double dt_s) override { simulation_.advance(dt_s); }
+  void advance(double dt_s) override {
+    simulation_.advance(dt_s);
+    record();
+  }
   SensorReadings sensors() const override { return simulation_.sensors(); }
 
+  // the body origin's ground-truth position (x, y) at robot time `time_s` [m]
+  Eigen::Vector2d position_at(double time_s) const {
+    const long frame = std::lround(time_s / kFrameS);
+    EXPECT_GE(frame, 0);
+    EXPECT_LT(frame, static_cast<long>(positions_.size()));
+    return positions_.at(static_cast<std::size_t>(frame));
+  }
+
  private:
+  void record() { positions_.push_back(simulation_.body_pose().translation().head<2>()); }
   LiveSimulation& simulation_;
+  std::vector<Eigen::Vector2d> positions_;  // one per 8 ms frame, from time 0
 };
 
 // End to end on the simulated ERS-7: a lap at 125 Hz, logged with its telemetry. (One lap: the
@@ -406,10 +447,38 @@ TEST(RobotDriver, WalksTrialOnSimulatedRobotAndLogsIt) {
             r.telemetry.frames.size());
 }
 
+// The default loopback trial (vision on, closed-loop turn) completes both laps, and each lap's
+// logged distance is what the simulated robot's body origin really walked, from its position
+// at the lap's first frame to its position at the first confirming box reading, within 1 cm.
+TEST(RobotDriver, LoopbackLapDistancesMatchCourseGeometry) {
+  const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
+  LiveSimulation simulation(model, Course{}, TrialConditions{});
+  SimulationBackend backend(simulation);
+  Running running(backend, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.turn_until_aimed = true;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_EQ(r.lap_distances_m.size(), 2u);
+  // lap 1: 2.2 - 0.2 - (0.25 + 0.109136), by hand; lap 2 adds what the robot coasted past
+  // the stop reading, 0.25 less the chest reading standing before the turn
+  EXPECT_NEAR(r.lap_distances_m[0], 1.640864, 1e-12);
+  ASSERT_EQ(r.standing_chest_m.size(), 1u);
+  EXPECT_NEAR(r.lap_distances_m[1], 1.481728 + 0.25 - r.standing_chest_m[0], 1e-12);
+  for (int lap = 1; lap <= 2; ++lap) {
+    const double from_s = event_time(r, "lap " + std::to_string(lap));
+    const double to_s = event_time(r, "box", lap);
+    const double walked_m = (backend.position_at(to_s) - backend.position_at(from_s)).norm();
+    EXPECT_NEAR(walked_m, r.lap_distances_m[lap - 1], 0.01) << "lap " << lap;
+  }
+}
+
 // One protocol object, two robots: the simulated trial's robot and the loopback robot over
 // URBI walk the same steps and stop by the same chest-IR rule, so both log the course's lap
-// distance, and their lap times differ only by their servo loops (interpolated targets and a
-// steered lap in the simulated trial, step targets and no steering over URBI).
+// distance, and their lap times differ only by their servo loops (interpolated targets in the
+// simulated trial, step targets over URBI).
 TEST(RobotDriver, SameProtocolDrivesSimulatedTrialAndLoopbackRobot) {
   const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
   const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");

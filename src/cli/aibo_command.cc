@@ -94,6 +94,7 @@ struct TrialCommandOptions {
   double steering_trim = 0.0;
   std::string pwm_attribute;
   bool no_vision = false;
+  std::vector<double> floor_marks_m;
   bool keep_motors_on = false;
   bool json = false;
 };
@@ -195,6 +196,7 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--turn-efficiency", o->turn_efficiency, "achieved / commanded yaw of the turn, measured on your carpet (1)");
   cmd->add_option("--steering-trim", o->steering_trim, "steering while walking a lap, against drift [rad per trot cycle] (0)");
   cmd->add_option("--pwm-attribute", o->pwm_attribute, "read each joint's PWM duty from this URBI attribute, e.g. PWM (not read unless given: the ERS-7's device list has no such attribute)");
+  cmd->add_option("--floor-marks-m", o->floor_marks_m, "each lap's distance measured between marks on the floor [m], one per lap (logged instead of the course geometry's)")->delimiter(',');
   cmd->add_flag("--no-vision", o->no_vision, "do not read the colour recognition (ball.visible, ball.x): laps by the steering trim, the turn by dead reckoning");
   cmd->add_flag("--keep-motors-on", o->keep_motors_on, "leave the motors powered after a completed trial");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
@@ -219,6 +221,11 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
       }
     } else if (ids.count(trial_id) != 0) {
       throw std::invalid_argument(out.string() + ": trial id '" + trial_id + "' is already logged");
+    }
+    if (!o->floor_marks_m.empty() && static_cast<int>(o->floor_marks_m.size()) != o->laps) {
+      throw std::invalid_argument("--floor-marks-m: " + std::to_string(o->floor_marks_m.size()) +
+                                  " distances for --laps " + std::to_string(o->laps) +
+                                  " (expected one per lap)");
     }
     aibo::LapLogAppender log(out, o->laps);
     const std::filesystem::path telemetry_dir =
@@ -260,7 +267,8 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
       telemetry = file.lexically_relative(out.parent_path()).generic_string();
     }
     log.append(aibo::robot_trial_row(result, clamp.genes, trial_id, source.generation,
-                                     aibo::lap_distance_m(options.protocol.course, 1), telemetry));
+                                     aibo::lap_distance_m(options.protocol.course, 1), telemetry,
+                                     o->floor_marks_m));
 
     if (o->json) {
       std::cout << to_json(result, trial_id, telemetry).dump(2) << "\n";

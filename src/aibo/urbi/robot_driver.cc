@@ -335,19 +335,38 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
 
 LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes,
                           const std::string& trial_id, int generation, double lap_distance_m,
-                          const std::string& telemetry) {
+                          const std::string& telemetry,
+                          const std::vector<double>& floor_marks_m) {
   LapLogRow row;
   row.robot = "ERS-7";
   row.trial_id = trial_id;
   row.generation = generation;
   row.laps = static_cast<int>(result.lap_times_s.size());
   row.lap_distance_m = lap_distance_m;
-  if (!result.lap_distances_m.empty()) {
-    double sum_m = 0.0;
-    for (double d : result.lap_distances_m) sum_m += d;
-    row.lap_distance_m = sum_m / static_cast<double>(result.lap_distances_m.size());
-  }
   row.speed_cm_s = result.speed_cm_s;
+  row.lap_distances_m = result.lap_distances_m;
+  row.distance_source = kDistanceFromGeometry;
+  if (!floor_marks_m.empty()) {
+    if (static_cast<int>(floor_marks_m.size()) < row.laps) {
+      throw std::invalid_argument("floor marks: " + std::to_string(floor_marks_m.size()) +
+                                  " distances for " + std::to_string(row.laps) +
+                                  " completed laps (expected one per lap)");
+    }
+    for (double d : floor_marks_m) {
+      if (!(std::isfinite(d) && d > 0.0)) {
+        throw std::invalid_argument("floor marks: distance " + format_urbi_number(d) +
+                                    " m (expected > 0 m)");
+      }
+    }
+    row.lap_distances_m.assign(floor_marks_m.begin(), floor_marks_m.begin() + row.laps);
+    row.distance_source = kDistanceFromFloorMarks;
+    if (row.speed_cm_s) row.speed_cm_s = speed_cm_s(row.lap_distances_m, result.lap_times_s);
+  }
+  if (!row.lap_distances_m.empty()) {
+    double sum_m = 0.0;
+    for (double d : row.lap_distances_m) sum_m += d;
+    row.lap_distance_m = sum_m / static_cast<double>(row.lap_distances_m.size());
+  }
   for (int g = 0; g < kLapLogGeneCount; ++g) row.genes[g] = genes.value(g);
   row.status = result.status;
   row.abort_reason = result.abort_reason;

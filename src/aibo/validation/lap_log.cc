@@ -40,6 +40,7 @@ void append_field(std::string& line, const std::string& field) {
 }
 
 std::string lap_column(int k) { return "lap" + std::to_string(k) + "_s"; }
+std::string lap_distance_column(int k) { return "lap" + std::to_string(k) + "_m"; }
 
 std::string format_number(double v) {
   char buffer[64];
@@ -334,17 +335,49 @@ void check_row(const LapLogRow& row, int lap_columns, const FieldError& fail) {
       }
       total_s += t;
     }
-    // speed_cm_s = 100 * laps * lap_distance_m / total lap time
+    // per-lap distances (format version 2): one per completed lap, averaging lap_distance_m
+    double distance_m = row.laps * row.lap_distance_m;
+    if (!row.lap_distances_m.empty()) {
+      if (static_cast<int>(row.lap_distances_m.size()) != row.laps) {
+        fail(lap_distance_column(std::min(static_cast<int>(row.lap_distances_m.size()), row.laps) + 1),
+             std::to_string(row.lap_distances_m.size()) + " lap distances for laps = " +
+                 std::to_string(row.laps) + " (expected one distance per completed lap)");
+      }
+      distance_m = 0.0;
+      for (std::size_t k = 0; k < row.lap_distances_m.size(); ++k) {
+        const double d = row.lap_distances_m[k];
+        if (!(std::isfinite(d) && d > 0.0)) {
+          fail(lap_distance_column(static_cast<int>(k) + 1),
+               format_number(d) + " (expected a distance > 0 m)");
+        }
+        distance_m += d;
+      }
+      const double mean_m = distance_m / static_cast<double>(row.lap_distances_m.size());
+      if (std::abs(row.lap_distance_m - mean_m) > kSpeedTolerance * mean_m) {
+        fail("lap_distance_m", format_number(row.lap_distance_m) +
+                                   " is not the mean of lap1_m..lapK_m = " + format_number(mean_m) +
+                                   " m (expected within 0.5%)");
+      }
+      if (row.distance_source != kDistanceFromGeometry &&
+          row.distance_source != kDistanceFromFloorMarks) {
+        fail("distance_source", quote_for_message(row.distance_source) + " (expected " +
+                                    kDistanceFromGeometry + " or " + kDistanceFromFloorMarks + ")");
+      }
+    } else if (row.laps > 0 && !row.distance_source.empty()) {
+      fail("distance_source", quote_for_message(row.distance_source) +
+                                  " without lap distances (expected empty)");
+    }
+    // speed_cm_s = 100 * total lap distance / total lap time
     if (row.status == TrialStatus::kOk && row.speed_cm_s && row.laps > 0) {
-      const double expected = 100.0 * row.laps * row.lap_distance_m / total_s;
+      const double expected = 100.0 * distance_m / total_s;
       if (std::abs(*row.speed_cm_s - expected) > kSpeedTolerance * expected) {
         fail("speed_cm_s", format_number(*row.speed_cm_s) + " disagrees with the lap times, which "
-                               "give 100 * laps * lap_distance_m / total time = " +
+                               "give 100 * total lap distance / total time = " +
                                format_number(expected) + " cm/s (expected within 0.5%)");
       }
     }
-  } else if (!row.lap_times_s.empty()) {
-    fail("laps", "lap times given but the log has no lap-time columns");
+  } else if (!row.lap_times_s.empty() || !row.lap_distances_m.empty()) {
+    fail("laps", "lap times or distances given but the log has no lap columns");
   }
 
   if (!row.telemetry.empty() && std::filesystem::path(row.telemetry).is_absolute()) {
@@ -368,7 +401,8 @@ std::string format_row(const LapLogRow& row, int lap_columns, const std::string&
   auto text = [&](const std::string& field, const std::string& column) {
     return csv_field(field, where + ": " + column);
   };
-  std::string line = text(row.robot, "robot") + "," + text(row.trial_id, "trial_id") + "," +
+  std::string line = std::to_string(kLapLogFormatVersion) + "," + text(row.robot, "robot") + "," +
+                     text(row.trial_id, "trial_id") + "," +
                      std::to_string(row.generation) + "," + std::to_string(row.laps) + "," +
                      format_number(row.lap_distance_m) + "," +
                      (row.speed_cm_s ? format_number(*row.speed_cm_s) : std::string());
@@ -381,6 +415,13 @@ std::string format_row(const LapLogRow& row, int lap_columns, const std::string&
       line += format_number(row.lap_times_s[static_cast<std::size_t>(k)]);
     }
   }
+  for (int k = 0; k < lap_columns; ++k) {
+    line += ",";
+    if (k < static_cast<int>(row.lap_distances_m.size())) {
+      line += format_number(row.lap_distances_m[static_cast<std::size_t>(k)]);
+    }
+  }
+  append_field(line, text(row.distance_source, "distance_source"));
   append_field(line, text(row.telemetry, "telemetry"));
   return line + "\n";
 }
@@ -481,15 +522,13 @@ void validate_lap_log_row(const LapLogRow& row, int lap_columns, const std::stri
 }
 
 std::string rich_lap_log_header(int lap_columns) {
-  std::string header;
-  for (const std::string& c : kMinimalLeadColumns) {
-    if (!header.empty()) header += ',';
-    header += c;
-  }
+  std::string header = "format_version";
+  for (const std::string& c : kMinimalLeadColumns) append_field(header, c);
   for (int g = 0; g < kLapLogGeneCount; ++g) append_field(header, gene_column(g));
   header += ",status,abort_reason";
   for (int k = 1; k <= lap_columns; ++k) append_field(header, lap_column(k));
-  header += ",telemetry";
+  for (int k = 1; k <= lap_columns; ++k) append_field(header, lap_distance_column(k));
+  header += ",distance_source,telemetry";
   return header;
 }
 
@@ -501,25 +540,39 @@ LapLog read_lap_log(const std::filesystem::path& path) {
   // classify the header's columns; every column must be known
   std::vector<std::string> required(kMinimalLeadColumns.begin(), kMinimalLeadColumns.end());
   for (int g = 0; g < kLapLogGeneCount; ++g) required.push_back(gene_column(g));
-  std::map<int, std::size_t> lap_index;  // lap number -> column
+  std::map<int, std::size_t> lap_index;           // lap number -> time column
+  std::map<int, std::size_t> lap_distance_index;  // lap number -> distance column
+  // lapK_s / lapK_m: the lap number K, or 0 for another name
+  const auto lap_number_of = [](const std::string& name, const char* suffix) {
+    if (name.size() <= 5 || name.rfind("lap", 0) != 0 || name.compare(name.size() - 2, 2, suffix) != 0) {
+      return 0;
+    }
+    const std::string digits = name.substr(3, name.size() - 5);
+    int k = 0;
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+    const bool whole = error == std::errc() && end == digits.data() + digits.size();
+    return whole && k >= 1 && digits.front() != '0' ? k : 0;
+  };
   for (std::size_t c = 0; c < header.fields.size(); ++c) {
     const std::string& name = header.fields[c];
     if (std::find(required.begin(), required.end(), name) != required.end()) continue;
-    if (name == "status" || name == "abort_reason" || name == "telemetry") continue;
-    if (name.size() > 5 && name.rfind("lap", 0) == 0 && name.compare(name.size() - 2, 2, "_s") == 0) {
-      const std::string digits = name.substr(3, name.size() - 5);
-      int k = 0;
-      const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
-      if (error == std::errc() && end == digits.data() + digits.size() && k >= 1 &&
-          digits.front() != '0') {
-        lap_index[k] = c;
-        continue;
-      }
+    if (name == "status" || name == "abort_reason" || name == "telemetry" ||
+        name == "format_version" || name == "distance_source") {
+      continue;
+    }
+    if (const int k = lap_number_of(name, "_s"); k > 0) {
+      lap_index[k] = c;
+      continue;
+    }
+    if (const int k = lap_number_of(name, "_m"); k > 0) {
+      lap_distance_index[k] = c;
+      continue;
     }
     throw std::invalid_argument(path.string() + ":1: column " + std::to_string(c + 1) + " (" +
-                                name + "): unknown column (expected robot, trial_id, generation, "
-                                "laps, lap_distance_m, speed_cm_s, g01..g20, status, abort_reason, "
-                                "lap1_s..lapK_s, telemetry)");
+                                name + "): unknown column (expected format_version, robot, "
+                                "trial_id, generation, laps, lap_distance_m, speed_cm_s, g01..g20, "
+                                "status, abort_reason, lap1_s..lapK_s, lap1_m..lapK_m, "
+                                "distance_source, telemetry)");
   }
   for (const std::string& name : required) {
     if (!index.count(name)) {
@@ -544,11 +597,40 @@ LapLog read_lap_log(const std::filesystem::path& path) {
   const std::optional<std::size_t> status_column = optional_column("status");
   const std::optional<std::size_t> reason_column = optional_column("abort_reason");
   const std::optional<std::size_t> telemetry_column = optional_column("telemetry");
+  const std::optional<std::size_t> version_column = optional_column("format_version");
+  const std::optional<std::size_t> source_column = optional_column("distance_source");
+  if (!lap_distance_index.empty() || source_column) {
+    if (!version_column) {
+      throw std::invalid_argument(path.string() + ":1: lap distances without a format_version "
+                                  "column (expected format_version " +
+                                  std::to_string(kLapLogFormatVersion) + ")");
+    }
+    for (int k = 1; k <= lap_columns; ++k) {
+      if (!lap_distance_index.count(k)) {
+        throw std::invalid_argument(path.string() + ":1: missing column '" +
+                                    lap_distance_column(k) + "' (expected one lap-distance column "
+                                    "per lap-time column, lap1_m..lap" +
+                                    std::to_string(lap_columns) + "_m)");
+      }
+    }
+    if (static_cast<int>(lap_distance_index.size()) != lap_columns) {
+      throw std::invalid_argument(path.string() + ":1: " +
+                                  std::to_string(lap_distance_index.size()) +
+                                  " lap-distance columns for " + std::to_string(lap_columns) +
+                                  " lap-time columns (expected as many)");
+    }
+    if (!source_column) {
+      throw std::invalid_argument(path.string() + ":1: missing column 'distance_source' (expected "
+                                  "with lap1_m..lapK_m)");
+    }
+  }
 
   LapLog log;
   log.path = path;
   log.lap_columns = lap_columns;
-  log.format = (lap_columns > 0 || status_column || reason_column || telemetry_column)
+  log.format_version = version_column ? kLapLogFormatVersion : 1;
+  log.format = (lap_columns > 0 || status_column || reason_column || telemetry_column ||
+                version_column)
                    ? LapLogFormat::kRich
                    : LapLogFormat::kMinimal;
 
@@ -574,6 +656,15 @@ LapLog read_lap_log(const std::filesystem::path& path) {
         r.fail_column(*status_column, e.what());
       }
     }
+    if (version_column) {
+      const std::string version = r.text(*version_column);
+      if (version != std::to_string(kLapLogFormatVersion)) {
+        r.fail_column(*version_column, quote_for_message(version) + " (expected " +
+                                           std::to_string(kLapLogFormatVersion) +
+                                           ", the version this wearlab reads)");
+      }
+    }
+    if (source_column) row.distance_source = r.text(*source_column);
     if (reason_column) row.abort_reason = r.text(*reason_column);
     if (telemetry_column) row.telemetry = r.text(*telemetry_column);
 
@@ -586,6 +677,25 @@ LapLog read_lap_log(const std::filesystem::path& path) {
                                " (expected the time of every completed lap, in s)");
         }
         row.lap_times_s.push_back(r.number(c, "a lap time in s"));
+      } else if (!r.text(c).empty()) {
+        r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " +
+                             std::to_string(row.laps) + " (expected empty after the last lap)");
+      }
+    }
+    // lap distances: given (with their source) for every completed lap, or for none
+    for (const auto& [k, c] : lap_distance_index) {
+      if (row.distance_source.empty()) {
+        if (!r.text(c).empty()) {
+          r.fail_column(c, quote_for_message(r.text(c)) +
+                               " with an empty distance_source (expected geometry or "
+                               "floor-marks for a logged distance)");
+        }
+      } else if (k <= row.laps) {
+        if (r.text(c).empty()) {
+          r.fail_column(c, "empty but laps is " + std::to_string(row.laps) +
+                               " (expected the distance of every completed lap, in m)");
+        }
+        row.lap_distances_m.push_back(r.number(c, "a lap distance in m"));
       } else if (!r.text(c).empty()) {
         r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " +
                              std::to_string(row.laps) + " (expected empty after the last lap)");

@@ -4,9 +4,11 @@
 /// docs/lap-log-format.md:
 ///  - minimal: exactly ../shared/data/thesis_laps.csv — robot, trial_id, generation, laps,
 ///    lap_distance_m, speed_cm_s, g01..g20;
-///  - rich (what the driver writes): the minimal columns, then status, abort_reason,
-///    lap1_s..lapK_s (one time per lap) and telemetry (a per-trial CSV of frames, by a path
-///    relative to the log's folder).
+///  - rich (what the driver writes): format_version (2), the minimal columns, then status,
+///    abort_reason, lap1_s..lapK_s (one time per lap), lap1_m..lapK_m (one distance per lap),
+///    distance_source and telemetry (a per-trial CSV of frames, by a path relative to the
+///    log's folder). Rich logs without format_version (version 1: no per-lap distances) are
+///    still read.
 /// Columns are found by name, in any order. A malformed log throws std::invalid_argument whose
 /// message starts `<file>:<line>:` and names the column (number and name), the bad text and
 /// what was expected; no row or column is skipped or ignored.
@@ -19,6 +21,14 @@
 #include <vector>
 
 namespace wearlab::aibo {
+
+/// The rich format's version, written in every row's format_version column (version 1, the
+/// rich format before per-lap distances, had no such column).
+inline constexpr int kLapLogFormatVersion = 2;
+
+/// Where a logged lap distance came from (the distance_source column).
+inline constexpr const char* kDistanceFromGeometry = "geometry";      ///< course.h, per lap
+inline constexpr const char* kDistanceFromFloorMarks = "floor-marks";  ///< measured on the floor
 
 /// Genes per gait in a lap log (g01..g20, the thesis's walk; units as in the thesis's table).
 inline constexpr int kLapLogGeneCount = 20;
@@ -61,6 +71,11 @@ struct LapLogRow {
                                  ///< kAborted, optional for kFell, empty for kOk
   std::vector<double> lap_times_s;  ///< time of each completed lap [s]: size `laps` in the rich
                                     ///< format, empty in the minimal one
+  std::vector<double> lap_distances_m;  ///< distance of each completed lap [m]: size `laps` in
+                                        ///< format version 2, empty before; their mean is
+                                        ///< lap_distance_m
+  std::string distance_source;   ///< kDistanceFromGeometry or kDistanceFromFloorMarks when
+                                 ///< lap_distances_m is given, else empty
   std::string telemetry;         ///< telemetry CSV path relative to the log's folder; empty if none
   int line = 0;                  ///< line in the file it was read from (0 when built in memory)
 };
@@ -70,6 +85,8 @@ struct LapLog {
   std::filesystem::path path;    ///< file it was read from (empty when built in memory)
   LapLogFormat format = LapLogFormat::kRich;  ///< layout it was read in
   int lap_columns = 0;           ///< number of lapK_s columns (0 in the minimal format)
+  int format_version = kLapLogFormatVersion;  ///< rich format version it was read in (1: no
+                                              ///< format_version column)
   std::vector<LapLogRow> rows;   ///< in file order
 
   /// The row with this trial id; throws std::invalid_argument naming the log and the id.
@@ -90,7 +107,8 @@ LapLog read_lap_log(const std::filesystem::path& path);
 /// are not looked up.
 void validate_lap_log_row(const LapLogRow& row, int lap_columns, const std::string& where);
 
-/// The header line of the rich format with `lap_columns` lap-time columns (no newline).
+/// The header line of the rich format (version kLapLogFormatVersion) with `lap_columns`
+/// lap-time and lap-distance columns (no newline).
 std::string rich_lap_log_header(int lap_columns);
 
 /// Writes `log` in the rich format atomically: to `<path>.tmp`, flushed to disk, then renamed

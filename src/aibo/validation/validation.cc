@@ -186,7 +186,11 @@ TrialProtocol replay_protocol(const LapLogRow& row) {
   }
   TrialProtocol protocol;
   protocol.laps = row.laps;
-  protocol.course = course_for_mean_lap_distance(protocol.course, row.laps, row.lap_distance_m);
+  // the logged first lap when the log has per-lap distances (later laps depend on how far the
+  // robot coasted past each stop, which the replay walks itself); else their mean
+  protocol.course = row.lap_distances_m.empty()
+                        ? course_for_mean_lap_distance(protocol.course, row.laps, row.lap_distance_m)
+                        : course_for_mean_lap_distance(protocol.course, 1, row.lap_distances_m[0]);
   return protocol;
 }
 

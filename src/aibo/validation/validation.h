@@ -74,8 +74,9 @@ JointAngleComparison compare_joint_angles(const Telemetry& logged,
                                           const std::vector<TraceFrame>& simulated);
 
 /// The protocol a row is replayed under: TrialProtocol's defaults with the row's laps, on the
-/// course whose laps average the row's lap distance (course_for_mean_lap_distance: the thesis's
-/// 1.8 m gives laps of 1.880 and 1.720 m; a driver's log gives back its own course). Throws std::invalid_argument (naming the row's line) when laps < 1.
+/// course whose first lap is the row's logged lap 1 (format version 2, per-lap distances), or
+/// else whose laps average the row's lap distance (course_for_mean_lap_distance: the thesis's
+/// 1.8 m gives laps of 1.880 and 1.720 m). Throws std::invalid_argument (naming the row's line) when laps < 1.
 TrialProtocol replay_protocol(const LapLogRow& row);
 
 /// Whether a row is replayed and compared (its status is `ok`); otherwise `why_not`, if given,

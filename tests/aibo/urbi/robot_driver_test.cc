@@ -334,6 +334,28 @@ TEST(RobotDriver, RejectsBadOptions) {
   EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
 }
 
+// A row logs each lap's geometric distance, or the operator's floor marks instead, with the
+// speed recomputed from the marks: 1.6 + 1.5 m in 6 + 6 s is 25.833... cm/s.
+TEST(RobotDriver, TrialRowLogsGeometryOrFloorMarks) {
+  RobotTrialResult r;
+  r.status = TrialStatus::kOk;
+  r.lap_times_s = {6.0, 6.0};
+  r.lap_distances_m = {1.640864, 1.53};
+  r.speed_cm_s = speed_cm_s(r.lap_distances_m, r.lap_times_s);
+  const LapLogRow geometry = robot_trial_row(r, genes(), "g", 0, 1.7, "");
+  EXPECT_EQ(geometry.distance_source, "geometry");
+  EXPECT_EQ(geometry.lap_distances_m, r.lap_distances_m);
+  EXPECT_NEAR(geometry.lap_distance_m, (1.640864 + 1.53) / 2.0, 1e-12);
+  const LapLogRow marks = robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6, 1.5});
+  EXPECT_EQ(marks.distance_source, "floor-marks");
+  EXPECT_EQ(marks.lap_distances_m, (std::vector<double>{1.6, 1.5}));
+  EXPECT_NEAR(marks.lap_distance_m, 1.55, 1e-12);
+  EXPECT_NEAR(*marks.speed_cm_s, 310.0 / 12.0, 1e-9);
+  validate_lap_log_row(marks, 2, "marks");
+  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6}), std::invalid_argument);
+  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6, -1.0}), std::invalid_argument);
+}
+
 // A trial's row and telemetry go through the lap-log writer and read back as they were.
 TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
   TrackRobot robot;

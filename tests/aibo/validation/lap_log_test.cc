@@ -308,6 +308,67 @@ TEST(LapLog, RichFormatRoundTrips) {
   EXPECT_EQ(split(read_lines(path)[0]), split(rich_lap_log_header(2)));
 }
 
+// Format version 2 logs each lap's distance and its source; the speed rule then sums the lap
+// distances: laps of 1.640864 and 1.531728 m in 6.5 s and 6.0 s are 25.380736 cm/s (by hand).
+TEST(LapLog, PerLapDistancesRoundTripWithFormatVersion) {
+  const fs::path dir = test_dir("per_lap");
+  LapLog log;
+  log.lap_columns = 2;
+  LapLogRow row = make_row("measured", TrialStatus::kOk, {6.5, 6.0});
+  row.lap_distances_m = {1.640864, 1.531728};
+  row.lap_distance_m = (1.640864 + 1.531728) / 2.0;
+  row.distance_source = kDistanceFromGeometry;
+  row.speed_cm_s = 25.380736;
+  log.rows = {row};
+  const fs::path path = dir / "laps.csv";
+  write_lap_log(path, log);
+  const std::vector<std::string> header = split(read_lines(path)[0]);
+  EXPECT_EQ(header.front(), "format_version");
+  EXPECT_EQ(split(read_lines(path)[1]).front(), "2");
+  const LapLog back = read_lap_log(path);
+  EXPECT_EQ(back.format_version, 2);
+  ASSERT_EQ(back.rows.size(), 1u);
+  EXPECT_EQ(back.rows[0].lap_distances_m, row.lap_distances_m);
+  EXPECT_EQ(back.rows[0].distance_source, "geometry");
+
+  // a speed from 1.8 m laps, not from the logged distances, breaks the rule
+  LapLog wrong = log;
+  wrong.rows[0].speed_cm_s = 100.0 * 3.6 / 12.5;
+  EXPECT_THROW(write_lap_log(dir / "wrong.csv", wrong), std::invalid_argument);
+  // a lap distance that is not the mean of the laps' breaks it too
+  LapLog bad_mean = log;
+  bad_mean.rows[0].lap_distance_m = 1.8;
+  EXPECT_THROW(write_lap_log(dir / "bad_mean.csv", bad_mean), std::invalid_argument);
+  // so does an unknown source
+  LapLog bad_source = log;
+  bad_source.rows[0].distance_source = "guess";
+  EXPECT_THROW(write_lap_log(dir / "bad_source.csv", bad_source), std::invalid_argument);
+}
+
+// A rich log written before format version 2 (no format_version, no lap distances) still reads,
+// as version 1 with 1.8 m laps.
+TEST(LapLog, VersionOneRichLogStillReads) {
+  const fs::path dir = test_dir("version_one");
+  std::string header = "robot,trial_id,generation,laps,lap_distance_m,speed_cm_s";
+  std::string values = "ERS-7,old,0,2,1.8,30";
+  for (int g = 1; g <= 20; ++g) {
+    header += g < 10 ? ",g0" + std::to_string(g) : ",g" + std::to_string(g);
+    values += ",1";
+  }
+  write_lines(dir / "old.csv", {header + ",status,abort_reason,lap1_s,lap2_s,telemetry",
+                                values + ",ok,,6,6,"});
+  const LapLog log = read_lap_log(dir / "old.csv");
+  EXPECT_EQ(log.format_version, 1);
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_TRUE(log.rows[0].lap_distances_m.empty());
+  EXPECT_EQ(log.rows[0].lap_distance_m, 1.8);
+  // a version this wearlab does not know is named
+  write_lines(dir / "future.csv", {"format_version," + header + ",status,abort_reason,lap1_s,"
+                                   "lap2_s,lap1_m,lap2_m,distance_source,telemetry",
+                                   "3," + values + ",ok,,6,6,1.8,1.8,geometry,"});
+  EXPECT_TRUE(contains(read_error(dir / "future.csv"), "(format_version): '3' (expected 2"));
+}
+
 // a write that fails validation leaves the previous file as it was
 TEST(LapLog, FailedWriteKeepsThePreviousFile) {
   const fs::path dir = test_dir("failed_write");

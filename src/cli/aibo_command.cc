@@ -94,6 +94,7 @@ struct TrialCommandOptions {
   double steering_trim = 0.0;
   std::string pwm_attribute;
   bool no_vision = false;
+  bool no_watchdog = false;
   std::vector<double> floor_marks_m;
   bool keep_motors_on = false;
   bool json = false;
@@ -152,6 +153,8 @@ nlohmann::json to_json(const aibo::RobotTrialResult& r, const std::string& trial
           {"wall_time_s", r.wall_time_s},
           {"stop_sent", r.stop_sent},
           {"stop_acknowledged", r.stop_acknowledged},
+          {"ignored_robot_errors", r.ignored_robot_errors},
+          {"standing_chest_m", r.standing_chest_m},
           {"unreachable_frames", r.unreachable_frames},
           {"telemetry", telemetry},
           {"events", events}};
@@ -197,6 +200,7 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--steering-trim", o->steering_trim, "steering while walking a lap, against drift [rad per trot cycle] (0)");
   cmd->add_option("--pwm-attribute", o->pwm_attribute, "read each joint's PWM duty from this URBI attribute, e.g. PWM (not read unless given: the ERS-7's device list has no such attribute)");
   cmd->add_option("--floor-marks-m", o->floor_marks_m, "each lap's distance measured between marks on the floor [m], one per lap (logged instead of the course geometry's)")->delimiter(',');
+  cmd->add_flag("--no-watchdog", o->no_watchdog, "load no watchdog on the robot (it turns the motors off 1 s after the last frame, should this PC die)");
   cmd->add_flag("--no-vision", o->no_vision, "do not read the colour recognition (ball.visible, ball.x): laps by the steering trim, the turn by dead reckoning");
   cmd->add_flag("--keep-motors-on", o->keep_motors_on, "leave the motors powered after a completed trial");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
@@ -247,6 +251,7 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     options.read_pwm = !o->pwm_attribute.empty();
     if (options.read_pwm) options.pwm_attribute = o->pwm_attribute;
     options.vision = !o->no_vision;
+    options.watchdog_s = o->no_watchdog ? 0.0 : 1.0;
     options.protocol.turn_until_aimed = options.vision;
     options.motors_off_at_end = !o->keep_motors_on;
 
@@ -256,6 +261,11 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     {
       InterruptGuard guard;
       result = aibo::run_robot_trial(clamp.genes, options, interrupted);
+    }
+
+    for (const std::string& line : result.ignored_robot_errors) {
+      std::cerr << "wearlab aibo trial: ignored a robot error on a tag this driver did not send: "
+                << line << "\n";
     }
 
     // telemetry first, then the row that links it
@@ -377,6 +387,9 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
     aibo::LiveSimulation simulation(robot, course, conditions);
     SimulationBackend backend(simulation);
 
+    options.on_motor_event = [](const std::string& event) {
+      std::cerr << "wearlab aibo serve-sim: " << event << std::endl;
+    };
     aibo::UrbiServer server(backend, options);
     if (o->bind != "127.0.0.1" && o->bind != "::1") {
       std::cerr << "wearlab aibo serve-sim: warning: listening on " << o->bind

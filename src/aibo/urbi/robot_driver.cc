@@ -19,6 +19,7 @@ using Joints = std::array<double, kUrbiLegJointCount>;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kMPerCm = 0.01;
+constexpr std::size_t kMaxIgnoredErrors = 64;
 
 // what one sensor read asks for, in order: 12 angles, 12 duties (if read), 3 accelerations,
 // 4 paws, 3 IR distances, then ball.visible and ball.x (if the robot sees the boxes)
@@ -130,6 +131,8 @@ void check_options(const RobotTrialOptions& o) {
                                                                     std::to_string(o.reply_timeout_s));
   require(o.pace_s >= 0.0 && o.pace_s < 1.0, "pace_s must lie in [0, 1) s");
   require(o.trial_time_limit_s > 0.0, "trial_time_limit_s must be > 0");
+  require(o.watchdog_s == 0.0 || o.watchdog_s >= 0.1,
+          "watchdog_s must be 0 (none) or >= 0.1 s, got " + std::to_string(o.watchdog_s));
   require(!o.read_pwm || !o.pwm_attribute.empty(), "pwm_attribute must not be empty");
 }
 
@@ -169,6 +172,7 @@ struct UrbiTrialRobot::Link {
     if (r.ok() && targets) ++result.frames;
     UrbiReply reply;
     if (r.ok()) r = client.await_reply(tag, reply, o.reply_timeout_s);
+    note_ignored_errors();
     if (!r.ok()) {
       fault = {std::string(link_status_name(r.status)) + ": " + r.message,
                r.status == LinkStatus::kClosed || r.status == LinkStatus::kFailed, false};
@@ -192,6 +196,23 @@ struct UrbiTrialRobot::Link {
     last = *sample;
     record(targets ? *targets : last.joint_rad);
     return true;
+  }
+
+  // keeps the `!!!` lines await_reply skipped (errors on other tags), forgets the rest
+  void note_ignored_errors() {
+    for (const std::string& line : client.skipped()) {
+      const auto reply = parse_urbi_reply(line);
+      if (reply && reply->kind == UrbiReplyKind::kError &&
+          result.ignored_robot_errors.size() < kMaxIgnoredErrors) {
+        result.ignored_robot_errors.push_back(line);
+      }
+    }
+    client.clear_skipped();
+  }
+
+  // the heartbeat that the watchdog waits for ("" without a watchdog)
+  std::string heartbeat() const {
+    return o.watchdog_s > 0.0 ? format_urbi_heartbeat(kUrbiHeartbeat) + " " : "";
   }
 
   // appends the newest sample to the telemetry (one frame per robot timestamp)
@@ -235,8 +256,8 @@ struct UrbiTrialRobot::Link {
     }
     std::string tag = "stop";
     tag += std::to_string(next_tag++);
-    const std::string line =
-        format_urbi_motors(false) + " " + format_urbi_read(tag, {{"accelZ", "val"}}) + "\n";
+    const std::string line = "; " + format_urbi_motors(false) + " " +
+                             format_urbi_read(tag, {{"accelZ", "val"}}) + "\n";
     if (!client.send(line, o.reply_timeout_s).ok()) return;
     result.stop_sent = true;
     UrbiReply reply;
@@ -273,8 +294,12 @@ std::optional<SensorReadings> UrbiTrialRobot::start(RobotFault& fault) {
     return std::nullopt;
   }
   l.connected = true;
-  // the posture before the motors are powered
-  if (!l.exchange(std::nullopt, "", fault)) {
+  // the watchdog, then the posture before the motors are powered
+  const std::string watchdog =
+      l.o.watchdog_s > 0.0
+          ? l.heartbeat() + format_urbi_watchdog(kUrbiWatchdogTag, kUrbiHeartbeat, l.o.watchdog_s) + " "
+          : "";
+  if (!l.exchange(std::nullopt, watchdog, fault)) {
     stop(fault.connection_lost);
     return std::nullopt;
   }
@@ -291,7 +316,7 @@ std::optional<SensorReadings> UrbiTrialRobot::apply_frame(const FrameCommand& co
     return std::nullopt;
   }
   l.pace();
-  const std::string prefix = l.motors_on_sent ? "" : format_urbi_motors(true) + " ";
+  const std::string prefix = l.heartbeat() + (l.motors_on_sent ? "" : format_urbi_motors(true) + " ");
   l.motors_on_sent = true;
   if (!l.exchange(command.targets, prefix, fault)) return std::nullopt;
   return l.readings();
@@ -299,6 +324,12 @@ std::optional<SensorReadings> UrbiTrialRobot::apply_frame(const FrameCommand& co
 
 void UrbiTrialRobot::stop(bool connection_lost) {
   if (link_->connected) link_->send_stop(connection_lost);
+}
+
+void UrbiTrialRobot::disarm_watchdog() {
+  Link& l = *link_;
+  if (!l.connected || l.o.watchdog_s <= 0.0) return;
+  l.client.send(std::string("stop ") + kUrbiWatchdogTag + ";\n", l.o.reply_timeout_s);
 }
 
 RobotTrialResult UrbiTrialRobot::take_result() {
@@ -318,7 +349,13 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
   validate_protocol(options.protocol);
   UrbiTrialRobot robot(options);
   const ProtocolResult run = run_protocol(options.protocol, genes, robot, &stop_requested);
-  if (run.end == ProtocolEnd::kCompleted && options.motors_off_at_end) robot.stop(false);
+  if (run.end == ProtocolEnd::kCompleted) {
+    if (options.motors_off_at_end) {
+      robot.stop(false);
+    } else {
+      robot.disarm_watchdog();
+    }
+  }
   RobotTrialResult result = robot.take_result();
   result.status = run.end == ProtocolEnd::kCompleted ? TrialStatus::kOk
                   : run.end == ProtocolEnd::kFell    ? TrialStatus::kFell

@@ -39,6 +39,11 @@
 
 namespace wearlab::aibo {
 
+/// The URBI variable the driver's heartbeat sets every frame.
+inline constexpr const char* kUrbiHeartbeat = "wearlabBeat";
+/// The tag of the watchdog the driver loads on the robot.
+inline constexpr const char* kUrbiWatchdogTag = "wearlabDog";
+
 /// The link settings of a trial on a robot, and its protocol.
 struct RobotTrialOptions {
   std::string host = "127.0.0.1";     ///< the robot's numeric IP address
@@ -53,6 +58,9 @@ struct RobotTrialOptions {
                                       ///< the ERS-7's URBI device list; 0 duties when off)
   std::string pwm_attribute = "PWM";  ///< URBI attribute read for the PWM duty (UNCONFIRMED name,
                                       ///< docs/real-robot.md)
+  double watchdog_s = 1.0;            ///< the watchdog loaded on the robot at connect turns the
+                                      ///< motors off when no frame arrived for this long
+                                      ///< (0: none) [s]
   bool vision = true;                 ///< read the colour recognition's bearing of the box
                                       ///< (kUrbiVisionObject): laps steer toward the box and the
                                       ///< turn ends with it centred (closed loop)
@@ -80,6 +88,8 @@ struct RobotTrialResult {
   double mean_reply_latency_s = 0.0;  ///< mean send-to-reply wall time [s]
   bool stop_sent = false;             ///< `motors off` was written to the robot
   bool stop_acknowledged = false;     ///< the robot answered the read sent after it
+  std::vector<std::string> ignored_robot_errors;  ///< `!!!` lines on tags the driver did not
+                                                  ///< send (logged, not fatal; at most 64)
   long unreachable_frames = 0;        ///< walk frames with a paw target out of reach
   std::vector<RobotTrialEvent> events;  ///< the protocol's steps, in order
   Telemetry telemetry;                ///< every reply: targets, angles, duties, accel, paws, IR
@@ -89,7 +99,11 @@ struct RobotTrialResult {
 /// frame's targets with a tagged read of every sensor (the first with `motors on`) and waits
 /// for the reply, paced to `pace_s` of wall time; stop() sends `motors off`, reconnecting once
 /// when the link was lost. The record of the link (frames, exchanges, latency, telemetry, the
-/// stop) accumulates in a RobotTrialResult that take_result() hands over.
+/// stop) accumulates in a RobotTrialResult that take_result() hands over. With the posture
+/// read at start() it loads the watchdog (kUrbiWatchdogTag), and every frame carries the
+/// heartbeat (kUrbiHeartbeat): a driver that dies leaves the motors powered for at most
+/// watchdog_s. `stop` is sent as `; motors off;`: the `;` ends whatever statement a broken
+/// link may have left half-sent.
 class UrbiTrialRobot final : public TrialRobot {
  public:
   /// Throws std::invalid_argument for link options that cannot make a trial.
@@ -102,6 +116,9 @@ class UrbiTrialRobot final : public TrialRobot {
   std::optional<SensorReadings> apply_frame(const FrameCommand& command,
                                             RobotFault& fault) override;
   void stop(bool connection_lost) override;
+
+  /// Ends the watchdog on the robot (`stop <tag>`), for a trial that leaves the motors on.
+  void disarm_watchdog();
 
   /// The link's record so far (closes the connection).
   RobotTrialResult take_result();

@@ -228,7 +228,7 @@ LinkResult UrbiClient::await_reply(std::string_view tag, UrbiReply& reply, doubl
     std::string error;
     auto parsed = parse_urbi_reply(line, &error);
     if (!parsed) return {LinkStatus::kMalformed, error};
-    if (parsed->kind == UrbiReplyKind::kError) {
+    if (parsed->kind == UrbiReplyKind::kError && parsed->tag == tag) {
       reply = *parsed;
       return {LinkStatus::kRobotError, "the robot reported an error (tag '" + parsed->tag +
                                            "'): " + parsed->text};

@@ -75,8 +75,9 @@ class UrbiClient {
   LinkResult read_line(std::string& line, double timeout_s);
 
   /// Reads lines until a value reply tagged `tag` arrives, all within `timeout_s` [s].
-  /// System messages and values with other tags are skipped (kept in `skipped()`); an error
-  /// reply (any tag) ends the wait with kRobotError, a malformed line with kMalformed.
+  /// System messages, values and errors with other tags are skipped (kept in `skipped()`: an
+  /// error from a background script on the robot is not this wait's business); an error
+  /// reply tagged `tag` ends the wait with kRobotError, a malformed line with kMalformed.
   LinkResult await_reply(std::string_view tag, UrbiReply& reply, double timeout_s);
 
   /// Lines skipped by await_reply since the last clear_skipped(), oldest first (at most 64).

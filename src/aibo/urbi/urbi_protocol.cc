@@ -153,6 +153,24 @@ class CommandScanner {
       st.kind = UrbiStatementKind::kStopAll;
       return st;
     }
+    if (*head == "stop" && peek() != '.') {
+      auto tag = identifier();
+      if (!tag) return error<UrbiStatement>("expected the tag to stop after 'stop'");
+      st.kind = UrbiStatementKind::kStopTag;
+      st.stop_tag = *tag;
+      return st;
+    }
+    if (*head == "at" && peek() == '(') return watchdog(st);
+    if (peek() == '=') {
+      // `name = time()`: the heartbeat
+      consume('=');
+      if (!keyword("time") || !consume('(') || !consume(')')) {
+        return error<UrbiStatement>("expected 'time()' after '" + *head + " =' (the heartbeat)");
+      }
+      st.kind = UrbiStatementKind::kHeartbeat;
+      st.heartbeat = *head;
+      return st;
+    }
     auto first = ref_after(*head);
     if (!first) return std::nullopt;
     if (!consume('=')) {
@@ -174,6 +192,34 @@ class CommandScanner {
     }
     return st;
   }
+
+  // `at (time() - <name> > <ms>) motors off`, the `at` already read
+  std::optional<UrbiStatement> watchdog(UrbiStatement& st) {
+    const auto bad = [&] {
+      return error<UrbiStatement>(
+          "expected 'at (time() - <heartbeat> > <ms>) motors off' (the watchdog)");
+    };
+    if (!consume('(') || !keyword("time") || !consume('(') || !consume(')') || !consume('-')) {
+      return bad();
+    }
+    auto name = identifier();
+    if (!name || !consume('>')) return bad();
+    auto ms = number();
+    if (!ms || !(*ms > 0.0) || !consume(')') || !keyword("motors") || !keyword("off")) return bad();
+    st.kind = UrbiStatementKind::kWatchdog;
+    st.heartbeat = *name;
+    st.watchdog_ms = *ms;
+    return st;
+  }
+  bool keyword(std::string_view word) {
+    const std::size_t at = i_;
+    auto id = identifier();
+    if (id && *id == word) return true;
+    i_ = at;
+    return false;
+  }
+  // an empty statement `;` (what a resynchronising `;` leaves)
+  bool empty_statement() { return consume(';'); }
 
   // one statement ended by ';'
   std::optional<UrbiStatement> statement() {
@@ -217,6 +263,16 @@ std::string quote_urbi_line(std::string_view line) {
 }
 
 std::string format_urbi_motors(bool on) { return on ? "motors on;" : "motors off;"; }
+
+std::string format_urbi_heartbeat(std::string_view name) {
+  return std::string(name) + " = time();";
+}
+
+std::string format_urbi_watchdog(std::string_view tag, std::string_view heartbeat,
+                                 double timeout_s) {
+  return std::string(tag) + ": at (time() - " + std::string(heartbeat) + " > " +
+         format_urbi_number(1000.0 * timeout_s) + ") motors off;";
+}
 
 std::string format_urbi_joint_targets(
     const std::array<double, kUrbiLegJointCount>& targets_rad) {
@@ -390,6 +446,7 @@ std::optional<std::vector<UrbiStatement>> parse_urbi_commands(std::string_view l
   while (true) {
     scan.skip_spaces();
     if (scan.at_end()) break;
+    if (scan.empty_statement()) continue;
     auto st = scan.statement();
     if (!st) return std::nullopt;
     statements.push_back(std::move(*st));

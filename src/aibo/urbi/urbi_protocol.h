@@ -5,7 +5,10 @@
 /// (../shared/references/aibo-ers7.md §4.1).
 ///
 /// Commands are text statements, each ended by `;`, sent one line at a time:
-///   motors on;  motors off;  stopall;
+///   motors on;  motors off;  stopall;  ;        (an empty statement: resynchronises)
+///   wearlabBeat = time();                          the driver's heartbeat
+///   wearlabDog: at (time() - wearlabBeat > 1000) motors off;   the watchdog
+///   stop wearlabDog;
 ///   legLF1.val = 12.5 & legLF2.val = -3 & ...;      joint targets [deg], applied together
 ///   f42: [legLF1.val, legLF1.PWM, accelX.val];      a tagged read (a list of devices)
 /// Every reply is one line `[<timestamp>:<tag>] <payload>`: the timestamp is the robot's clock
@@ -84,6 +87,10 @@ enum class UrbiStatementKind {
   kStopAll,  ///< `stopall`
   kAssign,   ///< `dev.attr = number & dev.attr = number ...`
   kRead,     ///< `dev.attr` or `[dev.attr, dev.attr, ...]`
+  kHeartbeat,  ///< `name = time()`: the driver's heartbeat (the robot's clock into a variable)
+  kWatchdog,   ///< `at (time() - name > ms) motors off`: motors off once the heartbeat is
+               ///< older than ms
+  kStopTag,    ///< `stop tag`: ends the tagged statement (e.g. the watchdog)
 };
 
 /// One `device.attribute` reference, e.g. `legLF1` `val`.
@@ -100,12 +107,25 @@ struct UrbiStatement {
   std::vector<std::pair<UrbiRef, double>> assigns;  ///< kAssign: targets, in the line's units
   std::vector<UrbiRef> reads;                       ///< kRead: the devices read
   bool read_list = false;                           ///< kRead: written as a list `[...]`
+  std::string heartbeat;                            ///< kHeartbeat, kWatchdog: the variable
+  double watchdog_ms = 0.0;                         ///< kWatchdog: the heartbeat's age limit [ms]
+  std::string stop_tag;                             ///< kStopTag: the tag stopped
 };
 
 // ---- formatting commands (driver side) -------------------------------------------------
 
 /// `motors on;` or `motors off;`.
 std::string format_urbi_motors(bool on);
+
+/// The driver's heartbeat `<name> = time();` (name an identifier).
+std::string format_urbi_heartbeat(std::string_view name);
+
+/// The watchdog `<tag>: at (time() - <heartbeat> > <ms>) motors off;`: URBI's `at` runs its
+/// action once each time its condition turns true, so the robot powers its motors down when
+/// the heartbeat is `timeout_s` [s] old. The script's syntax is written from URBI 1.x's `at`
+/// and `time()` and is UNCONFIRMED on a real ERS-7 (docs/real-robot.md).
+std::string format_urbi_watchdog(std::string_view tag, std::string_view heartbeat,
+                                 double timeout_s);
 
 /// `legLF1.val = <deg> & ... & legRH3.val = <deg>;` for the 12 leg targets, given in URBI
 /// joint order [rad] and sent in degrees (URBI's joint unit, aibo-ers7.md §4.1).

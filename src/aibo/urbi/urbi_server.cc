@@ -199,11 +199,21 @@ void UrbiServer::handle_line(Connection& c, const std::string& line) {
     const std::string tag = st.tag.empty() ? "notag" : st.tag;
     switch (st.kind) {
       case UrbiStatementKind::kMotors:
-        robot_.set_motors(st.motors_on);
-        stats_.motors_on = st.motors_on;
+        set_motors(st.motors_on, "command");
         ++(st.motors_on ? stats_.motors_on_commands : stats_.motors_off_commands);
         break;
       case UrbiStatementKind::kStopAll:
+        break;
+      case UrbiStatementKind::kHeartbeat:
+        heartbeats_[st.heartbeat] = Clock::now();
+        break;
+      case UrbiStatementKind::kWatchdog:
+        std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == tag; });
+        if (!heartbeats_.count(st.heartbeat)) heartbeats_[st.heartbeat] = Clock::now();
+        watchdogs_.push_back({tag, st.heartbeat, st.watchdog_ms, false});
+        break;
+      case UrbiStatementKind::kStopTag:
+        std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == st.stop_tag; });
         break;
       case UrbiStatementKind::kAssign: {
         std::vector<std::pair<int, double>> targets;
@@ -252,6 +262,31 @@ void UrbiServer::handle_line(Connection& c, const std::string& line) {
   }
 }
 
+// (the stats mutex held)
+void UrbiServer::set_motors(bool on, const char* reason) {
+  robot_.set_motors(on);
+  const bool changed = stats_.motors_on != on;
+  stats_.motors_on = on;
+  if (changed && options_.on_motor_event) {
+    options_.on_motor_event(std::string(on ? "motors on (" : "motors off (") + reason + ")");
+  }
+}
+
+void UrbiServer::run_watchdogs() {
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  const auto now = Clock::now();
+  for (Watchdog& w : watchdogs_) {
+    const double age_ms =
+        std::chrono::duration<double, std::milli>(now - heartbeats_[w.heartbeat]).count();
+    const bool expired = age_ms > w.timeout_ms;
+    if (expired && !w.fired && stats_.motors_on) {
+      set_motors(false, "watchdog");
+      ++stats_.watchdog_stops;
+    }
+    w.fired = expired;
+  }
+}
+
 void UrbiServer::serve(const std::atomic<bool>& stop) {
   std::vector<std::unique_ptr<Connection>> connections;
   const auto start = Clock::now();
@@ -270,6 +305,8 @@ void UrbiServer::serve(const std::atomic<bool>& stop) {
       std::lock_guard<std::mutex> lock(stats_mutex_);
       stats_.robot_time_s = static_cast<double>(robot_frames_) * options_.frame_s;
     }
+
+    run_watchdogs();
 
     // release held replies that are due; note when the next one is
     now = Clock::now();

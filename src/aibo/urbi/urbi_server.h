@@ -15,14 +15,25 @@
 /// unchanged: drop a connection after N frames, hold replies for X s (after N frames), or
 /// answer with garbage after N frames.
 ///
+/// Watchdog. The loopback robot runs the driver's watchdog script as URBI would: a heartbeat
+/// statement `name = time()` stores the robot's clock, and `tag: at (time() - name > ms)
+/// motors off` turns the motors off each time the heartbeat becomes older than ms (checked at
+/// least every 20 ms, on the wall clock: a real robot's clock runs whether or not commands
+/// arrive, in lock-step mode too); `stop tag` ends it. Heartbeats and watchdogs belong to the
+/// robot, not to a connection, so a watchdog outlives the driver that loaded it.
+///
 /// It binds 127.0.0.1 unless another address is given, serves any number of connections (all
 /// driving the same robot), and never blocks: every wait is a poll() bounded by 20 ms, after
 /// which the caller's stop flag is checked.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "aibo/protocol/trial_robot.h"
 #include "aibo/urbi/urbi_protocol.h"
@@ -68,6 +79,9 @@ struct UrbiServerOptions {
   double frame_s = 0.008;                  ///< the ERS-7 joint frame (aibo-ers7.md §2) [s]
   std::string pwm_attribute = "PWM";       ///< attribute that reads a joint's PWM duty
   UrbiFaults faults;
+  /// Called (on the serving thread) at every change of motor power, with what happened and
+  /// why: "motors on (command)", "motors off (command)" or "motors off (watchdog)".
+  std::function<void(const std::string&)> on_motor_event;
 };
 
 /// What the server has seen so far.
@@ -78,6 +92,7 @@ struct UrbiServerStats {
   long error_replies = 0;       ///< `!!!` replies sent
   long motors_on_commands = 0;  ///< `motors on` statements executed
   long motors_off_commands = 0; ///< `motors off` statements executed
+  long watchdog_stops = 0;      ///< times a watchdog turned the motors off
   bool motors_on = false;       ///< motor power now
   long dropped = 0;             ///< connections closed by the drop fault
   long garbage_lines = 0;       ///< garbage lines sent by the garbage fault
@@ -111,6 +126,8 @@ class UrbiServer {
   void handle_line(Connection& c, const std::string& line);
   std::string evaluate_read(const UrbiStatement& st, std::string* error) const;
   void queue_reply(Connection& c, const std::string& text, long frames_before);
+  void set_motors(bool on, const char* reason);
+  void run_watchdogs();
   std::int64_t timestamp_ms() const;
 
   UrbiRobotBackend& robot_;
@@ -118,6 +135,14 @@ class UrbiServer {
   int listen_fd_ = -1;
   int port_ = 0;
   long robot_frames_ = 0;  // frames the robot has been advanced by
+  struct Watchdog {
+    std::string tag;
+    std::string heartbeat;
+    double timeout_ms = 0.0;
+    bool fired = false;  // its condition held at the last check (it acts on turning true)
+  };
+  std::map<std::string, std::chrono::steady_clock::time_point> heartbeats_;
+  std::vector<Watchdog> watchdogs_;
   mutable std::mutex stats_mutex_;
   UrbiServerStats stats_;
 };

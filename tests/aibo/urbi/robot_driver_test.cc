@@ -1,6 +1,11 @@
 #include "aibo/urbi/robot_driver.h"
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -354,6 +359,97 @@ TEST(RobotDriver, TrialRowLogsGeometryOrFloorMarks) {
   validate_lap_log_row(marks, 2, "marks");
   EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6}), std::invalid_argument);
   EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6, -1.0}), std::invalid_argument);
+}
+
+// ---- paced, wall-clock tests: the path a real robot takes -------------------------------
+
+// Options for a paced trial (8 ms frames) against a wall-clock robot on this machine.
+RobotTrialOptions paced_options(int port) {
+  RobotTrialOptions o;
+  o.host = "127.0.0.1";
+  o.port = port;
+  o.reply_timeout_s = 0.5;
+  o.trial_time_limit_s = 20.0;
+  o.protocol.laps = 1;
+  return o;
+}
+
+UrbiServerOptions wall_clock() {
+  UrbiServerOptions s;
+  s.clock = UrbiClockMode::kWallClock;
+  return s;
+}
+
+// Waits up to `limit_s` for the loopback robot's motors to be `on`; the wall time it took [s].
+double wait_for_motors(const UrbiServer& server, bool on, double limit_s) {
+  const auto from = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+  };
+  while (server.stats().motors_on != on && elapsed_s() < limit_s) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return elapsed_s();
+}
+
+// Paced at 8 ms against a robot on the wall clock, the trial keeps up (about 125 frames per
+// second of robot time), times its lap on the robot's clock to the box that appears at 2.5 s
+// of robot time, and ends with the motors off.
+TEST(RobotDriverPaced, PacedTrialKeepsUpWithWallClockRobot) {
+  TrackRobot robot;
+  robot.box_windows = {{2.5, 1e9}};
+  Running running(robot, wall_clock());
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), paced_options(running.server.port()), stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  EXPECT_NEAR(r.lap_times_s[0], 2.5 - event_time(r, "lap 1"), 0.03);
+  EXPECT_NEAR(r.frame_rate_hz, 125.0, 15.0);
+  EXPECT_NEAR(r.wall_frame_rate_hz, 125.0, 15.0);
+  EXPECT_TRUE(r.stop_acknowledged);
+  EXPECT_FALSE(running.server.stats().motors_on);
+}
+
+// Kill the driver: a driver process SIGKILLed mid-trial sends nothing more, and the watchdog
+// it loaded turns the loopback robot's motors off within 1.5 s, every time.
+TEST(RobotDriverPaced, KilledDriverLeavesMotorsOffWithinWatchdog) {
+  TrackRobot robot;  // never sees a box: the trial is mid-lap when it is killed
+  Running running(robot, wall_clock());
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      std::atomic<bool> stop{false};
+      run_robot_trial(genes(), paced_options(running.server.port()), stop);
+      ::_exit(0);
+    }
+    ASSERT_LT(wait_for_motors(running.server, true, 5.0), 5.0) << "attempt " << attempt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    EXPECT_TRUE(running.server.stats().motors_on);  // the driver had no time to stop
+    EXPECT_LT(wait_for_motors(running.server, false, 3.0), 1.5) << "attempt " << attempt;
+  }
+  EXPECT_EQ(running.server.stats().watchdog_stops, 3);
+}
+
+// Faults in paced mode: a dropped connection, replies held past the timeout, and garbage each
+// end the trial as aborted with the motors off (the driver's stop, or the watchdog).
+TEST(RobotDriverPaced, EveryFaultEndsWithMotorsOff) {
+  std::vector<UrbiFaults> faults(3);
+  faults[0].drop_after_frames = 150;
+  faults[1].reply_delay_s = 0.8;
+  faults[1].delay_after_frames = 150;
+  faults[2].garbage_after_frames = 150;
+  for (std::size_t k = 0; k < faults.size(); ++k) {
+    TrackRobot robot;
+    UrbiServerOptions s = wall_clock();
+    s.faults = faults[k];
+    Running running(robot, s);
+    std::atomic<bool> stop{false};
+    const RobotTrialResult r = run_robot_trial(genes(), paced_options(running.server.port()), stop);
+    EXPECT_EQ(r.status, TrialStatus::kAborted) << "fault " << k;
+    EXPECT_LT(wait_for_motors(running.server, false, 3.0), 1.5) << "fault " << k;
+  }
 }
 
 // A trial's row and telemetry go through the lap-log writer and read back as they were.

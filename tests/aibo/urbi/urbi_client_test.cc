@@ -169,6 +169,22 @@ TEST(UrbiClient, RobotErrorIsReported) {
   EXPECT_NE(r.message.find("unknown device legXX1"), std::string::npos) << r.message;
 }
 
+// An error on a tag the wait is not for (a background script's, on the robot) is skipped and
+// kept, not fatal: the wait goes on to its own reply.
+TEST(UrbiClient, ErrorOnAnotherTagIsSkipped) {
+  RawPeer peer;
+  UrbiClient client;
+  ASSERT_TRUE(client.connect("127.0.0.1", peer.port(), 2.0).ok());
+  ASSERT_TRUE(peer.accept_one());
+  peer.write("[00000010:custom] !!! undefined variable ledSpin\n[00000011:f1] 4.5\n");
+  UrbiReply reply;
+  const LinkResult r = client.await_reply("f1", reply, 1.0);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(reply.text, "4.5");
+  ASSERT_EQ(client.skipped().size(), 1u);
+  EXPECT_EQ(client.skipped()[0], "[00000010:custom] !!! undefined variable ledSpin");
+}
+
 // A line longer than the URBI buffer is refused instead of growing without bound.
 TEST(UrbiClient, OverlongLineIsMalformed) {
   RawPeer peer;

@@ -154,13 +154,12 @@ TEST(UrbiProtocol, RejectsMalformedCommands) {
     const char* line;
     const char* column;
   };
-  const std::array<Case, 6> cases = {{
+  const std::array<Case, 5> cases = {{
       {"motors on", "column 10"},               // no ';'
       {"motors maybe;", "column 13"},           // neither on nor off
       {"legLF1.val = ;", "column 14"},          // no number
       {"legLF1.val = 1 & legLF2 = 2;", "column 25"},  // no attribute
       {"f1: [legLF1.val legLF2.val];", "column 17"},  // no ',' in the list
-      {";", "column 1"},                        // empty statement
   }};
   for (const auto& c : cases) {
     std::string error;
@@ -183,6 +182,31 @@ TEST(UrbiProtocol, FormatsReplies) {
   EXPECT_EQ(format_urbi_list({1.0, -0.5}), "[1.000000,-0.500000]");
   EXPECT_THROW(format_urbi_read("1bad", {{"legLF1", "val"}}), std::invalid_argument);
   EXPECT_THROW(format_urbi_read("ok", {}), std::invalid_argument);
+}
+
+// The watchdog script parses as the statements the loopback robot runs: the heartbeat, the
+// watchdog with its age limit in ms, `stop tag`, and empty statements (a resynchronising `;`).
+TEST(UrbiProtocol, ParsesWatchdogScriptAndEmptyStatements) {
+  const std::string line = "; " + format_urbi_heartbeat("beat") + " " +
+                           format_urbi_watchdog("dog", "beat", 1.0) + " stop dog; ;";
+  EXPECT_EQ(line, "; beat = time(); dog: at (time() - beat > 1000.000000) motors off; stop dog; ;");
+  std::string error;
+  const auto st = parse_urbi_commands(line, &error);
+  ASSERT_TRUE(st) << error;
+  ASSERT_EQ(st->size(), 3u);
+  EXPECT_EQ((*st)[0].kind, UrbiStatementKind::kHeartbeat);
+  EXPECT_EQ((*st)[0].heartbeat, "beat");
+  EXPECT_EQ((*st)[1].kind, UrbiStatementKind::kWatchdog);
+  EXPECT_EQ((*st)[1].tag, "dog");
+  EXPECT_EQ((*st)[1].heartbeat, "beat");
+  EXPECT_EQ((*st)[1].watchdog_ms, 1000.0);
+  EXPECT_EQ((*st)[2].kind, UrbiStatementKind::kStopTag);
+  EXPECT_EQ((*st)[2].stop_tag, "dog");
+  // a watchdog whose action is not `motors off` is not one
+  EXPECT_FALSE(parse_urbi_commands("dog: at (time() - beat > 1000) motors on;", &error));
+  EXPECT_NE(error.find("the watchdog"), std::string::npos) << error;
+  EXPECT_FALSE(parse_urbi_commands("beat = 3;", &error));
+  EXPECT_NE(error.find("the heartbeat"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "aibo/urbi/urbi_server.h"
 
 #include <atomic>
+#include <chrono>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -144,15 +146,58 @@ TEST(UrbiServer, BadCommandsGetErrorReplies) {
   EXPECT_EQ(r.status, LinkStatus::kRobotError);
   EXPECT_EQ(reply.tag, "e1");
   EXPECT_NE(reply.text.find("legXX9.val"), std::string::npos) << reply.text;
-  r = ask(client, "neck.val = 3;", "x", reply);
+  // errors on untagged statements come tagged notag
+  r = ask(client, "neck.val = 3;", "notag", reply);
   EXPECT_EQ(r.status, LinkStatus::kRobotError);
   EXPECT_NE(reply.text.find("neck.val"), std::string::npos) << reply.text;
-  r = ask(client, "this is not urbi", "x", reply);
+  r = ask(client, "this is not urbi", "notag", reply);
   EXPECT_EQ(r.status, LinkStatus::kRobotError);
   EXPECT_NE(reply.text.find("URBI command \"this is not urbi\""), std::string::npos)
       << reply.text;
   EXPECT_EQ(running.server.stats().error_replies, 3);
   EXPECT_EQ(running.server.stats().frames, 0);
+}
+
+// The watchdog script: while heartbeats arrive the motors stay on; 0.2 s after the last one the
+// loopback robot turns them off by itself and says why; `stop` ends a watchdog.
+TEST(UrbiServer, WatchdogTurnsMotorsOffWhenHeartbeatStops) {
+  RecordingRobot robot;
+  UrbiServerOptions options;
+  std::mutex events_mutex;
+  std::vector<std::string> events;
+  options.on_motor_event = [&](const std::string& e) {
+    std::lock_guard<std::mutex> lock(events_mutex);
+    events.push_back(e);
+  };
+  Running running(robot, options);
+  UrbiClient client = connect_to(running);
+  UrbiReply reply;
+  ASSERT_TRUE(ask(client, "b = time(); dog: at (time() - b > 200) motors off; motors on; "
+                          "r: accelZ.val;", "r", reply).ok());
+  for (int k = 0; k < 8; ++k) {  // 0.4 s of heartbeats every 50 ms
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ASSERT_TRUE(ask(client, "b = time(); r: accelZ.val;", "r", reply).ok());
+  }
+  EXPECT_TRUE(running.server.stats().motors_on);
+  const auto silent = std::chrono::steady_clock::now();
+  while (running.server.stats().motors_on &&
+         std::chrono::steady_clock::now() - silent < std::chrono::seconds(2)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const double off_after_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - silent).count();
+  EXPECT_FALSE(running.server.stats().motors_on);
+  EXPECT_GT(off_after_s, 0.15);
+  EXPECT_LT(off_after_s, 0.3);
+  EXPECT_EQ(running.server.stats().watchdog_stops, 1);
+  {
+    std::lock_guard<std::mutex> lock(events_mutex);
+    EXPECT_EQ(events, (std::vector<std::string>{"motors on (command)", "motors off (watchdog)"}));
+  }
+  // stopped, the watchdog leaves powered motors alone
+  ASSERT_TRUE(ask(client, "stop dog; motors on; r: accelZ.val;", "r", reply).ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  EXPECT_TRUE(running.server.stats().motors_on);
 }
 
 // The drop fault closes a connection at the frame after the limit; a new connection works.

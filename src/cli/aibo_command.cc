@@ -95,6 +95,8 @@ struct TrialCommandOptions {
   std::string pwm_attribute;
   bool no_vision = false;
   bool no_watchdog = false;
+  bool no_battery = false;
+  double min_battery = 0.2;
   std::vector<double> floor_marks_m;
   bool keep_motors_on = false;
   bool json = false;
@@ -154,6 +156,9 @@ nlohmann::json to_json(const aibo::RobotTrialResult& r, const std::string& trial
           {"stop_sent", r.stop_sent},
           {"stop_acknowledged", r.stop_acknowledged},
           {"ignored_robot_errors", r.ignored_robot_errors},
+          {"speed_limited_frames", r.speed_limited_frames},
+          {"battery_start", r.battery_start ? nlohmann::json(*r.battery_start) : nlohmann::json()},
+          {"battery_end", r.battery_end ? nlohmann::json(*r.battery_end) : nlohmann::json()},
           {"standing_chest_m", r.standing_chest_m},
           {"unreachable_frames", r.unreachable_frames},
           {"telemetry", telemetry},
@@ -174,6 +179,14 @@ void print_text(const aibo::RobotTrialResult& r, const std::string& trial_id) {
             << 1000.0 * r.mean_reply_latency_s << " ms\n";
   std::cout << "stop: " << (r.stop_sent ? "motors off sent" : "not sent")
             << (r.stop_acknowledged ? " and acknowledged" : "") << "\n";
+  if (r.battery_start) {
+    std::cout << "battery: " << std::setprecision(2) << *r.battery_start << " at connect";
+    if (r.battery_end) std::cout << ", " << *r.battery_end << " at the stop";
+    std::cout << "\n";
+  }
+  if (r.speed_limited_frames > 0) {
+    std::cout << "joint-speed limit: held back " << r.speed_limited_frames << " frames\n";
+  }
 }
 
 void add_trial(CLI::App& aibo, CommandStatus& status) {
@@ -200,6 +213,8 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--steering-trim", o->steering_trim, "steering while walking a lap, against drift [rad per trot cycle] (0)");
   cmd->add_option("--pwm-attribute", o->pwm_attribute, "read each joint's PWM duty from this URBI attribute, e.g. PWM (not read unless given: the ERS-7's device list has no such attribute)");
   cmd->add_option("--floor-marks-m", o->floor_marks_m, "each lap's distance measured between marks on the floor [m], one per lap (logged instead of the course geometry's)")->delimiter(',');
+  cmd->add_flag("--no-battery", o->no_battery, "do not read battery.val (the charge) at connect and at the stop");
+  cmd->add_option("--min-battery", o->min_battery, "refuse to power the motors below this charge [0, 1] (0.2)");
   cmd->add_flag("--no-watchdog", o->no_watchdog, "load no watchdog on the robot (it turns the motors off 1 s after the last frame, should this PC die)");
   cmd->add_flag("--no-vision", o->no_vision, "do not read the colour recognition (ball.visible, ball.x): laps by the steering trim, the turn by dead reckoning");
   cmd->add_flag("--keep-motors-on", o->keep_motors_on, "leave the motors powered after a completed trial");
@@ -252,6 +267,8 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     if (options.read_pwm) options.pwm_attribute = o->pwm_attribute;
     options.vision = !o->no_vision;
     options.watchdog_s = o->no_watchdog ? 0.0 : 1.0;
+    if (o->no_battery) options.battery_device.clear();
+    options.min_battery = o->min_battery;
     options.protocol.turn_until_aimed = options.vision;
     options.motors_off_at_end = !o->keep_motors_on;
 
@@ -304,6 +321,7 @@ struct ServeOptions {
   double box_width_m = 0.15;
   double start_gap_m = 0.2;
   std::optional<std::uint64_t> seed;
+  double battery = 0.9;
 };
 
 // `drop-after:N`, `delay:SECONDS`, `delay-after:N`, `garbage-after:N`
@@ -348,6 +366,7 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--box-gap-m", o->box_gap_m, "distance between the boxes' facing sides [m] (2.2)");
   cmd->add_option("--box-width-m", o->box_width_m, "width of each box [m] (0.15)");
   cmd->add_option("--start-gap-m", o->start_gap_m, "first box to the robot's body origin at the start [m] (0.2)");
+  cmd->add_option("--battery", o->battery, "the charge battery.val reads [0, 1] (0.9)");
   cmd->add_option("--seed", o->seed, "draw the start pose (heading, lateral offset) and the paw friction from this seed (default: the nominal start)");
   cmd->callback([o, &status] {
     aibo::UrbiServerOptions options;
@@ -361,6 +380,10 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
       throw std::invalid_argument("--clock '" + o->clock + "': expected lock-step or wall-clock");
     }
     for (const auto& f : o->faults) apply_fault(f, options.faults);
+    if (!(o->battery >= 0.0 && o->battery <= 1.0)) {
+      throw std::invalid_argument("--battery " + std::to_string(o->battery) + ": expected a charge in [0, 1]");
+    }
+    options.battery_level = o->battery;
     if (!(o->box_gap_m > 0.0) || !(o->box_width_m > 0.0)) {
       throw std::invalid_argument("--box-gap-m and --box-width-m must be > 0");
     }

@@ -131,6 +131,8 @@ void check_options(const RobotTrialOptions& o) {
                                                                     std::to_string(o.reply_timeout_s));
   require(o.pace_s >= 0.0 && o.pace_s < 1.0, "pace_s must lie in [0, 1) s");
   require(o.trial_time_limit_s > 0.0, "trial_time_limit_s must be > 0");
+  require(o.max_joint_speed_rad_s > 0.0, "max_joint_speed_rad_s must be > 0");
+  require(o.min_battery >= 0.0 && o.min_battery < 1.0, "min_battery must lie in [0, 1)");
   require(o.watchdog_s == 0.0 || o.watchdog_s >= 0.1,
           "watchdog_s must be 0 (none) or >= 0.1 s, got " + std::to_string(o.watchdog_s));
   require(!o.read_pwm || !o.pwm_attribute.empty(), "pwm_attribute must not be empty");
@@ -262,6 +264,30 @@ struct UrbiTrialRobot::Link {
     result.stop_sent = true;
     UrbiReply reply;
     result.stop_acknowledged = client.await_reply(tag, reply, o.reply_timeout_s).ok();
+    if (result.stop_acknowledged && !o.battery_device.empty()) {
+      std::string error;
+      if (auto level = read_battery(error)) result.battery_end = *level;
+    }
+  }
+
+  // the battery's charge [0, 1], or empty with `error` set
+  std::optional<double> read_battery(std::string& error) {
+    const std::string tag = "bat" + std::to_string(next_tag++);
+    const std::string line = format_urbi_read(tag, {{o.battery_device, "val"}}) + "\n";
+    LinkResult r = client.send(line, o.reply_timeout_s);
+    UrbiReply reply;
+    if (r.ok()) r = client.await_reply(tag, reply, o.reply_timeout_s);
+    note_ignored_errors();
+    if (!r.ok()) {
+      error = std::string(link_status_name(r.status)) + ": " + r.message;
+      return std::nullopt;
+    }
+    auto values = parse_urbi_number_list(reply.text, &error);
+    if (!values || values->size() != 1 || (*values)[0] < 0.0 || (*values)[0] > 1.0) {
+      if (error.empty()) error = o.battery_device + ".val = " + reply.text + ", expected a charge in [0, 1]";
+      return std::nullopt;
+    }
+    return (*values)[0];
   }
 
   const RobotTrialOptions& o;
@@ -273,6 +299,9 @@ struct UrbiTrialRobot::Link {
   long next_tag = 0;
   double latency_sum_s = 0.0;
   Sample last;
+  Joints last_sent{};  // the targets of the last frame sent (the posture before the first)
+  double previous_time_s = 0.0;  // robot clock of the reading before the last [s]
+  bool gliding = false;          // the joint-speed limit is catching the targets up
   double first_time_s = 0.0;
   bool connected = false;
   bool motors_on_sent = false;
@@ -303,6 +332,26 @@ std::optional<SensorReadings> UrbiTrialRobot::start(RobotFault& fault) {
     stop(fault.connection_lost);
     return std::nullopt;
   }
+  l.last_sent = l.last.joint_rad;
+  l.previous_time_s = l.last.time_s;
+  if (!l.o.battery_device.empty()) {
+    std::string error;
+    l.result.battery_start = l.read_battery(error);
+    if (!l.result.battery_start) {
+      fault = {"battery: " + error + " (give --no-battery if the robot has no " +
+                   l.o.battery_device + " device)",
+               false, false};
+      stop(false);
+      return std::nullopt;
+    }
+    if (*l.result.battery_start < l.o.min_battery) {
+      fault = {"battery at " + format_urbi_number(*l.result.battery_start) + ", below the " +
+                   format_urbi_number(l.o.min_battery) + " a trial needs: charge it first",
+               false, false};
+      stop(false);
+      return std::nullopt;
+    }
+  }
   return l.readings();
 }
 
@@ -318,7 +367,26 @@ std::optional<SensorReadings> UrbiTrialRobot::apply_frame(const FrameCommand& co
   l.pace();
   const std::string prefix = l.heartbeat() + (l.motors_on_sent ? "" : format_urbi_motors(true) + " ");
   l.motors_on_sent = true;
-  if (!l.exchange(command.targets, prefix, fault)) return std::nullopt;
+  // the joint-speed limit on catching up: after the robot's clock jumped by more than a frame
+  // (a stall), and until the targets have caught up, no target moves more than one frame's
+  // worth from the last one sent
+  Joints targets = command.targets;
+  const bool stalled = l.last.time_s - l.previous_time_s > 1.5 * kJointFrameS;
+  l.previous_time_s = l.last.time_s;
+  if (stalled || l.gliding) {
+    const double step_rad = l.o.max_joint_speed_rad_s * kJointFrameS;
+    l.gliding = false;
+    for (int j = 0; j < kUrbiLegJointCount; ++j) {
+      const double delta = targets[j] - l.last_sent[j];
+      if (std::abs(delta) > step_rad) {
+        targets[j] = l.last_sent[j] + std::copysign(step_rad, delta);
+        l.gliding = true;
+      }
+    }
+    if (l.gliding) ++l.result.speed_limited_frames;
+  }
+  l.last_sent = targets;
+  if (!l.exchange(targets, prefix, fault)) return std::nullopt;
   return l.readings();
 }
 

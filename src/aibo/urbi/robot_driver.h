@@ -58,6 +58,14 @@ struct RobotTrialOptions {
                                       ///< the ERS-7's URBI device list; 0 duties when off)
   std::string pwm_attribute = "PWM";  ///< URBI attribute read for the PWM duty (UNCONFIRMED name,
                                       ///< docs/real-robot.md)
+  double max_joint_speed_rad_s = 8.7; ///< after a stall (the robot's clock jumped by more than a
+                                      ///< frame), sent targets move at most this fast until they
+                                      ///< have caught up with the walk: a glide, not a jump
+                                      ///< (rUNSWift's leg cap, 500°/s, ers7-actuator.md) [rad/s]
+  std::string battery_device = "battery";  ///< URBI device whose .val is the charge left in
+                                           ///< [0, 1] (UNCONFIRMED name; empty: not read)
+  double min_battery = 0.2;           ///< a charge below this at connect ends the trial before
+                                      ///< the motors are powered [-]
   double watchdog_s = 1.0;            ///< the watchdog loaded on the robot at connect turns the
                                       ///< motors off when no frame arrived for this long
                                       ///< (0: none) [s]
@@ -88,6 +96,9 @@ struct RobotTrialResult {
   double mean_reply_latency_s = 0.0;  ///< mean send-to-reply wall time [s]
   bool stop_sent = false;             ///< `motors off` was written to the robot
   bool stop_acknowledged = false;     ///< the robot answered the read sent after it
+  long speed_limited_frames = 0;      ///< frames whose targets the joint-speed limit held back
+  std::optional<double> battery_start;  ///< charge at connect [0, 1] (when read)
+  std::optional<double> battery_end;    ///< charge at the stop [0, 1] (when read and answered)
   std::vector<std::string> ignored_robot_errors;  ///< `!!!` lines on tags the driver did not
                                                   ///< send (logged, not fatal; at most 64)
   long unreachable_frames = 0;        ///< walk frames with a paw target out of reach

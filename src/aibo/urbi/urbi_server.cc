@@ -149,6 +149,9 @@ std::string UrbiServer::evaluate_read(const UrbiStatement& st, std::string* erro
       const double m[3] = {s.ir_chest_m, s.ir_head_near_m, s.ir_head_far_m};
       values.push_back(m[d] * kCmPerM);
       continue;
+    } else if (ref.device == "battery" && val) {
+      values.push_back(options_.battery_level);
+      continue;
     } else if (ref.device == kUrbiVisionObject &&
                (ref.attribute == "visible" || ref.attribute == "x")) {
       // the camera sees the box ahead within half its field of view

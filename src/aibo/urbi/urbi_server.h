@@ -78,6 +78,7 @@ struct UrbiServerOptions {
   UrbiClockMode clock = UrbiClockMode::kLockStep;
   double frame_s = 0.008;                  ///< the ERS-7 joint frame (aibo-ers7.md §2) [s]
   std::string pwm_attribute = "PWM";       ///< attribute that reads a joint's PWM duty
+  double battery_level = 0.9;              ///< what `battery.val` reads, the charge in [0, 1]
   UrbiFaults faults;
   /// Called (on the serving thread) at every change of motor power, with what happened and
   /// why: "motors on (command)", "motors off (command)" or "motors off (watchdog)".

@@ -293,6 +293,30 @@ TEST(RobotDriver, PwmIsNotReadByDefault) {
   EXPECT_NE(asked.abort_reason.find("legLF1.PWM"), std::string::npos) << asked.abort_reason;
 }
 
+// The battery is read at connect and at the stop; below the threshold the trial ends before
+// the motors are powered.
+TEST(RobotDriver, LowBatteryAbortsBeforeMotorsOn) {
+  TrackRobot robot;
+  robot.box_windows = {{4.0, 1e9}};
+  UrbiServerOptions server;
+  server.battery_level = 0.15;
+  Running running(robot, server);
+  std::atomic<bool> stop{false};
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.laps = 1;
+  const RobotTrialResult low = run_robot_trial(genes(), o, stop);
+  EXPECT_EQ(low.status, TrialStatus::kAborted);
+  EXPECT_NE(low.abort_reason.find("battery at 0.150000, below the 0.200000"), std::string::npos)
+      << low.abort_reason;
+  EXPECT_EQ(running.server.stats().motors_on_commands, 0);
+  EXPECT_EQ(low.battery_start, 0.15);
+  o.min_battery = 0.1;
+  const RobotTrialResult ok = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(ok.status, TrialStatus::kOk) << ok.abort_reason;
+  EXPECT_EQ(ok.battery_start, 0.15);
+  EXPECT_EQ(ok.battery_end, 0.15);
+}
+
 // A lap that never reaches a box ends at its time limit.
 TEST(RobotDriver, LapWithoutBoxHitsTimeLimit) {
   TrackRobot robot;
@@ -430,6 +454,46 @@ TEST(RobotDriverPaced, KilledDriverLeavesMotorsOffWithinWatchdog) {
     EXPECT_LT(wait_for_motors(running.server, false, 3.0), 1.5) << "attempt " << attempt;
   }
   EXPECT_EQ(running.server.stats().watchdog_stops, 3);
+}
+
+// A link that stalls (every reply held 0.1 s from frame 300 on, while the robot's clock runs)
+// makes each exchange a catch-up of about 13 frames: from the first stall on, no sent target
+// moves more than 8.7 rad/s x 8 ms from the one before; a walk without a stall is never held
+// back.
+TEST(RobotDriverPaced, CatchUpAfterStallIsSpeedLimited) {
+  TrackRobot robot;
+  robot.box_windows = {{3.5, 1e9}};
+  UrbiServerOptions s = wall_clock();
+  s.faults.reply_delay_s = 0.1;
+  s.faults.delay_after_frames = 300;
+  Running running(robot, s);
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), paced_options(running.server.port()), stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  EXPECT_GT(r.speed_limited_frames, 0);
+  const double step_rad = 8.7 * 0.008;
+  const auto& frames = r.telemetry.frames;
+  std::size_t jump = 0;  // the first reply held by the fault: the clock jumped 0.1 s
+  for (std::size_t k = 1; k < frames.size() && jump == 0; ++k) {
+    if (frames[k].time_s - frames[k - 1].time_s > 0.05) jump = k;
+  }
+  ASSERT_GT(jump, 0u);
+  // the driver sees the jump in reply `jump` and limits every frame it sends after it
+  for (std::size_t k = jump + 1; k < frames.size(); ++k) {
+    for (int j = 0; j < 12; ++j) {
+      ASSERT_LE(std::abs(frames[k].target_rad[j] - frames[k - 1].target_rad[j]), step_rad + 1e-9)
+          << "frame " << k << " joint " << j;
+    }
+  }
+  // a lock-step walk (one frame per exchange) is never held back
+  TrackRobot steady;
+  steady.box_windows = {{4.0, 1e9}};
+  Running steady_running(steady, {});
+  RobotTrialOptions o = loopback_options(steady_running.server.port());
+  o.protocol.laps = 1;
+  const RobotTrialResult u = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(u.status, TrialStatus::kOk) << u.abort_reason;
+  EXPECT_EQ(u.speed_limited_frames, 0);
 }
 
 // Faults in paced mode: a dropped connection, replies held past the timeout, and garbage each

@@ -12,6 +12,7 @@ wearlab_add_test_suite(aibo_tests
     urbi/urbi_client_test.cc
     urbi/urbi_server_test.cc
     urbi/robot_driver_test.cc
+    urbi/urbi_transcript_test.cc
     validation/validation_test.cc
     validation/calibration_test.cc
     sim/simulated_robot_test.cc

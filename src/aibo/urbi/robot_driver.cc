@@ -206,7 +206,8 @@ struct UrbiTrialRobot::Link {
       const auto reply = parse_urbi_reply(line);
       if (reply && reply->kind == UrbiReplyKind::kError &&
           result.ignored_robot_errors.size() < kMaxIgnoredErrors) {
-        result.ignored_robot_errors.push_back(line);
+        result.ignored_robot_errors.push_back(
+            !line.empty() && line.back() == '\r' ? line.substr(0, line.size() - 1) : line);
       }
     }
     client.clear_skipped();

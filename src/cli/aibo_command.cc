@@ -160,6 +160,7 @@ nlohmann::json to_json(const aibo::RobotTrialResult& r, const std::string& trial
           {"battery_start", r.battery_start ? nlohmann::json(*r.battery_start) : nlohmann::json()},
           {"battery_end", r.battery_end ? nlohmann::json(*r.battery_end) : nlohmann::json()},
           {"standing_chest_m", r.standing_chest_m},
+          {"lap_flags", r.lap_flags},
           {"unreachable_frames", r.unreachable_frames},
           {"telemetry", telemetry},
           {"events", events}};
@@ -280,6 +281,12 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
       result = aibo::run_robot_trial(clamp.genes, options, interrupted);
     }
 
+    for (std::size_t k = 0; k < result.lap_flags.size(); ++k) {
+      if (!result.lap_flags[k].empty()) {
+        std::cerr << "wearlab aibo trial: warning: lap " << k + 1 << " " << result.lap_flags[k]
+                  << "\n";
+      }
+    }
     for (const std::string& line : result.ignored_robot_errors) {
       std::cerr << "wearlab aibo trial: ignored a robot error on a tag this driver did not send: "
                 << line << "\n";

@@ -223,6 +223,8 @@ class ProtocolRun {
       result_.lap_distances_m.push_back(
           standing_chest_m_ ? lap_distance_m(p_.course, lap, *standing_chest_m_)
                             : lap_distance_m(p_.course, lap));
+      result_.lap_flags.push_back(
+          lap_flag(result_.lap_times_s.back(), result_.lap_distances_m.back()));
       note(box_seen_s_, "box");
       after_settle_ = lap_number() <= p_.laps ? TrialPhase::kTurn : TrialPhase::kStand;
       start_phase(TrialPhase::kSettle);
@@ -234,6 +236,23 @@ class ProtocolRun {
                                                seconds_text(p_.lap_time_limit_s) + " s"};
     }
     return std::nullopt;
+  }
+
+  // why a lap's timing is doubtful ("" when it is plausible)
+  std::string lap_flag(double time_s, double distance_m) const {
+    char text[160];
+    if (time_s <= p_.min_lap_s + p_.walk.frame_s + 1e-9) {
+      std::snprintf(text, sizeof text,
+                    "ended at its minimum time (%.3f s): the chest saw something at once", time_s);
+      return text;
+    }
+    const double cm_s = 100.0 * distance_m / time_s;
+    if (cm_s < p_.plausible_min_cm_s || cm_s > p_.plausible_max_cm_s) {
+      std::snprintf(text, sizeof text, "implausible speed %.1f cm/s (expected %g to %g)", cm_s,
+                    p_.plausible_min_cm_s, p_.plausible_max_cm_s);
+      return text;
+    }
+    return "";
   }
 
   // the turn ends by dead reckoning, or aimed at the box on a robot that sees it
@@ -354,6 +373,8 @@ void validate_protocol(const TrialProtocol& p) {
   require(p.steering_gain >= 0.0, "steering_gain must be >= 0");
   require(p.lap_time_limit_s > 0.0 && p.turn_time_limit_s > 0.0, "time limits must be > 0");
   require(p.fall_tilt_rad > 0.0 && p.fall_hold_s >= 0.0, "fall_tilt_rad > 0, fall_hold_s >= 0");
+  require(p.plausible_min_cm_s >= 0.0 && p.plausible_max_cm_s > p.plausible_min_cm_s,
+          "plausible_max_cm_s must exceed plausible_min_cm_s >= 0");
 }
 
 const char* protocol_end_name(ProtocolEnd end) {

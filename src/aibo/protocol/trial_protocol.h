@@ -66,6 +66,9 @@ struct TrialProtocol {
   double fall_tilt_rad = 1.0;       ///< accelerometer this far from its standing direction
                                     ///< counts as tilted [rad]
   double fall_hold_s = 0.25;        ///< tilted this long (robot time) is a fall [s]
+  double plausible_min_cm_s = 2.0;  ///< a lap slower than this is flagged [cm/s]
+  double plausible_max_cm_s = 60.0; ///< a lap faster than this is flagged (the thesis's best
+                                    ///< gaits walk about 36 cm/s) [cm/s]
   WalkOptions walk;                 ///< walk-engine settings
 };
 
@@ -100,6 +103,10 @@ struct ProtocolResult {
   std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry and
                                         ///< the standing chest reading before it) [m]
   std::vector<double> standing_chest_m; ///< chest reading standing before each turn [m]
+  /// Per completed lap: why its timing is doubtful, or empty. A lap that ended within a frame
+  /// of min_lap_s (the chest saw something the moment it was allowed to look: a foot, the box
+  /// it left) or whose speed lies outside [plausible_min_cm_s, plausible_max_cm_s].
+  std::vector<std::string> lap_flags;
   std::optional<double> speed_cm_s;     ///< Σ lap distances / Σ lap times (when completed) [cm/s]
   int end_lap = 0;                      ///< lap (1-based) walked when the run ended; 0 outside
   long frames = 0;                      ///< joint frames sent

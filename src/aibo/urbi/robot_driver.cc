@@ -433,6 +433,7 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
   result.lap_times_s = run.lap_times_s;
   result.lap_distances_m = run.lap_distances_m;
   result.standing_chest_m = run.standing_chest_m;
+  result.lap_flags = run.lap_flags;
   result.speed_cm_s = run.speed_cm_s;
   result.unreachable_frames = run.unreachable_frames;
   result.events = run.events;

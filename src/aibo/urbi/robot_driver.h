@@ -86,6 +86,7 @@ struct RobotTrialResult {
   std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry and
                                         ///< the standing chest reading before it) [m]
   std::vector<double> standing_chest_m;  ///< chest reading standing before each turn [m]
+  std::vector<std::string> lap_flags;    ///< per lap: why its timing is doubtful, or empty
   std::optional<double> speed_cm_s;   ///< Σ lap distances / Σ lap times (when ok) [cm/s]
   long frames = 0;                    ///< joint frames sent
   long exchanges = 0;                 ///< replies received

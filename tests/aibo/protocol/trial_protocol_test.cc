@@ -78,6 +78,8 @@ TEST(TrialProtocol, TimesLapsToBoxAndScoresGeometryDistances) {
   EXPECT_NEAR(r.lap_times_s[0], lap_distance_m(protocol.course, 1) / 0.25, kFrameS);
   EXPECT_NEAR(r.lap_times_s[1], r.lap_distances_m[1] / 0.25, 1.5 * kFrameS);
   EXPECT_NEAR(*r.speed_cm_s, 25.0, 0.2);
+  // 25 cm/s after more than the minimum time: both laps plausible
+  EXPECT_EQ(r.lap_flags, (std::vector<std::string>{"", ""}));
   EXPECT_EQ(event_names(r), (std::vector<std::string>{"stand", "lap 1", "box", "settle", "turn",
                                                       "settle", "lap 2", "box", "settle", "done"}));
   // the stand phase ends at the first reading 1.5 s in: frame 188 (1.504 s)

@@ -317,6 +317,33 @@ TEST(RobotDriver, LowBatteryAbortsBeforeMotorsOn) {
   EXPECT_EQ(ok.battery_end, 0.15);
 }
 
+// A lap that ends the moment the chest may look (a box seen from the lap's start) is flagged,
+// and so is one whose speed is implausible; the trial itself completes.
+TEST(RobotDriver, DoubtfulLapsAreFlagged) {
+  TrackRobot robot;
+  robot.box_windows = {{0.0, 1e9}};  // a box from the start: the lap ends at min_lap_s = 1 s
+  Running running(robot, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.laps = 1;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_EQ(r.lap_flags.size(), 1u);
+  EXPECT_NE(r.lap_flags[0].find("ended at its minimum time (1.000 s)"), std::string::npos)
+      << r.lap_flags[0];
+  TrackRobot fast;
+  fast.box_windows = {{4.0, 1e9}};
+  Running fast_running(fast, {});
+  RobotTrialOptions f = loopback_options(fast_running.server.port());
+  f.protocol.laps = 1;
+  f.protocol.plausible_max_cm_s = 50.0;  // 1.641 m in 2.496 s is 65.7 cm/s
+  const RobotTrialResult q = run_robot_trial(genes(), f, stop);
+  ASSERT_EQ(q.status, TrialStatus::kOk) << q.abort_reason;
+  EXPECT_NE(q.lap_flags[0].find("implausible speed 65.7 cm/s (expected 2 to 50)"),
+            std::string::npos)
+      << q.lap_flags[0];
+}
+
 // A lap that never reaches a box ends at its time limit.
 TEST(RobotDriver, LapWithoutBoxHitsTimeLimit) {
   TrackRobot robot;

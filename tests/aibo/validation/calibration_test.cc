@@ -237,7 +237,7 @@ TEST(CalibrateCommand, WritesParamsFileThatLoadsBackAndRefusesMalformedLog) {
   EXPECT_EQ(WEXITSTATUS(raw), 2);
   const std::string err = read_text(dir / "bad_err.txt");
   EXPECT_NE(err.find("bad.csv:2:"), std::string::npos) << err;
-  EXPECT_NE(err.find("column 4 (laps)"), std::string::npos) << err;
+  EXPECT_NE(err.find("column 5 (laps)"), std::string::npos) << err;  // after format_version
   EXPECT_FALSE(fs::exists(dir / "bad.toml"));
 }
 

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +21,8 @@
 #include "aibo/protocol/course.h"
 #include "aibo/sim/live_simulation.h"
 #include "aibo/sim/simulated_robot.h"
+#include "aibo/sim/trial.h"
+#include "deal/random.h"
 #include "cli/commands.h"
 
 namespace wearlab::cli {
@@ -89,7 +92,12 @@ struct TrialCommandOptions {
   double turn_rad_per_cycle = 0.35;
   double turn_efficiency = 1.0;
   double steering_trim = 0.0;
-  std::string pwm_attribute = "PWM";
+  std::string pwm_attribute;
+  bool no_vision = false;
+  bool no_watchdog = false;
+  bool no_battery = false;
+  double min_battery = 0.2;
+  std::vector<double> floor_marks_m;
   bool keep_motors_on = false;
   bool json = false;
 };
@@ -147,6 +155,12 @@ nlohmann::json to_json(const aibo::RobotTrialResult& r, const std::string& trial
           {"wall_time_s", r.wall_time_s},
           {"stop_sent", r.stop_sent},
           {"stop_acknowledged", r.stop_acknowledged},
+          {"ignored_robot_errors", r.ignored_robot_errors},
+          {"speed_limited_frames", r.speed_limited_frames},
+          {"battery_start", r.battery_start ? nlohmann::json(*r.battery_start) : nlohmann::json()},
+          {"battery_end", r.battery_end ? nlohmann::json(*r.battery_end) : nlohmann::json()},
+          {"standing_chest_m", r.standing_chest_m},
+          {"lap_flags", r.lap_flags},
           {"unreachable_frames", r.unreachable_frames},
           {"telemetry", telemetry},
           {"events", events}};
@@ -166,6 +180,14 @@ void print_text(const aibo::RobotTrialResult& r, const std::string& trial_id) {
             << 1000.0 * r.mean_reply_latency_s << " ms\n";
   std::cout << "stop: " << (r.stop_sent ? "motors off sent" : "not sent")
             << (r.stop_acknowledged ? " and acknowledged" : "") << "\n";
+  if (r.battery_start) {
+    std::cout << "battery: " << std::setprecision(2) << *r.battery_start << " at connect";
+    if (r.battery_end) std::cout << ", " << *r.battery_end << " at the stop";
+    std::cout << "\n";
+  }
+  if (r.speed_limited_frames > 0) {
+    std::cout << "joint-speed limit: held back " << r.speed_limited_frames << " frames\n";
+  }
 }
 
 void add_trial(CLI::App& aibo, CommandStatus& status) {
@@ -190,7 +212,12 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--turn-rad-per-cycle", o->turn_rad_per_cycle, "steering of the turn between laps [rad per trot cycle] (0.35)");
   cmd->add_option("--turn-efficiency", o->turn_efficiency, "achieved / commanded yaw of the turn, measured on your carpet (1)");
   cmd->add_option("--steering-trim", o->steering_trim, "steering while walking a lap, against drift [rad per trot cycle] (0)");
-  cmd->add_option("--pwm-attribute", o->pwm_attribute, "URBI attribute of a joint's PWM duty (PWM)");
+  cmd->add_option("--pwm-attribute", o->pwm_attribute, "read each joint's PWM duty from this URBI attribute, e.g. PWM (not read unless given: the ERS-7's device list has no such attribute)");
+  cmd->add_option("--floor-marks-m", o->floor_marks_m, "each lap's distance measured between marks on the floor [m], one per lap (logged instead of the course geometry's)")->delimiter(',');
+  cmd->add_flag("--no-battery", o->no_battery, "do not read battery.val (the charge) at connect and at the stop");
+  cmd->add_option("--min-battery", o->min_battery, "refuse to power the motors below this charge [0, 1] (0.2)");
+  cmd->add_flag("--no-watchdog", o->no_watchdog, "load no watchdog on the robot (it turns the motors off 1 s after the last frame, should this PC die)");
+  cmd->add_flag("--no-vision", o->no_vision, "do not read the colour recognition (ball.visible, ball.x): laps by the steering trim, the turn by dead reckoning");
   cmd->add_flag("--keep-motors-on", o->keep_motors_on, "leave the motors powered after a completed trial");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
   cmd->callback([o, &status] {
@@ -215,6 +242,11 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     } else if (ids.count(trial_id) != 0) {
       throw std::invalid_argument(out.string() + ": trial id '" + trial_id + "' is already logged");
     }
+    if (!o->floor_marks_m.empty() && static_cast<int>(o->floor_marks_m.size()) != o->laps) {
+      throw std::invalid_argument("--floor-marks-m: " + std::to_string(o->floor_marks_m.size()) +
+                                  " distances for --laps " + std::to_string(o->laps) +
+                                  " (expected one per lap)");
+    }
     aibo::LapLogAppender log(out, o->laps);
     const std::filesystem::path telemetry_dir =
         o->telemetry_dir.empty() ? out.parent_path() / "telemetry"
@@ -232,7 +264,13 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     options.protocol.steering_trim_rad_per_cycle = o->steering_trim;
     options.reply_timeout_s = o->timeout_s;
     options.pace_s = o->pace_s;
-    options.pwm_attribute = o->pwm_attribute;
+    options.read_pwm = !o->pwm_attribute.empty();
+    if (options.read_pwm) options.pwm_attribute = o->pwm_attribute;
+    options.vision = !o->no_vision;
+    options.watchdog_s = o->no_watchdog ? 0.0 : 1.0;
+    if (o->no_battery) options.battery_device.clear();
+    options.min_battery = o->min_battery;
+    options.protocol.turn_until_aimed = options.vision;
     options.motors_off_at_end = !o->keep_motors_on;
 
     std::cerr << "wearlab aibo trial: " << trial_id << " on " << o->host << ":" << o->port
@@ -241,6 +279,17 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     {
       InterruptGuard guard;
       result = aibo::run_robot_trial(clamp.genes, options, interrupted);
+    }
+
+    for (std::size_t k = 0; k < result.lap_flags.size(); ++k) {
+      if (!result.lap_flags[k].empty()) {
+        std::cerr << "wearlab aibo trial: warning: lap " << k + 1 << " " << result.lap_flags[k]
+                  << "\n";
+      }
+    }
+    for (const std::string& line : result.ignored_robot_errors) {
+      std::cerr << "wearlab aibo trial: ignored a robot error on a tag this driver did not send: "
+                << line << "\n";
     }
 
     // telemetry first, then the row that links it
@@ -252,7 +301,8 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
       telemetry = file.lexically_relative(out.parent_path()).generic_string();
     }
     log.append(aibo::robot_trial_row(result, clamp.genes, trial_id, source.generation,
-                                     aibo::lap_distance_m(options.protocol.course, 1), telemetry));
+                                     aibo::lap_distance_m(options.protocol.course, 1), telemetry,
+                                     o->floor_marks_m));
 
     if (o->json) {
       std::cout << to_json(result, trial_id, telemetry).dump(2) << "\n";
@@ -277,6 +327,8 @@ struct ServeOptions {
   double box_gap_m = 2.2;
   double box_width_m = 0.15;
   double start_gap_m = 0.2;
+  std::optional<std::uint64_t> seed;
+  double battery = 0.9;
 };
 
 // `drop-after:N`, `delay:SECONDS`, `delay-after:N`, `garbage-after:N`
@@ -321,6 +373,8 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--box-gap-m", o->box_gap_m, "distance between the boxes' facing sides [m] (2.2)");
   cmd->add_option("--box-width-m", o->box_width_m, "width of each box [m] (0.15)");
   cmd->add_option("--start-gap-m", o->start_gap_m, "first box to the robot's body origin at the start [m] (0.2)");
+  cmd->add_option("--battery", o->battery, "the charge battery.val reads [0, 1] (0.9)");
+  cmd->add_option("--seed", o->seed, "draw the start pose (heading, lateral offset) and the paw friction from this seed (default: the nominal start)");
   cmd->callback([o, &status] {
     aibo::UrbiServerOptions options;
     options.bind_address = o->bind;
@@ -333,6 +387,10 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
       throw std::invalid_argument("--clock '" + o->clock + "': expected lock-step or wall-clock");
     }
     for (const auto& f : o->faults) apply_fault(f, options.faults);
+    if (!(o->battery >= 0.0 && o->battery <= 1.0)) {
+      throw std::invalid_argument("--battery " + std::to_string(o->battery) + ": expected a charge in [0, 1]");
+    }
+    options.battery_level = o->battery;
     if (!(o->box_gap_m > 0.0) || !(o->box_width_m > 0.0)) {
       throw std::invalid_argument("--box-gap-m and --box-width-m must be > 0");
     }
@@ -348,9 +406,20 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
     course.box_gap_m = o->box_gap_m;
     course.box_width_m = o->box_width_m;
     course.start_gap_m = o->start_gap_m;
-    aibo::LiveSimulation simulation(robot, course, aibo::TrialConditions{});
+    aibo::TrialConditions conditions;
+    if (o->seed) {
+      deal::Rng rng(*o->seed);
+      conditions = aibo::draw_conditions(aibo::TrialNoise{}, 2, rng);
+      std::cerr << "wearlab aibo serve-sim: seed " << *o->seed << ": start heading "
+                << conditions.start_yaw_rad << " rad, lateral offset " << conditions.start_offset_m
+                << " m, friction x" << conditions.friction_scale << "\n";
+    }
+    aibo::LiveSimulation simulation(robot, course, conditions);
     SimulationBackend backend(simulation);
 
+    options.on_motor_event = [](const std::string& event) {
+      std::cerr << "wearlab aibo serve-sim: " << event << std::endl;
+    };
     aibo::UrbiServer server(backend, options);
     if (o->bind != "127.0.0.1" && o->bind != "::1") {
       std::cerr << "wearlab aibo serve-sim: warning: listening on " << o->bind

@@ -39,6 +39,11 @@
 
 namespace wearlab::aibo {
 
+/// The URBI variable the driver's heartbeat sets every frame.
+inline constexpr const char* kUrbiHeartbeat = "wearlabBeat";
+/// The tag of the watchdog the driver loads on the robot.
+inline constexpr const char* kUrbiWatchdogTag = "wearlabDog";
+
 /// The link settings of a trial on a robot, and its protocol.
 struct RobotTrialOptions {
   std::string host = "127.0.0.1";     ///< the robot's numeric IP address
@@ -49,8 +54,24 @@ struct RobotTrialOptions {
                                       ///< as the reply is in (lock-step robots) [s]
   double trial_time_limit_s = 300.0;  ///< wall-clock bound on the whole trial [s]
   bool motors_off_at_end = true;      ///< send `motors off` after a completed trial
+  bool read_pwm = false;              ///< read each joint's PWM duty (the attribute is not in
+                                      ///< the ERS-7's URBI device list; 0 duties when off)
   std::string pwm_attribute = "PWM";  ///< URBI attribute read for the PWM duty (UNCONFIRMED name,
                                       ///< docs/real-robot.md)
+  double max_joint_speed_rad_s = 8.7; ///< after a stall (the robot's clock jumped by more than a
+                                      ///< frame), sent targets move at most this fast until they
+                                      ///< have caught up with the walk: a glide, not a jump
+                                      ///< (rUNSWift's leg cap, 500°/s, ers7-actuator.md) [rad/s]
+  std::string battery_device = "battery";  ///< URBI device whose .val is the charge left in
+                                           ///< [0, 1] (UNCONFIRMED name; empty: not read)
+  double min_battery = 0.2;           ///< a charge below this at connect ends the trial before
+                                      ///< the motors are powered [-]
+  double watchdog_s = 1.0;            ///< the watchdog loaded on the robot at connect turns the
+                                      ///< motors off when no frame arrived for this long
+                                      ///< (0: none) [s]
+  bool vision = true;                 ///< read the colour recognition's bearing of the box
+                                      ///< (kUrbiVisionObject): laps steer toward the box and the
+                                      ///< turn ends with it centred (closed loop)
   TrialProtocol protocol;             ///< the trial, as the simulated robot walks it
 };
 
@@ -62,7 +83,10 @@ struct RobotTrialResult {
   TrialStatus status = TrialStatus::kAborted;  ///< ok, fell or aborted
   std::string abort_reason;           ///< why it ended early (empty when ok)
   std::vector<double> lap_times_s;    ///< each completed lap, robot clock [s]
-  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry) [m]
+  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry and
+                                        ///< the standing chest reading before it) [m]
+  std::vector<double> standing_chest_m;  ///< chest reading standing before each turn [m]
+  std::vector<std::string> lap_flags;    ///< per lap: why its timing is doubtful, or empty
   std::optional<double> speed_cm_s;   ///< Σ lap distances / Σ lap times (when ok) [cm/s]
   long frames = 0;                    ///< joint frames sent
   long exchanges = 0;                 ///< replies received
@@ -73,6 +97,11 @@ struct RobotTrialResult {
   double mean_reply_latency_s = 0.0;  ///< mean send-to-reply wall time [s]
   bool stop_sent = false;             ///< `motors off` was written to the robot
   bool stop_acknowledged = false;     ///< the robot answered the read sent after it
+  long speed_limited_frames = 0;      ///< frames whose targets the joint-speed limit held back
+  std::optional<double> battery_start;  ///< charge at connect [0, 1] (when read)
+  std::optional<double> battery_end;    ///< charge at the stop [0, 1] (when read and answered)
+  std::vector<std::string> ignored_robot_errors;  ///< `!!!` lines on tags the driver did not
+                                                  ///< send (logged, not fatal; at most 64)
   long unreachable_frames = 0;        ///< walk frames with a paw target out of reach
   std::vector<RobotTrialEvent> events;  ///< the protocol's steps, in order
   Telemetry telemetry;                ///< every reply: targets, angles, duties, accel, paws, IR
@@ -82,7 +111,11 @@ struct RobotTrialResult {
 /// frame's targets with a tagged read of every sensor (the first with `motors on`) and waits
 /// for the reply, paced to `pace_s` of wall time; stop() sends `motors off`, reconnecting once
 /// when the link was lost. The record of the link (frames, exchanges, latency, telemetry, the
-/// stop) accumulates in a RobotTrialResult that take_result() hands over.
+/// stop) accumulates in a RobotTrialResult that take_result() hands over. With the posture
+/// read at start() it loads the watchdog (kUrbiWatchdogTag), and every frame carries the
+/// heartbeat (kUrbiHeartbeat): a driver that dies leaves the motors powered for at most
+/// watchdog_s. `stop` is sent as `; motors off;`: the `;` ends whatever statement a broken
+/// link may have left half-sent.
 class UrbiTrialRobot final : public TrialRobot {
  public:
   /// Throws std::invalid_argument for link options that cannot make a trial.
@@ -95,6 +128,9 @@ class UrbiTrialRobot final : public TrialRobot {
   std::optional<SensorReadings> apply_frame(const FrameCommand& command,
                                             RobotFault& fault) override;
   void stop(bool connection_lost) override;
+
+  /// Ends the watchdog on the robot (`stop <tag>`), for a trial that leaves the motors on.
+  void disarm_watchdog();
 
   /// The link's record so far (closes the connection).
   RobotTrialResult take_result();
@@ -111,11 +147,15 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
                                  const std::atomic<bool>& stop_requested);
 
 /// The lap-log row of a trial: `trial_id`, `generation`, the genes and the result; `telemetry`
-/// is the telemetry file's path relative to the log's folder (empty if none was written). The
-/// row's lap distance is the mean of the laps' distances (`lap_distance_m` when none was
-/// completed).
+/// is the telemetry file's path relative to the log's folder (empty if none was written). Each
+/// completed lap's distance is logged: the one the operator measured between floor marks,
+/// `floor_marks_m[k]` (source floor-marks; the speed is then recomputed from them), or else
+/// the result's, from the course geometry (source geometry). The row's lap distance is their
+/// mean (`lap_distance_m` when no lap was completed). Throws std::invalid_argument when
+/// floor marks are given but fewer than the completed laps, or not all > 0.
 LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes,
                           const std::string& trial_id, int generation, double lap_distance_m,
-                          const std::string& telemetry);
+                          const std::string& telemetry,
+                          const std::vector<double>& floor_marks_m = {});
 
 }  // namespace wearlab::aibo

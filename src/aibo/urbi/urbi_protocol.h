@@ -5,7 +5,10 @@
 /// (../shared/references/aibo-ers7.md §4.1).
 ///
 /// Commands are text statements, each ended by `;`, sent one line at a time:
-///   motors on;  motors off;  stopall;
+///   motors on;  motors off;  stopall;  ;        (an empty statement: resynchronises)
+///   wearlabBeat = time();                          the driver's heartbeat
+///   wearlabDog: at (time() - wearlabBeat > 1000) motors off;   the watchdog
+///   stop wearlabDog;
 ///   legLF1.val = 12.5 & legLF2.val = -3 & ...;      joint targets [deg], applied together
 ///   f42: [legLF1.val, legLF1.PWM, accelX.val];      a tagged read (a list of devices)
 /// Every reply is one line `[<timestamp>:<tag>] <payload>`: the timestamp is the robot's clock
@@ -19,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,6 +56,16 @@ inline constexpr std::array<std::string_view, 3> kUrbiAccelerometers = {"accelX"
 inline constexpr std::array<std::string_view, 3> kUrbiDistanceSensors = {
     "distanceChest", "distanceNear", "distance"};
 
+/// The URBI object of the robot's colour-blob recognition, read for the bearing of the box
+/// ahead (the thesis's "vision-based colour recognition guides the walking pathway", §3.3.1):
+/// `ball.visible` (0 or 1) and `ball.x`, the blob's horizontal place in the image in
+/// [-0.5, 0.5], + = right of the centre. The object is URBI for AIBO's ball tracker; that it
+/// is tuned to the boxes' colours, and the sign of `x`, are ASSUMPTIONS (docs/real-robot.md).
+inline constexpr std::string_view kUrbiVisionObject = "ball";
+
+/// Horizontal field of view of the ERS-7 camera [rad] (56.9°, aibo-ers7.md §2 [SONY-MI7 3.2.1]).
+inline constexpr double kErs7CameraXFovRad = 56.9 * std::numbers::pi / 180.0;
+
 /// What a reply line carries.
 enum class UrbiReplyKind {
   kValue,   ///< a value: number or list
@@ -73,6 +87,10 @@ enum class UrbiStatementKind {
   kStopAll,  ///< `stopall`
   kAssign,   ///< `dev.attr = number & dev.attr = number ...`
   kRead,     ///< `dev.attr` or `[dev.attr, dev.attr, ...]`
+  kHeartbeat,  ///< `name = time()`: the driver's heartbeat (the robot's clock into a variable)
+  kWatchdog,   ///< `at (time() - name > ms) motors off`: motors off once the heartbeat is
+               ///< older than ms
+  kStopTag,    ///< `stop tag`: ends the tagged statement (e.g. the watchdog)
 };
 
 /// One `device.attribute` reference, e.g. `legLF1` `val`.
@@ -89,12 +107,25 @@ struct UrbiStatement {
   std::vector<std::pair<UrbiRef, double>> assigns;  ///< kAssign: targets, in the line's units
   std::vector<UrbiRef> reads;                       ///< kRead: the devices read
   bool read_list = false;                           ///< kRead: written as a list `[...]`
+  std::string heartbeat;                            ///< kHeartbeat, kWatchdog: the variable
+  double watchdog_ms = 0.0;                         ///< kWatchdog: the heartbeat's age limit [ms]
+  std::string stop_tag;                             ///< kStopTag: the tag stopped
 };
 
 // ---- formatting commands (driver side) -------------------------------------------------
 
 /// `motors on;` or `motors off;`.
 std::string format_urbi_motors(bool on);
+
+/// The driver's heartbeat `<name> = time();` (name an identifier).
+std::string format_urbi_heartbeat(std::string_view name);
+
+/// The watchdog `<tag>: at (time() - <heartbeat> > <ms>) motors off;`: URBI's `at` runs its
+/// action once each time its condition turns true, so the robot powers its motors down when
+/// the heartbeat is `timeout_s` [s] old. The script's syntax is written from URBI 1.x's `at`
+/// and `time()` and is UNCONFIRMED on a real ERS-7 (docs/real-robot.md).
+std::string format_urbi_watchdog(std::string_view tag, std::string_view heartbeat,
+                                 double timeout_s);
 
 /// `legLF1.val = <deg> & ... & legRH3.val = <deg>;` for the 12 leg targets, given in URBI
 /// joint order [rad] and sent in degrees (URBI's joint unit, aibo-ers7.md §4.1).

@@ -149,6 +149,20 @@ std::string UrbiServer::evaluate_read(const UrbiStatement& st, std::string* erro
       const double m[3] = {s.ir_chest_m, s.ir_head_near_m, s.ir_head_far_m};
       values.push_back(m[d] * kCmPerM);
       continue;
+    } else if (ref.device == "battery" && val) {
+      values.push_back(options_.battery_level);
+      continue;
+    } else if (ref.device == kUrbiVisionObject &&
+               (ref.attribute == "visible" || ref.attribute == "x")) {
+      // the camera sees the box ahead within half its field of view
+      const bool visible =
+          s.box_bearing_rad && std::abs(*s.box_bearing_rad) <= 0.5 * kErs7CameraXFovRad;
+      if (ref.attribute == "visible") {
+        values.push_back(visible ? 1.0 : 0.0);
+      } else {
+        values.push_back(visible ? -*s.box_bearing_rad / kErs7CameraXFovRad : 0.0);
+      }
+      continue;
     }
     *error = "unknown device attribute " + ref.device + "." + ref.attribute;
     return {};
@@ -188,11 +202,21 @@ void UrbiServer::handle_line(Connection& c, const std::string& line) {
     const std::string tag = st.tag.empty() ? "notag" : st.tag;
     switch (st.kind) {
       case UrbiStatementKind::kMotors:
-        robot_.set_motors(st.motors_on);
-        stats_.motors_on = st.motors_on;
+        set_motors(st.motors_on, "command");
         ++(st.motors_on ? stats_.motors_on_commands : stats_.motors_off_commands);
         break;
       case UrbiStatementKind::kStopAll:
+        break;
+      case UrbiStatementKind::kHeartbeat:
+        heartbeats_[st.heartbeat] = Clock::now();
+        break;
+      case UrbiStatementKind::kWatchdog:
+        std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == tag; });
+        if (!heartbeats_.count(st.heartbeat)) heartbeats_[st.heartbeat] = Clock::now();
+        watchdogs_.push_back({tag, st.heartbeat, st.watchdog_ms, false});
+        break;
+      case UrbiStatementKind::kStopTag:
+        std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == st.stop_tag; });
         break;
       case UrbiStatementKind::kAssign: {
         std::vector<std::pair<int, double>> targets;
@@ -241,6 +265,31 @@ void UrbiServer::handle_line(Connection& c, const std::string& line) {
   }
 }
 
+// (the stats mutex held)
+void UrbiServer::set_motors(bool on, const char* reason) {
+  robot_.set_motors(on);
+  const bool changed = stats_.motors_on != on;
+  stats_.motors_on = on;
+  if (changed && options_.on_motor_event) {
+    options_.on_motor_event(std::string(on ? "motors on (" : "motors off (") + reason + ")");
+  }
+}
+
+void UrbiServer::run_watchdogs() {
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  const auto now = Clock::now();
+  for (Watchdog& w : watchdogs_) {
+    const double age_ms =
+        std::chrono::duration<double, std::milli>(now - heartbeats_[w.heartbeat]).count();
+    const bool expired = age_ms > w.timeout_ms;
+    if (expired && !w.fired && stats_.motors_on) {
+      set_motors(false, "watchdog");
+      ++stats_.watchdog_stops;
+    }
+    w.fired = expired;
+  }
+}
+
 void UrbiServer::serve(const std::atomic<bool>& stop) {
   std::vector<std::unique_ptr<Connection>> connections;
   const auto start = Clock::now();
@@ -259,6 +308,8 @@ void UrbiServer::serve(const std::atomic<bool>& stop) {
       std::lock_guard<std::mutex> lock(stats_mutex_);
       stats_.robot_time_s = static_cast<double>(robot_frames_) * options_.frame_s;
     }
+
+    run_watchdogs();
 
     // release held replies that are due; note when the next one is
     now = Clock::now();

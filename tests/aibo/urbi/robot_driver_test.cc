@@ -1,6 +1,11 @@
 #include "aibo/urbi/robot_driver.h"
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -117,10 +122,13 @@ TEST(RobotDriver, TimesLapsOnRobotClockAndTurnsHalfCircle) {
   EXPECT_NEAR(event_time(r, "lap 1"), 1.504, 1e-9);
   EXPECT_NEAR(r.lap_times_s[0], 5.0 - 1.504, 1e-9);
   EXPECT_NEAR(r.lap_times_s[1], 20.0 - event_time(r, "lap 2"), 1e-9);
-  // each lap scored by its distance from the course geometry (1.641 m, then 1.482 m)
+  // each lap scored by its distance from the course geometry (1.641 m, then 1.482 m and the
+  // 5 cm that the standing chest reading, 20 cm, lies inside the 25 cm stop)
   const Course course;
+  ASSERT_EQ(r.standing_chest_m.size(), 1u);
+  EXPECT_NEAR(r.standing_chest_m[0], 0.2, 1e-12);
   EXPECT_NEAR(*r.speed_cm_s,
-              100.0 * (lap_distance_m(course, 1) + lap_distance_m(course, 2)) /
+              100.0 * (lap_distance_m(course, 1) + lap_distance_m(course, 2) + 0.05) /
                   (r.lap_times_s[0] + r.lap_times_s[1]),
               1e-9);
   // yaw per frame = turn × frame / period; the turn ends on the frame reaching π
@@ -254,12 +262,86 @@ TEST(RobotDriver, ImplausibleReadingAborts) {
   robot.pwm_duty = 3.0;
   Running running(robot, {});
   std::atomic<bool> stop{false};
-  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.read_pwm = true;
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
   EXPECT_EQ(r.status, TrialStatus::kAborted);
   EXPECT_NE(r.abort_reason.find("legLF1.PWM = 3.000000, expected a duty in [-1, 1]"),
             std::string::npos)
       << r.abort_reason;
   EXPECT_TRUE(r.stop_sent);
+}
+
+// PWM is not read unless asked for: a robot that has no PWM attribute walks the trial, and the
+// duties are logged as 0.
+TEST(RobotDriver, PwmIsNotReadByDefault) {
+  TrackRobot robot;
+  robot.box_windows = {{4.0, 1e9}};
+  UrbiServerOptions server;
+  server.pwm_attribute = "noSuchAttribute";  // a read of legLF1.PWM answers !!!
+  Running running(robot, server);
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.laps = 1;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_FALSE(r.telemetry.frames.empty());
+  for (double d : r.telemetry.frames.back().duty) EXPECT_EQ(d, 0.0);
+  o.read_pwm = true;
+  const RobotTrialResult asked = run_robot_trial(genes(), o, stop);
+  EXPECT_EQ(asked.status, TrialStatus::kAborted);
+  EXPECT_NE(asked.abort_reason.find("legLF1.PWM"), std::string::npos) << asked.abort_reason;
+}
+
+// The battery is read at connect and at the stop; below the threshold the trial ends before
+// the motors are powered.
+TEST(RobotDriver, LowBatteryAbortsBeforeMotorsOn) {
+  TrackRobot robot;
+  robot.box_windows = {{4.0, 1e9}};
+  UrbiServerOptions server;
+  server.battery_level = 0.15;
+  Running running(robot, server);
+  std::atomic<bool> stop{false};
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.laps = 1;
+  const RobotTrialResult low = run_robot_trial(genes(), o, stop);
+  EXPECT_EQ(low.status, TrialStatus::kAborted);
+  EXPECT_NE(low.abort_reason.find("battery at 0.150000, below the 0.200000"), std::string::npos)
+      << low.abort_reason;
+  EXPECT_EQ(running.server.stats().motors_on_commands, 0);
+  EXPECT_EQ(low.battery_start, 0.15);
+  o.min_battery = 0.1;
+  const RobotTrialResult ok = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(ok.status, TrialStatus::kOk) << ok.abort_reason;
+  EXPECT_EQ(ok.battery_start, 0.15);
+  EXPECT_EQ(ok.battery_end, 0.15);
+}
+
+// A lap that ends the moment the chest may look (a box seen from the lap's start) is flagged,
+// and so is one whose speed is implausible; the trial itself completes.
+TEST(RobotDriver, DoubtfulLapsAreFlagged) {
+  TrackRobot robot;
+  robot.box_windows = {{0.0, 1e9}};  // a box from the start: the lap ends at min_lap_s = 1 s
+  Running running(robot, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.laps = 1;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_EQ(r.lap_flags.size(), 1u);
+  EXPECT_NE(r.lap_flags[0].find("ended at its minimum time (1.000 s)"), std::string::npos)
+      << r.lap_flags[0];
+  TrackRobot fast;
+  fast.box_windows = {{4.0, 1e9}};
+  Running fast_running(fast, {});
+  RobotTrialOptions f = loopback_options(fast_running.server.port());
+  f.protocol.laps = 1;
+  f.protocol.plausible_max_cm_s = 50.0;  // 1.641 m in 2.496 s is 65.7 cm/s
+  const RobotTrialResult q = run_robot_trial(genes(), f, stop);
+  ASSERT_EQ(q.status, TrialStatus::kOk) << q.abort_reason;
+  EXPECT_NE(q.lap_flags[0].find("implausible speed 65.7 cm/s (expected 2 to 50)"),
+            std::string::npos)
+      << q.lap_flags[0];
 }
 
 // A lap that never reaches a box ends at its time limit.
@@ -306,6 +388,159 @@ TEST(RobotDriver, RejectsBadOptions) {
   o = {};
   o.host = "aibo.example";  // a name: its lookup could not be bounded by a timeout
   EXPECT_THROW(run_robot_trial(genes(), o, stop), std::invalid_argument);
+}
+
+// A row logs each lap's geometric distance, or the operator's floor marks instead, with the
+// speed recomputed from the marks: 1.6 + 1.5 m in 6 + 6 s is 25.833... cm/s.
+TEST(RobotDriver, TrialRowLogsGeometryOrFloorMarks) {
+  RobotTrialResult r;
+  r.status = TrialStatus::kOk;
+  r.lap_times_s = {6.0, 6.0};
+  r.lap_distances_m = {1.640864, 1.53};
+  r.speed_cm_s = speed_cm_s(r.lap_distances_m, r.lap_times_s);
+  const LapLogRow geometry = robot_trial_row(r, genes(), "g", 0, 1.7, "");
+  EXPECT_EQ(geometry.distance_source, "geometry");
+  EXPECT_EQ(geometry.lap_distances_m, r.lap_distances_m);
+  EXPECT_NEAR(geometry.lap_distance_m, (1.640864 + 1.53) / 2.0, 1e-12);
+  const LapLogRow marks = robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6, 1.5});
+  EXPECT_EQ(marks.distance_source, "floor-marks");
+  EXPECT_EQ(marks.lap_distances_m, (std::vector<double>{1.6, 1.5}));
+  EXPECT_NEAR(marks.lap_distance_m, 1.55, 1e-12);
+  EXPECT_NEAR(*marks.speed_cm_s, 310.0 / 12.0, 1e-9);
+  validate_lap_log_row(marks, 2, "marks");
+  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6}), std::invalid_argument);
+  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6, -1.0}), std::invalid_argument);
+}
+
+// ---- paced, wall-clock tests: the path a real robot takes -------------------------------
+
+// Options for a paced trial (8 ms frames) against a wall-clock robot on this machine.
+RobotTrialOptions paced_options(int port) {
+  RobotTrialOptions o;
+  o.host = "127.0.0.1";
+  o.port = port;
+  o.reply_timeout_s = 0.5;
+  o.trial_time_limit_s = 20.0;
+  o.protocol.laps = 1;
+  return o;
+}
+
+UrbiServerOptions wall_clock() {
+  UrbiServerOptions s;
+  s.clock = UrbiClockMode::kWallClock;
+  return s;
+}
+
+// Waits up to `limit_s` for the loopback robot's motors to be `on`; the wall time it took [s].
+double wait_for_motors(const UrbiServer& server, bool on, double limit_s) {
+  const auto from = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+  };
+  while (server.stats().motors_on != on && elapsed_s() < limit_s) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return elapsed_s();
+}
+
+// Paced at 8 ms against a robot on the wall clock, the trial keeps up (about 125 frames per
+// second of robot time), times its lap on the robot's clock to the box that appears at 2.5 s
+// of robot time, and ends with the motors off.
+TEST(RobotDriverPaced, PacedTrialKeepsUpWithWallClockRobot) {
+  TrackRobot robot;
+  robot.box_windows = {{2.5, 1e9}};
+  Running running(robot, wall_clock());
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), paced_options(running.server.port()), stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  EXPECT_NEAR(r.lap_times_s[0], 2.5 - event_time(r, "lap 1"), 0.03);
+  EXPECT_NEAR(r.frame_rate_hz, 125.0, 15.0);
+  EXPECT_NEAR(r.wall_frame_rate_hz, 125.0, 15.0);
+  EXPECT_TRUE(r.stop_acknowledged);
+  EXPECT_FALSE(running.server.stats().motors_on);
+}
+
+// Kill the driver: a driver process SIGKILLed mid-trial sends nothing more, and the watchdog
+// it loaded turns the loopback robot's motors off within 1.5 s, every time.
+TEST(RobotDriverPaced, KilledDriverLeavesMotorsOffWithinWatchdog) {
+  TrackRobot robot;  // never sees a box: the trial is mid-lap when it is killed
+  Running running(robot, wall_clock());
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      std::atomic<bool> stop{false};
+      run_robot_trial(genes(), paced_options(running.server.port()), stop);
+      ::_exit(0);
+    }
+    ASSERT_LT(wait_for_motors(running.server, true, 5.0), 5.0) << "attempt " << attempt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    EXPECT_TRUE(running.server.stats().motors_on);  // the driver had no time to stop
+    EXPECT_LT(wait_for_motors(running.server, false, 3.0), 1.5) << "attempt " << attempt;
+  }
+  EXPECT_EQ(running.server.stats().watchdog_stops, 3);
+}
+
+// A link that stalls (every reply held 0.1 s from frame 300 on, while the robot's clock runs)
+// makes each exchange a catch-up of about 13 frames: from the first stall on, no sent target
+// moves more than 8.7 rad/s x 8 ms from the one before; a walk without a stall is never held
+// back.
+TEST(RobotDriverPaced, CatchUpAfterStallIsSpeedLimited) {
+  TrackRobot robot;
+  robot.box_windows = {{3.5, 1e9}};
+  UrbiServerOptions s = wall_clock();
+  s.faults.reply_delay_s = 0.1;
+  s.faults.delay_after_frames = 300;
+  Running running(robot, s);
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), paced_options(running.server.port()), stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  EXPECT_GT(r.speed_limited_frames, 0);
+  const double step_rad = 8.7 * 0.008;
+  const auto& frames = r.telemetry.frames;
+  std::size_t jump = 0;  // the first reply held by the fault: the clock jumped 0.1 s
+  for (std::size_t k = 1; k < frames.size() && jump == 0; ++k) {
+    if (frames[k].time_s - frames[k - 1].time_s > 0.05) jump = k;
+  }
+  ASSERT_GT(jump, 0u);
+  // the driver sees the jump in reply `jump` and limits every frame it sends after it
+  for (std::size_t k = jump + 1; k < frames.size(); ++k) {
+    for (int j = 0; j < 12; ++j) {
+      ASSERT_LE(std::abs(frames[k].target_rad[j] - frames[k - 1].target_rad[j]), step_rad + 1e-9)
+          << "frame " << k << " joint " << j;
+    }
+  }
+  // a lock-step walk (one frame per exchange) is never held back
+  TrackRobot steady;
+  steady.box_windows = {{4.0, 1e9}};
+  Running steady_running(steady, {});
+  RobotTrialOptions o = loopback_options(steady_running.server.port());
+  o.protocol.laps = 1;
+  const RobotTrialResult u = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(u.status, TrialStatus::kOk) << u.abort_reason;
+  EXPECT_EQ(u.speed_limited_frames, 0);
+}
+
+// Faults in paced mode: a dropped connection, replies held past the timeout, and garbage each
+// end the trial as aborted with the motors off (the driver's stop, or the watchdog).
+TEST(RobotDriverPaced, EveryFaultEndsWithMotorsOff) {
+  std::vector<UrbiFaults> faults(3);
+  faults[0].drop_after_frames = 150;
+  faults[1].reply_delay_s = 0.8;
+  faults[1].delay_after_frames = 150;
+  faults[2].garbage_after_frames = 150;
+  for (std::size_t k = 0; k < faults.size(); ++k) {
+    TrackRobot robot;
+    UrbiServerOptions s = wall_clock();
+    s.faults = faults[k];
+    Running running(robot, s);
+    std::atomic<bool> stop{false};
+    const RobotTrialResult r = run_robot_trial(genes(), paced_options(running.server.port()), stop);
+    EXPECT_EQ(r.status, TrialStatus::kAborted) << "fault " << k;
+    EXPECT_LT(wait_for_motors(running.server, false, 3.0), 1.5) << "fault " << k;
+  }
 }
 
 // A trial's row and telemetry go through the lap-log writer and read back as they were.
@@ -356,16 +591,31 @@ TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
 // The simulator as the loopback robot.
 class SimulationBackend final : public UrbiRobotBackend {
  public:
-  explicit SimulationBackend(LiveSimulation& simulation) : simulation_(simulation) {}
+  explicit SimulationBackend(LiveSimulation& simulation) : simulation_(simulation) {
+    record();
+  }
   void set_joint_target(int joint, double target_rad) override {
     simulation_.set_joint_target(joint, target_rad);
   }
   void set_motors(bool on) override { simulation_.set_motors(on); }
-  void advance(double dt_s) override { simulation_.advance(dt_s); }
+  void advance(double dt_s) override {
+    simulation_.advance(dt_s);
+    record();
+  }
   SensorReadings sensors() const override { return simulation_.sensors(); }
 
+  // the body origin's ground-truth position (x, y) at robot time `time_s` [m]
+  Eigen::Vector2d position_at(double time_s) const {
+    const long frame = std::lround(time_s / kFrameS);
+    EXPECT_GE(frame, 0);
+    EXPECT_LT(frame, static_cast<long>(positions_.size()));
+    return positions_.at(static_cast<std::size_t>(frame));
+  }
+
  private:
+  void record() { positions_.push_back(simulation_.body_pose().translation().head<2>()); }
   LiveSimulation& simulation_;
+  std::vector<Eigen::Vector2d> positions_;  // one per 8 ms frame, from time 0
 };
 
 // End to end on the simulated ERS-7: a lap at 125 Hz, logged with its telemetry. (One lap: the
@@ -406,10 +656,38 @@ TEST(RobotDriver, WalksTrialOnSimulatedRobotAndLogsIt) {
             r.telemetry.frames.size());
 }
 
+// The default loopback trial (vision on, closed-loop turn) completes both laps, and each lap's
+// logged distance is what the simulated robot's body origin really walked, from its position
+// at the lap's first frame to its position at the first confirming box reading, within 1 cm.
+TEST(RobotDriver, LoopbackLapDistancesMatchCourseGeometry) {
+  const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
+  LiveSimulation simulation(model, Course{}, TrialConditions{});
+  SimulationBackend backend(simulation);
+  Running running(backend, {});
+  RobotTrialOptions o = loopback_options(running.server.port());
+  o.protocol.turn_until_aimed = true;
+  std::atomic<bool> stop{false};
+  const RobotTrialResult r = run_robot_trial(genes(), o, stop);
+  ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;
+  ASSERT_EQ(r.lap_distances_m.size(), 2u);
+  // lap 1: 2.2 - 0.2 - (0.25 + 0.109136), by hand; lap 2 adds what the robot coasted past
+  // the stop reading, 0.25 less the chest reading standing before the turn
+  EXPECT_NEAR(r.lap_distances_m[0], 1.640864, 1e-12);
+  ASSERT_EQ(r.standing_chest_m.size(), 1u);
+  EXPECT_NEAR(r.lap_distances_m[1], 1.481728 + 0.25 - r.standing_chest_m[0], 1e-12);
+  for (int lap = 1; lap <= 2; ++lap) {
+    const double from_s = event_time(r, "lap " + std::to_string(lap));
+    const double to_s = event_time(r, "box", lap);
+    const double walked_m = (backend.position_at(to_s) - backend.position_at(from_s)).norm();
+    EXPECT_NEAR(walked_m, r.lap_distances_m[lap - 1], 0.01) << "lap " << lap;
+  }
+}
+
 // One protocol object, two robots: the simulated trial's robot and the loopback robot over
 // URBI walk the same steps and stop by the same chest-IR rule, so both log the course's lap
-// distance, and their lap times differ only by their servo loops (interpolated targets and a
-// steered lap in the simulated trial, step targets and no steering over URBI).
+// distance, and their lap times differ only by their servo loops (interpolated targets in the
+// simulated trial, step targets over URBI).
 TEST(RobotDriver, SameProtocolDrivesSimulatedTrialAndLoopbackRobot) {
   const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
   const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");

@@ -24,6 +24,7 @@ struct StudyCommandOptions {
   std::string out;
   int jobs = 0;
   bool resume = false;
+  bool force_resume = false;
   bool no_plot = false;
 };
 
@@ -36,6 +37,8 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--out", o->out, "output folder (default: wearlab-out/<study name>)");
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)");
   cmd->add_flag("--resume", o->resume, "continue the study already in the output folder");
+  cmd->add_flag("--force-resume", o->force_resume,
+                "with --resume: continue even when the inputs or the wearlab binary changed (recorded in provenance.json)");
   cmd->add_flag("--no-plot", o->no_plot, "do not draw the figures at the end");
   cmd->callback([o, &status] {
     const std::filesystem::path base = data_dir();
@@ -47,7 +50,10 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     options.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(cores);
     if (o->jobs < 0) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o->jobs));
+    if (o->force_resume && !o->resume) throw std::invalid_argument("--force-resume needs --resume");
     options.resume = o->resume;
+    options.force_resume = o->force_resume;
+    options.version = WEARLAB_VERSION;
     options.git_commit = WEARLAB_GIT_COMMIT;
     options.stop = &interrupted;
     std::signal(SIGINT, on_study_interrupt);

@@ -4,10 +4,13 @@ add_library(wearlab_study STATIC
   study_spec.cc
   output_files.cc
   shell_command.cc
+  folder_lock.cc
+  journal.cc
   study_runner.cc
   study_report.cc
   study.cc
   provenance.cc
+  resume_provenance.cc
 )
 target_include_directories(wearlab_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wearlab_study PUBLIC wearlab_aibo nlohmann_json::nlohmann_json Threads::Threads

@@ -11,14 +11,18 @@
 #include <mutex>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include "study/folder_lock.h"
+#include "study/journal.h"
 #include "study/output_files.h"
 #include "study/provenance.h"
+#include "study/resume_provenance.h"
 #include "study/study_report.h"
 
 namespace wearlab::study {
@@ -60,6 +64,43 @@ struct Progress {
   std::vector<std::string> lines;           // finished-run lines for the plain log
 };
 
+// the provenance this session records in provenance.json: the recorded one when it matches (or
+// when there is nothing to resume), else an error listing the changes, unless forced; a forced
+// resume keeps a note of what changed
+nlohmann::json settle_provenance(const std::filesystem::path& file, bool has_journals, const StudySpec& spec,
+                                 const StudyOptions& options, std::ostream& log) {
+  nlohmann::json current = resume_provenance(spec, options.version, options.git_commit, "/proc/self/exe");
+  if (!has_journals) return current;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    log << "wearlab study: " << file.string() << " is missing (a folder of an older wearlab); only the spec is compared\n";
+    return current;
+  }
+  nlohmann::json recorded;
+  try {
+    recorded = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(file.string() + ": unreadable (" + e.what() + "); expected the provenance JSON");
+  }
+  if (!recorded.is_object()) throw std::invalid_argument(file.string() + ": expected a JSON object");
+  const nlohmann::json compared = {{"inputs", recorded.value("inputs", nlohmann::json())},
+                                   {"wearlab", recorded.value("wearlab", nlohmann::json())}};
+  const std::vector<std::string> changes = provenance_changes(compared, current);
+  if (changes.empty()) return recorded;
+  std::string list;
+  for (const std::string& c : changes) list += "\n  " + c;
+  if (!options.force_resume) {
+    throw std::invalid_argument(options.out_dir.string() + ": the study was begun with other inputs or another wearlab (" +
+                                file.string() + "):" + list +
+                                "\nresuming would mix them in one study; choose another --out, or pass --force-resume");
+  }
+  log << "wearlab study: --force-resume: resuming despite these changes:" << list << "\n";
+  nlohmann::json forced = recorded.value("forced_resumes", nlohmann::json::array());
+  forced.push_back({{"utc", utc_now()}, {"changes", changes}});
+  current["forced_resumes"] = forced;
+  return current;
+}
+
 }  // namespace
 
 StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::ostream& log) {
@@ -67,6 +108,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   const StudyContext context(spec);
   const std::filesystem::path runs_dir = options.out_dir / "runs";
   std::filesystem::create_directories(runs_dir);
+  const FolderLock lock(options.out_dir);
 
   // a folder holds one study: refuse to mix specs, and to overwrite without --resume
   const std::filesystem::path spec_copy = options.out_dir / "spec.toml";
@@ -78,7 +120,9 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
     throw std::invalid_argument(options.out_dir.string() +
                                 ": already holds a study (continue it with --resume, or choose another --out)");
   }
-  if (std::filesystem::exists(spec_copy)) {
+  const std::filesystem::path provenance_file = options.out_dir / "provenance.json";
+  const nlohmann::json provenance = settle_provenance(provenance_file, has_journals, spec, options, log);
+  if (std::filesystem::exists(spec_copy) && !std::filesystem::exists(provenance_file)) {
     std::ifstream in(spec_copy, std::ios::binary);
     const std::string previous((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (has_journals && previous != spec.source_text) {
@@ -86,7 +130,19 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
                                   ": holds a study of a different spec (spec.toml differs); choose another --out");
     }
   }
+
+  // every journal is read before anything is written: a corrupt line stops the study here
+  for (std::size_t l = 0; l < spec.learners.size(); ++l) {
+    for (int s = 1; s <= spec.seeds; ++s) {
+      const std::filesystem::path journal = journal_path(options.out_dir, spec, l, s);
+      if (check_journal(journal, context.robot().servo_table())) {
+        log << "wearlab study: " << journal.string()
+            << ": the last line is torn (a write cut short); it is cut off and recomputed\n";
+      }
+    }
+  }
   write_file_atomically(spec_copy, spec.source_text);
+  write_file_atomically(provenance_file, provenance.dump(2) + "\n");
 
   // every (learner, seed) run, learner-major
   struct Task {
@@ -124,7 +180,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
         long new_trials = 0;
         RunRecord record = execute_run(
             context, task.learner, task.seed, journal_path(options.out_dir, spec, task.learner, task.seed),
-            options.stop != nullptr ? options.stop : &stop_all, [&](const ProposalRecord& p) {
+            &stop_all, [&](const ProposalRecord& p) {
               ++new_trials;
               std::lock_guard lock(progress.mutex);
               ++progress.trials_done;
@@ -154,11 +210,17 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
         shown = std::max(shown, best);
         results[i] = std::move(record);
         progress.changed.notify_all();
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        failed = true;
+      } catch (const std::exception& e) {
+        // the other runs stop after their current trial; the error names the run
         stop_all = true;
+        const std::string what = "run " + label + " seed " + std::to_string(task.seed) + " failed: " + e.what();
+        std::lock_guard lock(failure_mutex);
+        if (!failure) {
+          failure = dynamic_cast<const std::invalid_argument*>(&e) != nullptr
+                        ? std::make_exception_ptr(std::invalid_argument(what))
+                        : std::make_exception_ptr(std::runtime_error(what));
+        }
+        failed = true;
         progress.changed.notify_all();
       }
     }
@@ -175,7 +237,10 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
     std::size_t printed = 0;
     while (progress.runs_done < static_cast<int>(tasks.size()) && !failed.load()) {
       progress.changed.wait_for(lock, std::chrono::milliseconds(500));
-      if (options.stop != nullptr && options.stop->load()) break;
+      if (options.stop != nullptr && options.stop->load()) {
+        stop_all = true;  // every run stops after its current trial
+        break;
+      }
       const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
       const double rate = elapsed > 0 ? progress.trials_done / elapsed : 0.0;
       long remaining;
@@ -243,6 +308,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   meta["robot"] = {{"urdf", spec.urdf.string()}, {"servos", spec.servos.string()},
                    {"params", spec.params.string()}, {"mass_kg", context.robot().robot().total_mass_kg()}};
   meta["inputs_sha256"] = input_digests(spec);
+  meta["resume_provenance"] = provenance;
   meta["host"] = host_info();
   meta["build"] = build_info();
   meta["libraries"] = library_versions();

@@ -5,195 +5,17 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 #include "aibo/walk/gait_genes.h"
 #include "deal/deal_history.h"
 #include "deal/genetic_learner.h"
 #include "deal/history_csv.h"
 #include "deal/learner_factory.h"
 #include "deal/random.h"
+#include "study/journal.h"
 #include "study/output_files.h"
 
 namespace wearlab::study {
 namespace {
-
-using nlohmann::json;
-
-// ---- servo state <-> journal -------------------------------------------------------------
-
-json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-std::optional<double> optional_from(const json& j) {
-  if (j.is_null()) return std::nullopt;
-  return j.get<double>();
-}
-
-json bank_to_json(const wear::ServoBankState& state) {
-  json servos = json::array();
-  for (const wear::ServoState& s : state.servos) {
-    const wear::ServoCounters& c = s.counters;
-    servos.push_back({s.winding_k, s.housing_k, s.damage.gear_wear, s.damage.gear_fatigue,
-                      s.damage.bearing, s.damage.brush, s.damage.insulation,
-                      s.electrical_energy_j, s.heat_lost_j, s.work_j, s.last_torque_nm,
-                      s.peak_winding_k, optional_json(s.first_derating_s),
-                      optional_json(s.first_over_temperature_s), c.derating_events,
-                      c.over_temperature_events, c.runaway_intervals, c.solver_failures,
-                      c.bad_inputs, s.damage.gear_fatigue_low, s.damage.gear_fatigue_high,
-                      s.fatigue_closed, s.rainflow.stack()});
-  }
-  return {{"time_s", state.time_s}, {"ambient_k", state.ambient_k}, {"servos", servos}};
-}
-
-wear::ServoBankState bank_from_json(const json& j) {
-  wear::ServoBankState state;
-  state.time_s = j.at("time_s").get<double>();
-  state.ambient_k = j.at("ambient_k").get<double>();
-  const json& servos = j.at("servos");
-  if (servos.size() != state.servos.size()) throw std::invalid_argument("servo count");
-  for (std::size_t i = 0; i < state.servos.size(); ++i) {
-    const json& a = servos[i];
-    wear::ServoState& s = state.servos[i];
-    s.winding_k = a.at(0).get<double>();
-    s.housing_k = a.at(1).get<double>();
-    s.damage.gear_wear = a.at(2).get<double>();
-    s.damage.gear_fatigue = a.at(3).get<double>();
-    s.damage.bearing = a.at(4).get<double>();
-    s.damage.brush = a.at(5).get<double>();
-    s.damage.insulation = a.at(6).get<double>();
-    s.electrical_energy_j = a.at(7).get<double>();
-    s.heat_lost_j = a.at(8).get<double>();
-    s.work_j = a.at(9).get<double>();
-    s.last_torque_nm = a.at(10).get<double>();
-    s.peak_winding_k = a.at(11).get<double>();
-    s.first_derating_s = optional_from(a.at(12));
-    s.first_over_temperature_s = optional_from(a.at(13));
-    s.counters.derating_events = a.at(14).get<long>();
-    s.counters.over_temperature_events = a.at(15).get<long>();
-    s.counters.runaway_intervals = a.at(16).get<long>();
-    s.counters.solver_failures = a.at(17).get<long>();
-    s.counters.bad_inputs = a.at(18).get<long>();
-    // the fatigue band and the rainflow residue (absent from journals of older versions)
-    if (a.size() > 22) {
-      s.damage.gear_fatigue_low = a.at(19).get<double>();
-      s.damage.gear_fatigue_high = a.at(20).get<double>();
-      s.fatigue_closed = a.at(21).get<std::array<double, wear::kBandCount>>();
-      s.rainflow = wear::RainflowCounter(a.at(22).get<std::vector<double>>());
-    }
-  }
-  return state;
-}
-
-// ---- proposals <-> journal -----------------------------------------------------------------
-
-json servo_summary_to_json(const aibo::ServoTrialSummary& s) {
-  return json::array({s.winding_peak_c, s.housing_peak_c, s.energy_j, s.peak_torque_nm,
-                      s.life_gear_wear, s.life_gear_fatigue, s.life_bearing, s.life_brush,
-                      s.life_insulation, s.life_used});
-}
-
-aibo::ServoTrialSummary servo_summary_from_json(const json& a, int servo,
-                                                const wear::ServoTable& table) {
-  aibo::ServoTrialSummary s;
-  s.joint = std::string(wear::kServoNames[servo]);
-  s.joint_type = std::string(wear::joint_type_name(table.joint_type(servo)));
-  s.winding_peak_c = a.at(0).get<double>();
-  s.housing_peak_c = a.at(1).get<double>();
-  s.energy_j = a.at(2).get<double>();
-  s.peak_torque_nm = a.at(3).get<double>();
-  s.life_gear_wear = a.at(4).get<double>();
-  s.life_gear_fatigue = a.at(5).get<double>();
-  s.life_bearing = a.at(6).get<double>();
-  s.life_brush = a.at(7).get<double>();
-  s.life_insulation = a.at(8).get<double>();
-  s.life_used = a.at(9).get<double>();
-  return s;
-}
-
-json record_to_json(const ProposalRecord& r, const wear::ServoBankState& bank) {
-  json j = {{"candidate", r.candidate},
-            {"trial", r.trial ? json(*r.trial) : json(nullptr)},
-            {"phase", r.phase},
-            {"origin", r.origin},
-            {"clamped", r.clamped},
-            {"rejected_reason", r.rejected_reason},
-            {"genes", std::vector<double>(r.genes.data(), r.genes.data() + r.genes.size())},
-            {"speed_cm_s", r.speed_cm_s},
-            {"true_speed_cm_s", r.true_speed_cm_s},
-            {"best_speed_cm_s", r.best_speed_cm_s},
-            {"best_true_speed_cm_s", r.best_true_speed_cm_s},
-            {"fell", r.fell},
-            {"end_reason", r.end_reason},
-            {"energy_j", r.energy_j},
-            {"life_used_max", r.life_used_max},
-            {"life_used_max_low", r.life_used_max_low},
-            {"life_used_max_high", r.life_used_max_high},
-            {"life_used_sum", r.life_used_sum},
-            {"winding_peak_c", r.winding_peak_c}};
-  json servos = json::array();
-  for (const auto& s : r.servos) servos.push_back(servo_summary_to_json(s));
-  j["servos"] = servos;
-  if (r.trial) j["bank"] = bank_to_json(bank);
-  return j;
-}
-
-struct JournalEntry {
-  ProposalRecord record;
-  std::optional<wear::ServoBankState> bank;
-};
-
-JournalEntry record_from_json(const json& j, const wear::ServoTable& table) {
-  JournalEntry e;
-  ProposalRecord& r = e.record;
-  r.candidate = j.at("candidate").get<std::int64_t>();
-  if (!j.at("trial").is_null()) r.trial = j.at("trial").get<int>();
-  r.phase = j.at("phase").get<std::string>();
-  r.origin = j.at("origin").get<std::string>();
-  r.clamped = j.at("clamped").get<bool>();
-  r.rejected_reason = j.at("rejected_reason").get<std::string>();
-  const auto genes = j.at("genes").get<std::vector<double>>();
-  r.genes = Eigen::Map<const Eigen::VectorXd>(genes.data(), static_cast<Eigen::Index>(genes.size()));
-  r.speed_cm_s = j.at("speed_cm_s").get<double>();
-  r.true_speed_cm_s = j.at("true_speed_cm_s").get<double>();
-  r.best_speed_cm_s = j.at("best_speed_cm_s").get<double>();
-  r.best_true_speed_cm_s = j.at("best_true_speed_cm_s").get<double>();
-  r.fell = j.at("fell").get<bool>();
-  r.end_reason = j.at("end_reason").get<std::string>();
-  r.energy_j = j.at("energy_j").get<double>();
-  r.life_used_max = j.at("life_used_max").get<double>();
-  r.life_used_max_low = j.value("life_used_max_low", r.life_used_max);
-  r.life_used_max_high = j.value("life_used_max_high", r.life_used_max);
-  r.life_used_sum = j.at("life_used_sum").get<double>();
-  r.winding_peak_c = j.at("winding_peak_c").get<double>();
-  int servo = 0;
-  for (const json& s : j.at("servos")) r.servos.push_back(servo_summary_from_json(s, servo++, table));
-  if (j.contains("bank")) e.bank = bank_from_json(j.at("bank"));
-  return e;
-}
-
-// reads a journal; a torn or unreadable last line (a crash mid-write) is cut off the file
-std::vector<JournalEntry> read_journal(const std::filesystem::path& path, const wear::ServoTable& table) {
-  std::vector<JournalEntry> entries;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return entries;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  std::size_t good_bytes = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) break;  // no newline: torn
-    try {
-      entries.push_back(record_from_json(json::parse(text.substr(pos, end - pos)), table));
-    } catch (const std::exception&) {
-      break;
-    }
-    pos = end + 1;
-    good_bytes = pos;
-  }
-  if (good_bytes != text.size()) std::filesystem::resize_file(path, good_bytes);
-  return entries;
-}
 
 // ---- one run ---------------------------------------------------------------------------------
 
@@ -238,7 +60,7 @@ class RunExecutor {
                 const std::function<void(const ProposalRecord&)>& on_trial) {
     const bool paid_history = pays_first_phase(spec_, entry_);
     const int total_budget = budget_of(spec_, entry_);
-    std::vector<JournalEntry> replay = read_journal(journal, context_.robot().servo_table());
+    const std::vector<JournalEntry> replay = read_journal(journal, context_.robot().servo_table()).entries;
     std::size_t next = 0;
 
     // stages: DEAL's paid first phase (a standard GA), then the learner itself
@@ -432,7 +254,7 @@ class RunExecutor {
       r.servos = t.servos;
       fill_best(stage, r);
     }
-    append_line_durably(journal, record_to_json(r, bank_.snapshot()).dump());
+    append_line_durably(journal, journal_line(r, bank_.snapshot()));
     record_.proposals.push_back(r);
     if (r.trial && on_trial) on_trial(r);
   }
@@ -473,7 +295,8 @@ StudyContext::StudyContext(StudySpec spec) : spec_(std::move(spec)), protocol_(s
   const auto population = initial_population(1);
   for (std::size_t i = 0; i < spec_.learners.size(); ++i) {
     const LearnerEntry& e = spec_.learners[i];
-    const std::string where = (spec_.source_path.string()) + ": learner[" + std::to_string(i) + "] '" + e.name + "'";
+    const std::string where = spec_.source_path.string() + (e.line > 0 ? ":" + std::to_string(e.line) : "") +
+                              ": key 'learner[" + std::to_string(i) + "]' ('" + e.name + "')";
     try {
       if (deal::uses_history(e.name)) {
         deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_, population, 1,

@@ -8,6 +8,7 @@
 
 #include <toml++/toml.h>
 
+#include "aibo/walk/gait_genes.h"
 #include "deal/learner_factory.h"
 
 namespace wearlab::study {
@@ -43,8 +44,7 @@ void check_keys(const std::string& source, const toml::table& table, const std::
 double number_of(const std::string& source, const toml::node& node, const std::string& key) {
   if (const auto* f = node.as_floating_point()) return f->get();
   if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
-  if (const auto* b = node.as_boolean()) return b->get() ? 1.0 : 0.0;
-  fail(source, node, key, "expected a number");
+  fail(source, node, key, node.is_boolean() ? "expected a number, not true or false" : "expected a number");
 }
 
 double number_in(const std::string& source, const toml::node& node, const std::string& key,
@@ -97,6 +97,20 @@ std::filesystem::path path_of(const std::string& source, const toml::node& node,
   return p.is_absolute() ? p : base_dir / p;
 }
 
+// names become file names (runs/LABEL-seedN.jsonl, wearlab-out/NAME): letters, digits, '.', '_'
+// and '-', not starting with '.' or '-', at most 64 characters
+void check_file_name(const std::string& source, const toml::node& node, const std::string& key,
+                     const std::string& value) {
+  const bool safe = !value.empty() && value.size() <= 64 && value.front() != '.' && value.front() != '-' &&
+                    value.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
+                        std::string::npos;
+  if (!safe) {
+    fail(source, node, key,
+         "'" + value + "' is not safe as a file name (expected 1 to 64 letters, digits, '.', '_' or '-', "
+         "not starting with '.' or '-')");
+  }
+}
+
 void parse_study_table(const std::string& src, const toml::table& t, StudySpec& spec) {
   check_keys(src, t, "study.",
              {"name", "seed", "seeds", "budget", "max_proposals_factor", "rest_s",
@@ -104,7 +118,10 @@ void parse_study_table(const std::string& src, const toml::table& t, StudySpec& 
   for (const auto& [k, node] : t) {
     const std::string key = "study." + std::string(k.str());
     const std::string name(k.str());
-    if (name == "name") spec.name = string_of(src, node, key);
+    if (name == "name") {
+      spec.name = string_of(src, node, key);
+      check_file_name(src, node, key, spec.name);
+    }
     if (name == "seed") spec.seed = static_cast<std::uint64_t>(integer_in(src, node, key, 0, (1LL << 62)));
     if (name == "seeds") spec.seeds = static_cast<int>(integer_in(src, node, key, 1, 10000));
     if (name == "budget") spec.budget = static_cast<int>(integer_in(src, node, key, 1, 100000));
@@ -114,11 +131,15 @@ void parse_study_table(const std::string& src, const toml::table& t, StudySpec& 
     if (name == "wear_feedback") spec.wear_feedback = bool_of(src, node, key);
     if (name == "population") spec.population = static_cast<int>(integer_in(src, node, key, 2, 10000));
     if (name == "start_spread") spec.start_spread = number_in(src, node, key, 0.0, 1.0);
-    if (name == "start_gait") spec.start_gait = string_of(src, node, key);
+    if (name == "start_gait") {
+      spec.start_gait = string_of(src, node, key);
+      try {
+        aibo::gait_preset(spec.start_gait);
+      } catch (const std::invalid_argument& e) {
+        fail(src, node, key, e.what());
+      }
+    }
     if (name == "reference") spec.reference = string_of(src, node, key);
-  }
-  if (spec.name.empty() || spec.name.find_first_of(",\"\n") != std::string::npos) {
-    throw std::invalid_argument(src + ": key 'study.name': must be non-empty without commas or quotes");
   }
 }
 
@@ -182,7 +203,7 @@ void parse_protocol_table(const std::string& src, const toml::table& t, StudySpe
   try {
     aibo::validate_protocol(p);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(src + ": [protocol]: " + e.what());
+    fail(src, t, "protocol", e.what());
   }
 }
 
@@ -220,11 +241,17 @@ LearnerEntry parse_learner(const std::string& src, const toml::table& t, std::si
   const auto* name = t.get("name");
   if (name == nullptr) fail(src, t, prefix + "name", "missing (expected a learner name)");
   entry.name = string_of(src, *name, prefix + "name");
-  entry.label = entry.name;
-  if (const auto* v = t.get("label")) entry.label = string_of(src, *v, prefix + "label");
-  if (entry.label.empty() || entry.label.find_first_of(",\"\n") != std::string::npos) {
-    fail(src, t, prefix + "label", "must be non-empty without commas or quotes");
+  const auto& names = deal::learner_names();
+  if (std::find(names.begin(), names.end(), entry.name) == names.end()) {
+    std::string expected;
+    for (const auto& n : names) expected += (expected.empty() ? "" : ", ") + n;
+    fail(src, *name, prefix + "name", "unknown learner '" + entry.name + "' (expected one of: " + expected + ")");
   }
+  entry.line = static_cast<int>(t.source().begin.line);
+  entry.label = entry.name;
+  const toml::node* label_node = t.get("label");
+  if (label_node != nullptr) entry.label = string_of(src, *label_node, prefix + "label");
+  check_file_name(src, label_node != nullptr ? *label_node : *name, prefix + "label", entry.label);
   if (const auto* v = t.get("budget")) entry.budget = static_cast<int>(integer_in(src, *v, prefix + "budget", 1, 100000));
   if (const auto* v = t.get("history")) {
     entry.history = history_mode_of(src, *v, prefix + "history");

@@ -27,6 +27,7 @@ struct LearnerEntry {
   std::vector<std::pair<std::string, double>> settings;  ///< passed to the factory as given
   std::optional<int> budget;  ///< physical trials per run, overriding the study's budget
   std::optional<HistoryMode> history;  ///< DEAL's history accounting, overriding the study's
+  int line = 0;  ///< line of the learner's table in the spec, for errors (0: unknown)
 };
 
 /// The default convergence targets [cm/s] when a spec has no [target] table.
@@ -34,7 +35,7 @@ inline const std::vector<double> kDefaultTargetsCmS = {28.0, 30.0, 32.0, 34.0};
 
 /// The whole study.
 struct StudySpec {
-  std::string name = "study";
+  std::string name = "study";  ///< safe as a file name (letters, digits, '.', '_', '-')
   std::uint64_t seed = 1;      ///< master seed; run seeds derive from it
   int seeds = 3;               ///< runs per learner
   int budget = 30;             ///< physical trials per run

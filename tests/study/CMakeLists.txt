@@ -4,6 +4,9 @@ wearlab_add_test_suite(study_tests
     study_spec_test.cc
     output_files_test.cc
     study_report_test.cc
+    journal_test.cc
+    folder_lock_test.cc
+    resume_provenance_test.cc
     study_runner_test.cc
     thesis_data_test.cc
     provenance_test.cc

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "study/folder_lock.h"
+#include "study/journal.h"
 #include "study/study_runner.h"
 #include "study/study_spec.h"
 
@@ -186,20 +188,149 @@ TEST_F(TinyStudy, KilledStudyResumesToTheSameBytes) {
   for (const char* f : kCsvFiles) EXPECT_EQ(slurp(whole / f), slurp(out / f)) << f;
 }
 
-// a bad spec fails before any trial, naming the learner, and leaves no journal behind
-TEST(StudyRunner, UnknownLearnerFailsBeforeAnyTrial) {
+// a bad learner setting fails before any trial, naming file:line, the learner and the setting,
+// and leaves no journal behind
+TEST(StudyRunner, BadSettingFailsBeforeAnyTrialNamingLine) {
   const fs::path out = tmp("bad");
-  const StudySpec spec = parse_study_spec("[[learner]]\nname = \"simulated-annealing\"\n", "bad.toml", WEARLAB_DATA_DIR);
+  const StudySpec spec = parse_study_spec("[study]\nseeds = 1\n[[learner]]\nname = \"ga\"\nsettings = { warp = 2 }\n",
+                                          "bad.toml", WEARLAB_DATA_DIR);
   StudyOptions options;
   options.out_dir = out / "o";
   std::ostringstream log;
   try {
     run_study(spec, options, log);
-    FAIL() << "an unknown learner was accepted";
+    FAIL() << "an unknown setting was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("simulated-annealing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml:3: key 'learner[0]'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("warp"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out / "o" / "runs"));
+}
+
+// a folder prepared by a session stopped before its first trial, with an empty journal for
+// `label`: resuming it replays nothing, so each test below costs no trial
+StudyOptions stopped_options(const fs::path& out, const std::atomic<bool>* stop) {
+  StudyOptions options;
+  options.out_dir = out;
+  options.jobs = 1;
+  options.stop = stop;
+  return options;
+}
+
+// one hill-climbing run whose servo table is a copy in `dir`
+StudySpec one_run_spec(const fs::path& dir) {
+  fs::copy_file(fs::path(WEARLAB_DATA_DIR) / "robots/aibo_ers7/servos.toml", dir / "servos.toml");
+  const std::string text = R"(
+[study]
+name = "one"
+seeds = 1
+budget = 3
+population = 3
+[protocol]
+laps = 1
+box_gap_m = 0.9
+[[learner]]
+name = "hill-climbing"
+[robot]
+servos = ")" + (dir / "servos.toml").string() + "\"\n";
+  return parse_study_spec(text, "one.toml", WEARLAB_DATA_DIR);
+}
+
+// resuming after the servo table changed is refused with the change listed and nothing written;
+// --force-resume continues and records what changed in provenance.json
+TEST(StudyRunner, ResumeRefusesChangedInputsUnlessForced) {
+  const fs::path dir = tmp("provenance");
+  const std::atomic<bool> stop{true};
+  const StudySpec spec = one_run_spec(dir);
+  std::ostringstream log;
+  const fs::path out = dir / "out";
+  EXPECT_FALSE(run_study(spec, stopped_options(out, &stop), log).complete);
+  ASSERT_TRUE(fs::exists(out / "provenance.json"));
+  std::ofstream(out / "runs" / "hill-climbing-seed1.jsonl").close();
+  std::ofstream(dir / "servos.toml", std::ios::app) << "# an edit\n";
+
+  const std::string recorded = slurp(out / "provenance.json");
+  StudyOptions options = stopped_options(out, &stop);
+  options.resume = true;
+  try {
+    run_study(spec, options, log);
+    FAIL() << "a changed servo table was resumed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("inputs.servos: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--force-resume"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(out / "provenance.json"), recorded);
+
+  options.force_resume = true;
+  run_study(spec, options, log);
+  EXPECT_NE(slurp(out / "provenance.json").find("forced_resumes"), std::string::npos);
+  options.force_resume = false;
+  EXPECT_NO_THROW(run_study(spec, options, log)) << "the forced session's inputs are the new record";
+}
+
+// a corrupt journal line before the last stops a resume naming file:line, with nothing written
+TEST(StudyRunner, CorruptJournalLineStopsResumeNamingFileAndLine) {
+  const fs::path dir = tmp("corrupt");
+  const std::atomic<bool> stop{true};
+  const StudySpec spec = one_run_spec(dir);
+  std::ostringstream log;
+  const fs::path out = dir / "out";
+  run_study(spec, stopped_options(out, &stop), log);
+  const fs::path journal = out / "runs" / "hill-climbing-seed1.jsonl";
+  std::ofstream(journal) << "{\"candidate\": 0}\nnot json\n";
+  const auto before = fs::last_write_time(out / "spec.toml");
+  StudyOptions options = stopped_options(out, &stop);
+  options.resume = true;
+  try {
+    run_study(spec, options, log);
+    FAIL() << "a corrupt journal was resumed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(journal.string() + ":1:"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(journal), "{\"candidate\": 0}\nnot json\n");
+  EXPECT_EQ(fs::last_write_time(out / "spec.toml"), before);
+}
+
+// while one process owns the output folder, a second is refused naming the owner's pid
+TEST(StudyRunner, SecondProcessOnAFolderIsRefused) {
+  const fs::path out = tmp("locked");
+  const FolderLock held(out);
+  try {
+    run_tiny(out, 1);
+    FAIL() << "a held folder was used";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(getpid())), std::string::npos) << e.what();
+  }
+}
+
+// a run that fails (here: its journal disagrees with its learner) stops the others after their
+// current trial, even with an interrupt flag given, and the error names the failing run
+TEST(StudyRunner, FailingRunStopsTheOthersWithinOneTrial) {
+  const fs::path dir = tmp("failing");
+  const StudySpec spec = parse_study_spec(
+      "[study]\nname = \"f\"\nseeds = 1\nbudget = 40\npopulation = 3\n[protocol]\nlaps = 1\nbox_gap_m = 0.9\n"
+      "[[learner]]\nname = \"hill-climbing\"\n[[learner]]\nname = \"random-search\"\n",
+      "f.toml", WEARLAB_DATA_DIR);
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "runs");
+  ProposalRecord wrong;
+  wrong.origin = "initial";
+  wrong.rejected_reason = "rejected";
+  wrong.genes = Eigen::VectorXd::Zero(20);
+  std::ofstream(out / "runs" / "random-search-seed1.jsonl") << journal_line(wrong, wear::ServoBankState{}) << "\n";
+  const std::atomic<bool> interrupt{false};
+  StudyOptions options = stopped_options(out, &interrupt);
+  options.jobs = 2;
+  options.resume = true;
+  std::ostringstream log;
+  try {
+    run_study(spec, options, log);
+    FAIL() << "a disagreeing journal was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("run random-search seed 1 failed"), std::string::npos) << e.what();
+  }
+  const std::string other = slurp(out / "runs" / "hill-climbing-seed1.jsonl");
+  EXPECT_LE(count_lines(other), 2) << "the other run went on after the failure";
 }
 
 // without --resume a folder that holds a study is refused rather than overwritten

@@ -172,6 +172,43 @@ TEST(StudySpec, RejectsMalformedSpecs) {
             std::string::npos);
 }
 
+// every error names file:line and key: study.name, start_gait, an unknown learner, the
+// protocol check
+TEST(StudySpec, ErrorsNameLineAndKey) {
+  const auto expect = [](const std::string& text, const std::string& line_and_key) {
+    const std::string e = error_of([&] { parse(text); });
+    EXPECT_NE(e.find(line_and_key), std::string::npos) << "expected '" << line_and_key << "' in: " << e;
+  };
+  expect("[study]\nseeds = 2\nname = \"a,b\"\n[[learner]]\nname = \"ga\"\n", "spec.toml:3: key 'study.name'");
+  expect("[study]\nstart_gait = \"moonwalk\"\n[[learner]]\nname = \"ga\"\n", "spec.toml:2: key 'study.start_gait'");
+  expect("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"annealing\"\n", "spec.toml:4: key 'learner[1].name'");
+  expect("[protocol]\nbox_gap_m = 0.7\nlap_time_limit_s = 0.2\n[[learner]]\nname = \"ga\"\n",
+         "spec.toml:1: key 'protocol'");
+}
+
+// true and false are not numbers, in settings or anywhere a number is expected
+TEST(StudySpec, BooleansAreNotNumbers) {
+  const std::string e = error_of([] { parse("[[learner]]\nname = \"ga\"\nsettings = { mutation_rate = true }\n"); });
+  EXPECT_NE(e.find("spec.toml:3: key 'learner[0].settings.mutation_rate'"), std::string::npos) << e;
+  EXPECT_NE(e.find("not true or false"), std::string::npos) << e;
+  EXPECT_NE(error_of([] { parse("[study]\nrest_s = false\n[[learner]]\nname = \"ga\"\n"); })
+                .find("spec.toml:2: key 'study.rest_s'"),
+            std::string::npos);
+}
+
+// labels and the study name become file names, so '/', '..', spaces and leading dots are refused
+TEST(StudySpec, LabelsAndNameMustBeSafeFileNames) {
+  for (const std::string& bad : std::vector<std::string>{"a/b", "..", ".hidden", "with space", "-x", "", std::string(65, 'a')}) {
+    const std::string e = error_of([&] { parse("[[learner]]\nname = \"ga\"\nlabel = \"" + bad + "\"\n"); });
+    EXPECT_NE(e.find("spec.toml:3: key 'learner[0].label'"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("not safe as a file name"), std::string::npos) << bad << ": " << e;
+  }
+  EXPECT_NE(error_of([] { parse("[study]\nname = \"../up\"\n[[learner]]\nname = \"ga\"\n"); })
+                .find("spec.toml:2: key 'study.name'"),
+            std::string::npos);
+  EXPECT_EQ(parse("[[learner]]\nname = \"ga\"\nlabel = \"GA_v2.1-big\"\n").learners[0].label, "GA_v2.1-big");
+}
+
 // the shipped specs: quick is 3 learners x 3 seeds x 30 trials, thesis runs DEAL three ways among
 // six learners x 10 seeds x 108 trials, baselines DEAL and three modern learners on the same
 // setup; all have the fixed targets and DEAL as reference

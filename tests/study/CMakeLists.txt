@@ -40,3 +40,13 @@ if(EXISTS ${study_python})
       ${PROJECT_SOURCE_DIR}/docs/results/baselines/summary.csv --check
       ${PROJECT_SOURCE_DIR}/docs/results.md --name baselines)
 endif()
+
+# scripts/kill_resume.py: a tiny study killed with SIGKILL at 5 seeded random moments and
+# resumed each time ends with CSVs byte-identical to an uninterrupted run (~10 s CPU)
+if(EXISTS ${study_python})
+  add_test(NAME StudyScripts.KilledFiveTimesResumesByteIdentically
+    COMMAND ${study_python} ${PROJECT_SOURCE_DIR}/scripts/kill_resume.py --wearlab $<TARGET_FILE:wearlab>
+      --spec ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_tiny.toml --work ${CMAKE_CURRENT_BINARY_DIR}/tmp/kill_resume
+      --kills 5 --seed 1)
+  set_tests_properties(StudyScripts.KilledFiveTimesResumesByteIdentically PROPERTIES TIMEOUT 300)
+endif()

@@ -295,8 +295,9 @@ StudyContext::StudyContext(StudySpec spec) : spec_(std::move(spec)), protocol_(s
   const auto population = initial_population(1);
   for (std::size_t i = 0; i < spec_.learners.size(); ++i) {
     const LearnerEntry& e = spec_.learners[i];
-    const std::string where = spec_.source_path.string() + (e.line > 0 ? ":" + std::to_string(e.line) : "") +
-                              ": key 'learner[" + std::to_string(i) + "]' ('" + e.name + "')";
+    std::string where = spec_.source_path.string();
+    if (e.line > 0) where.append(":").append(std::to_string(e.line));
+    where.append(": key 'learner[").append(std::to_string(i)).append("]' ('").append(e.name).append("')");
     try {
       if (deal::uses_history(e.name)) {
         deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_, population, 1,

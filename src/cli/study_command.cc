@@ -27,6 +27,7 @@ struct StudyCommandOptions {
   std::string out;
   int jobs = 0;
   bool resume = false;
+  bool force_resume = false;
   bool no_plot = false;
   std::string shard;
   std::vector<std::string> merge;
@@ -50,6 +51,8 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--out", o->out, "output folder (default: wearlab-out/<study name>)");
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores; under mpirun: threads per rank, default 1)");
   cmd->add_flag("--resume", o->resume, "continue the study already in the output folder");
+  cmd->add_flag("--force-resume", o->force_resume,
+                "with --resume: continue even when the inputs or the wearlab binary changed (recorded in provenance.json)");
   cmd->add_flag("--no-plot", o->no_plot, "do not draw the figures at the end");
   cmd->add_option("--shard", o->shard,
                   "run only the I-th of N disjoint slices of the runs (I/N, for job arrays; combine with --merge)");
@@ -92,7 +95,10 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
     if (!o->shard.empty()) {
       study::select_shard(spec, study::parse_shard(o->shard), options);
     }
+    if (o->force_resume && !o->resume) throw std::invalid_argument("--force-resume needs --resume");
     options.resume = o->resume;
+    options.force_resume = o->force_resume;
+    options.version = WEARLAB_VERSION;
     options.git_commit = WEARLAB_GIT_COMMIT;
     options.stop = &interrupted;
     std::signal(SIGINT, on_study_interrupt);

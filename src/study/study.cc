@@ -83,6 +83,8 @@ std::vector<std::size_t> run_order(const StudySpec& spec, const std::vector<RunI
     order.push_back(i);
   }
   return order;
+}
+
 // the provenance this session records in provenance.json: the recorded one when it matches (or
 // when there is nothing to resume), else an error listing the changes, unless forced; a forced
 // resume keeps a note of what changed

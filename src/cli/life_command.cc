@@ -9,6 +9,7 @@
 
 #include "aibo/sim/service_life.h"
 #include "aibo/sim/simulated_robot.h"
+#include "cli/command_core.h"
 #include "cli/commands.h"
 #include "wear/damage.h"
 #include "wear/servo_params.h"
@@ -23,15 +24,6 @@ struct LifeOptions {
   int trials = 3;
   bool json = false;
 };
-
-nlohmann::json hours_json(double h) {
-  return std::isfinite(h) ? nlohmann::json(h) : nlohmann::json(nullptr);
-}
-
-template <typename Names>
-nlohmann::json name_or_null(int index, const Names& names) {
-  return index < 0 ? nlohmann::json(nullptr) : nlohmann::json(std::string(names[index]));
-}
 
 }  // namespace
 
@@ -64,32 +56,12 @@ void add_life_command(CLI::App& root, CommandStatus& status) {
     const aibo::TrialResult& last = run.last;
     const double walk_s = last.sim_time_s;
 
+    const nlohmann::json out = life_json(run);
     constexpr int kNominal = static_cast<int>(wear::Band::kNominal);
-    nlohmann::json per_servo = nlohmann::json::array();
-    for (int s = 0; s < wear::kServoCount; ++s) {
-      nlohmann::json hours_by_mechanism;
-      for (int m = 0; m < wear::kMechanismCount; ++m) {
-        hours_by_mechanism[std::string(wear::kMechanismNames[m])] =
-            hours_json(run.life.hours[s][kNominal][m]);
-      }
-      per_servo.push_back({{"servo", std::string(wear::kServoNames[s])},
-                           {"hours_to_end_of_life", hours_by_mechanism}});
-    }
     const aibo::EndOfLife& nominal = run.life.first[kNominal];
     // the band's most-damage parameters give the fewest hours
     const double hours_low = run.life.first[static_cast<int>(wear::Band::kHigh)].hours;
     const double hours_high = run.life.first[static_cast<int>(wear::Band::kLow)].hours;
-    const nlohmann::json out = {
-        {"hours_to_first_end_of_life", hours_json(nominal.hours)},
-        {"hours_to_first_end_of_life_low", hours_json(hours_low)},
-        {"hours_to_first_end_of_life_high", hours_json(hours_high)},
-        {"first_servo", name_or_null(nominal.servo, wear::kServoNames)},
-        {"first_mechanism", name_or_null(nominal.mechanism, wear::kMechanismNames)},
-        {"walked_s", walk_s},
-        {"speed_cm_s", last.speed_cm_s},
-        {"end_reason", last.end_reason},
-        {"trials", run.trials},
-        {"servos", per_servo}};
     if (options->json) {
       std::cout << out.dump(2) << "\n";
     } else {

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli/command_core.h"
 #include "cli/commands.h"
 #include "wear/load_profile.h"
 #include "wear/servo_bank.h"
@@ -49,18 +50,6 @@ std::string number(double v) {
   return buffer;
 }
 
-// a servo name (legLF1 .. legRH3), or a joint type J1/J2/J3 meaning its first servo
-int resolve_joint(const std::string& name, const wear::ServoTable& table) {
-  if (const auto index = wear::servo_index(name)) return *index;
-  if (const auto type = wear::parse_joint_type(name)) {
-    for (int i = 0; i < wear::kServoCount; ++i) {
-      if (table.joint_type(i) == *type) return i;
-    }
-  }
-  throw std::invalid_argument(
-      "--joint " + name + ": expected a servo name legLF1 .. legRH3 or a joint type J1, J2, J3");
-}
-
 void write_header(std::ostream& out) {
   out << "time_s,servo,joint_type,torque_nm,speed_rad_s,current_a,copper_loss_w,winding_c,"
          "housing_c,available_torque_nm,derating";
@@ -82,31 +71,6 @@ void write_row(std::ostream& out, double time_s, const wear::ServoBank& bank, in
   out << "," << number(s.damage.life_used()) << "\n";
 }
 
-nlohmann::json servo_summary(const wear::ServoBank& bank, int servo) {
-  const wear::ServoState& s = bank.servo(servo);
-  nlohmann::json j;
-  j["servo"] = wear::kServoNames[servo];
-  j["joint_type"] = wear::joint_type_name(bank.table().joint_type(servo));
-  j["winding_peak_c"] = s.peak_winding_k - kZeroCelsiusK;
-  j["winding_c"] = s.winding_k - kZeroCelsiusK;
-  j["housing_c"] = s.housing_k - kZeroCelsiusK;
-  j["energy_j"] = s.electrical_energy_j;
-  j["work_j"] = s.work_j;
-  j["heat_lost_j"] = s.heat_lost_j;
-  j["life_used"] = s.damage.life_used();
-  for (int m = 0; m < wear::kMechanismCount; ++m) {
-    j["life_" + std::string(wear::kMechanismNames[m])] =
-        s.damage.of(static_cast<wear::Mechanism>(m));
-  }
-  j["backlash_rad"] = bank.backlash_rad(servo);
-  j["friction_nm"] = bank.friction_nm(servo);
-  j["derating_events"] = s.counters.derating_events;
-  j["over_temperature_events"] = s.counters.over_temperature_events;
-  j["runaway_intervals"] = s.counters.runaway_intervals;
-  j["solver_failures"] = s.counters.solver_failures;
-  return j;
-}
-
 void run_servo(ServoArgs& args, CommandStatus& status) {
   // which load: exactly one of the constant triple and --profile
   const int constants = static_cast<int>(args.torque_opt->count() > 0) +
@@ -118,15 +82,6 @@ void run_servo(ServoArgs& args, CommandStatus& status) {
         "servo: expected either --torque-nm, --speed-rad-s and --duration-s together, or "
         "--profile FILE");
   }
-  if (!profile) {
-    if (!std::isfinite(args.torque_nm) || !std::isfinite(args.speed_rad_s)) {
-      throw std::invalid_argument("--torque-nm, --speed-rad-s: expected finite numbers");
-    }
-    if (!(args.duration_s > 0.0) || !std::isfinite(args.duration_s)) {
-      throw std::invalid_argument("--duration-s " + number(args.duration_s) +
-                                  ": expected a finite duration > 0");
-    }
-  }
   if (!(args.sample_s > 0.0) || !std::isfinite(args.sample_s)) {
     throw std::invalid_argument("--sample-s " + number(args.sample_s) + ": expected a period > 0");
   }
@@ -134,20 +89,7 @@ void run_servo(ServoArgs& args, CommandStatus& status) {
   const std::string servos_path =
       args.servos.empty() ? (default_robot_dir() / "servos.toml").string() : args.servos;
   wear::ServoBank bank(wear::load_servo_table(servos_path));
-  if (args.ambient_opt->count() > 0) {
-    if (!std::isfinite(args.ambient_c) || args.ambient_c < -40.0 || args.ambient_c > 80.0) {
-      throw std::invalid_argument("--ambient-c " + number(args.ambient_c) +
-                                  ": expected a temperature in [-40, 80]");
-    }
-    bank.set_ambient_k(args.ambient_c + kZeroCelsiusK);
-    bank.restore([&] {
-      wear::ServoBankState state = bank.snapshot();
-      for (wear::ServoState& s : state.servos) {
-        s.winding_k = s.housing_k = s.peak_winding_k = state.ambient_k;
-      }
-      return state;
-    }());
-  }
+  if (args.ambient_opt->count() > 0) set_ambient_c(bank, args.ambient_c);
 
   std::ofstream csv;
   if (!args.out.empty()) {
@@ -175,58 +117,31 @@ void run_servo(ServoArgs& args, CommandStatus& status) {
   } else {
     const int servo = resolve_joint(args.joint, bank.table());
     used.push_back(servo);
-    std::array<double, wear::kServoCount> torque{};
-    std::array<double, wear::kServoCount> speed{};
-    torque[static_cast<std::size_t>(servo)] = args.torque_nm;
-    speed[static_cast<std::size_t>(servo)] = args.speed_rad_s;
-    if (csv) write_row(csv, 0.0, bank, servo);
-    while (bank.time_s() < args.duration_s * (1.0 - 1e-12)) {
-      bank.advance(std::min(args.sample_s, args.duration_s - bank.time_s()), torque, speed);
-      if (csv) write_row(csv, bank.time_s(), bank, servo);
-    }
+    run_constant_load(bank, servo, args.torque_nm, args.speed_rad_s, args.duration_s, args.sample_s,
+                      [&](const wear::ServoBank& b) {
+                        if (csv) write_row(csv, b.time_s(), b, servo);
+                      });
   }
   if (csv) {
     csv.flush();
     if (!csv) throw std::runtime_error("--out " + args.out + ": write failed");
   }
 
-  // summary over the servos in use
-  double peak_c = -kZeroCelsiusK;
-  double energy_j = 0.0;
-  double used_max = 0.0;
-  double used_sum = 0.0;
-  nlohmann::json servos = nlohmann::json::array();
-  for (int i : used) {
-    const wear::ServoState& s = bank.servo(i);
-    peak_c = std::max(peak_c, s.peak_winding_k - kZeroCelsiusK);
-    energy_j += s.electrical_energy_j;
-    used_max = std::max(used_max, s.damage.life_used());
-    used_sum += s.damage.life_used();
-    servos.push_back(servo_summary(bank, i));
-  }
+  const nlohmann::json j = servo_json(bank, used, servos_path, start_s);
   if (args.json) {
-    nlohmann::json j;
-    j["servos_file"] = servos_path;
-    j["duration_s"] = bank.time_s();
-    j["start_s"] = start_s;
-    j["ambient_c"] = bank.ambient_k() - kZeroCelsiusK;
-    j["winding_peak_c"] = peak_c;
-    j["energy_j"] = energy_j;
-    j["life_used_max"] = used_max;
-    j["life_used_sum"] = used_sum;
-    j["servos"] = servos;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "servo model over " << number(bank.time_s()) << " s (" << servos_path << ")\n";
-    for (const auto& s : servos) {
+    for (const auto& s : j["servos"]) {
       std::cout << s["servo"].get<std::string>() << " (" << s["joint_type"].get<std::string>()
                 << "): winding peak " << number(s["winding_peak_c"].get<double>()) << " °C, energy "
                 << number(s["energy_j"].get<double>()) << " J, life used "
                 << number(s["life_used"].get<double>()) << "\n";
     }
-    std::cout << "winding_peak_c " << number(peak_c) << "\nenergy_j " << number(energy_j)
-              << "\nlife_used_max " << number(used_max) << "\nlife_used_sum " << number(used_sum)
-              << "\n";
+    std::cout << "winding_peak_c " << number(j["winding_peak_c"].get<double>()) << "\nenergy_j "
+              << number(j["energy_j"].get<double>()) << "\nlife_used_max "
+              << number(j["life_used_max"].get<double>()) << "\nlife_used_sum "
+              << number(j["life_used_sum"].get<double>()) << "\n";
   }
   if (!args.out.empty()) std::cerr << "wearlab servo: wrote " << args.out << "\n";
   status.exit_code = 0;

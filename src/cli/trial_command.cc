@@ -4,13 +4,10 @@
 #include <memory>
 #include <optional>
 
-#include <nlohmann/json.hpp>
-
-#include "aibo/walk/gait_genes.h"
-#include "aibo/sim/simulated_robot.h"
 #include "aibo/sim/trial.h"
+#include "aibo/walk/gait_genes.h"
+#include "cli/command_core.h"
 #include "cli/commands.h"
-#include "wear/servo_bank.h"
 
 namespace wearlab::cli {
 namespace {
@@ -68,42 +65,6 @@ void print_text(const aibo::TrialResult& r) {
             << ", sum " << r.life_used_sum << std::fixed << "\n";
 }
 
-nlohmann::json to_json(const aibo::Plausibility& p) {
-  return {{"stance_contact_fraction_min", p.stance_contact_fraction_min},
-          {"double_touchdowns", p.double_touchdowns},
-          {"slip_per_stance_mm_max", p.slip_per_stance_mm_max},
-          {"joint_speed_max_rad_s", p.joint_speed_max_rad_s},
-          {"joint_speed_over_no_load_fraction", p.joint_speed_over_no_load_fraction},
-          {"torque_limited_fraction", p.torque_limited_fraction},
-          {"stance_sag_mm", p.stance_sag_mm},
-          {"cost_of_transport", p.cost_of_transport}};
-}
-
-nlohmann::json to_json(const aibo::TrialResult& r) {
-  nlohmann::json servos = nlohmann::json::array();
-  for (const auto& s : r.servos) {
-    servos.push_back({{"servo", s.joint}, {"joint_type", s.joint_type},
-                      {"winding_peak_c", s.winding_peak_c}, {"housing_peak_c", s.housing_peak_c},
-                      {"energy_j", s.energy_j}, {"peak_torque_nm", s.peak_torque_nm},
-                      {"life_gear_wear", s.life_gear_wear}, {"life_gear_fatigue", s.life_gear_fatigue},
-                      {"life_bearing", s.life_bearing}, {"life_brush", s.life_brush},
-                      {"life_insulation", s.life_insulation}, {"life_used", s.life_used}});
-  }
-  return {{"speed_cm_s", r.speed_cm_s}, {"true_speed_cm_s", r.true_speed_cm_s},
-          {"lap_times_s", r.lap_times_s}, {"lap_distances_m", r.lap_distances_m},
-          {"laps_completed", r.laps_completed},
-          {"fell", r.fell}, {"fell_in_lap", r.fell_in_lap}, {"timed_out", r.timed_out},
-          {"blew_up", r.blew_up}, {"end_reason", r.end_reason}, {"distance_m", r.distance_m},
-          {"sim_time_s", r.sim_time_s}, {"lateral_drift_m", r.lateral_drift_m},
-          {"energy_j", r.energy_j}, {"mechanical_work_j", r.mechanical_work_j},
-          {"clamped_genes", r.clamped_genes}, {"unreachable_targets", r.unreachable_targets},
-          {"torque_limited_share", r.torque_limited_share},
-          {"available_torque_min_nm", r.available_torque_min_nm},
-          {"life_used_max", r.life_used_max}, {"life_used_sum", r.life_used_sum},
-          {"winding_peak_c", r.winding_peak_c}, {"plausibility", to_json(r.plausibility)},
-          {"realtime_factor", r.realtime_factor}, {"servos", servos}};
-}
-
 }  // namespace
 
 void add_trial_command(CLI::App& root, CommandStatus& status) {
@@ -125,35 +86,25 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
   cmd->add_flag("--json", options->json, "machine-readable result on stdout");
   cmd->callback([options, &status] {
     const aibo::GaitGenes genes = load_genes(options->genes);
-    aibo::SimulatorParams params;
-    if (!options->params_file.empty()) params = aibo::load_simulator_params(options->params_file);
-    const std::filesystem::path urdf = options->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf"
-                                                             : std::filesystem::path(options->urdf);
-    const std::filesystem::path servos = options->servos.empty() ? default_robot_dir() / "servos.toml"
-                                                                 : std::filesystem::path(options->servos);
-    const aibo::SimulatedRobotModel robot(urdf, servos, params);
-    const aibo::ClampResult clamp = aibo::clamp_to_safe_range(genes);
+    TrialInputs inputs;
+    inputs.params_file = options->params_file;
+    inputs.urdf = options->urdf;
+    inputs.servos = options->servos;
+    inputs.seed = options->seed;
+    inputs.wear_feedback = !options->no_wear_feedback;
+    std::vector<aibo::TraceFrame> trace;
+    const TrialRun run = walk_trial(genes, inputs, options->trace_file.empty() ? nullptr : &trace);
     for (int g = 0; g < aibo::kGeneCount; ++g) {
-      if (clamp.clamped[g]) {
+      if (run.clamp.clamped[g]) {
         std::cerr << "wearlab trial: gene " << aibo::gene_table()[g].id << " ("
                   << aibo::gene_table()[g].name << ") = " << genes.value(g)
-                  << " clamped to its safe range: " << clamp.genes.value(g) << "\n";
+                  << " clamped to its safe range: " << run.clamp.genes.value(g) << "\n";
       }
     }
-    aibo::TrialProtocol protocol;
-    aibo::TrialConditions conditions;
-    if (options->seed) {
-      deal::Rng rng(deal::derive_seed(*options->seed, "trial"));
-      conditions = aibo::draw_conditions(aibo::TrialNoise{}, protocol.laps, rng);
-    }
-    wear::ServoBank bank(robot.servo_table());
-    std::vector<aibo::TraceFrame> trace;
-    const aibo::TrialResult result =
-        aibo::run_trial(robot, genes, protocol, conditions, bank, !options->no_wear_feedback,
-                        options->trace_file.empty() ? nullptr : &trace);
+    const aibo::TrialResult& result = run.result;
     if (!options->trace_file.empty()) aibo::write_trace_csv(options->trace_file, trace);
     if (options->json) {
-      std::cout << to_json(result).dump(2) << "\n";
+      std::cout << trial_json(result).dump(2) << "\n";
     } else {
       print_text(result);
     }

@@ -64,7 +64,7 @@ struct Progress {
 
 StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::ostream& log) {
   if (options.jobs < 1) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(options.jobs));
-  const StudyContext context(spec);
+  const StudyContext context(spec, options.external_learners);
   const std::filesystem::path runs_dir = options.out_dir / "runs";
   std::filesystem::create_directories(runs_dir);
 

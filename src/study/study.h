@@ -19,6 +19,7 @@ struct StudyOptions {
   bool resume = false;             ///< continue the journals already in out_dir
   std::string git_commit = "unknown";  ///< recorded in meta.json
   const std::atomic<bool>* stop = nullptr;  ///< set to interrupt (Ctrl-C)
+  ExternalLearners external_learners;      ///< caller-built learners by spec name (Python)
 };
 
 /// Outcome of `run_study`.

@@ -295,6 +295,9 @@ class RunExecutor {
       stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
                                          context_.space(), population_,
                                          deal::derive_seed(run_seed_, "learner"), context_.prior_history());
+    } else if (const auto external = context_.external_learners().find(entry_.name);
+               external != context_.external_learners().end()) {
+      stage.learner = external->second(context_.space(), population_, deal::derive_seed(run_seed_, "learner"));
     } else {
       stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
                                          context_.space(), population_,
@@ -453,7 +456,8 @@ class RunExecutor {
 
 }  // namespace
 
-StudyContext::StudyContext(StudySpec spec) : spec_(std::move(spec)), protocol_(spec_.protocol) {
+StudyContext::StudyContext(StudySpec spec, ExternalLearners external)
+    : spec_(std::move(spec)), protocol_(spec_.protocol), external_(std::move(external)) {
   aibo::SimulatorParams params;
   if (!spec_.params.empty()) params = aibo::load_simulator_params(spec_.params);
   robot_ = std::make_unique<aibo::SimulatedRobotModel>(spec_.urdf, spec_.servos, params);
@@ -474,6 +478,7 @@ StudyContext::StudyContext(StudySpec spec) : spec_(std::move(spec)), protocol_(s
   for (std::size_t i = 0; i < spec_.learners.size(); ++i) {
     const LearnerEntry& e = spec_.learners[i];
     const std::string where = (spec_.source_path.string()) + ": learner[" + std::to_string(i) + "] '" + e.name + "'";
+    if (external_.count(e.name) > 0) continue;
     try {
       if (deal::uses_history(e.name)) {
         deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_, population, 1,

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/sim/trial.h"
 #include "deal/deal_history.h"
+#include "deal/learner.h"
 #include "deal/search_space.h"
 #include "study/study_spec.h"
 #include "wear/servo_bank.h"
@@ -57,6 +59,16 @@ struct RunRecord {
   std::vector<ProposalRecord> proposals;
 };
 
+/// A learner built by the caller instead of the learner factory (e.g. a Python optimiser, see
+/// docs/python.md): given the gene box, the seed's initial population and the run's learner
+/// seed, it returns a new learner for one run. It may be called from any worker thread.
+using ExternalLearner = std::function<std::unique_ptr<deal::Learner>(
+    const deal::SearchSpace& space, const std::vector<Eigen::VectorXd>& initial_population,
+    std::uint64_t seed)>;
+
+/// External learners by the spec's learner `name`; a name here is not looked up in the factory.
+using ExternalLearners = std::map<std::string, ExternalLearner>;
+
 /// What does not change within a study: the spec, the robot, the gene box, the deviation
 /// reference. Shared read-only by every run.
 class StudyContext {
@@ -64,7 +76,7 @@ class StudyContext {
   /// Loads the robot and the servo table named by the spec. Throws std::invalid_argument for
   /// bad files and for learners the factory does not know or settings it rejects (checked
   /// here, before any trial).
-  explicit StudyContext(StudySpec spec);
+  explicit StudyContext(StudySpec spec, ExternalLearners external = {});
 
   const StudySpec& spec() const { return spec_; }
   const aibo::SimulatedRobotModel& robot() const { return *robot_; }
@@ -78,6 +90,8 @@ class StudyContext {
   /// DEAL's prior history: the spec's deviation reference, with the mean of the spec's history
   /// individuals.
   const deal::DealHistory& prior_history() const { return prior_history_; }
+  /// The caller-built learners of the study, by name.
+  const ExternalLearners& external_learners() const { return external_; }
 
  private:
   StudySpec spec_;
@@ -85,6 +99,7 @@ class StudyContext {
   deal::SearchSpace space_;
   aibo::TrialProtocol protocol_;
   deal::DealHistory prior_history_;
+  ExternalLearners external_;
 };
 
 /// Runs (or resumes from `journal`, when it exists) one run, appending a line to `journal`

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <streambuf>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -282,7 +283,8 @@ py::object run_study_from_python(study::StudySpec spec, const std::filesystem::p
                                  study::ExternalLearners external) {
   study::StudyOptions options;
   options.out_dir = out;
-  options.jobs = jobs.value_or(1);
+  // as `wearlab study`: every core unless told
+  options.jobs = jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   options.resume = resume;
   options.git_commit = WEARLAB_GIT_COMMIT;
   options.external_learners = std::move(external);

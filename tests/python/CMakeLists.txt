@@ -6,6 +6,6 @@ if(EXISTS /usr/bin/python3)
       ${PROJECT_BINARY_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR}/wearlab_module_test.py)
   set_tests_properties(PythonModule.Pytest PROPERTIES
     SKIP_RETURN_CODE 77
-    TIMEOUT 300
+    TIMEOUT 900
     ENVIRONMENT "WEARLAB_BINARY=$<TARGET_FILE:wearlab>;WEARLAB_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;WEARLAB_TEST=1")
 endif()

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "deal/learner_factory.h"
 #include "study/study_runner.h"
 #include "study/study_spec.h"
 
@@ -291,6 +292,49 @@ settings = { wear_min_trials = 3, wear_neighbours = 1, diversity_reference = 1 }
   for (std::size_t i = 0; i < run.proposals.size(); ++i) {
     EXPECT_EQ(replayed.proposals[i].rejected_reason, run.proposals[i].rejected_reason) << i;
   }
+}
+
+// an external learner that is the factory's random search, built by the caller, walks exactly
+// the factory learner's run: the same initial population, proposals, noise and wear
+TEST(StudyRunner, ExternalLearnerRunsOnTheFactoryLearnersTerms) {
+  const StudySpec spec = parse_study_spec(R"(
+[study]
+name = "external"
+seed = 5
+seeds = 1
+budget = 5
+population = 2
+rest_s = 5.0
+[protocol]
+laps = 1
+box_gap_m = 0.9
+[[learner]]
+name = "random-search"
+[[learner]]
+name = "mine"
+)",
+                                          "external.toml", WEARLAB_DATA_DIR);
+  int built = 0;
+  ExternalLearners external;
+  external["mine"] = [&built](const deal::SearchSpace& space,
+                              const std::vector<Eigen::VectorXd>& population, std::uint64_t seed) {
+    ++built;
+    return deal::make_learner("random-search", {}, space, population, seed);
+  };
+  const StudyContext context(spec, external);
+  const fs::path dir = tmp("external");
+  const RunRecord factory = execute_run(context, 0, 1, dir / "random-search-seed1.jsonl", nullptr);
+  const RunRecord mine = execute_run(context, 1, 1, dir / "mine-seed1.jsonl", nullptr);
+  EXPECT_EQ(built, 1);
+  ASSERT_TRUE(mine.finished);
+  ASSERT_EQ(mine.proposals.size(), factory.proposals.size());
+  for (std::size_t i = 0; i < mine.proposals.size(); ++i) {
+    EXPECT_TRUE((mine.proposals[i].genes.array() == factory.proposals[i].genes.array()).all()) << i;
+    EXPECT_EQ(mine.proposals[i].speed_cm_s, factory.proposals[i].speed_cm_s) << i;
+    EXPECT_EQ(mine.proposals[i].life_used_max, factory.proposals[i].life_used_max) << i;
+  }
+  // without the caller's learner the spec's unknown name fails before any trial
+  EXPECT_THROW(StudyContext{spec}, std::invalid_argument);
 }
 
 }  // namespace

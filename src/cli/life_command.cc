@@ -1,7 +1,6 @@
 // wearlab life: walks a gait and extrapolates its wear to hours of continuous walking until the
 // first servo reaches the end of its median life (aibo/sim/service_life.h, docs/servo-model.md
 // §8).
-#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>

@@ -1,8 +1,6 @@
 // `wearlab servo`: the servo model alone on a load profile (DESIGN.md, "The command-line
 // contract"): a constant torque and speed on one servo, or a CSV of time, joint, torque and
 // speed for any of the twelve. Writes the state trajectory as CSV and a summary.
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>

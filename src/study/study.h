@@ -38,6 +38,7 @@ struct StudyOptions {
   std::string version = "unknown";     ///< wearlab's version, compared on resume
   std::string git_commit = "unknown";  ///< recorded in meta.json
   const std::atomic<bool>* stop = nullptr;  ///< set to interrupt (Ctrl-C)
+  ExternalLearners external_learners;      ///< caller-built learners by spec name (Python)
   /// The runs to do, in the order they start; empty: every run, learner-major. When they are
   /// not every run of the spec (a shard), no CSV is written, only meta.json.
   std::vector<RunId> runs;

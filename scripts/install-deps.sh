@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-pandas
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

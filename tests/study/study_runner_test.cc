@@ -428,7 +428,7 @@ settings = { wear_min_trials = 3, wear_neighbours = 1, diversity_reference = 1 }
 // an external learner that is the factory's random search, built by the caller, walks exactly
 // the factory learner's run: the same initial population, proposals, noise and wear
 TEST(StudyRunner, ExternalLearnerRunsOnTheFactoryLearnersTerms) {
-  const StudySpec spec = parse_study_spec(R"(
+  StudySpec spec = parse_study_spec(R"(
 [study]
 name = "external"
 seed = 5
@@ -441,10 +441,14 @@ laps = 1
 box_gap_m = 0.9
 [[learner]]
 name = "random-search"
-[[learner]]
-name = "mine"
 )",
-                                          "external.toml", WEARLAB_DATA_DIR);
+                                    "external.toml", WEARLAB_DATA_DIR);
+  // the caller's learner joins the parsed spec, as wearlab.run_with adds it (the spec file's
+  // parser knows only the factory's names)
+  LearnerEntry entry;
+  entry.name = "mine";
+  entry.label = "mine";
+  spec.learners.push_back(entry);
   int built = 0;
   ExternalLearners external;
   external["mine"] = [&built](const deal::SearchSpace& space,

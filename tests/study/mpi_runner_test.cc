@@ -24,29 +24,14 @@
 
 #include "study/study.h"
 #include "study/study_spec.h"
+#include "tiny_spec.h"
 
 namespace wearlab::study {
 namespace {
 
 namespace fs = std::filesystem;
 
-// two learners x two seeds x five trials on a one-lap course of 0.3 m
-constexpr const char* kTinySpec = R"(
-[study]
-name = "tiny"
-seed = 5
-seeds = 2
-budget = 5
-population = 3
-rest_s = 5.0
-[protocol]
-laps = 1
-box_gap_m = 0.9
-[[learner]]
-name = "deal"
-[[learner]]
-name = "hill-climbing"
-)";
+using testing::kTinySpec;
 
 const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv", "summary.csv"};
 

@@ -19,29 +19,14 @@
 #include "study/journal.h"
 #include "study/study_runner.h"
 #include "study/study_spec.h"
+#include "tiny_spec.h"
 
 namespace wearlab::study {
 namespace {
 
 namespace fs = std::filesystem;
 
-// a tiny study: two learners x two seeds x five trials on a one-lap course of 0.3 m
-constexpr const char* kTinySpec = R"(
-[study]
-name = "tiny"
-seed = 5
-seeds = 2
-budget = 5
-population = 3
-rest_s = 5.0
-[protocol]
-laps = 1
-box_gap_m = 0.9
-[[learner]]
-name = "deal"
-[[learner]]
-name = "hill-climbing"
-)";
+using testing::kTinySpec;
 
 fs::path tmp(const std::string& name) {
   const fs::path p = fs::path(WEARLAB_TEST_TMP) / "study_runner" / name;

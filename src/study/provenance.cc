@@ -233,16 +233,22 @@ nlohmann::json file_digest(const std::filesystem::path& path) {
 nlohmann::json input_digests(const StudySpec& spec) {
   nlohmann::json digests;
   digests["spec"] = {{"path", spec.source_path.string()}, {"sha256", sha256_hex(spec.source_text)}};
-  const std::pair<const char*, const std::filesystem::path*> files[] = {
+  for (const auto& [role, path] : spec_input_files(spec)) digests[role] = file_digest(path);
+  return digests;
+}
+
+std::vector<std::pair<std::string, std::filesystem::path>> spec_input_files(const StudySpec& spec) {
+  std::vector<std::pair<std::string, std::filesystem::path>> files;
+  const std::pair<const char*, const std::filesystem::path*> roles[] = {
       {"urdf", &spec.urdf},
       {"servos", &spec.servos},
       {"params", &spec.params},
       {"deviation_reference", &spec.deviation_reference},
       {"history_individuals", &spec.history_individuals}};
-  for (const auto& [role, path] : files) {
-    if (!path->empty()) digests[role] = file_digest(*path);
+  for (const auto& [role, path] : roles) {
+    if (!path->empty()) files.emplace_back(role, *path);
   }
-  return digests;
+  return files;
 }
 
 std::filesystem::path build_source_dir() { return WEARLAB_SOURCE_DIR; }

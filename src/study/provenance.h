@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -52,6 +54,10 @@ nlohmann::json file_digest(const std::filesystem::path& path);
 /// SHA-256 of the spec text and of every file it names (URDF, servos.toml, the params file,
 /// the deviation reference and the history individuals, when set), keyed by role.
 nlohmann::json input_digests(const StudySpec& spec);
+
+/// The files `spec` reads, by role ("urdf", "servos", "params", "deviation_reference",
+/// "history_individuals"), those it names only (an empty path is left out).
+std::vector<std::pair<std::string, std::filesystem::path>> spec_input_files(const StudySpec& spec);
 
 /// The source tree this binary was built from (CMake's PROJECT_SOURCE_DIR).
 std::filesystem::path build_source_dir();

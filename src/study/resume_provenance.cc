@@ -46,15 +46,7 @@ json resume_provenance(const StudySpec& spec, const std::string& version, const 
                        const std::filesystem::path& executable) {
   json inputs;
   inputs["spec"] = sha256_hex(spec.source_text);
-  const std::pair<const char*, const std::filesystem::path*> files[] = {
-      {"urdf", &spec.urdf},
-      {"servos", &spec.servos},
-      {"params", &spec.params},
-      {"deviation_reference", &spec.deviation_reference},
-      {"history_individuals", &spec.history_individuals}};
-  for (const auto& [role, path] : files) {
-    if (!path->empty()) inputs[role] = digest_or_error(*path);
-  }
+  for (const auto& [role, path] : spec_input_files(spec)) inputs[role] = digest_or_error(path);
   return {{"inputs", inputs},
           {"wearlab",
            {{"version", version},

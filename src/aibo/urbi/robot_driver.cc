@@ -453,6 +453,8 @@ LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes
   row.speed_cm_s = result.speed_cm_s;
   row.lap_distances_m = result.lap_distances_m;
   row.distance_source = kDistanceFromGeometry;
+  row.battery_start = result.battery_start;
+  row.battery_end = result.battery_end;
   if (!floor_marks_m.empty()) {
     if (static_cast<int>(floor_marks_m.size()) < row.laps) {
       throw std::invalid_argument("floor marks: " + std::to_string(floor_marks_m.size()) +

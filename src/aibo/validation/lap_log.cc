@@ -422,6 +422,8 @@ std::string format_row(const LapLogRow& row, int lap_columns, const std::string&
     }
   }
   append_field(line, text(row.distance_source, "distance_source"));
+  append_field(line, row.battery_start ? format_number(*row.battery_start) : std::string());
+  append_field(line, row.battery_end ? format_number(*row.battery_end) : std::string());
   append_field(line, text(row.telemetry, "telemetry"));
   return line + "\n";
 }
@@ -528,7 +530,7 @@ std::string rich_lap_log_header(int lap_columns) {
   header += ",status,abort_reason";
   for (int k = 1; k <= lap_columns; ++k) append_field(header, lap_column(k));
   for (int k = 1; k <= lap_columns; ++k) append_field(header, lap_distance_column(k));
-  header += ",distance_source,telemetry";
+  header += ",distance_source,battery_start,battery_end,telemetry";
   return header;
 }
 
@@ -557,7 +559,8 @@ LapLog read_lap_log(const std::filesystem::path& path) {
     const std::string& name = header.fields[c];
     if (std::find(required.begin(), required.end(), name) != required.end()) continue;
     if (name == "status" || name == "abort_reason" || name == "telemetry" ||
-        name == "format_version" || name == "distance_source") {
+        name == "format_version" || name == "distance_source" || name == "battery_start" ||
+        name == "battery_end") {
       continue;
     }
     if (const int k = lap_number_of(name, "_s"); k > 0) {
@@ -572,7 +575,7 @@ LapLog read_lap_log(const std::filesystem::path& path) {
                                 name + "): unknown column (expected format_version, robot, "
                                 "trial_id, generation, laps, lap_distance_m, speed_cm_s, g01..g20, "
                                 "status, abort_reason, lap1_s..lapK_s, lap1_m..lapK_m, "
-                                "distance_source, telemetry)");
+                                "distance_source, battery_start, battery_end, telemetry)");
   }
   for (const std::string& name : required) {
     if (!index.count(name)) {
@@ -599,6 +602,8 @@ LapLog read_lap_log(const std::filesystem::path& path) {
   const std::optional<std::size_t> telemetry_column = optional_column("telemetry");
   const std::optional<std::size_t> version_column = optional_column("format_version");
   const std::optional<std::size_t> source_column = optional_column("distance_source");
+  const std::optional<std::size_t> battery_start_column = optional_column("battery_start");
+  const std::optional<std::size_t> battery_end_column = optional_column("battery_end");
   if (!lap_distance_index.empty() || source_column) {
     if (!version_column) {
       throw std::invalid_argument(path.string() + ":1: lap distances without a format_version "
@@ -665,6 +670,17 @@ LapLog read_lap_log(const std::filesystem::path& path) {
       }
     }
     if (source_column) row.distance_source = r.text(*source_column);
+    // the charge left, a fraction of full, at connect and at the stop
+    const auto battery = [&](const std::optional<std::size_t>& column) -> std::optional<double> {
+      if (!column) return std::nullopt;
+      const std::optional<double> level = r.optional_number(*column, "a charge from 0 to 1");
+      if (level && (*level < 0.0 || *level > 1.0)) {
+        r.fail_column(*column, format_number(*level) + " (expected a charge from 0 to 1)");
+      }
+      return level;
+    };
+    row.battery_start = battery(battery_start_column);
+    row.battery_end = battery(battery_end_column);
     if (reason_column) row.abort_reason = r.text(*reason_column);
     if (telemetry_column) row.telemetry = r.text(*telemetry_column);
 

@@ -76,6 +76,9 @@ struct LapLogRow {
                                         ///< lap_distance_m
   std::string distance_source;   ///< kDistanceFromGeometry or kDistanceFromFloorMarks when
                                  ///< lap_distances_m is given, else empty
+  std::optional<double> battery_start;  ///< the robot's charge left at connect [0, 1] (format
+                                        ///< version 2, optional columns; empty when not read)
+  std::optional<double> battery_end;    ///< the charge left at the stop [0, 1]
   std::string telemetry;         ///< telemetry CSV path relative to the log's folder; empty if none
   int line = 0;                  ///< line in the file it was read from (0 when built in memory)
 };

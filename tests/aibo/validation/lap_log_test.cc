@@ -308,6 +308,51 @@ TEST(LapLog, RichFormatRoundTrips) {
   EXPECT_EQ(split(read_lines(path)[0]), split(rich_lap_log_header(2)));
 }
 
+// The battery's charge at connect and at the stop round-trips, empty stays empty, and a charge
+// outside 0..1 is an error naming the file, line and column.
+TEST(LapLog, BatteryLevelsRoundTripAndAreChecked) {
+  const fs::path dir = test_dir("battery");
+  LapLog log;
+  log.lap_columns = 2;
+  LapLogRow row = make_row("charged", TrialStatus::kOk, {6.5, 6.0});
+  row.lap_distances_m = {1.640864, 1.531728};
+  row.lap_distance_m = (1.640864 + 1.531728) / 2.0;
+  row.distance_source = kDistanceFromGeometry;
+  row.speed_cm_s = 25.380736;
+  row.battery_start = 0.84;
+  row.battery_end = 0.81;
+  LapLogRow unread = row;
+  unread.trial_id = "unread";
+  unread.battery_start.reset();
+  unread.battery_end.reset();
+  log.rows = {row, unread};
+  const fs::path path = dir / "laps.csv";
+  write_lap_log(path, log);
+  const LapLog back = read_lap_log(path);
+  ASSERT_EQ(back.rows.size(), 2u);
+  EXPECT_EQ(back.rows[0].battery_start, 0.84);
+  EXPECT_EQ(back.rows[0].battery_end, 0.81);
+  EXPECT_FALSE(back.rows[1].battery_start.has_value());
+  EXPECT_FALSE(back.rows[1].battery_end.has_value());
+
+  std::vector<std::string> lines = read_lines(path);
+  const std::size_t at = lines[1].find(",0.84,");
+  ASSERT_NE(at, std::string::npos);
+  lines[1].replace(at, 6, ",1.5,");
+  const fs::path bad = dir / "bad.csv";
+  {
+    std::ofstream out(bad);
+    for (const std::string& l : lines) out << l << "\n";
+  }
+  try {
+    read_lap_log(bad);
+    FAIL() << "a charge of 1.5 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("battery_start"), std::string::npos) << e.what();
+  }
+}
+
 // Format version 2 logs each lap's distance and its source; the speed rule then sums the lap
 // distances: laps of 1.640864 and 1.531728 m in 6.5 s and 6.0 s are 25.380736 cm/s (by hand).
 TEST(LapLog, PerLapDistancesRoundTripWithFormatVersion) {

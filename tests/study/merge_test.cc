@@ -16,6 +16,7 @@
 #include "study/shard.h"
 #include "study/study.h"
 #include "study/study_spec.h"
+#include "study_test_support.h"
 
 namespace wearlab::study {
 namespace {
@@ -44,12 +45,7 @@ const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.
 
 StudySpec spec() { return parse_study_spec(kSpec, "merge.toml", WEARLAB_DATA_DIR); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 

@@ -24,25 +24,19 @@
 
 #include "study/study.h"
 #include "study/study_spec.h"
-#include "tiny_spec.h"
+#include "study_test_support.h"
 
 namespace wearlab::study {
 namespace {
 
 namespace fs = std::filesystem;
 
+using testing::count_lines;
 using testing::kTinySpec;
+using testing::slurp;
+using testing::wait_for_journal_lines;
 
 const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv", "summary.csv"};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int count_lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
 // mpirun's arguments for `ranks` ranks on this machine only, over loopback
 std::vector<std::string> mpirun(int ranks) {
@@ -181,15 +175,7 @@ TEST_F(MpiStudy, KilledJobResumesToTheSameBytes) {
     _exit(127);
   }
   // wait for the first journalled trials (of either rank: rank 0 writes them all), then kill -9
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  bool journalled = false;
-  while (!journalled && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (!fs::exists(out / "runs")) continue;
-    int lines = 0;
-    for (const auto& e : fs::directory_iterator(out / "runs")) lines += count_lines(slurp(e.path()));
-    journalled = lines >= 3;
-  }
+  const bool journalled = wait_for_journal_lines(out, 3);
   // the whole job at once, as a node failure would: mpirun and the ranks it started
   const std::vector<pid_t> ranks = children_of(pid);
   kill(pid, SIGKILL);

@@ -19,31 +19,23 @@
 #include "study/journal.h"
 #include "study/study_runner.h"
 #include "study/study_spec.h"
-#include "tiny_spec.h"
+#include "study_test_support.h"
 
 namespace wearlab::study {
 namespace {
 
 namespace fs = std::filesystem;
 
+using testing::count_lines;
 using testing::kTinySpec;
+using testing::slurp;
+using testing::wait_for_journal_lines;
 
 fs::path tmp(const std::string& name) {
   const fs::path p = fs::path(WEARLAB_TEST_TMP) / "study_runner" / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int count_lines(const std::string& text) {
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
 StudyOutcome run_tiny(const fs::path& out, int jobs) {
@@ -154,15 +146,7 @@ TEST_F(TinyStudy, KilledStudyResumesToTheSameBytes) {
           "--no-plot", static_cast<char*>(nullptr));
     _exit(127);
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  bool journalled = false;
-  while (!journalled && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (!fs::exists(out / "runs")) continue;
-    int lines = 0;
-    for (const auto& e : fs::directory_iterator(out / "runs")) lines += count_lines(slurp(e.path()));
-    journalled = lines >= 3;
-  }
+  const bool journalled = wait_for_journal_lines(out, 3);
   kill(pid, SIGKILL);
   int wstatus = 0;
   waitpid(pid, &wstatus, 0);

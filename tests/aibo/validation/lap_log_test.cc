@@ -81,6 +81,17 @@ LapLogRow make_row(const std::string& id, TrialStatus status, std::vector<double
   return row;
 }
 
+// a completed two-lap row of format version 2: laps of 1.640864 and 1.531728 m from the course
+// geometry in 6.5 s and 6.0 s, so 25.380736 cm/s (by hand)
+LapLogRow measured_row(const std::string& id) {
+  LapLogRow row = make_row(id, TrialStatus::kOk, {6.5, 6.0});
+  row.lap_distances_m = {1.640864, 1.531728};
+  row.lap_distance_m = (1.640864 + 1.531728) / 2.0;
+  row.distance_source = kDistanceFromGeometry;
+  row.speed_cm_s = 25.380736;
+  return row;
+}
+
 // the four thesis trials, values read off ../shared/data/thesis_laps.csv by hand
 TEST(LapLog, ReadsThesisLapsAsMinimalFormat) {
   const LapLog log = read_lap_log(kThesisLaps);
@@ -314,11 +325,7 @@ TEST(LapLog, BatteryLevelsRoundTripAndAreChecked) {
   const fs::path dir = test_dir("battery");
   LapLog log;
   log.lap_columns = 2;
-  LapLogRow row = make_row("charged", TrialStatus::kOk, {6.5, 6.0});
-  row.lap_distances_m = {1.640864, 1.531728};
-  row.lap_distance_m = (1.640864 + 1.531728) / 2.0;
-  row.distance_source = kDistanceFromGeometry;
-  row.speed_cm_s = 25.380736;
+  LapLogRow row = measured_row("charged");
   row.battery_start = 0.84;
   row.battery_end = 0.81;
   LapLogRow unread = row;
@@ -359,11 +366,7 @@ TEST(LapLog, PerLapDistancesRoundTripWithFormatVersion) {
   const fs::path dir = test_dir("per_lap");
   LapLog log;
   log.lap_columns = 2;
-  LapLogRow row = make_row("measured", TrialStatus::kOk, {6.5, 6.0});
-  row.lap_distances_m = {1.640864, 1.531728};
-  row.lap_distance_m = (1.640864 + 1.531728) / 2.0;
-  row.distance_source = kDistanceFromGeometry;
-  row.speed_cm_s = 25.380736;
+  LapLogRow row = measured_row("measured");
   log.rows = {row};
   const fs::path path = dir / "laps.csv";
   write_lap_log(path, log);

@@ -31,6 +31,7 @@ struct CalibrateOptions {
   std::string learner = "cmaes";
   std::string urdf;
   std::string servos;
+  std::string lap_distance = "nominal";
   int budget = 40;
   std::uint64_t seed = 1;
   int jobs = 0;
@@ -112,7 +113,7 @@ std::string file_comment(const CalibrateOptions& o, const aibo::CalibrationSetti
                          const std::optional<aibo::LeaveOneOutResult>& loo) {
   std::ostringstream c;
   c << "simulator parameters fitted by wearlab calibrate (docs/calibration.md)\n"
-    << "log: " << o.log_file << "\n"
+    << "log: " << o.log_file << " (lap distance " << aibo::to_string(settings.lap_distance) << ")\n"
     << "learner " << settings.learner << ", budget " << settings.budget << ", seed " << settings.seed
     << "\nfree:";
   for (const aibo::ParameterBounds& b : settings.free) {
@@ -138,6 +139,9 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--learner", o->learner, "the learner searching the parameters (default cmaes)");
   cmd->add_option("--urdf", o->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");
   cmd->add_option("--servos", o->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
+  cmd->add_option("--lap-distance", o->lap_distance,
+                  "a log row without per-lap distances: its lap_distance_m is `nominal` (default) or "
+                  "`walked` (as `wearlab validate --lap-distance`)");
   cmd->add_option("--jobs", o->jobs, "threads replaying the trials of one parameter set (default: all cores)");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
   cmd->callback([o, &status] {
@@ -149,6 +153,7 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
     settings.budget = o->budget;
     settings.seed = o->seed;
     settings.learner = o->learner;
+    settings.lap_distance = aibo::parse_lap_distance_reading(o->lap_distance);
     settings.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     settings.validate();
     const aibo::RobotFiles files{

@@ -32,6 +32,7 @@ struct ValidateOptions {
   std::string out_dir = "wearlab-out/validation";
   std::string urdf;
   std::string servos;
+  std::string lap_distance = "nominal";
   int jobs = 0;
   bool json = false;
   bool no_figure = false;
@@ -73,19 +74,22 @@ std::string summary_csv(const aibo::ValidationReport& report, const std::string&
   const aibo::SpeedErrorStats& s = report.stats;
   std::ostringstream out;
   out << "log,trials,trials_compared,mae_cm_s,bias_cm_s,rmse_cm_s,spearman,paw_friction,"
-         "servo_stiffness_scale,torque_scale,gait_timing_factor\n"
+         "servo_stiffness_scale,torque_scale,gait_timing_factor,motor_speed_scale,lap_distance\n"
       << study::csv_field(log_file) << "," << report.trials.size() << "," << s.count << ","
       << cell(s.mae_cm_s) << "," << cell(s.bias_cm_s) << "," << cell(s.rmse_cm_s) << ","
       << cell(s.spearman) << "," << study::format_number(report.params.paw_friction) << ","
       << study::format_number(report.params.servo_stiffness_scale) << ","
       << study::format_number(report.params.torque_scale) << ","
-      << study::format_number(report.params.gait_timing_factor) << "\n";
+      << study::format_number(report.params.gait_timing_factor) << ","
+      << study::format_number(report.params.motor_speed_scale) << ","
+      << aibo::to_string(report.lap_distance) << "\n";
   return out.str();
 }
 
 nlohmann::json params_json(const aibo::SimulatorParams& p) {
   return {{"paw_friction", p.paw_friction}, {"servo_stiffness_scale", p.servo_stiffness_scale},
-          {"torque_scale", p.torque_scale}, {"gait_timing_factor", p.gait_timing_factor}};
+          {"torque_scale", p.torque_scale}, {"gait_timing_factor", p.gait_timing_factor},
+          {"motor_speed_scale", p.motor_speed_scale}};
 }
 
 nlohmann::json report_json(const aibo::ValidationReport& report, const std::string& log_file,
@@ -116,6 +120,7 @@ nlohmann::json report_json(const aibo::ValidationReport& report, const std::stri
   }
   const aibo::SpeedErrorStats& s = report.stats;
   return {{"log", log_file}, {"params", params_json(report.params)},
+          {"lap_distance", std::string(aibo::to_string(report.lap_distance))},
           {"trials_compared", s.count}, {"mae_cm_s", json_number(s.mae_cm_s)},
           {"bias_cm_s", json_number(s.bias_cm_s)}, {"rmse_cm_s", json_number(s.rmse_cm_s)},
           {"spearman", json_number(s.spearman)}, {"trials", trials}, {"files", files}};
@@ -183,11 +188,15 @@ void add_validate_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--out", o->out_dir, "output folder for validation.csv and the figure (default: wearlab-out/validation)");
   cmd->add_option("--urdf", o->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");
   cmd->add_option("--servos", o->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
+  cmd->add_option("--lap-distance", o->lap_distance,
+                  "a log row without per-lap distances: its lap_distance_m is `nominal` (walked on the "
+                  "thesis's course, speed by the row's rule; default) or `walked` (course scaled to it)");
   cmd->add_option("--jobs", o->jobs, "threads replaying trials (default: all cores)");
   cmd->add_flag("--no-figure", o->no_figure, "write the CSVs only");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
   cmd->callback([o, &status] {
     if (o->jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(o->jobs) + ": expected >= 1");
+    const aibo::LapDistanceReading reading = aibo::parse_lap_distance_reading(o->lap_distance);
     const aibo::LapLog log = aibo::read_lap_log(o->log_file);
     aibo::SimulatorParams params;
     if (!o->params_file.empty()) params = aibo::load_simulator_params(o->params_file);
@@ -197,7 +206,7 @@ void add_validate_command(CLI::App& root, CommandStatus& status) {
     const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     std::cerr << "wearlab validate: replaying " << log.rows.size() << " trial(s) of " << o->log_file << "\n";
-    const aibo::ValidationReport report = aibo::validate_lap_log(robot, log, jobs);
+    const aibo::ValidationReport report = aibo::validate_lap_log(robot, log, jobs, reading);
 
     const fs::path dir(o->out_dir);
     fs::create_directories(dir);

@@ -191,7 +191,7 @@ CalibrationResult calibrate_rows(const RobotFiles& files, const LapLog& log,
     CalibrationEvaluation e;
     e.params = params_of(settings, candidate.genes);
     const SimulatedRobotModel robot(files.urdf, files.servos_toml, e.params);
-    e.sim_speed_cm_s = replay_speeds(robot, log, rows, settings.jobs);
+    e.sim_speed_cm_s = replay_speeds(robot, log, rows, settings.jobs, settings.lap_distance);
     e.loss_cm2_s2 = squared_error_sum(result.real_speed_cm_s, e.sim_speed_cm_s);
     learner->tell(candidate, -e.loss_cm2_s2);
     if (settings.on_evaluation) settings.on_evaluation(static_cast<int>(result.history.size()), e);
@@ -242,7 +242,7 @@ LeaveOneOutResult leave_one_out(const RobotFiles& files, const LapLog& log,
     p.row = held_out;
     p.trial_id = row.trial_id;
     p.real_speed_cm_s = *row.speed_cm_s;
-    p.predicted_speed_cm_s = replay_speeds(robot, log, one, 1).front();
+    p.predicted_speed_cm_s = replay_speeds(robot, log, one, 1, settings.lap_distance).front();
     p.error_cm_s = p.predicted_speed_cm_s - p.real_speed_cm_s;
     p.params = fit.params;
     p.fit_loss_cm2_s2 = fit.loss_cm2_s2;

@@ -84,6 +84,8 @@ struct CalibrationSettings {
                                     ///< history)
   deal::SettingsList learner_settings;  ///< the learner's settings (e.g. {"sigma0", 0.3})
   int jobs = 1;                     ///< threads replaying the trials of one parameter set
+  /// What the distance of a log row without per-lap distances is (validation.h).
+  LapDistanceReading lap_distance = LapDistanceReading::kNominal;
   /// Called after each evaluation with its index (0-based) and outcome (progress reports);
   /// may be empty.
   std::function<void(int, const CalibrationEvaluation&)> on_evaluation;

@@ -62,9 +62,10 @@ GaitGenes genes_of(const LapLogRow& row) {
 
 // one nominal trial of a row on a new robot; the trace only when asked for
 TrialResult walk_row(const SimulatedRobotModel& robot, const LapLogRow& row,
-                     std::vector<TraceFrame>* trace) {
+                     LapDistanceReading reading, std::vector<TraceFrame>* trace) {
   wear::ServoBank bank(robot.servo_table());
-  return run_trial(robot, genes_of(row), replay_protocol(row), TrialConditions{}, bank, true, trace);
+  return run_trial(robot, genes_of(row), replay_protocol(row, reading), TrialConditions{}, bank,
+                   true, trace);
 }
 
 }  // namespace
@@ -178,7 +179,18 @@ JointAngleComparison compare_joint_angles(const Telemetry& logged,
   return c;
 }
 
-TrialProtocol replay_protocol(const LapLogRow& row) {
+std::string_view to_string(LapDistanceReading reading) {
+  return reading == LapDistanceReading::kNominal ? "nominal" : "walked";
+}
+
+LapDistanceReading parse_lap_distance_reading(std::string_view text) {
+  if (text == "nominal") return LapDistanceReading::kNominal;
+  if (text == "walked") return LapDistanceReading::kWalked;
+  throw std::invalid_argument("lap distance reading '" + std::string(text) +
+                              "': expected nominal or walked");
+}
+
+TrialProtocol replay_protocol(const LapLogRow& row, LapDistanceReading reading) {
   if (row.laps < 1) {
     throw std::invalid_argument("lap log line " + std::to_string(row.line) + ": trial '" +
                                 row.trial_id + "' has laps = " + std::to_string(row.laps) +
@@ -187,11 +199,25 @@ TrialProtocol replay_protocol(const LapLogRow& row) {
   TrialProtocol protocol;
   protocol.laps = row.laps;
   // the logged first lap when the log has per-lap distances (later laps depend on how far the
-  // robot coasted past each stop, which the replay walks itself); else their mean
-  protocol.course = row.lap_distances_m.empty()
-                        ? course_for_mean_lap_distance(protocol.course, row.laps, row.lap_distance_m)
-                        : course_for_mean_lap_distance(protocol.course, 1, row.lap_distances_m[0]);
+  // robot coasted past each stop, which the replay walks itself); else the thesis's course, or
+  // one whose laps average the row's distance
+  if (!row.lap_distances_m.empty()) {
+    protocol.course = course_for_mean_lap_distance(protocol.course, 1, row.lap_distances_m[0]);
+  } else if (reading == LapDistanceReading::kWalked) {
+    protocol.course = course_for_mean_lap_distance(protocol.course, row.laps, row.lap_distance_m);
+  }
   return protocol;
+}
+
+double replay_speed_cm_s(const LapLogRow& row, const TrialResult& result,
+                         LapDistanceReading reading) {
+  if (!row.lap_distances_m.empty() || reading == LapDistanceReading::kWalked) {
+    return result.speed_cm_s;
+  }
+  double time_s = 0.0;
+  for (double t : result.lap_times_s) time_s += t;
+  if (result.lap_times_s.empty() || time_s <= 0.0) return 0.0;
+  return 100.0 * static_cast<double>(result.lap_times_s.size()) * row.lap_distance_m / time_s;
 }
 
 bool is_replayable(const LapLogRow& row, std::string* why_not) {
@@ -204,7 +230,8 @@ bool is_replayable(const LapLogRow& row, std::string* why_not) {
   return false;
 }
 
-TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, const LapLogRow& row) {
+TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, const LapLogRow& row,
+                       LapDistanceReading reading) {
   TrialReplay r;
   r.trial_id = row.trial_id;
   r.line = row.line;
@@ -219,23 +246,25 @@ TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, cons
   std::optional<Telemetry> telemetry;
   if (!row.telemetry.empty()) telemetry = read_telemetry(log.telemetry_path(row));
   std::vector<TraceFrame> trace;
-  const TrialResult result = walk_row(robot, row, telemetry ? &trace : nullptr);
+  const TrialResult result = walk_row(robot, row, reading, telemetry ? &trace : nullptr);
   r.replayed = true;
-  r.sim_speed_cm_s = result.speed_cm_s;
-  r.error_cm_s = result.speed_cm_s - *row.speed_cm_s;
+  r.sim_speed_cm_s = replay_speed_cm_s(row, result, reading);
+  r.error_cm_s = r.sim_speed_cm_s - *row.speed_cm_s;
   r.sim_laps_completed = result.laps_completed;
   r.sim_end_reason = result.end_reason;
   if (telemetry) r.joints = compare_joint_angles(*telemetry, trace);
   return r;
 }
 
-ValidationReport validate_lap_log(const SimulatedRobotModel& robot, const LapLog& log, int jobs) {
+ValidationReport validate_lap_log(const SimulatedRobotModel& robot, const LapLog& log, int jobs,
+                                  LapDistanceReading reading) {
   ValidationReport report;
   report.params = robot.params();
+  report.lap_distance = reading;
   report.trials.resize(log.rows.size());
   run_parallel(static_cast<int>(log.rows.size()), jobs, [&](int i) {
     report.trials[static_cast<std::size_t>(i)] =
-        replay_row(robot, log, log.rows[static_cast<std::size_t>(i)]);
+        replay_row(robot, log, log.rows[static_cast<std::size_t>(i)], reading);
   });
   std::vector<double> real, sim;
   for (const TrialReplay& t : report.trials) {
@@ -248,7 +277,8 @@ ValidationReport validate_lap_log(const SimulatedRobotModel& robot, const LapLog
 }
 
 std::vector<double> replay_speeds(const SimulatedRobotModel& robot, const LapLog& log,
-                                  std::span<const int> rows, int jobs) {
+                                  std::span<const int> rows, int jobs,
+                                  LapDistanceReading reading) {
   for (int i : rows) {
     if (i < 0 || i >= static_cast<int>(log.rows.size())) {
       throw std::invalid_argument("replay_speeds: row index " + std::to_string(i) +
@@ -264,7 +294,8 @@ std::vector<double> replay_speeds(const SimulatedRobotModel& robot, const LapLog
   std::vector<double> speeds(rows.size());
   run_parallel(static_cast<int>(rows.size()), jobs, [&](int k) {
     const LapLogRow& row = log.rows[static_cast<std::size_t>(rows[static_cast<std::size_t>(k)])];
-    speeds[static_cast<std::size_t>(k)] = walk_row(robot, row, nullptr).speed_cm_s;
+    speeds[static_cast<std::size_t>(k)] =
+        replay_speed_cm_s(row, walk_row(robot, row, reading, nullptr), reading);
   });
   return speeds;
 }

@@ -1,9 +1,9 @@
 #pragma once
 /// Validation of the simulator against logged laps (docs/calibration.md, "Validation"): every
 /// trial of a lap log is walked again in the simulator under the protocol of its row (the row's
-/// laps and mean lap distance, the rest of TrialProtocol at its defaults) with the row's genes, in
+/// laps and lap distances, the rest of TrialProtocol at its defaults) with the row's genes, in
 /// nominal conditions (no noise, no start error) on a new robot (fresh servos, no wear), and
-/// the simulated speed is set against the logged one. Where the row links telemetry, the logged
+/// the simulated speed, computed by the row's own rule, is set against the logged one. Where the row links telemetry, the logged
 /// joint angles are set against the simulated ones, aligned by time since the start of the
 /// trial.
 ///
@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aibo/validation/lap_log.h"
@@ -73,11 +74,37 @@ struct JointAngleComparison {
 JointAngleComparison compare_joint_angles(const Telemetry& logged,
                                           const std::vector<TraceFrame>& simulated);
 
+/// What a row's `lap_distance_m` is when the row has no per-lap distances (format version 1,
+/// e.g. the thesis's log): docs/calibration.md, "Which distance a thesis lap is".
+enum class LapDistanceReading {
+  /// The nominal distance the row's speed was computed with; the laps were walked on the
+  /// thesis's course (Course's defaults: boxes 2.2 m apart, stops 25 cm before them), which is
+  /// shorter. The replay walks that course and computes its speed by the row's own rule,
+  /// 100 · laps · lap_distance_m / Σ lap times.
+  kNominal,
+  /// The distance each lap really walked; the replay walks a course scaled so that its laps
+  /// average it (course_for_mean_lap_distance: 1.8 m gives laps of 1.880 and 1.720 m), and its
+  /// speed is Σ walked lap distances / Σ lap times.
+  kWalked,
+};
+
+/// "nominal" or "walked".
+std::string_view to_string(LapDistanceReading reading);
+/// The reading named `text` ("nominal" or "walked"); throws std::invalid_argument naming the
+/// bad text and the two names.
+LapDistanceReading parse_lap_distance_reading(std::string_view text);
+
 /// The protocol a row is replayed under: TrialProtocol's defaults with the row's laps, on the
 /// course whose first lap is the row's logged lap 1 (format version 2, per-lap distances), or
-/// else whose laps average the row's lap distance (course_for_mean_lap_distance: the thesis's
-/// 1.8 m gives laps of 1.880 and 1.720 m). Throws std::invalid_argument (naming the row's line) when laps < 1.
-TrialProtocol replay_protocol(const LapLogRow& row);
+/// else as `reading` says. Throws std::invalid_argument (naming the row's line) when laps < 1.
+TrialProtocol replay_protocol(const LapLogRow& row,
+                              LapDistanceReading reading = LapDistanceReading::kNominal);
+
+/// The replay's speed [cm/s], computed as the row's was: Σ lap distances / Σ lap times of the
+/// laps `result` completed, with the distances the trial walked, or with the row's
+/// `lap_distance_m` per lap for a version-1 row read as kNominal (0 when no lap completed).
+double replay_speed_cm_s(const LapLogRow& row, const TrialResult& result,
+                         LapDistanceReading reading = LapDistanceReading::kNominal);
 
 /// Whether a row is replayed and compared (its status is `ok`); otherwise `why_not`, if given,
 /// receives the reason.
@@ -104,22 +131,26 @@ struct TrialReplay {
 /// A whole log against the simulator.
 struct ValidationReport {
   SimulatorParams params;            ///< simulator parameters of the replay
+  LapDistanceReading lap_distance = LapDistanceReading::kNominal;  ///< how version-1 rows were read
   std::vector<TrialReplay> trials;   ///< one per log row, in file order
   SpeedErrorStats stats;             ///< over the replayed rows
 };
 
 /// Replays one row on `robot` (a row that is not replayable gives replayed = false). Reads
 /// the row's telemetry when `log` links it (std::invalid_argument for a malformed file).
-TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, const LapLogRow& row);
+TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, const LapLogRow& row,
+                       LapDistanceReading reading = LapDistanceReading::kNominal);
 
 /// Replays every row of `log` on `robot`, on up to `jobs` threads (the result does not
 /// depend on `jobs`), and computes the statistics.
 ValidationReport validate_lap_log(const SimulatedRobotModel& robot, const LapLog& log,
-                                  int jobs = 1);
+                                  int jobs = 1,
+                                  LapDistanceReading reading = LapDistanceReading::kNominal);
 
 /// Simulated speeds [cm/s] of rows `rows` (indices into log.rows, each replayable) on `robot`,
 /// without telemetry, on up to `jobs` threads; in the order of `rows`.
 std::vector<double> replay_speeds(const SimulatedRobotModel& robot, const LapLog& log,
-                                  std::span<const int> rows, int jobs = 1);
+                                  std::span<const int> rows, int jobs = 1,
+                                  LapDistanceReading reading = LapDistanceReading::kNominal);
 
 }  // namespace wearlab::aibo

@@ -57,10 +57,13 @@ LapLog simulated_log(const std::vector<std::string>& presets, const SimulatorPar
     const GaitGenes genes = gait_preset(preset);
     for (int g = 0; g < kGeneCount; ++g) row.genes[static_cast<std::size_t>(g)] = genes.value(g);
     wear::ServoBank bank(robot.servo_table());
-    const TrialResult r = run_trial(robot, genes, replay_protocol(row), TrialConditions{}, bank);
+    const TrialResult r = run_trial(robot, genes, replay_protocol(row, LapDistanceReading::kWalked),
+                                    TrialConditions{}, bank);
     EXPECT_EQ(r.end_reason, "completed") << preset;
     row.speed_cm_s = r.speed_cm_s;
     row.lap_times_s = r.lap_times_s;
+    row.lap_distances_m = r.lap_distances_m;  // as the driver logs them (format version 2)
+    row.distance_source = std::string(kDistanceFromGeometry);
     log.rows.push_back(row);
   }
   write_lap_log(path, log);

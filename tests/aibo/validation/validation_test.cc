@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "aibo/protocol/course.h"
 #include "aibo/walk/gait_genes.h"
 #include "wear/servo_bank.h"
 
@@ -174,8 +175,9 @@ TEST(Validation, SimulatorAgreesWithItsOwnLogAndTelemetry) {
   LapLogRow row = row_for("thesis-gen002", "self-1", kShortLaps, kShortLapM);
   wear::ServoBank bank(robot.servo_table());
   std::vector<TraceFrame> trace;
-  const TrialResult result = run_trial(robot, gait_preset("thesis-gen002"), replay_protocol(row),
-                                       TrialConditions{}, bank, true, &trace);
+  const TrialResult result =
+      run_trial(robot, gait_preset("thesis-gen002"), replay_protocol(row, LapDistanceReading::kWalked),
+                TrialConditions{}, bank, true, &trace);
   ASSERT_EQ(result.end_reason, "completed");
   Telemetry telemetry;
   for (const TraceFrame& f : trace) {
@@ -197,7 +199,7 @@ TEST(Validation, SimulatorAgreesWithItsOwnLogAndTelemetry) {
   write_lap_log(dir / "log.csv", log);
 
   const LapLog read = read_lap_log(dir / "log.csv");
-  const ValidationReport report = validate_lap_log(robot, read);
+  const ValidationReport report = validate_lap_log(robot, read, 1, LapDistanceReading::kWalked);
   ASSERT_EQ(report.trials.size(), 2u);
   const TrialReplay& t = report.trials[0];
   ASSERT_TRUE(t.replayed);
@@ -245,7 +247,8 @@ TEST(ValidateCommand, WritesCsvAndJsonWithStatistics) {
   log.rows = {a, b};
   write_lap_log(dir / "log.csv", log);
   const int code = run_wearlab("validate --log '" + (dir / "log.csv").string() + "' --out '" +
-                                   (dir / "out").string() + "' --no-figure --jobs 2 --json",
+                                   (dir / "out").string() + "' --no-figure --jobs 2 --json "
+                                   "--lap-distance walked",
                                dir / "stdout.json", dir / "stderr.txt");
   ASSERT_EQ(code, 0) << read_text(dir / "stderr.txt");
   const nlohmann::json j = nlohmann::json::parse(read_text(dir / "stdout.json"));
@@ -261,6 +264,7 @@ TEST(ValidateCommand, WritesCsvAndJsonWithStatistics) {
   EXPECT_DOUBLE_EQ(j["bias_cm_s"].get<double>(), s.bias_cm_s);
   EXPECT_DOUBLE_EQ(j["rmse_cm_s"].get<double>(), s.rmse_cm_s);
   EXPECT_TRUE(j.contains("spearman"));
+  EXPECT_EQ(j["lap_distance"], "walked");
 
   std::ifstream csv(dir / "out" / "validation.csv");
   std::vector<std::string> lines;
@@ -269,6 +273,55 @@ TEST(ValidateCommand, WritesCsvAndJsonWithStatistics) {
   EXPECT_EQ(lines[0].rfind("trial_id,line,generation,status,laps,lap_distance_m,replayed,note,"
                            "real_speed_cm_s,sim_speed_cm_s,error_cm_s,", 0), 0u) << lines[0];
   EXPECT_EQ(lines[1].rfind("a,2,0,ok,1,0.6,1,,30,", 0), 0u) << lines[1];
+  const std::string summary = read_text(dir / "out" / "validation_summary.csv");
+  EXPECT_NE(summary.find(",motor_speed_scale,lap_distance\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find(",walked\n"), std::string::npos) << summary;
+}
+
+// A version-1 row read as nominal is replayed on the thesis's course (boxes 2.2 m apart: laps
+// of 1.641 m and then about 1.48 m), and its speed is the row's rule on the replay's lap times:
+// 100 · laps · lap_distance_m / Σ lap times (hand-computed: 2 · 1.8 m over 6 s + 6.5 s is
+// 28.8 cm/s). Read as walked, the course is scaled to the row's distance and the speed is the
+// trial's own; a version-2 row is replayed on its logged first lap whatever the reading.
+TEST(Validation, NominalReadingWalksTheThesisCourseAndTimesLapsByTheRowsDistance) {
+  LapLogRow v1 = row_for("thesis-gen002", "v1", 2, 1.8);
+  EXPECT_DOUBLE_EQ(replay_protocol(v1, LapDistanceReading::kNominal).course.box_gap_m, 2.2);
+  EXPECT_NEAR(lap_distance_m(replay_protocol(v1, LapDistanceReading::kNominal).course, 1), 1.640864,
+              1e-6);
+  const Course walked = replay_protocol(v1, LapDistanceReading::kWalked).course;
+  EXPECT_NEAR(0.5 * (lap_distance_m(walked, 1) + lap_distance_m(walked, 2)), 1.8, 1e-12);
+
+  TrialResult result;
+  result.lap_times_s = {6.0, 6.5};
+  result.lap_distances_m = {1.640864, 1.481728};
+  result.speed_cm_s = 100.0 * (1.640864 + 1.481728) / 12.5;
+  EXPECT_DOUBLE_EQ(replay_speed_cm_s(v1, result, LapDistanceReading::kNominal), 28.8);
+  EXPECT_DOUBLE_EQ(replay_speed_cm_s(v1, result, LapDistanceReading::kWalked), result.speed_cm_s);
+  TrialResult none;
+  EXPECT_EQ(replay_speed_cm_s(v1, none, LapDistanceReading::kNominal), 0.0);
+
+  LapLogRow v2 = v1;
+  v2.lap_distances_m = {1.62, 1.5};
+  v2.distance_source = kDistanceFromFloorMarks;
+  for (LapDistanceReading reading : {LapDistanceReading::kNominal, LapDistanceReading::kWalked}) {
+    EXPECT_NEAR(lap_distance_m(replay_protocol(v2, reading).course, 1), 1.62, 1e-12);
+    EXPECT_DOUBLE_EQ(replay_speed_cm_s(v2, result, reading), result.speed_cm_s);
+  }
+}
+
+// The readings' names read back to them; another name is refused, naming it and the two names.
+TEST(Validation, LapDistanceReadingNamesRoundTripAndUnknownNamesAreRefused) {
+  for (LapDistanceReading reading : {LapDistanceReading::kNominal, LapDistanceReading::kWalked}) {
+    EXPECT_EQ(parse_lap_distance_reading(to_string(reading)), reading);
+  }
+  try {
+    parse_lap_distance_reading("measured");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'measured'"), std::string::npos) << what;
+    EXPECT_NE(what.find("nominal or walked"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The leg motor against the real robot's speeds: replays a lap log with a band of motors
-(torque_scale x motor_speed_scale over the sourced 1524 SR at 257:1, and the alternative
-servos-remax17.toml) and prints, per motor, `wearlab validate`'s simulated speeds, MAE, bias
+(torque_scale x motor_speed_scale over the shipped RE-max 17 class motor at 150.27:1 and over
+the alternative 1524 SR at 257:1, servos-1524sr.toml) and prints, per motor, `wearlab validate`'s simulated speeds, MAE, bias
 and Spearman's rho against the logged speeds, and the plausibility keys of `wearlab trial` on
 each logged gait.
 
@@ -19,14 +19,17 @@ import subprocess
 import tempfile
 
 # (label, servo table relative to the repository, torque_scale, motor_speed_scale)
+SR1524 = "robots/aibo_ers7/servos-1524sr.toml"
+REMAX = "robots/aibo_ers7/servos.toml"
 MOTORS = [
-    ("1524 SR, 257/0.8:1", "robots/aibo_ers7/servos.toml", 1.0, 0.8),
-    ("1524 SR, 257:1 (default)", "robots/aibo_ers7/servos.toml", 1.0, 1.0),
-    ("1524 SR, 257/1.4:1", "robots/aibo_ers7/servos.toml", 1.0, 1.4),
-    ("1524 SR, 257/2:1", "robots/aibo_ers7/servos.toml", 1.0, 2.0),
-    ("twice the torque, 257/1.8:1", "robots/aibo_ers7/servos.toml", 2.0, 1.8),
-    ("three times the torque, 257/1.8:1", "robots/aibo_ers7/servos.toml", 3.0, 1.8),
-    ("RE-max 17 class, 150.27:1", "robots/aibo_ers7/servos-remax17.toml", 1.0, 1.0),
+    ("1524 SR, 257/0.8:1", SR1524, 1.0, 0.8),
+    ("1524 SR, 257:1", SR1524, 1.0, 1.0),
+    ("1524 SR, 257/1.4:1", SR1524, 1.0, 1.4),
+    ("1524 SR, 257/2:1", SR1524, 1.0, 2.0),
+    ("1524 SR, twice the torque, 257/1.8:1", SR1524, 2.0, 1.8),
+    ("RE-max 17 class, 150.27:1 (default)", REMAX, 1.0, 1.0),
+    ("RE-max 17 class, 1.5 x the torque", REMAX, 1.5, 1.0),
+    ("RE-max 17 class, twice the torque", REMAX, 2.0, 1.0),
 ]
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -40,6 +43,8 @@ def main():
     ap.add_argument("--wearlab", default="build/src/cli/wearlab")
     ap.add_argument("--log", default="../shared/data/thesis_laps.csv")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--lap-distance", default="nominal", choices=("nominal", "walked"),
+                    help="how validate reads the log's lap distance (docs/calibration.md)")
     args = ap.parse_args()
     with open(args.log, newline="") as f:
         rows = list(csv.DictReader(f))
@@ -56,6 +61,7 @@ def main():
         servos_path = os.path.join(REPO, servos)
         report = run_json([args.wearlab, "validate", "--log", args.log, "--servos", servos_path,
                            "--params", params, "--json", "--no-figure", "--jobs", str(args.jobs),
+                           "--lap-distance", args.lap_distance,
                            "--out", os.path.join(work, "validation")])
         sim = {t["trial_id"]: t["sim_speed_cm_s"] for t in report["trials"]}
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:

@@ -46,16 +46,24 @@ TEST(Motor, PowerSplitsIntoLossesAndWork) {
   }
 }
 
-// the shipped servos are a 1524 SR 006 at 7.4 V through 257:1 at 0.9^4: stall eta N k (V/R - I0),
-// no-load (V - R I0) / (k N), by hand from the datasheet numbers (22 °C)
+// the shipped servos are an RE-max 17 frame (NAO: 11 900 rpm no-load, 15.1 mN·m stall) wound
+// for 7.4 V through NAO's 150.27:1: k_M = 7.4 / 1246.2, R = k_M² · 1246.2 / 15.1e-3, and the
+// stall, no-load and brake bound by hand from those (servos.toml's header)
 TEST(Motor, ShippedServosMatchTheirMotorThroughTheGearTrain) {
   const ServoTable table = load_servo_table(kShippedPath);
+  const double no_load_motor_rad_s = 11900.0 * 2.0 * std::numbers::pi / 60.0;
+  const double k_nm_a = 7.4 / no_load_motor_rad_s;                        // 5.938e-3
+  const double r_ohm = k_nm_a * k_nm_a * no_load_motor_rad_s / 15.1e-3;  // 2.910
   const double reference_k = 22.0 + kZeroCelsiusK;
-  const double stall_nm = 0.6561 * 257.0 * 6.0e-3 * (1.451 - 0.013);  // 1.4549 N·m
-  const double no_load_rad_s = (7.4 - 5.1 * 0.013) / (6.0e-3 * 257.0);  // 4.756 rad/s
-  for (int s : {0, 1, 2}) {
-    EXPECT_NEAR(torque_limits(table.params(s), reference_k, 1e-9).drive_nm, stall_nm, 1e-3);
-    EXPECT_NEAR(no_load_speed_rad_s(table.params(s), reference_k), no_load_rad_s, 1e-3);
+  const double stall_nm = 0.6561 * 150.27 * k_nm_a * (7.4 / r_ohm - 0.01314);  // 1.481
+  const double no_load_rad_s = (7.4 - r_ohm * 0.01314) / (k_nm_a * 150.27);     // 8.250
+  for (int s = 0; s < kServoCount; ++s) {
+    const ServoParams& p = table.params(s);
+    EXPECT_NEAR(torque_limits(p, reference_k, 1e-9).drive_nm, stall_nm, 2e-3) << s;
+    EXPECT_NEAR(no_load_speed_rad_s(p, reference_k), no_load_rad_s, 2e-3) << s;
+    const double bound_nm = p.gear_ratio * p.torque_constant_nm_a *
+                            (p.current_limit_a + p.no_load_current_a) / p.backdrive_efficiency;
+    EXPECT_NEAR(p.fatigue_design_torque_nm, bound_nm, 1e-3 * bound_nm) << s;
   }
 }
 
@@ -87,25 +95,17 @@ TEST(Motor, ShippedFatigueDesignTorqueIsTheBackDrivenLimit) {
   }
 }
 
-// the alternative servos are an RE-max 17 frame (NAO: 11 900 rpm no-load, 15.1 mN·m stall) wound
-// for 7.4 V through NAO's 150.27:1: k_M = 7.4 / 1246.2, R = k_M² · 1246.2 / 15.1e-3, and the
-// stall, no-load and brake bound by hand from those (servos-remax17.toml's header)
-TEST(Motor, Remax17ServosMatchTheirMotorThroughTheGearTrain) {
+// the alternative servos are a 1524 SR 006 at 7.4 V through 257:1 at 0.9^4: stall eta N k (V/R - I0),
+// no-load (V - R I0) / (k N), by hand from the datasheet numbers (22 °C)
+TEST(Motor, Faulhaber1524ServosMatchTheirMotorThroughTheGearTrain) {
   const ServoTable table = load_servo_table(std::string(WEARLAB_DATA_DIR) +
-                                            "/robots/aibo_ers7/servos-remax17.toml");
-  const double no_load_motor_rad_s = 11900.0 * 2.0 * std::numbers::pi / 60.0;
-  const double k_nm_a = 7.4 / no_load_motor_rad_s;                        // 5.938e-3
-  const double r_ohm = k_nm_a * k_nm_a * no_load_motor_rad_s / 15.1e-3;  // 2.910
+                                            "/robots/aibo_ers7/servos-1524sr.toml");
   const double reference_k = 22.0 + kZeroCelsiusK;
-  const double stall_nm = 0.6561 * 150.27 * k_nm_a * (7.4 / r_ohm - 0.01314);  // 1.481
-  const double no_load_rad_s = (7.4 - r_ohm * 0.01314) / (k_nm_a * 150.27);     // 8.250
-  for (int s = 0; s < kServoCount; ++s) {
-    const ServoParams& p = table.params(s);
-    EXPECT_NEAR(torque_limits(p, reference_k, 1e-9).drive_nm, stall_nm, 2e-3) << s;
-    EXPECT_NEAR(no_load_speed_rad_s(p, reference_k), no_load_rad_s, 2e-3) << s;
-    const double bound_nm = p.gear_ratio * p.torque_constant_nm_a *
-                            (p.current_limit_a + p.no_load_current_a) / p.backdrive_efficiency;
-    EXPECT_NEAR(p.fatigue_design_torque_nm, bound_nm, 1e-3 * bound_nm) << s;
+  const double stall_nm = 0.6561 * 257.0 * 6.0e-3 * (1.451 - 0.013);  // 1.4549 N·m
+  const double no_load_rad_s = (7.4 - 5.1 * 0.013) / (6.0e-3 * 257.0);  // 4.756 rad/s
+  for (int s : {0, 1, 2}) {
+    EXPECT_NEAR(torque_limits(table.params(s), reference_k, 1e-9).drive_nm, stall_nm, 1e-3);
+    EXPECT_NEAR(no_load_speed_rad_s(table.params(s), reference_k), no_load_rad_s, 1e-3);
   }
 }
 

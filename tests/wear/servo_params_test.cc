@@ -48,8 +48,8 @@ TEST(ServoParams, ShippedTableMapsServosToJointTypes) {
     EXPECT_EQ(table.joint_type(i), static_cast<JointType>(i % 3)) << kServoNames[i];
   }
   EXPECT_NEAR(table.ambient_k(), 298.15, 1e-12);
-  EXPECT_DOUBLE_EQ(table.params(0).gear_ratio, 257.0);
-  EXPECT_DOUBLE_EQ(table.params(4).gear_ratio, 257.0);
+  EXPECT_DOUBLE_EQ(table.params(0).gear_ratio, 150.27);  // NAO's ratio A (servos.toml)
+  EXPECT_DOUBLE_EQ(table.params(4).gear_ratio, 150.27);
   EXPECT_DOUBLE_EQ(table.params(0).gear_wear_life_s, 1000.0 * 3600.0);
   EXPECT_DOUBLE_EQ(table.params(0).winding_max_k, 125.0 + 273.15);
 }

@@ -25,14 +25,15 @@ struct SimulatorParamField {
   double SimulatorParams::*member;
   double lower, upper;
 };
-// motor_speed_scale: the prior of the joint no-load speed, 0.8 x to 2 x the 4.76 rad/s of a
-// 1524 SR at 7.4 V through 257:1 (docs/simulated-robot.md, "No-load speed and stall torque")
+// motor_speed_scale: wide enough for the no-load speed's prior, 3.8-9.5 rad/s, on either shipped
+// table: 0.46-1.15 x the default's 8.25 rad/s, 0.8-2 x the 4.76 rad/s of servos-1524sr.toml
+// (docs/simulated-robot.md, "No-load speed and stall torque as a calibrated parameter")
 constexpr std::array<SimulatorParamField, 5> kSimulatorParamFields = {{
     {"paw_friction", &SimulatorParams::paw_friction, 0.05, 3.0},
     {"servo_stiffness_scale", &SimulatorParams::servo_stiffness_scale, 0.1, 10.0},
     {"torque_scale", &SimulatorParams::torque_scale, 0.1, 10.0},
     {"gait_timing_factor", &SimulatorParams::gait_timing_factor, 0.5, 2.0},
-    {"motor_speed_scale", &SimulatorParams::motor_speed_scale, 0.8, 2.0},
+    {"motor_speed_scale", &SimulatorParams::motor_speed_scale, 0.4, 2.0},
 }};
 constexpr const char* kSimulatorParamNames =
     "paw_friction, servo_stiffness_scale, torque_scale, gait_timing_factor or motor_speed_scale";

@@ -85,14 +85,14 @@ SimulatorParams with_parameter(SimulatorParams params, CalibratedParameter param
 
 const std::array<ParameterBounds, 5>& default_calibration_bounds() {
   // docs/calibration.md, "Parameters and bounds", gives the reason for each interval; the motor
-  // speed is searched over its whole prior
+  // speed is searched over its whole prior, a no-load speed of 3.8-9.5 rad/s on the default
+  // servo table's 8.25 rad/s
   static const std::array<ParameterBounds, 5> bounds = {{
       {CalibratedParameter::kPawFriction, 0.4, 1.4},
       {CalibratedParameter::kServoStiffnessScale, 0.5, 2.0},
       {CalibratedParameter::kTorqueScale, 0.6, 1.4},
       {CalibratedParameter::kGaitTimingFactor, 0.8, 1.4},
-      {CalibratedParameter::kMotorSpeedScale, simulator_param_range("motor_speed_scale").lower,
-       simulator_param_range("motor_speed_scale").upper},
+      {CalibratedParameter::kMotorSpeedScale, 0.46, 1.15},
   }};
   return bounds;
 }

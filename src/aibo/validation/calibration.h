@@ -63,8 +63,8 @@ struct ParameterBounds {
 
 /// The default search box, one entry per CalibratedParameter in enum order (docs/calibration.md
 /// gives the reasoning): paw_friction [0.4, 1.4], servo_stiffness_scale [0.5, 2.0],
-/// torque_scale [0.6, 1.4], gait_timing_factor [0.8, 1.4], motor_speed_scale [0.8, 2.0] (the
-/// whole prior of simulator_param_range).
+/// torque_scale [0.6, 1.4], gait_timing_factor [0.8, 1.4], motor_speed_scale [0.46, 1.15] (the
+/// no-load speed's prior, 3.8-9.5 rad/s, on the default servo table's 8.25 rad/s).
 const std::array<ParameterBounds, 5>& default_calibration_bounds();
 
 struct CalibrationEvaluation;

@@ -55,11 +55,11 @@ TEST(LiveSimulation, ChestIrReadsTheDistanceToTheFarBox) {
   EXPECT_LT(r.ir_head_far_m, 0.65);
 }
 
-// With the motors off the robot sags: only gear friction resists, the knees fold to their
-// 122° limit within a second (against about 1.7 rad held with the motors on), the body comes to
-// rest on its folded legs (the accelerometer reads 1 g again, not a fall), and no duty is
-// reported. Folded at the knee limit, each lower leg's collision box reaches below its paw ball,
-// so the robot ends up kneeling on its shins and the paw switches open.
+// With the motors off the robot sags: only gear friction resists, the knees fold past 2 rad
+// towards their 122° limit within a second (against about 1.7 rad held with the motors on), the
+// body comes to rest on its folded legs (the accelerometer reads 1 g again, not a fall), and no
+// duty is reported. Folded at the knee limit, each lower leg's collision box reaches below its
+// paw ball, so the robot ends up kneeling on its shins and the paw switches open.
 TEST(LiveSimulation, MotorsOffTheRobotSags) {
   LiveSimulation on(robot(), Course{}, TrialConditions{});
   LiveSimulation off(robot(), Course{}, TrialConditions{});
@@ -70,7 +70,7 @@ TEST(LiveSimulation, MotorsOffTheRobotSags) {
   const SensorReadings r_off = off.sensors();
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_LT(r_on.joint_rad[3 * leg + 2], 1.9) << leg;
-    EXPECT_GT(r_off.joint_rad[3 * leg + 2], 2.05) << leg;
+    EXPECT_GT(r_off.joint_rad[3 * leg + 2], 2.0) << leg;
     EXPECT_TRUE(r_on.paw_switch[leg]) << leg;
   }
   for (bool paw : r_off.paw_switch) EXPECT_FALSE(paw);

@@ -89,8 +89,8 @@ TEST(SimulatedRobot, ServoGainsFollowTheStiffnessScale) {
   const auto nominal = load();
   EXPECT_DOUBLE_EQ(nominal->gains().kp_nm_rad[0], 30.0);
   EXPECT_DOUBLE_EQ(nominal->gains().kp_nm_rad[1], 30.0 * 20.0 / 28.0);
-  // kd critically damps J1's reflected rotor: 2 sqrt(kp N² J_rotor), 257:1
-  const double armature = 257.0 * 257.0 * kRotorInertiaKgM2;
+  // kd critically damps J1's reflected rotor: 2 sqrt(kp N² J_rotor), 150.27:1 (servos.toml)
+  const double armature = 150.27 * 150.27 * kRotorInertiaKgM2;
   EXPECT_NEAR(nominal->armature_kg_m2(0), armature, 1e-15);
   EXPECT_NEAR(nominal->gains().kd_nm_s_rad[2], 2.0 * std::sqrt(30.0 * armature), 1e-12);
   EXPECT_DOUBLE_EQ(nominal->gains().ki_nm_rad_s[0], 300.0);
@@ -113,7 +113,7 @@ TEST(SimulatedRobot, MotorSpeedScaleDividesTheGearRatio) {
   SimulatorParams params;
   params.motor_speed_scale = 2.0;
   const auto fast = load(params);
-  EXPECT_DOUBLE_EQ(fast->servo_table().params(0).gear_ratio, 257.0 / 2.0);
+  EXPECT_DOUBLE_EQ(fast->servo_table().params(0).gear_ratio, 150.27 / 2.0);
   EXPECT_NEAR(fast->armature_kg_m2(0), nominal->armature_kg_m2(0) / 4.0, 1e-15);
   const physics::WorldSettings settings = fast->world_settings(1.0);
   ASSERT_EQ(settings.joint_armature_kg_m2.size(), 12u);

@@ -175,12 +175,19 @@ TEST(Trial, TippedStartIsReportedAsAFall) {
   EXPECT_EQ(r.laps_completed, 0);
   EXPECT_EQ(r.speed_cm_s, 0.0);
   // the fall runs on for a second after it is detected, so its impacts reach the servos'
-  // fatigue count through the same rainflow path as walking
+  // damage accounts as walking's loads do (gear wear integrates every load; the tooth-fatigue
+  // count only cycles above the endurance strength, which a fall need not reach)
   EXPECT_GE(r.sim_time_s, 1.0);
   EXPECT_LT(r.sim_time_s, 2.0);
-  double fatigue = 0.0;
-  for (const ServoTrialSummary& s : r.servos) fatigue = std::max(fatigue, s.life_gear_fatigue);
-  EXPECT_GT(fatigue, 0.0);
+  double wear = 0.0;
+  double peak_nm = 0.0;
+  for (const ServoTrialSummary& s : r.servos) {
+    wear = std::max(wear, s.life_gear_wear);
+    peak_nm = std::max(peak_nm, s.peak_torque_nm);
+    EXPECT_GE(s.life_gear_fatigue, 0.0) << s.joint;
+  }
+  EXPECT_GT(wear, 0.0);
+  EXPECT_GT(peak_nm, 0.0);
 }
 
 // mean |joint angle − target| over a trace [rad]

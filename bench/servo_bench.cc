@@ -3,6 +3,7 @@
 // integrator restarts each interval, the case of a walking trial).
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -15,7 +16,7 @@ using wearlab::wear::kServoCount;
 using Inputs = std::array<double, kServoCount>;
 
 constexpr double kIntervalS = 0.008;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 wearlab::wear::ServoTable shipped_table() {
   return wearlab::wear::load_servo_table(std::string(WEARLAB_DATA_DIR) +

@@ -33,6 +33,7 @@
 #include "deal/learner_factory.h"
 #include "deal/random.h"
 #include "study/study.h"
+#include "wear/units.h"
 #include "study/study_runner.h"
 #include "study/study_spec.h"
 #include "wear/servo_bank.h"
@@ -185,8 +186,8 @@ py::object servo(double torque_nm, double speed_rad_s, double duration_s, const 
                              if (!trajectory) return;
                              const wear::ServoState& s = b.servo(index);
                              time_s.push_back(b.time_s());
-                             winding_c.push_back(s.winding_k - 273.15);
-                             housing_c.push_back(s.housing_k - 273.15);
+                             winding_c.push_back(wear::kelvin_to_celsius(s.winding_k));
+                             housing_c.push_back(wear::kelvin_to_celsius(s.housing_k));
                              current_a.push_back(b.reading(index).current_a);
                              life_used.push_back(s.damage.life_used());
                            });

@@ -11,11 +11,10 @@
 #include "deal/random.h"
 #include "wear/damage.h"
 #include "wear/servo_params.h"
+#include "wear/units.h"
 
 namespace wearlab::cli {
 namespace {
-
-constexpr double kZeroCelsiusK = 273.15;
 
 std::string number(double v) {
   char buffer[32];
@@ -125,9 +124,9 @@ nlohmann::json servo_summary_json(const wear::ServoBank& bank, int servo) {
   nlohmann::json j;
   j["servo"] = wear::kServoNames[servo];
   j["joint_type"] = wear::joint_type_name(bank.table().joint_type(servo));
-  j["winding_peak_c"] = s.peak_winding_k - kZeroCelsiusK;
-  j["winding_c"] = s.winding_k - kZeroCelsiusK;
-  j["housing_c"] = s.housing_k - kZeroCelsiusK;
+  j["winding_peak_c"] = s.peak_winding_k - wear::kZeroCelsiusK;
+  j["winding_c"] = s.winding_k - wear::kZeroCelsiusK;
+  j["housing_c"] = s.housing_k - wear::kZeroCelsiusK;
   j["energy_j"] = s.electrical_energy_j;
   j["work_j"] = s.work_j;
   j["heat_lost_j"] = s.heat_lost_j;
@@ -147,14 +146,14 @@ nlohmann::json servo_summary_json(const wear::ServoBank& bank, int servo) {
 
 nlohmann::json servo_json(const wear::ServoBank& bank, const std::vector<int>& used,
                           const std::string& servos_file, double start_s) {
-  double peak_c = -kZeroCelsiusK;
+  double peak_c = -wear::kZeroCelsiusK;
   double energy_j = 0.0;
   double used_max = 0.0;
   double used_sum = 0.0;
   nlohmann::json servos = nlohmann::json::array();
   for (int i : used) {
     const wear::ServoState& s = bank.servo(i);
-    peak_c = std::max(peak_c, s.peak_winding_k - kZeroCelsiusK);
+    peak_c = std::max(peak_c, s.peak_winding_k - wear::kZeroCelsiusK);
     energy_j += s.electrical_energy_j;
     used_max = std::max(used_max, s.damage.life_used());
     used_sum += s.damage.life_used();
@@ -164,7 +163,7 @@ nlohmann::json servo_json(const wear::ServoBank& bank, const std::vector<int>& u
   j["servos_file"] = servos_file;
   j["duration_s"] = bank.time_s();
   j["start_s"] = start_s;
-  j["ambient_c"] = bank.ambient_k() - kZeroCelsiusK;
+  j["ambient_c"] = bank.ambient_k() - wear::kZeroCelsiusK;
   j["winding_peak_c"] = peak_c;
   j["energy_j"] = energy_j;
   j["life_used_max"] = used_max;
@@ -189,7 +188,7 @@ void set_ambient_c(wear::ServoBank& bank, double ambient_c) {
     throw std::invalid_argument("--ambient-c " + number(ambient_c) +
                                 ": expected a temperature in [-40, 80]");
   }
-  bank.set_ambient_k(ambient_c + kZeroCelsiusK);
+  bank.set_ambient_k(ambient_c + wear::kZeroCelsiusK);
   wear::ServoBankState state = bank.snapshot();
   for (wear::ServoState& s : state.servos) {
     s.winding_k = s.housing_k = s.peak_winding_k = state.ambient_k;

@@ -17,12 +17,11 @@
 #include "cli/commands.h"
 #include "wear/load_profile.h"
 #include "wear/servo_bank.h"
+#include "wear/units.h"
 
 namespace wearlab::cli {
 
 namespace {
-
-constexpr double kZeroCelsiusK = 273.15;
 
 struct ServoArgs {
   double torque_nm = 0.0;
@@ -61,7 +60,7 @@ void write_row(std::ostream& out, double time_s, const wear::ServoBank& bank, in
   out << number(time_s) << "," << wear::kServoNames[servo] << ","
       << wear::joint_type_name(bank.table().joint_type(servo)) << "," << number(r.torque_nm) << ","
       << number(r.speed_rad_s) << "," << number(r.current_a) << "," << number(r.copper_loss_w)
-      << "," << number(s.winding_k - kZeroCelsiusK) << "," << number(s.housing_k - kZeroCelsiusK)
+      << "," << number(s.winding_k - wear::kZeroCelsiusK) << "," << number(s.housing_k - wear::kZeroCelsiusK)
       << "," << number(r.available_torque_nm) << "," << number(r.derating);
   for (int m = 0; m < wear::kMechanismCount; ++m) {
     out << "," << number(s.damage.of(static_cast<wear::Mechanism>(m)));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -182,7 +183,7 @@ void parse_noise_table(const std::string& src, const toml::table& t, StudySpec& 
   auto& n = spec.noise;
   if (const auto* v = t.get("lap_time_sd_s")) n.lap_time_sd_s = number_in(src, *v, "noise.lap_time_sd_s", 0.0, 10.0);
   if (const auto* v = t.get("start_yaw_sd_deg"))
-    n.start_yaw_sd_rad = number_in(src, *v, "noise.start_yaw_sd_deg", 0.0, 45.0) * 3.14159265358979323846 / 180.0;
+    n.start_yaw_sd_rad = number_in(src, *v, "noise.start_yaw_sd_deg", 0.0, 45.0) * std::numbers::pi / 180.0;
   if (const auto* v = t.get("start_offset_sd_m"))
     n.start_offset_sd_m = number_in(src, *v, "noise.start_offset_sd_m", 0.0, 0.5);
   if (const auto* v = t.get("friction_sd_fraction"))

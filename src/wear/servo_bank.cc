@@ -14,11 +14,10 @@
 
 #include "wear/servo_ode.h"
 #include "wear/thermal.h"
+#include "wear/units.h"
 
 namespace wearlab::wear {
 namespace {
-
-constexpr double kZeroCelsiusK = 273.15;  // [K]
 
 // an interval shorter than this after a root is finished with one explicit Euler step [s]
 constexpr double kSliverS = 1e-9;

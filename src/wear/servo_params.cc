@@ -1,4 +1,5 @@
 #include "wear/servo_params.h"
+#include "wear/units.h"
 
 #include <cmath>
 #include <fstream>
@@ -12,7 +13,6 @@
 namespace wearlab::wear {
 namespace {
 
-constexpr double kZeroCelsiusK = 273.15;  // [K]
 constexpr double kSecondsPerHour = 3600.0;
 
 // how a TOML value converts to the SI member

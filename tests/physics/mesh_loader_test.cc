@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -62,7 +63,7 @@ TEST(MeshLoader, MissingOrBadFileNamesTheFile) {
 // a hull within the budget is kept as it is
 TEST(MeshLoader, SimplifiedHullKeepsAtMost42OfItsPoints) {
   std::vector<Eigen::Vector3d> sphere;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (int i = 0; i < 2000; ++i) {
     const double z = 1.0 - 2.0 * (i + 0.5) / 2000.0;
     const double r = std::sqrt(1.0 - z * z);
@@ -81,8 +82,8 @@ TEST(MeshLoader, SimplifiedHullKeepsAtMost42OfItsPoints) {
     highest = highest.cwiseMax(v);
   }
   // every axis is within 18 degrees of one of the 42 directions: extent >= 0.1 cos(18 deg)
-  EXPECT_GT(highest.minCoeff(), 0.1 * std::cos(18.0 * M_PI / 180.0));
-  EXPECT_LT(lowest.maxCoeff(), -0.1 * std::cos(18.0 * M_PI / 180.0));
+  EXPECT_GT(highest.minCoeff(), 0.1 * std::cos(18.0 * std::numbers::pi / 180.0));
+  EXPECT_LT(lowest.maxCoeff(), -0.1 * std::cos(18.0 * std::numbers::pi / 180.0));
   EXPECT_EQ(simplify_hull(sphere, 0).size(), sphere.size());
   EXPECT_EQ(simplify_hull(sphere, 2000).size(), sphere.size());
   EXPECT_THROW(simplify_hull(sphere, 41), std::invalid_argument);

@@ -1,5 +1,6 @@
 #include "study/study_spec.h"
 
+#include <numbers>
 #include <stdexcept>
 #include <algorithm>
 #include <string>
@@ -67,7 +68,7 @@ history = "prior"
   EXPECT_EQ(spec.targets_cm_s, (std::vector<double>{25.0, 33.0}));
   EXPECT_EQ(spec.reference, "ga-big");
   EXPECT_DOUBLE_EQ(spec.noise.lap_time_sd_s, 0.1);
-  EXPECT_NEAR(spec.noise.start_yaw_sd_rad, 2.0 * 3.14159265358979 / 180.0, 1e-12);
+  EXPECT_NEAR(spec.noise.start_yaw_sd_rad, 2.0 * std::numbers::pi / 180.0, 1e-12);
   EXPECT_EQ(spec.protocol.laps, 1);
   EXPECT_DOUBLE_EQ(spec.protocol.course.box_gap_m, 1.5);
   EXPECT_EQ(spec.urdf, std::filesystem::path("/base/r/x.urdf"));

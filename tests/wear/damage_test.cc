@@ -10,7 +10,6 @@ namespace wearlab::wear {
 namespace {
 
 using testing::faulhaber_1524sr_example;
-using testing::kZeroCelsiusK;
 
 // Arrhenius with the derived E_a: 10 K above the reference doubles the ageing rate exactly
 TEST(Damage, ArrheniusDoublesAgeingRatePerTenKelvinAtReference) {

@@ -4,10 +4,9 @@
 // that gives every servo the same parameters.
 
 #include "wear/servo_params.h"
+#include "wear/units.h"
 
 namespace wearlab::wear::testing {
-
-inline constexpr double kZeroCelsiusK = 273.15;
 
 // the worked example's motor and gear; protection far above its hold temperatures
 inline ServoParams faulhaber_1524sr_example() {

@@ -12,7 +12,6 @@ namespace wearlab::wear {
 namespace {
 
 using testing::faulhaber_1524sr_example;
-using testing::kZeroCelsiusK;
 
 const std::string kShippedPath = std::string(WEARLAB_DATA_DIR) + "/robots/aibo_ers7/servos.toml";
 

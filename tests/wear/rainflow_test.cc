@@ -4,12 +4,13 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 
 namespace wearlab::wear {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 // range -> cycles
 std::map<double, double> by_range(const std::vector<RainflowCycle>& cycles) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -16,12 +17,11 @@ namespace wearlab::wear {
 namespace {
 
 using testing::faulhaber_1524sr_example;
-using testing::kZeroCelsiusK;
 using testing::uniform_table;
 using Inputs = std::array<double, kServoCount>;
 
 constexpr double kAmbientK = 25.0 + kZeroCelsiusK;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 const std::string kShippedPath = std::string(WEARLAB_DATA_DIR) + "/robots/aibo_ers7/servos.toml";
 
 // exact solution of u' = M u + c, u(0) = u0, for a 2×2 M with real distinct eigenvalues

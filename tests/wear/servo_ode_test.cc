@@ -12,7 +12,6 @@ namespace wearlab::wear {
 namespace {
 
 using testing::faulhaber_1524sr_example;
-using testing::kZeroCelsiusK;
 
 using State = std::array<double, kStateSize>;
 

@@ -10,7 +10,6 @@ namespace wearlab::wear {
 namespace {
 
 using testing::faulhaber_1524sr_example;
-using testing::kZeroCelsiusK;
 
 // C = τ / R_th gives the worked example's capacities 0.56 and 7.59 J/K (§1.4)
 TEST(Thermal, CapacitiesFollowDatasheetConvention) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -17,7 +18,6 @@ namespace wearlab::aibo {
 namespace {
 
 constexpr std::array<const char*, 4> kPawLinks = {"pawLF", "pawRF", "pawLH", "pawRH"};
-constexpr double kPi = 3.14159265358979323846;
 
 // the parameters a params file may set, and the values it accepts
 struct SimulatorParamField {
@@ -162,8 +162,8 @@ SimulatedRobotModel::SimulatedRobotModel(const std::filesystem::path& urdf,
   require_link(robot_, "head");
 
   health_limits_.forbidden_contact_links = {"body", "head"};
-  health_limits_.max_roll_rad = 60.0 * kPi / 180.0;
-  health_limits_.max_pitch_rad = 60.0 * kPi / 180.0;
+  health_limits_.max_roll_rad = 60.0 * std::numbers::pi / 180.0;
+  health_limits_.max_pitch_rad = 60.0 * std::numbers::pi / 180.0;
   health_limits_.max_base_speed_m_s = 10.0;
   health_limits_.max_base_angular_speed_rad_s = 100.0;
   health_limits_.max_joint_speed = 100.0;

@@ -6,11 +6,11 @@
 
 #include "aibo/walk/leg_kinematics.h"
 #include "wear/motor.h"
+#include "wear/units.h"
 
 namespace wearlab::aibo {
 namespace {
 
-constexpr double kZeroCelsiusK = 273.15;
 // the robot stands still once this long after being set down: the stance sag counts from here [s]
 constexpr double kSettledAfterS = 0.5;
 // a fall goes on this long after it is detected, so that its impacts load the servos [s]
@@ -196,7 +196,7 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
     f.target_rad[s] = command.targets[s];
     f.joint_speed_rad_s[s] = world_.joint_velocities()[joint_[s]];
     f.torque_nm[s] = interval_torque_[s];
-    f.winding_c[s] = servos_.servo(s).winding_k - kZeroCelsiusK;
+    f.winding_c[s] = servos_.servo(s).winding_k - wear::kZeroCelsiusK;
   }
   f.paw_contact = p.paw_contact;
   trace_->push_back(f);

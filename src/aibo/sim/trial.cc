@@ -9,11 +9,10 @@
 #include <stdexcept>
 
 #include "aibo/sim/simulated_trial_robot.h"
+#include "wear/units.h"
 
 namespace wearlab::aibo {
 namespace {
-
-constexpr double kZeroCelsiusK = 273.15;
 
 // the walk's genes: clamped, with the calibrated timing factor on the cycle frequency
 GaitGenes walk_genes(const GaitGenes& clamped, double gait_timing_factor) {
@@ -61,8 +60,8 @@ void take_account(const SimulatedRobotModel& robot, const SimulatedTrialRobot& s
     ServoTrialSummary& out = r.servos[s];
     out.joint = std::string(wear::kServoNames[s]);
     out.joint_type = std::string(wear::joint_type_name(robot.servo_table().joint_type(s)));
-    out.winding_peak_c = a.winding_peak_k[s] - kZeroCelsiusK;
-    out.housing_peak_c = a.housing_peak_k[s] - kZeroCelsiusK;
+    out.winding_peak_c = a.winding_peak_k[s] - wear::kZeroCelsiusK;
+    out.housing_peak_c = a.housing_peak_k[s] - wear::kZeroCelsiusK;
     const wear::ServoState& state = servos.servo(s);
     out.energy_j = state.electrical_energy_j - a.energy_before_j[s];
     out.peak_torque_nm = a.peak_torque_nm[s];

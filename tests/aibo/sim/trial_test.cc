@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -164,7 +165,7 @@ TEST(Trial, HotServosLimitTheWalkAndTheWalkHeatsTheServos) {
 // fallen before any lap, with no speed.
 TEST(Trial, TippedStartIsReportedAsAFall) {
   TrialConditions conditions;
-  conditions.start_roll_rad = 80.0 * 3.14159265358979323846 / 180.0;
+  conditions.start_roll_rad = 80.0 * std::numbers::pi / 180.0;
   wear::ServoBank bank(robot().servo_table());
   TrialResult r;
   ASSERT_NO_THROW(r = run_trial(robot(), gait_preset("thesis-gen002"), TrialProtocol{}, conditions, bank));

@@ -134,6 +134,7 @@ py::dict trace_arrays(const std::vector<aibo::TraceFrame>& trace) {
   d["joint_speed_rad_s"] = frames_array(trace, &aibo::TraceFrame::joint_speed_rad_s);
   d["torque_nm"] = frames_array(trace, &aibo::TraceFrame::torque_nm);
   d["winding_c"] = frames_array(trace, &aibo::TraceFrame::winding_c);
+  d["life_used"] = frames_array(trace, &aibo::TraceFrame::life_used);
   d["paw_contact"] = frames_array(trace, &aibo::TraceFrame::paw_contact);
   d["servos"] = servos;
   return d;

@@ -197,6 +197,7 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
     f.joint_speed_rad_s[s] = world_.joint_velocities()[joint_[s]];
     f.torque_nm[s] = interval_torque_[s];
     f.winding_c[s] = servos_.servo(s).winding_k - kZeroCelsiusK;
+    f.life_used[s] = servos_.life_used(s);
   }
   f.paw_contact = p.paw_contact;
   trace_->push_back(f);

@@ -159,7 +159,7 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
       "legLF1", "legLF2", "legLF3", "legRF1", "legRF2", "legRF3",
       "legLH1", "legLH2", "legLH3", "legRH1", "legRH2", "legRH3"};
   out << "time_s,base_x_m,base_y_m,base_z_m,base_qx,base_qy,base_qz,base_qw";
-  for (const char* prefix : {"q_rad", "target_rad", "speed_rad_s", "torque_nm", "winding_c"}) {
+  for (const char* prefix : {"q_rad", "target_rad", "speed_rad_s", "torque_nm", "winding_c", "life_used"}) {
     for (const char* j : kJoints) out << "," << j << "_" << prefix;
   }
   out << ",paw_LF_contact,paw_RF_contact,paw_LH_contact,paw_RH_contact\n";
@@ -167,7 +167,8 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
   for (const TraceFrame& f : trace) {
     out << f.time_s;
     for (double v : f.base_pose) out << "," << v;
-    for (const auto* block : {&f.joint_rad, &f.target_rad, &f.joint_speed_rad_s, &f.torque_nm, &f.winding_c}) {
+    for (const auto* block : {&f.joint_rad, &f.target_rad, &f.joint_speed_rad_s, &f.torque_nm, &f.winding_c,
+                              &f.life_used}) {
       for (double v : *block) out << "," << v;
     }
     for (bool c : f.paw_contact) out << "," << (c ? 1 : 0);

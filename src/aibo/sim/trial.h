@@ -103,6 +103,7 @@ struct TraceFrame {
   std::array<double, 12> joint_speed_rad_s{};  ///< [rad/s]
   std::array<double, 12> torque_nm{};          ///< applied joint torque [N·m]
   std::array<double, 12> winding_c{};          ///< winding temperature [°C]
+  std::array<double, 12> life_used{};          ///< servo's cumulative life used, largest mechanism [-]
   std::array<bool, 4> paw_contact{};           ///< paw on the ground (LF, RF, LH, RH)
 };
 

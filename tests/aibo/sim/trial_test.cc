@@ -87,6 +87,24 @@ TEST(Trial, SameTrialTwiceGivesIdenticalTraceBytes) {
   EXPECT_TRUE(bytes[0] == bytes[1]);
 }
 
+// The trace's life used per servo never decreases from frame to frame and ends at the life
+// used the trial reports for that servo.
+TEST(Trial, TraceLifeUsedGrowsToTheServosLifeUsed) {
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  const TrialResult r = run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(),
+                                  TrialConditions{}, bank, true, &trace);
+  ASSERT_GT(trace.size(), 100u);
+  ASSERT_EQ(r.servos.size(), 12u);
+  for (int s = 0; s < 12; ++s) {
+    for (std::size_t k = 1; k < trace.size(); ++k) {
+      ASSERT_GE(trace[k].life_used[s], trace[k - 1].life_used[s]) << "servo " << s << " frame " << k;
+    }
+    EXPECT_GT(trace.back().life_used[s], 0.0) << "servo " << s;
+    EXPECT_DOUBLE_EQ(trace.back().life_used[s], r.servos[s].life_used) << "servo " << s;
+  }
+}
+
 // The lap ends when the simulated chest ray reads the box at the stop distance: the body has
 // then walked the course's lap distance (plus the 3 confirming frames and the stop blend, a
 // few centimetres at walking speed), and the lap's distance is the geometry's.

@@ -80,6 +80,25 @@ if(NOT WEARLAB_MPI STREQUAL "OFF")
   endif()
 endif()
 
+# the trial viewer (docs/viewer.md): three.js from npm, pinned in web/package-lock.json and
+# installed by `npm ci` at build time, is embedded so that every viewer page inlines it. AUTO: on
+# when npm is found; ON: required; OFF: never (then `wearlab view` says how to enable it).
+set(WEARLAB_VIEWER "AUTO" CACHE STRING "bundle three.js for the trial viewer: AUTO (when npm is found), ON or OFF")
+set_property(CACHE WEARLAB_VIEWER PROPERTY STRINGS AUTO ON OFF)
+set(WEARLAB_HAVE_VIEWER OFF)
+if(NOT WEARLAB_VIEWER STREQUAL "OFF")
+  find_program(WEARLAB_NPM npm)
+  if(WEARLAB_NPM)
+    set(WEARLAB_HAVE_VIEWER ON)
+    message(STATUS "wearlab: trial viewer on (three.js from web/package-lock.json via ${WEARLAB_NPM})")
+  elseif(WEARLAB_VIEWER STREQUAL "ON")
+    message(FATAL_ERROR "wearlab: WEARLAB_VIEWER=ON but npm was not found: install npm "
+      "(scripts/install-deps.sh), or configure with -DWEARLAB_VIEWER=OFF or AUTO")
+  else()
+    message(STATUS "wearlab: npm not found, the trial viewer is off (install npm for it)")
+  endif()
+endif()
+
 # Bullet: Debian's double-precision build, linked by name (its BulletConfig.cmake uses
 # relative paths; see ../shared/references/physics-performance.md §3.1, §7)
 find_path(BULLET_DOUBLE_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet REQUIRED)
@@ -107,12 +126,13 @@ if(NOT WEARLAB_GIT_COMMIT)
   set(WEARLAB_GIT_COMMIT "unknown")
 endif()
 
-# libraries in dependency order: cli -> study -> aibo -> {physics, wear, deal}
+# libraries in dependency order: cli -> {study, view} -> aibo -> {physics, wear, deal}
 add_subdirectory(src/physics)
 add_subdirectory(src/wear)
 add_subdirectory(src/deal)
 add_subdirectory(src/aibo)
 add_subdirectory(src/study)
+add_subdirectory(src/view)
 add_subdirectory(src/cli)
 if(WEARLAB_PYTHON)
   add_subdirectory(python)

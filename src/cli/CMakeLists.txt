@@ -11,6 +11,8 @@ set(cli_sources
   calibrate_command.cc
   aibo_command.cc
   robot_command.cc
+  view_command.cc
+  report_command.cc
 )
 # the default study, embedded so that `wearlab study` runs without a spec file
 file(READ ${PROJECT_SOURCE_DIR}/studies/quick.toml QUICK_TOML)
@@ -31,5 +33,5 @@ target_compile_definitions(wearlab PRIVATE
   WEARLAB_DATA_DIR="${WEARLAB_DATA_DIR}"
   WEARLAB_VERSION="${PROJECT_VERSION}"
   WEARLAB_GIT_COMMIT="${WEARLAB_GIT_COMMIT}")
-target_link_libraries(wearlab PRIVATE wearlab_cli_core wearlab_study wearlab_aibo CLI11::CLI11
+target_link_libraries(wearlab PRIVATE wearlab_cli_core wearlab_view wearlab_study wearlab_aibo CLI11::CLI11
   nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus wearlab_warnings)

@@ -7,8 +7,12 @@
 #include <filesystem>
 #include <iosfwd>
 
-#include <CLI/CLI.hpp>
+#include <string>
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "aibo/protocol/course.h"
 #include "cli/cli_support.h"
 
 namespace wearlab::cli {
@@ -23,9 +27,19 @@ void add_validate_command(CLI::App& root, CommandStatus& status);
 void add_calibrate_command(CLI::App& root, CommandStatus& status);
 void add_aibo_command(CLI::App& root, CommandStatus& status);
 void add_robot_command(CLI::App& root, CommandStatus& status);
+void add_view_command(CLI::App& root, CommandStatus& status);
+void add_report_command(CLI::App& root, CommandStatus& status);
 
 /// Draws the figures of a study folder with studies/plot_study.py (/usr/bin/python3); returns
 /// false, saying why on `log`, when plotting is not available or fails.
 bool draw_study_figures(const std::filesystem::path& dir, std::ostream& log);
+
+/// Writes the trial viewer page `out` (docs/viewer.md) for the trace CSV `trace_csv`, drawing
+/// the robot of `urdf` (empty: the default robot) on `course`, with `summary` (a `wearlab trial
+/// --json` object, or null) above it. Throws std::invalid_argument for a bad trace or URDF, and
+/// when this build has no viewer (saying how to enable it).
+void write_trial_page(const std::filesystem::path& trace_csv, const std::filesystem::path& out,
+                      const std::string& urdf, const aibo::Course& course,
+                      const nlohmann::json& summary, const std::string& title);
 
 }  // namespace wearlab::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   add_calibrate_command(app, status);
   add_aibo_command(app, status);
   add_robot_command(app, status);
+  add_view_command(app, status);
+  add_report_command(app, status);
 
   try {
     app.parse(argc, argv);

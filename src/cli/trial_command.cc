@@ -1,8 +1,10 @@
 // wearlab trial: one gait through the two-lap protocol in the simulator.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "aibo/sim/trial.h"
 #include "aibo/walk/gait_genes.h"
@@ -19,6 +21,7 @@ struct TrialOptions {
   std::string servos;
   std::optional<std::uint64_t> seed;
   std::string trace_file;
+  std::string html_file;
   bool json = false;
   bool no_wear_feedback = false;
 };
@@ -82,6 +85,8 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--servos", options->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
   cmd->add_option("--seed", options->seed, "draw noisy trial conditions (lap timing, start pose, friction) from this seed");
   cmd->add_option("--trace", options->trace_file, "write per-frame joint angles, torques, speeds and body pose as CSV");
+  cmd->add_option("--html", options->html_file,
+                  "write the trial as a self-contained HTML page with a 3-D replay (as wearlab view does)");
   cmd->add_flag("--no-wear-feedback", options->no_wear_feedback, "keep backlash and friction at their new values");
   cmd->add_flag("--json", options->json, "machine-readable result on stdout");
   cmd->callback([options, &status] {
@@ -93,7 +98,8 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
     inputs.seed = options->seed;
     inputs.wear_feedback = !options->no_wear_feedback;
     std::vector<aibo::TraceFrame> trace;
-    const TrialRun run = walk_trial(genes, inputs, options->trace_file.empty() ? nullptr : &trace);
+    const bool want_trace = !options->trace_file.empty() || !options->html_file.empty();
+    const TrialRun run = walk_trial(genes, inputs, want_trace ? &trace : nullptr);
     for (int g = 0; g < aibo::kGeneCount; ++g) {
       if (run.clamp.clamped[g]) {
         std::cerr << "wearlab trial: gene " << aibo::gene_table()[g].id << " ("
@@ -103,6 +109,22 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
     }
     const aibo::TrialResult& result = run.result;
     if (!options->trace_file.empty()) aibo::write_trace_csv(options->trace_file, trace);
+    if (!options->html_file.empty()) {
+      // the page is made from the trace CSV, so that it is the page `wearlab view` makes
+      const std::filesystem::path csv = options->trace_file.empty()
+                                            ? std::filesystem::path(options->html_file + ".trace.csv")
+                                            : std::filesystem::path(options->trace_file);
+      if (options->trace_file.empty()) aibo::write_trace_csv(csv, trace);
+      const GeneSource& g = options->genes;
+      const std::string title =
+          "wearlab trial " + (!g.genes_file.empty() ? std::filesystem::path(g.genes_file).filename().string()
+                              : !g.log_file.empty() ? g.log_file + " " + g.trial_id
+                              : !g.preset.empty()   ? g.preset
+                                                    : std::string("thesis-gen002"));
+      write_trial_page(csv, options->html_file, options->urdf, aibo::TrialProtocol{}.course,
+                       trial_json(result), title);
+      if (options->trace_file.empty()) std::filesystem::remove(csv);
+    }
     if (options->json) {
       std::cout << trial_json(result).dump(2) << "\n";
     } else {

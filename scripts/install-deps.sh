@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages wearlab needs, only those that are missing.
+# Installs the Debian 12 packages wearlab needs, only those that are missing (npm bundles three.js
+# into the trial viewer at build time; chromium runs the viewer's browser test).
 set -euo pipefail
 
 packages=(
@@ -10,10 +11,13 @@ packages=(
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-pandas
   pybind11-dev python3-dev python3-numpy python3-pytest
+  npm chromium
 )
 
 missing=()
 for p in "${packages[@]}"; do
+  # an npm that came with another Node.js (NodeSource's nodejs bundles it) is fine as it is
+  if [ "$p" = npm ] && command -v npm >/dev/null 2>&1; then continue; fi
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$p")
   fi

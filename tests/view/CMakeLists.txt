@@ -19,7 +19,7 @@ if(WEARLAB_HAVE_VIEWER)
     set(WEARLAB_CHROMIUM /usr/bin/chromium)
   endif()
   add_test(NAME ViewerInBrowser.TrialAndReportPagesWork
-    COMMAND ${WEARLAB_NODE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
+    COMMAND ${WEARLAB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
       --wearlab $<TARGET_FILE:wearlab> --chromium ${WEARLAB_CHROMIUM}
       --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/browser)
 else()

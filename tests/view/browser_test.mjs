@@ -1,7 +1,8 @@
 // The trial viewer and the study report in a real browser: headless chromium driven through the
-// DevTools protocol (node's WebSocket, node --experimental-websocket on node 20).
+// DevTools protocol over a WebSocket client of its own (node's net module; node 18 has no
+// WebSocket and node 20 only behind a flag), so node >= 18 and chromium are all it needs.
 //
-//   node --experimental-websocket tests/view/browser_test.mjs --wearlab BUILD/src/cli/wearlab \
+//   node tests/view/browser_test.mjs --wearlab BUILD/src/cli/wearlab \
 //     --tmp DIR [--chromium /usr/bin/chromium] [--screenshot docs/img/viewer.png]
 //
 // Writes a two-lap trial's viewer page (wearlab trial --html) and a tiny study's report with its
@@ -9,10 +10,12 @@
 // page loads with no console error or exception; the 3-D canvas draws a non-blank frame; moving
 // the scrubber moves the robot (the canvas's pixels change); the report shows every figure and
 // its links reach pages that exist. Prints the viewer page's size and its time to the first
-// drawn frame (the best of two loads). Exit 0: passed; 1: failed; 77: skipped (no chromium, or no WebSocket in node).
+// drawn frame (the best of two loads). Exit 0: passed; 1: failed; 77: skipped (no chromium).
 
 import { spawn, execFileSync } from 'node:child_process';
+import crypto from 'node:crypto';
 import fs from 'node:fs';
+import net from 'node:net';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
@@ -23,10 +26,6 @@ const chromium = args.chromium || '/usr/bin/chromium';
 const wearlab = args.wearlab;
 const tmp = path.resolve(args.tmp || 'browser-test-tmp');
 
-if (typeof WebSocket === 'undefined') {
-  console.log('SKIP: this node has no WebSocket (node >= 22, or node 20 with --experimental-websocket)');
-  process.exit(SKIP);
-}
 if (!fs.existsSync(chromium)) {
   console.log('SKIP: no chromium at ' + chromium + ' (apt-get install chromium; scripts/install-deps.sh)');
   process.exit(SKIP);
@@ -81,13 +80,67 @@ const endpoint = await new Promise((resolve, reject) => {
   browser.on('exit', (code) => reject(new Error('chromium exited (' + code + '):\n' + text)));
 });
 
-const socket = new WebSocket(endpoint);
-await new Promise((resolve, reject) => { socket.onopen = resolve; socket.onerror = reject; });
+// a WebSocket client (RFC 6455) for text messages: the handshake, masked frames out, unmasked
+// (possibly fragmented, up to 64-bit long) frames in, pings answered
+function openWebSocket(url, onText) {
+  const u = new URL(url);
+  const sock = net.connect(Number(u.port), u.hostname);
+  const key = crypto.randomBytes(16).toString('base64');
+  let buffer = Buffer.alloc(0);
+  let open = false;
+  let fragments = [];
+  function frame(opcode, payload) {
+    const mask = crypto.randomBytes(4);
+    const n = payload.length;
+    const head = n < 126 ? Buffer.from([0x80 | opcode, 0x80 | n])
+      : n < 65536 ? Buffer.from([0x80 | opcode, 0x80 | 126, n >> 8, n & 255])
+      : Buffer.concat([Buffer.from([0x80 | opcode, 0x80 | 127]), (() => { const b = Buffer.alloc(8); b.writeBigUInt64BE(BigInt(n)); return b; })()]);
+    const body = Buffer.from(payload);
+    for (let i = 0; i < body.length; ++i) body[i] ^= mask[i & 3];
+    sock.write(Buffer.concat([head, mask, body]));
+  }
+  return new Promise((resolve, reject) => {
+    sock.on('error', reject);
+    sock.on('connect', () => sock.write('GET ' + u.pathname + ' HTTP/1.1\r\nHost: ' + u.host +
+      '\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: ' + key +
+      '\r\nSec-WebSocket-Version: 13\r\n\r\n'));
+    sock.on('data', (chunk) => {
+      buffer = Buffer.concat([buffer, chunk]);
+      if (!open) {
+        const end = buffer.indexOf('\r\n\r\n');
+        if (end < 0) return;
+        const head = buffer.subarray(0, end).toString();
+        if (!/^HTTP\/1\.1 101/.test(head)) { reject(new Error('WebSocket handshake refused: ' + head)); return; }
+        buffer = buffer.subarray(end + 4);
+        open = true;
+        resolve({ send: (text) => frame(1, Buffer.from(text)), close: () => sock.destroy() });
+      }
+      while (buffer.length >= 2) {
+        const opcode = buffer[0] & 0x0f;
+        const fin = (buffer[0] & 0x80) !== 0;
+        let n = buffer[1] & 0x7f;
+        let at = 2;
+        if (n === 126) { if (buffer.length < 4) return; n = buffer.readUInt16BE(2); at = 4; }
+        if (n === 127) { if (buffer.length < 10) return; n = Number(buffer.readBigUInt64BE(2)); at = 10; }
+        if (buffer.length < at + n) return;
+        const payload = buffer.subarray(at, at + n);
+        buffer = buffer.subarray(at + n);
+        if (opcode === 9) frame(10, payload);
+        if (opcode === 8) sock.destroy();
+        if (opcode === 1 || opcode === 0) {
+          fragments.push(Buffer.from(payload));
+          if (fin) { onText(Buffer.concat(fragments).toString('utf8')); fragments = []; }
+        }
+      }
+    });
+  });
+}
+
 let nextId = 1;
 const pending = new Map();
 const listeners = [];
-socket.onmessage = (event) => {
-  const msg = JSON.parse(event.data);
+const socket = await openWebSocket(endpoint, (text) => {
+  const msg = JSON.parse(text);
   if (msg.id && pending.has(msg.id)) {
     const { resolve, reject } = pending.get(msg.id);
     pending.delete(msg.id);
@@ -95,7 +148,7 @@ socket.onmessage = (event) => {
   } else if (msg.method) {
     for (const l of listeners) l(msg);
   }
-};
+});
 function send(method, params = {}, sessionId = undefined) {
   const id = nextId++;
   socket.send(JSON.stringify({ id, method, params, sessionId }));
@@ -131,6 +184,15 @@ async function waitFor(expression, timeoutMs) {
   return false;
 }
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+// navigates to a file by way of about:blank, so that nothing is read from the page before
+async function open(file) {
+  await page('Page.navigate', { url: 'about:blank' });
+  await waitFor(`location.href === 'about:blank'`, 20000);
+  const url = pathToFileURL(file).href;
+  await page('Page.navigate', { url });
+  return waitFor(`location.href === ${JSON.stringify(url)}`, 20000);
+}
+const VIEWER_DONE = 'Boolean(window.wearlab && (window.wearlab.ready || window.wearlab.error))';
 
 // the viewer page of the two-lap trial
 const sizeBytes = fs.statSync(trialPage).size;
@@ -141,9 +203,9 @@ check(sizeBytes <= 3e6, 'the two-lap trial page is at most 3 MB');
 // performance.now() at its first drawn frame, counted from navigation start.
 const openMs = [];
 for (let load = 0; load < 2; ++load) {
-  await page('Page.navigate', { url: pathToFileURL(trialPage).href });
-  const ready = await waitFor('Boolean(window.wearlab && (window.wearlab.ready || window.wearlab.error))', 20000);
+  const ready = (await open(trialPage)) && (await waitFor(VIEWER_DONE, 30000));
   check(ready && !(await evaluate('window.wearlab.error')), 'the viewer page loads and draws its first frame (load ' + (load + 1) + ')');
+  if (!ready) break;
   const t = await evaluate('window.wearlab.timings_ms');
   openMs.push(t.first_frame);
   console.log('viewer page load ' + (load + 1) + ': script ' + t.script.toFixed(0) + ' ms, three.js imported ' +
@@ -203,8 +265,7 @@ check(errors.length === 0, 'the viewer page logs no console error' + (errors.len
 
 // the study report
 errors.length = 0;
-await page('Page.navigate', { url: pathToFileURL(reportPage).href });
-const loaded = await waitFor(`document.readyState === 'complete' && Array.from(document.images).every((i) => i.complete)`, 20000);
+const loaded = (await open(reportPage)) && await waitFor(`document.readyState === 'complete' && Array.from(document.images).every((i) => i.complete)`, 20000);
 check(loaded, 'the report page loads');
 const report = await evaluate(`(() => {
   const figures = Array.from(document.querySelectorAll('img.figure'));
@@ -218,11 +279,11 @@ check(errors.length === 0, 'the report page logs no console error' + (errors.len
 
 // a best trial's page from the report opens too
 errors.length = 0;
-await page('Page.navigate', { url: pathToFileURL(path.join(study, report.links[0])).href });
-const trialReady = await waitFor('Boolean(window.wearlab && (window.wearlab.ready || window.wearlab.error))', 20000);
+const trialReady = report.links.length > 0 && (await open(path.join(study, report.links[0]))) && (await waitFor(VIEWER_DONE, 30000));
 check(trialReady && !(await evaluate('window.wearlab.error')) && errors.length === 0, 'the best trial\'s page from the report opens without error');
 
-await send('Browser.close').catch(() => {});
+await Promise.race([send('Browser.close').catch(() => {}), sleep(2000)]);
+socket.close();
 browser.kill();
 console.log(failures.length ? failures.length + ' check(s) failed' : 'all checks passed');
 process.exit(failures.length ? 1 : 0);

@@ -97,6 +97,8 @@ if(NOT WEARLAB_VIEWER STREQUAL "OFF")
   else()
     message(STATUS "wearlab: npm not found, the trial viewer is off (install npm for it)")
   endif()
+else()
+  message(STATUS "wearlab: trial viewer off (WEARLAB_VIEWER=OFF)")
 endif()
 
 # Bullet: Debian's double-precision build, linked by name (its BulletConfig.cmake uses

@@ -34,6 +34,9 @@ void add_report_command(CLI::App& root, CommandStatus& status);
 /// false, saying why on `log`, when plotting is not available or fails.
 bool draw_study_figures(const std::filesystem::path& dir, std::ostream& log);
 
+/// Throws std::invalid_argument, saying how to enable it, when this build has no trial viewer.
+void require_viewer();
+
 /// Writes the trial viewer page `out` (docs/viewer.md) for the trace CSV `trace_csv`, drawing
 /// the robot of `urdf` (empty: the default robot) on `course`, with `summary` (a `wearlab trial
 /// --json` object, or null) above it. Throws std::invalid_argument for a bad trace or URDF, and

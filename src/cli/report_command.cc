@@ -83,6 +83,7 @@ void add_report_command(CLI::App& root, CommandStatus& status) {
                 "also walk each run's best gait again and write its viewer page into trials/ next to the "
                 "report, linked from the runs table (about 2 s per run)");
   cmd->callback([o, &status] {
+    if (o->trials) require_viewer();
     const std::filesystem::path dir(o->dir);
     const std::filesystem::path out = o->out.empty() ? dir / "report.html" : std::filesystem::path(o->out);
     const view::StudyFolder study = view::read_study_folder(dir);

@@ -90,6 +90,7 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
   cmd->add_flag("--no-wear-feedback", options->no_wear_feedback, "keep backlash and friction at their new values");
   cmd->add_flag("--json", options->json, "machine-readable result on stdout");
   cmd->callback([options, &status] {
+    if (!options->html_file.empty()) require_viewer();
     const aibo::GaitGenes genes = load_genes(options->genes);
     TrialInputs inputs;
     inputs.params_file = options->params_file;

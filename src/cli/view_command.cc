@@ -23,14 +23,18 @@ struct ViewOptions {
 
 }  // namespace
 
-void write_trial_page(const std::filesystem::path& trace_csv, const std::filesystem::path& out,
-                      const std::string& urdf, const aibo::Course& course,
-                      const nlohmann::json& summary, const std::string& title) {
+void require_viewer() {
   if (!view::viewer_bundled()) {
     throw std::invalid_argument(
         "this wearlab was built without the trial viewer: install npm (scripts/install-deps.sh) "
         "and reconfigure with -DWEARLAB_VIEWER=AUTO or ON, then rebuild (docs/viewer.md)");
   }
+}
+
+void write_trial_page(const std::filesystem::path& trace_csv, const std::filesystem::path& out,
+                      const std::string& urdf, const aibo::Course& course,
+                      const nlohmann::json& summary, const std::string& title) {
+  require_viewer();
   const view::TraceTable trace = view::read_trace_table(trace_csv);
   physics::LoadOptions load;
   load.load_visual_meshes = true;

@@ -157,9 +157,13 @@ std::string report_page_html(const StudyFolder& study, const std::vector<BestTri
     throw std::invalid_argument("report: " + std::to_string(runs.size()) + " runs but " +
                                 std::to_string(trial_pages.size()) + " trial pages");
   }
-  const std::string name = html_escape(study.dir.filename().string().empty()
-                                           ? study.dir.parent_path().filename().string()
-                                           : study.dir.filename().string());
+  // the study's name as its tables give it, else the folder's
+  std::string study_name = study.dir.filename().string().empty() ? study.dir.parent_path().filename().string()
+                                                                 : study.dir.filename().string();
+  const auto& h = study.summary.header;
+  const auto column = std::find(h.begin(), h.end(), "study");
+  if (column != h.end() && !study.summary.rows.empty()) study_name = study.summary.rows[0][column - h.begin()];
+  const std::string name = html_escape(study_name);
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
                     "<meta name=\"generator\" content=\"wearlab report\"><title>wearlab study " +
                     name + "</title><style>" + kReportCss + "</style></head><body>\n";

@@ -90,8 +90,8 @@ TEST(ReportPage, RunWithoutItsBestTrialIsAnError) {
   }
 }
 
-// The page inlines every figure as a data URL, escapes the spec, and links the runs that have a
-// trial page; a folder without summary.csv is an error naming it.
+// The page is titled by the summary's study name, inlines every figure as a data URL, escapes
+// the spec, and links the runs that have a trial page; a folder without summary.csv is an error naming it.
 TEST(ReportPage, PageInlinesFiguresAndLinksTrialPages) {
   const StudyFolder s = read_study_folder(make_study());
   const std::vector<BestTrial> runs = best_trials(s);
@@ -104,6 +104,7 @@ TEST(ReportPage, PageInlinesFiguresAndLinksTrialPages) {
   EXPECT_NE(html.find("href=\"trials/deal-seed1.html\""), std::string::npos);
   EXPECT_NE(html.find("# &lt;b&gt;"), std::string::npos);
   EXPECT_NE(html.find("20.48"), std::string::npos);
+  EXPECT_NE(html.find("<h1>wearlab study s</h1>"), std::string::npos);  // the summary's study name
   EXPECT_THROW(report_page_html(s, runs, {}), std::invalid_argument);
   std::filesystem::remove(s.dir / "summary.csv");
   EXPECT_THROW(read_study_folder(s.dir), std::invalid_argument);

@@ -68,7 +68,12 @@ const browser = spawn(chromium, [
   '--headless=new', '--no-sandbox', '--no-first-run', '--no-default-browser-check', '--disable-extensions',
   '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1280,900',
   '--remote-debugging-port=0', '--user-data-dir=' + profile, 'about:blank',
-], { stdio: ['ignore', 'ignore', 'pipe'] });
+], { stdio: ['ignore', 'ignore', 'pipe'], detached: true });
+// /usr/bin/chromium is a wrapper script: the browser is its child, so its whole process group
+// is ended, on every way out
+process.on('exit', () => { try { process.kill(-browser.pid, 'SIGKILL'); } catch { /* gone already */ } });
+process.on('uncaughtException', (e) => { console.log('FAIL ' + (e && e.stack ? e.stack : e)); process.exit(1); });
+process.on('unhandledRejection', (e) => { console.log('FAIL ' + (e && e.stack ? e.stack : e)); process.exit(1); });
 const endpoint = await new Promise((resolve, reject) => {
   let text = '';
   const timer = setTimeout(() => reject(new Error('chromium gave no DevTools endpoint in 20 s:\n' + text)), 20000);
@@ -284,6 +289,5 @@ check(trialReady && !(await evaluate('window.wearlab.error')) && errors.length =
 
 await Promise.race([send('Browser.close').catch(() => {}), sleep(2000)]);
 socket.close();
-browser.kill();
 console.log(failures.length ? failures.length + ' check(s) failed' : 'all checks passed');
 process.exit(failures.length ? 1 : 0);

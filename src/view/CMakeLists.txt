@@ -11,7 +11,11 @@ if(WEARLAB_HAVE_VIEWER)
   set(npm_dir ${CMAKE_BINARY_DIR}/web)
   set(three_js ${npm_dir}/node_modules/three/build/three.module.min.js)
   file(READ ${PROJECT_SOURCE_DIR}/web/package-lock.json lock_json)
-  string(JSON three_version GET "${lock_json}" packages node_modules/three version)
+  string(REGEX MATCH "\"node_modules/three\": {[^}]*\"version\": \"([^\"]+)\"" three_entry "${lock_json}")
+  set(three_version "${CMAKE_MATCH_1}")
+  if(NOT three_version)
+    message(FATAL_ERROR "web/package-lock.json pins no version of three")
+  endif()
   file(MAKE_DIRECTORY ${npm_dir})
   add_custom_command(OUTPUT ${three_js}
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/web/package.json

@@ -35,4 +35,4 @@ std::string_view viewer_css() { return ${css}; }
 
 }  // namespace wearlab::view
 ")
-file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
+configure_file("${OUT}.tmp" "${OUT}" COPYONLY)  # rewritten only when it differs

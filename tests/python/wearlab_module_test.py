@@ -79,7 +79,7 @@ def test_trial_matches_cli_json_bit_for_bit():
 
 def test_trace_arrays_cover_the_trial():
     # trace=True adds per-frame arrays whose last time is the simulated time and whose shapes
-    # match twelve servos and four paws
+    # match twelve servos and four paws; life used per servo grows to the result's
     py = wearlab.trial(preset="thesis-gen002", trace=True)
     t = py["trace"]
     n = t["time_s"].shape[0]
@@ -92,6 +92,10 @@ def test_trace_arrays_cover_the_trial():
     # the hottest traced winding is the trial's winding peak
     assert abs(t["winding_c"].max() - py["winding_peak_c"]) < 0.5
     assert t["servos"][0] == "legLF1"
+    # life used per servo only grows and ends at each servo's life used in the result
+    assert t["life_used"].shape == (n, 12)
+    assert np.all(np.diff(t["life_used"], axis=0) >= 0)
+    assert list(t["life_used"][-1]) == [s["life_used"] for s in py["servos"]]
 
 
 def test_servo_and_life_match_cli_json():

@@ -102,11 +102,13 @@ async function main() {
   scene.add(sun);
 
   // ground, grid, boxes, gates
-  const xs = Array.from(col.base_x_m);
   const course = data.course;
-  const boxXs = course.boxes.map((b) => b.centre[0]);
-  const minX = Math.min(...xs, ...boxXs) - 0.5;
-  const maxX = Math.max(...xs, ...boxXs) + 0.5;
+  let minX = Infinity;
+  let maxX = -Infinity;
+  for (const x of [...col.base_x_m, ...course.boxes.map((b) => b.centre[0])]) {
+    minX = Math.min(minX, x - 0.5);
+    maxX = Math.max(maxX, x + 0.5);
+  }
   const side = Math.ceil(maxX - minX) + 1;
   const ground = new THREE.Mesh(new THREE.PlaneGeometry(side, side),
     new THREE.MeshStandardMaterial({ color: 0xc8c2b4, roughness: 1 }));

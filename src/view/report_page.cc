@@ -172,6 +172,10 @@ std::string report_page_html(const StudyFolder& study, const std::vector<BestTri
          " · <a href=\"#spec\">spec</a> · <a href=\"#meta\">meta.json</a></nav>\n";
   out += "<h2 id=\"summary\">Summary (summary.csv)</h2>\n" + table_html(study.summary) + "\n";
   out += "<h2 id=\"figures\">Figures</h2>\n";
+  if (study.figures.empty()) {
+    out += "<p>No figures in the folder: draw them with <code>wearlab plot " + html_escape(study.dir.string()) +
+           "</code> and write the report again.</p>\n";
+  }
   for (const StudyFigure& f : study.figures) {
     out += "<figure><img class=\"figure\" alt=\"" + html_escape(f.name) + "\" src=\"data:" + f.mime +
            ";base64," + base64_encode(f.bytes) + "\"><figcaption>" + html_escape(f.file) +

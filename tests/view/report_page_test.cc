@@ -110,5 +110,16 @@ TEST(ReportPage, PageInlinesFiguresAndLinksTrialPages) {
   EXPECT_THROW(read_study_folder(s.dir), std::invalid_argument);
 }
 
+// A folder without figures gets a page that says how to draw them.
+TEST(ReportPage, FolderWithoutFiguresSaysHowToDrawThem) {
+  const std::filesystem::path dir = make_study();
+  for (const char* f : {"convergence.svg", "convergence.png", "wear_heatmap.png"}) std::filesystem::remove(dir / f);
+  const StudyFolder s = read_study_folder(dir);
+  EXPECT_TRUE(s.figures.empty());
+  const std::string html = report_page_html(s, best_trials(s), {"", ""});
+  EXPECT_EQ(html.find("<img"), std::string::npos);
+  EXPECT_NE(html.find("wearlab plot " + dir.string()), std::string::npos);
+}
+
 }  // namespace
 }  // namespace wearlab::view

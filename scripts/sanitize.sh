@@ -15,5 +15,7 @@ cmake --build "$build" -j"${JOBS:-2}" --target "$target"
 [[ $target != all ]] && cmake --build "$build" -j"${JOBS:-2}" --target wearlab
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# leaks inside Debian's uninstrumented third-party libraries only (each one explained in the file)
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan_suppressions.txt}
 cd "$build"
 ctest --output-on-failure -j"${JOBS:-2}" "$@"

@@ -58,6 +58,19 @@ TEST(MeshLoader, MissingOrBadFileNamesTheFile) {
   }
 }
 
+// fuzz_mesh's finding: an OBJ whose second group indexes a vertex it lacks is refused naming the
+// file and assimp's reason (assimp leaks the first group's mesh here: scripts/lsan_suppressions.txt)
+TEST(MeshLoader, ObjWithBadIndexInLaterGroupIsRefusedNamingFileAndReason) {
+  try {
+    load_mesh(data_path("meshes/bad_index_in_second_group.obj"), Eigen::Vector3d::Ones());
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("bad_index_in_second_group.obj"), std::string::npos) << what;
+    EXPECT_NE(what.find("vertex index out of range"), std::string::npos) << what;
+  }
+}
+
 // a 2000-point sphere is simplified to at most 42 of its own points, spread over the sphere;
 // a hull within the budget is kept as it is
 TEST(MeshLoader, SimplifiedHullKeepsAtMost42OfItsPoints) {

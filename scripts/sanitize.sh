@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
 # Builds wearlab with -fsanitize=address,undefined -fno-sanitize-recover in build-sanitize/ and
 # runs ctest there: any ASan or UBSan report fails its test.
-#   scripts/sanitize.sh                   # everything (about 15 min of CPU to build on 2 cores)
+#   scripts/sanitize.sh                   # everything (docs/hardening.md gives the time)
 #   scripts/sanitize.sh study_tests -R 'StudySpec|Journal'   # one test binary, a ctest subset
-# The first argument, when given, is the build target; the rest go to ctest.
+#   scripts/sanitize.sh study_tests,physics_tests -R 'Journal|MeshLoader'   # several binaries
+# The first argument, when given, is the build target (or a comma-separated list of them; the
+# wearlab command is always built, as tests start it); the rest go to ctest.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${WEARLAB_SANITIZE_BUILD:-$root/build-sanitize}
-target=${1:-all}
+targets=${1:-all}
 [[ $# -gt 0 ]] && shift
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEARLAB_SANITIZE=ON -DWEARLAB_BUILD_BENCH=OFF \
   ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
-cmake --build "$build" -j"${JOBS:-2}" --target "$target"
-[[ $target != all ]] && cmake --build "$build" -j"${JOBS:-2}" --target wearlab
+if [[ $targets == all ]]; then
+  cmake --build "$build" -j"${JOBS:-2}"
+else
+  IFS=, read -r -a target_list <<< "$targets"
+  cmake --build "$build" -j"${JOBS:-2}" --target wearlab "${target_list[@]}"
+fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # leaks inside Debian's uninstrumented third-party libraries only (each one explained in the file)

@@ -1,6 +1,7 @@
 #include "wear/servo_params.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -324,7 +325,8 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
     if (!node.is_number()) {
       throw std::invalid_argument(src + line_of(node) + ": " + path + ": expected a number");
     }
-    return node.value<double>().value();
+    // toml++ gives no double for an integer beyond 2^53, so an integer converts here
+    return node.is_integer() ? static_cast<double>(*node.value<std::int64_t>()) : *node.value<double>();
   };
 
   // keys the parameter sections may hold

@@ -72,6 +72,16 @@ TEST(ServoParams, OutOfRangeValueNamesKeyLineAndRange) {
   EXPECT_NE(message.find("servos.toml:"), std::string::npos) << message;
 }
 
+// an integer beyond 2^53 (toml++ has no exact double for it) is range-checked like any number
+// (the reader crashed on it as the genes reader did in fuzz_gait_genes' finding)
+TEST(ServoParams, IntegerBeyondDoublePrecisionIsRangeChecked) {
+  const std::string text =
+      with_line(shipped_text(), "gear_efficiency", "gear_efficiency = 96367088888888448");
+  const std::string message = error_of([&] { parse_servo_table(text, "servos.toml"); });
+  EXPECT_NE(message.find("common.gear_efficiency"), std::string::npos) << message;
+  EXPECT_NE(message.find("(0, 1]"), std::string::npos) << message;
+}
+
 // values that bound one another are checked against each other
 TEST(ServoParams, DerateStartMustLieBelowLimit) {
   const std::string text = with_line(shipped_text(), "derate_start_c", "derate_start_c = 130.0");

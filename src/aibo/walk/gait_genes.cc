@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -235,7 +236,9 @@ GaitGenes parse_gait_genes_toml(std::string_view text, std::string_view source_n
     if (!node.is_number()) {
       throw std::invalid_argument(at + ": expected a number in " + range_text(info));
     }
-    const double value = node.value<double>().value();
+    // toml++ gives no double for an integer beyond 2^53, so an integer converts here
+    const double value = node.is_integer() ? static_cast<double>(*node.value<std::int64_t>())
+                                           : *node.value<double>();
     if (!std::isfinite(value)) {
       throw std::invalid_argument(at + ": value " + format_number(value) +
                                   " is not finite, expected a number in " + range_text(info));

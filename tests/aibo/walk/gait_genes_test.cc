@@ -203,6 +203,18 @@ TEST(GaitGenesToml, OutOfRangeValueNamesFileLineKeyAndRange) {
   EXPECT_EQ(clamp_to_safe_range(loose).clamped_count, 1);
 }
 
+// fuzz_gait_genes' finding: an integer beyond 2^53 (toml++ has no exact double for it) is a
+// number like any other, range-checked and read, where it used to end the reader by terminate
+TEST(GaitGenesToml, IntegerBeyondDoublePrecisionIsRangeCheckedAndRead) {
+  std::string text = genes_toml(gait_preset("default"), false);
+  text.replace(text.find("g01 = 90"), 8, "g01 = 96367088888888448");
+  const std::string message = error_of(text);
+  EXPECT_NE(message.find("genes.toml:3"), std::string::npos) << message;
+  EXPECT_NE(message.find("outside the safe range [90, 105] mm"), std::string::npos) << message;
+  const GaitGenes loose = parse_gait_genes_toml(text, "genes.toml", false);
+  EXPECT_DOUBLE_EQ(loose[Gene::kFrontShoulderHeight], 96367088888888448.0);
+}
+
 // Missing, unknown, repeated and non-numeric genes, a missing table and bad syntax are errors
 // that say what was expected.
 TEST(GaitGenesToml, MalformedFilesAreRejectedWithReasons) {

@@ -5,7 +5,8 @@
 #   scripts/sanitize.sh study_tests -R 'StudySpec|Journal'   # one test binary, a ctest subset
 #   scripts/sanitize.sh study_tests,physics_tests -R 'Journal|MeshLoader'   # several binaries
 # The first argument, when given, is the build target (or a comma-separated list of them; the
-# wearlab command is always built, as tests start it); the rest go to ctest.
+# wearlab command is always built, as tests start it); the rest go to ctest. Without ctest options
+# the MPI tests (MpiStudy.*) run last, without leak checking (Open MPI's own leaks; see below).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${WEARLAB_SANITIZE_BUILD:-$root/build-sanitize}
@@ -24,4 +25,13 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # leaks inside Debian's uninstrumented third-party libraries only (each one explained in the file)
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan_suppressions.txt}
 cd "$build"
-ctest --output-on-failure -j"${JOBS:-2}" "$@"
+if [[ $# -gt 0 ]]; then
+  exec ctest --output-on-failure -j"${JOBS:-2}" "$@"
+fi
+# Open MPI leaks at MPI_Finalize, partly from components it has already dlclose'd (frames in no
+# module, so no suppression can name them): the MPI tests run with ASan and UBSan but no leak check
+status=0
+ctest --output-on-failure -j"${JOBS:-2}" -E '^MpiStudy\.' || status=$?
+ASAN_OPTIONS=${ASAN_OPTIONS//detect_leaks=1/detect_leaks=0} ctest --output-on-failure -j"${JOBS:-2}" -R '^MpiStudy\.' ||
+  status=$?
+exit $status

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages wearlab needs, only those that are missing (npm bundles three.js
-# into the trial viewer at build time; chromium runs the viewer's browser test).
+# into the trial viewer at build time; chromium runs the viewer's browser test; clang-format
+# checks the layout, scripts/format.sh).
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,7 @@ packages=(
   python3 python3-matplotlib python3-pandas
   pybind11-dev python3-dev python3-numpy python3-pytest
   npm chromium
+  clang-format
 )
 
 missing=()

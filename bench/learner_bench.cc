@@ -16,7 +16,9 @@ using wearlab::deal::Learner;
 
 constexpr int kGenes = 20;
 
-wearlab::deal::SearchSpace space() { return wearlab::deal::uniform_box(kGenes, -5.0, 5.0, 0.02); }
+wearlab::deal::SearchSpace space() {
+  return wearlab::deal::uniform_box(kGenes, -5.0, 5.0, 0.02);
+}
 
 // `count` points uniform in the box, with their (negated) sphere values
 void random_points(int count, std::vector<Eigen::VectorXd>& points, std::vector<double>& values) {
@@ -48,7 +50,11 @@ void BM_BayesianOptimizationAsk(benchmark::State& state) {
     benchmark::DoNotOptimize(bo->ask());
   }
 }
-BENCHMARK(BM_BayesianOptimizationAsk)->Arg(12)->Arg(30)->Arg(60)->Arg(110)
+BENCHMARK(BM_BayesianOptimizationAsk)
+    ->Arg(12)
+    ->Arg(30)
+    ->Arg(60)
+    ->Arg(110)
     ->Unit(benchmark::kMillisecond);
 
 // one CMA-ES ask and tell in 20 genes (a full update every λ = 12 tells)

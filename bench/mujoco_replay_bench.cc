@@ -37,10 +37,10 @@
 
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/sim/trial.h"
+#include "physics/pd_servo.h"
 #include "trial_replay.h"
 #include "wear/servo_bank.h"
 #include "wear/servo_params.h"
-#include "physics/pd_servo.h"
 
 namespace {
 
@@ -288,8 +288,7 @@ bench::ReplayOutcome run_full_trial(const aibo::SimulatedRobotModel& robot,
 }
 
 void report(benchmark::State& state, const bench::ReplayOutcome& sum,
-            const bench::ReplayOutcome& last,
-            double dt_s) {
+            const bench::ReplayOutcome& last, double dt_s) {
   state.counters["steps_per_s"] = static_cast<double>(sum.steps) / sum.cpu_s;
   state.counters["x_real_time"] = static_cast<double>(sum.steps) * dt_s / sum.cpu_s;
   state.counters["distance_m"] = last.distance_m;

@@ -64,8 +64,8 @@ void BM_QuadrupedTrotStep(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(world.base_position_m());
   const double dt_s = world.settings().time_step_s;
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["real_time_factor"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * dt_s, benchmark::Counter::kIsRate);
   state.counters["healthy"] = world.state_finite() && world.base_position_m().z() > 0.1 ? 1 : 0;

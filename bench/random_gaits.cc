@@ -42,10 +42,14 @@ Options parse_options(int argc, char** argv) {
     const std::string a = argv[i];
     if (i + 1 >= argc) throw std::invalid_argument("option " + a + " needs a value");
     const std::string v = argv[++i];
-    if (a == "--count") o.count = std::stol(v);
-    else if (a == "--seed") o.seed = std::stoull(v);
-    else if (a == "--out") o.out = v;
-    else throw std::invalid_argument("unknown option " + a + " (expected --count, --seed, --out)");
+    if (a == "--count")
+      o.count = std::stol(v);
+    else if (a == "--seed")
+      o.seed = std::stoull(v);
+    else if (a == "--out")
+      o.out = v;
+    else
+      throw std::invalid_argument("unknown option " + a + " (expected --count, --seed, --out)");
   }
   if (o.count < 1) throw std::invalid_argument("--count must be at least 1");
   return o;
@@ -58,7 +62,9 @@ bool all_finite(const aibo::TrialResult& r) {
     if (!std::isfinite(v)) return false;
   }
   for (const auto& s : r.servos) {
-    if (!std::isfinite(s.winding_peak_c) || !std::isfinite(s.energy_j) || !std::isfinite(s.life_used)) return false;
+    if (!std::isfinite(s.winding_peak_c) || !std::isfinite(s.energy_j) ||
+        !std::isfinite(s.life_used))
+      return false;
   }
   return true;
 }
@@ -68,7 +74,8 @@ bool all_finite(const aibo::TrialResult& r) {
 int main(int argc, char** argv) {
   try {
     const Options o = parse_options(argc, argv);
-    const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+    const std::filesystem::path robot_dir =
+        std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
     const aibo::SimulatedRobotModel robot(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
     const aibo::GeneSearchSpace space = aibo::gene_search_space();
     deal::Rng rng(deal::derive_seed(o.seed, "random-gaits"));
@@ -89,7 +96,8 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     for (long i = 0; i < o.count; ++i) {
       Eigen::VectorXd genes(aibo::kGeneCount);
-      for (int g = 0; g < aibo::kGeneCount; ++g) genes[g] = deal::uniform(rng, space.lower[g], space.upper[g]);
+      for (int g = 0; g < aibo::kGeneCount; ++g)
+        genes[g] = deal::uniform(rng, space.lower[g], space.upper[g]);
       std::string end = "exception";
       std::string what;
       aibo::TrialResult r;
@@ -111,12 +119,14 @@ int main(int argc, char** argv) {
       if (csv.is_open()) {
         csv << i;
         for (int g = 0; g < aibo::kGeneCount; ++g) csv << "," << genes[g];
-        csv << "," << end << "," << r.speed_cm_s << "," << r.energy_j << "," << r.life_used_max << ","
-            << r.winding_peak_c << "," << (finite ? 1 : 0) << ",\"" << what << "\"\n";
+        csv << "," << end << "," << r.speed_cm_s << "," << r.energy_j << "," << r.life_used_max
+            << "," << r.winding_peak_c << "," << (finite ? 1 : 0) << ",\"" << what << "\"\n";
       }
     }
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << "random_gaits: " << o.count << " gaits (seed " << o.seed << ") in " << wall_s << " s wall\n";
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "random_gaits: " << o.count << " gaits (seed " << o.seed << ") in " << wall_s
+              << " s wall\n";
     for (const auto& [end, n] : ends) std::cout << "  " << end << ": " << n << "\n";
     std::cout << "  non-finite results, flagged: " << flagged_nonfinite << "\n"
               << "  non-finite results, unflagged: " << unflagged_nonfinite << "\n"

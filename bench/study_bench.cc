@@ -36,7 +36,8 @@ void BM_StudyTrialsPerSecond(benchmark::State& state) {
       wearlab::study::parse_study_spec(kSpec, "bench.toml", WEARLAB_DATA_DIR);
   long trials = 0;
   for (auto _ : state) {
-    const fs::path out = fs::temp_directory_path() / ("wearlab-study-bench-" + std::to_string(jobs));
+    const fs::path out =
+        fs::temp_directory_path() / ("wearlab-study-bench-" + std::to_string(jobs));
     fs::remove_all(out);
     wearlab::study::StudyOptions options;
     options.out_dir = out;
@@ -48,16 +49,22 @@ void BM_StudyTrialsPerSecond(benchmark::State& state) {
     }
     fs::remove_all(out);
   }
-  state.counters["trials_per_s"] = benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_StudyTrialsPerSecond)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_StudyTrialsPerSecond)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 // ask + screen + tell of one learner on the 20-gene box, with a synthetic speed
 void BM_LearnerProposal(benchmark::State& state, const char* name) {
   wearlab::deal::SearchSpace space = wearlab::deal::uniform_box(20, 0.0, 1.0, 0.05);
   std::vector<Eigen::VectorXd> population(12, Eigen::VectorXd::Constant(20, 0.5));
-  wearlab::deal::DealHistory history = wearlab::deal::DealHistory::of_deviation_reference(
-      Eigen::VectorXd::Constant(20, 0.01));
+  wearlab::deal::DealHistory history =
+      wearlab::deal::DealHistory::of_deviation_reference(Eigen::VectorXd::Constant(20, 0.01));
   auto learner = std::string(name) == "deal"
                      ? wearlab::deal::make_learner(name, {}, space, population, 1, history)
                      : wearlab::deal::make_learner(name, {}, space, population, 1);

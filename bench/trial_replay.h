@@ -23,17 +23,17 @@ double thread_cpu_s();
 
 /// One trial, run in full with a trace, and what a replay needs of it.
 struct RecordedTrial {
-  aibo::GeneVector walked_genes{};            ///< the genes as walked (clamped, timing factor on)
-  aibo::TrialProtocol protocol;               ///< the protocol it ran
-  physics::InitialState start;                ///< the stand start (physics joint order)
-  std::array<double, 12> stand_rad{};         ///< stand-pose targets, URBI order [rad]
-  std::vector<aibo::TraceFrame> trace;        ///< every joint frame of the trial
-  std::vector<aibo::SensorReadings> readings; ///< what the robot answered, start then each frame
-  long frames = 0;                            ///< joint frames the protocol sent
-  int laps_completed = 0;                     ///< laps the protocol timed
-  int steps_per_frame = 0;                    ///< physics steps per joint frame
-  double time_step_s = 0.0;                   ///< physics step [s]
-  double cpu_s = 0.0;                         ///< CPU time of the traced protocol loop [s]
+  aibo::GeneVector walked_genes{};             ///< the genes as walked (clamped, timing factor on)
+  aibo::TrialProtocol protocol;                ///< the protocol it ran
+  physics::InitialState start;                 ///< the stand start (physics joint order)
+  std::array<double, 12> stand_rad{};          ///< stand-pose targets, URBI order [rad]
+  std::vector<aibo::TraceFrame> trace;         ///< every joint frame of the trial
+  std::vector<aibo::SensorReadings> readings;  ///< what the robot answered, start then each frame
+  long frames = 0;                             ///< joint frames the protocol sent
+  int laps_completed = 0;                      ///< laps the protocol timed
+  int steps_per_frame = 0;                     ///< physics steps per joint frame
+  double time_step_s = 0.0;                    ///< physics step [s]
+  double cpu_s = 0.0;                          ///< CPU time of the traced protocol loop [s]
 
   /// Physics steps of the trial.
   long steps() const { return static_cast<long>(trace.size()) * steps_per_frame; }
@@ -52,10 +52,10 @@ RecordedTrial record_trial(const aibo::SimulatedRobotModel& robot, const aibo::G
 
 /// What a physics replay of a recorded trial did.
 struct ReplayOutcome {
-  long steps = 0;             ///< physics steps taken
-  double cpu_s = 0.0;         ///< CPU time of the stepping loop [s]
-  double distance_m = 0.0;    ///< horizontal path of the body origin, per joint frame [m]
-  double end_height_m = 0.0;  ///< height of the body origin at the end [m]
+  long steps = 0;                  ///< physics steps taken
+  double cpu_s = 0.0;              ///< CPU time of the stepping loop [s]
+  double distance_m = 0.0;         ///< horizontal path of the body origin, per joint frame [m]
+  double end_height_m = 0.0;       ///< height of the body origin at the end [m]
   double contacts_per_step = 0.0;  ///< mean contact points with the floor per step (MuJoCo only)
   /// CPU time of the trial's per-frame checks on the same world: health (falls, blow-ups) and
   /// the four paw contacts of the trace (Bullet only) [s]

@@ -9,8 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const bool safe : {true, false}) {
     try {
       wearlab::aibo::parse_gait_genes_toml(wearlab::fuzz::as_text(data, size), "fuzz.toml", safe);
-    } catch (const std::invalid_argument&) {
-    }
+    } catch (const std::invalid_argument&) {}
   }
   return 0;
 }

@@ -10,7 +10,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       wearlab::wear::load_servo_table(wearlab::fuzz::data_dir() / "robots/aibo_ers7/servos.toml");
   try {
     wearlab::study::parse_journal(wearlab::fuzz::as_text(data, size), "fuzz.jsonl", table);
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   return 0;
 }

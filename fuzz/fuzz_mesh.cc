@@ -7,10 +7,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const wearlab::physics::Mesh mesh =
-        wearlab::physics::load_mesh(wearlab::fuzz::scratch_file(data, size, "mesh.obj"), Eigen::Vector3d(1, 1, 1));
+    const wearlab::physics::Mesh mesh = wearlab::physics::load_mesh(
+        wearlab::fuzz::scratch_file(data, size, "mesh.obj"), Eigen::Vector3d(1, 1, 1));
     wearlab::physics::convex_hull_vertices(mesh.vertices_m);
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   return 0;
 }

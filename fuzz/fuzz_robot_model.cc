@@ -1,6 +1,6 @@
 // libFuzzer target: URDF loading with its meshes (urdfdom, then the robot's OBJ meshes through
-// assimp: `meshes/` beside the scratch URDF links to the source tree's robots/aibo_ers7/meshes). Bad input may only
-// throw std::invalid_argument.
+// assimp: `meshes/` beside the scratch URDF links to the source tree's robots/aibo_ers7/meshes).
+// Bad input may only throw std::invalid_argument.
 #include <stdexcept>
 
 #include "fuzz_support.h"
@@ -12,11 +12,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::filesystem::path urdf = wearlab::fuzz::scratch_file(data, size, "robot.urdf");
   const std::filesystem::path meshes = urdf.parent_path() / "meshes";
   if (!std::filesystem::exists(meshes)) {
-    std::filesystem::create_directory_symlink(wearlab::fuzz::data_dir() / "robots/aibo_ers7/meshes", meshes);
+    std::filesystem::create_directory_symlink(wearlab::fuzz::data_dir() / "robots/aibo_ers7/meshes",
+                                              meshes);
   }
   try {
     wearlab::physics::load_robot_model(urdf, options);
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   return 0;
 }

@@ -8,7 +8,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     wearlab::study::parse_study_spec(std::string(wearlab::fuzz::as_text(data, size)), "fuzz.toml",
                                      wearlab::fuzz::data_dir());
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   return 0;
 }

@@ -19,17 +19,20 @@ inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
 }
 
 /// Writes the input to `name` in a scratch folder of this process and returns its path.
-inline std::filesystem::path scratch_file(const std::uint8_t* data, std::size_t size, const std::string& name) {
+inline std::filesystem::path scratch_file(const std::uint8_t* data, std::size_t size,
+                                          const std::string& name) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("wearlab-fuzz-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / name;
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                 static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 
 /// The source tree (robots/, data/).
-inline std::filesystem::path data_dir() { return WEARLAB_DATA_DIR; }
+inline std::filesystem::path data_dir() {
+  return WEARLAB_DATA_DIR;
+}
 
 }  // namespace wearlab::fuzz

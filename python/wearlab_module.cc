@@ -33,11 +33,11 @@
 #include "deal/learner_factory.h"
 #include "deal/random.h"
 #include "study/study.h"
-#include "wear/units.h"
 #include "study/study_runner.h"
 #include "study/study_spec.h"
 #include "wear/servo_bank.h"
 #include "wear/servo_params.h"
+#include "wear/units.h"
 
 namespace py = pybind11;
 
@@ -197,10 +197,14 @@ py::object servo(double torque_nm, double speed_rad_s, double duration_s, const 
   if (trajectory) {
     py::dict t;
     t["time_s"] = py::array_t<double>(static_cast<py::ssize_t>(time_s.size()), time_s.data());
-    t["winding_c"] = py::array_t<double>(static_cast<py::ssize_t>(winding_c.size()), winding_c.data());
-    t["housing_c"] = py::array_t<double>(static_cast<py::ssize_t>(housing_c.size()), housing_c.data());
-    t["current_a"] = py::array_t<double>(static_cast<py::ssize_t>(current_a.size()), current_a.data());
-    t["life_used"] = py::array_t<double>(static_cast<py::ssize_t>(life_used.size()), life_used.data());
+    t["winding_c"] =
+        py::array_t<double>(static_cast<py::ssize_t>(winding_c.size()), winding_c.data());
+    t["housing_c"] =
+        py::array_t<double>(static_cast<py::ssize_t>(housing_c.size()), housing_c.data());
+    t["current_a"] =
+        py::array_t<double>(static_cast<py::ssize_t>(current_a.size()), current_a.data());
+    t["life_used"] =
+        py::array_t<double>(static_cast<py::ssize_t>(life_used.size()), life_used.data());
     result["trajectory"] = t;
   }
   return result;
@@ -214,13 +218,14 @@ py::object life(const std::optional<std::string>& preset, const py::object& gene
   }
   aibo::SimulatorParams p;
   if (!params.is_none()) p = aibo::load_simulator_params(py::str(params).cast<std::string>());
-  const std::filesystem::path servos_path = servos.is_none()
-                                                ? cli::default_robot_dir() / "servos.toml"
-                                                : std::filesystem::path(py::str(servos).cast<std::string>());
+  const std::filesystem::path servos_path =
+      servos.is_none() ? cli::default_robot_dir() / "servos.toml"
+                       : std::filesystem::path(py::str(servos).cast<std::string>());
   std::optional<aibo::ServiceLifeRun> run;
   {
     py::gil_scoped_release release;
-    const aibo::SimulatedRobotModel robot(cli::default_robot_dir() / "aibo_ers7.urdf", servos_path, p);
+    const aibo::SimulatedRobotModel robot(cli::default_robot_dir() / "aibo_ers7.urdf", servos_path,
+                                          p);
     run = aibo::walk_service_life(robot, g, trials);
   }
   return to_python(cli::life_json(*run));
@@ -341,9 +346,12 @@ py::array_t<double> as_array(const Eigen::VectorXd& v) {
 /// observe_cost(genes, speed_cm_s, life_used) the wear of every trial.
 class PythonLearner : public deal::Learner {
  public:
-  PythonLearner(std::string name, std::shared_ptr<py::object> object, const deal::SearchSpace& space,
-                const std::vector<Eigen::VectorXd>& population, std::uint64_t seed)
-      : deal::Learner(space, population, {}, seed), name_(std::move(name)), object_(std::move(object)) {}
+  PythonLearner(std::string name, std::shared_ptr<py::object> object,
+                const deal::SearchSpace& space, const std::vector<Eigen::VectorXd>& population,
+                std::uint64_t seed)
+      : deal::Learner(space, population, {}, seed),
+        name_(std::move(name)),
+        object_(std::move(object)) {}
 
   std::string name() const override { return name_; }
   std::unique_ptr<deal::Learner> clone() const override {
@@ -351,7 +359,8 @@ class PythonLearner : public deal::Learner {
   }
 
  protected:
-  void start(const std::vector<Eigen::VectorXd>& population, const std::vector<double>& values) override {
+  void start(const std::vector<Eigen::VectorXd>& population,
+             const std::vector<double>& values) override {
     py::gil_scoped_acquire gil;
     if (!py::hasattr(*object_, "start")) return;
     py::list genes;
@@ -405,11 +414,13 @@ py::object run_with(const py::object& learner, const py::object& spec, const py:
                     const py::object& progress) {
   study::StudySpec s = spec_from(spec);
   if (name.empty() || name.find_first_of(",\"\n/") != std::string::npos) {
-    throw std::invalid_argument("name '" + name + "': expected a label without commas, quotes or slashes");
+    throw std::invalid_argument("name '" + name +
+                                "': expected a label without commas, quotes or slashes");
   }
   for (const study::LearnerEntry& e : s.learners) {
     if (e.label == name || e.name == name) {
-      throw std::invalid_argument("name '" + name + "': the spec already has a learner of that name");
+      throw std::invalid_argument("name '" + name +
+                                  "': the spec already has a learner of that name");
     }
   }
   // a class (or any other callable) is a factory; an instance with ask and tell is the optimiser
@@ -425,16 +436,18 @@ py::object run_with(const py::object& learner, const py::object& spec, const py:
   entry.label = name;
   s.learners.push_back(entry);
   // the spec as written to spec.toml and meta.json records the added learner
-  s.source_text += "\n# wearlab.run_with added learner '" + name + "': " +
-                   py::repr(learner).cast<std::string>() + "\n";
+  s.source_text += "\n# wearlab.run_with added learner '" + name +
+                   "': " + py::repr(learner).cast<std::string>() + "\n";
   const std::shared_ptr<py::object> prototype = shared_object(learner);
   study::ExternalLearners external;
-  external[name] = [prototype, is_object, name](const deal::SearchSpace& space,
-                                                const std::vector<Eigen::VectorXd>& population,
-                                                std::uint64_t seed) -> std::unique_ptr<deal::Learner> {
+  external[name] = [prototype, is_object, name](
+                       const deal::SearchSpace& space,
+                       const std::vector<Eigen::VectorXd>& population,
+                       std::uint64_t seed) -> std::unique_ptr<deal::Learner> {
     py::gil_scoped_acquire gil;
-    py::object instance = is_object ? py::module_::import("copy").attr("deepcopy")(*prototype)
-                                    : (*prototype)(as_array(space.lower), as_array(space.upper), seed);
+    py::object instance = is_object
+                              ? py::module_::import("copy").attr("deepcopy")(*prototype)
+                              : (*prototype)(as_array(space.lower), as_array(space.upper), seed);
     if (is_object && py::hasattr(instance, "seed")) instance.attr("seed")(seed);
     return std::make_unique<PythonLearner>(name, shared_object(std::move(instance)), space,
                                            population, seed);
@@ -452,10 +465,9 @@ class PyLearner {
   PyLearner(const std::string& name, const std::map<std::string, double>& settings, int seed,
             const py::object& spec) {
     const study::StudySpec s =
-        spec.is_none()
-            ? study::parse_study_spec("[[learner]]\nname = \"" + name + "\"\n", "<wearlab.Learner>",
-                                      cli::data_dir())
-            : spec_from(spec);
+        spec.is_none() ? study::parse_study_spec("[[learner]]\nname = \"" + name + "\"\n",
+                                                 "<wearlab.Learner>", cli::data_dir())
+                       : spec_from(spec);
     if (seed < 1) throw std::invalid_argument("seed " + std::to_string(seed) + ": expected >= 1");
     const study::StudyContext context(s);
     deal::SettingsList list(settings.begin(), settings.end());
@@ -503,13 +515,16 @@ class PyLearner {
 PYBIND11_MODULE(wearlab, m) {
   using namespace wearlab::python;
   namespace aibo = wearlab::aibo;
-  m.doc() = "wearlab: the simulated AIBO ERS-7's trials, servo wear, studies and learners (docs/python.md)";
+  m.doc() =
+      "wearlab: the simulated AIBO ERS-7's trials, servo wear, studies and learners "
+      "(docs/python.md)";
   m.attr("__version__") = WEARLAB_VERSION;
   m.attr("git_commit") = WEARLAB_GIT_COMMIT;
 
-  m.def("trial", &trial, py::kw_only(), py::arg("preset") = py::none(), py::arg("genes") = py::none(),
-        py::arg("seed") = py::none(), py::arg("params") = py::none(), py::arg("trace") = false,
-        py::arg("urdf") = py::none(), py::arg("servos") = py::none(), py::arg("wear_feedback") = true,
+  m.def("trial", &trial, py::kw_only(), py::arg("preset") = py::none(),
+        py::arg("genes") = py::none(), py::arg("seed") = py::none(), py::arg("params") = py::none(),
+        py::arg("trace") = false, py::arg("urdf") = py::none(), py::arg("servos") = py::none(),
+        py::arg("wear_feedback") = true,
         "Walks one gait through the two-lap trial; returns the fields of `wearlab trial --json` "
         "as a dict, with trace=True also 'trace': per-frame NumPy arrays.");
   m.def("servo", &servo, py::kw_only(), py::arg("torque_nm"), py::arg("speed_rad_s"),
@@ -532,41 +547,51 @@ PYBIND11_MODULE(wearlab, m) {
         "with ask() and tell(genes, speed_cm_s) (deep-copied for each run), or a callable "
         "learner(lower, upper, seed) returning one.");
   m.def("preset_names", &aibo::gait_preset_names, "The named gaits.");
-  m.def("gene_ids", [] {
-    std::vector<std::string> ids;
-    for (const auto& info : aibo::gene_table()) ids.emplace_back(info.id);
-    return ids;
-  }, "g01 .. g20.");
-  m.def("preset_genes", [](const std::string& name) {
-    const aibo::GaitGenes genes = aibo::gait_preset(name);
-    py::dict d;
-    for (int g = 0; g < aibo::kGeneCount; ++g) {
-      d[py::str(std::string(aibo::gene_table()[static_cast<std::size_t>(g)].id))] = genes.value(g);
-    }
-    return d;
-  }, py::arg("name"), "A named gait's genes as a dict keyed g01 .. g20.");
+  m.def(
+      "gene_ids",
+      [] {
+        std::vector<std::string> ids;
+        for (const auto& info : aibo::gene_table()) ids.emplace_back(info.id);
+        return ids;
+      },
+      "g01 .. g20.");
+  m.def(
+      "preset_genes",
+      [](const std::string& name) {
+        const aibo::GaitGenes genes = aibo::gait_preset(name);
+        py::dict d;
+        for (int g = 0; g < aibo::kGeneCount; ++g) {
+          d[py::str(std::string(aibo::gene_table()[static_cast<std::size_t>(g)].id))] =
+              genes.value(g);
+        }
+        return d;
+      },
+      py::arg("name"), "A named gait's genes as a dict keyed g01 .. g20.");
   m.def("learner_names", &wearlab::deal::learner_names, "Every learner name of wearlab.Learner.");
 
   py::class_<PyLearner>(m, "Learner",
                         "One of wearlab's learners over the genes of a study spec, asked and told "
                         "from Python.")
-      .def(py::init<const std::string&, const std::map<std::string, double>&, int, const py::object&>(),
+      .def(py::init<const std::string&, const std::map<std::string, double>&, int,
+                    const py::object&>(),
            py::arg("name"), py::kw_only(), py::arg("settings") = std::map<std::string, double>{},
            py::arg("seed") = 1, py::arg("spec") = py::none())
       .def("ask", &PyLearner::ask, "The next candidate's genes (g01 .. g20).")
-      .def("tell", &PyLearner::tell, py::arg("genes"), py::arg("value"), py::arg("cost") = py::none(),
+      .def("tell", &PyLearner::tell, py::arg("genes"), py::arg("value"),
+           py::arg("cost") = py::none(),
            "Reports the last candidate's speed [cm/s] (maximised) and optionally the life it used.")
       .def_property_readonly("name", [](const PyLearner& l) { return l.learner().name(); })
       .def_property_readonly("origin", &PyLearner::origin)
       .def_property_readonly("asked", [](const PyLearner& l) { return l.learner().asked(); })
       .def_property_readonly("told", [](const PyLearner& l) { return l.learner().told(); })
       .def_property_readonly("rejected", [](const PyLearner& l) { return l.learner().rejected(); })
-      .def_property_readonly("best", [](const PyLearner& l) {
-        const wearlab::deal::Best& b = l.learner().best();
-        py::dict d;
-        d["genes"] = as_array(b.genes);
-        d["value"] = b.evaluated ? py::cast(b.value) : py::none();
-        return d;
-      })
+      .def_property_readonly("best",
+                             [](const PyLearner& l) {
+                               const wearlab::deal::Best& b = l.learner().best();
+                               py::dict d;
+                               d["genes"] = as_array(b.genes);
+                               d["value"] = b.evaluated ? py::cast(b.value) : py::none();
+                               return d;
+                             })
       .def("state", [](const PyLearner& l) { return l.learner().state(); });
 }

@@ -14,16 +14,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "aibo/walk/gait_genes.h"
-#include "aibo/validation/lap_log.h"
-#include "aibo/urbi/robot_driver.h"
-#include "aibo/urbi/urbi_server.h"
 #include "aibo/protocol/course.h"
 #include "aibo/sim/live_simulation.h"
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/sim/trial.h"
-#include "deal/random.h"
+#include "aibo/urbi/robot_driver.h"
+#include "aibo/urbi/urbi_server.h"
+#include "aibo/validation/lap_log.h"
+#include "aibo/walk/gait_genes.h"
 #include "cli/commands.h"
+#include "deal/random.h"
 
 namespace wearlab::cli {
 namespace {
@@ -32,7 +32,9 @@ namespace {
 std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal flag must be lock-free");
 
-void on_aibo_interrupt(int) { interrupted.store(true); }
+void on_aibo_interrupt(int) {
+  interrupted.store(true);
+}
 
 // installs on_aibo_interrupt for SIGINT and SIGTERM while alive; restores the old handlers after
 class InterruptGuard {
@@ -112,7 +114,8 @@ struct GaitSource {
 GaitSource gait_source(const TrialCommandOptions& o) {
   const int sources = !o.genes_file.empty() + !o.log_file.empty() + !o.preset.empty();
   if (sources != 1) {
-    throw std::invalid_argument("give exactly one of --genes FILE, --preset NAME or --log FILE --trial-id ID");
+    throw std::invalid_argument(
+        "give exactly one of --genes FILE, --preset NAME or --log FILE --trial-id ID");
   }
   if (!o.genes_file.empty()) {
     return {aibo::load_gait_genes_toml(o.genes_file, false), 0,
@@ -174,9 +177,10 @@ void print_text(const aibo::RobotTrialResult& r, const std::string& trial_id) {
   if (r.speed_cm_s) std::cout << "speed: " << *r.speed_cm_s << " cm/s\n";
   std::cout << "lap times:";
   for (double t : r.lap_times_s) std::cout << " " << std::setprecision(3) << t << " s";
-  std::cout << "\n" << std::setprecision(1) << "link: " << r.frames << " frames, "
-            << r.frame_rate_hz << " Hz on the robot's clock (the frame is 125 Hz), "
-            << r.wall_frame_rate_hz << " Hz wall clock, mean reply " << std::setprecision(2)
+  std::cout << "\n"
+            << std::setprecision(1) << "link: " << r.frames << " frames, " << r.frame_rate_hz
+            << " Hz on the robot's clock (the frame is 125 Hz), " << r.wall_frame_rate_hz
+            << " Hz wall clock, mean reply " << std::setprecision(2)
             << 1000.0 * r.mean_reply_latency_s << " ms\n";
   std::cout << "stop: " << (r.stop_sent ? "motors off sent" : "not sent")
             << (r.stop_acknowledged ? " and acknowledged" : "") << "\n";
@@ -192,33 +196,56 @@ void print_text(const aibo::RobotTrialResult& r, const std::string& trial_id) {
 
 void add_trial(CLI::App& aibo, CommandStatus& status) {
   auto o = std::make_shared<TrialCommandOptions>();
-  CLI::App* cmd = aibo.add_subcommand("trial", "walk one gait for the two-lap protocol on an ERS-7 over URBI and log it");
+  CLI::App* cmd = aibo.add_subcommand(
+      "trial", "walk one gait for the two-lap protocol on an ERS-7 over URBI and log it");
   cmd->add_option("--host", o->host, "the robot's numeric IP address")->required();
   cmd->add_option("--port", o->port, "URBI port (54000)");
   cmd->add_option("--genes", o->genes_file, "genes from a TOML file ([genes] g01 = ...)");
   cmd->add_option("--preset", o->preset, "a named gait (default, thesis-gen002, ...)");
   cmd->add_option("--log", o->log_file, "genes from a row of a lap log (with --trial-id)");
   cmd->add_option("--trial-id", o->trial_id, "the lap-log row to walk");
-  cmd->add_option("--out", o->out, "lap log to append the trial to (created if missing)")->required();
-  cmd->add_option("--name", o->name, "trial id of the new row (default: <gait>-r<k>, the first free k)");
-  cmd->add_option("--telemetry-dir", o->telemetry_dir, "folder for the per-trial telemetry CSV (default: telemetry/ beside the log)");
+  cmd->add_option("--out", o->out, "lap log to append the trial to (created if missing)")
+      ->required();
+  cmd->add_option("--name", o->name,
+                  "trial id of the new row (default: <gait>-r<k>, the first free k)");
+  cmd->add_option("--telemetry-dir", o->telemetry_dir,
+                  "folder for the per-trial telemetry CSV (default: telemetry/ beside the log)");
   cmd->add_flag("--no-telemetry", o->no_telemetry, "write no telemetry file");
   cmd->add_option("--timeout-s", o->timeout_s, "timeout of every send and reply [s] (0.5)");
-  cmd->add_option("--pace-s", o->pace_s, "least wall time between frames [s] (0.008; 0 for a lock-step loopback robot)");
+  cmd->add_option("--pace-s", o->pace_s,
+                  "least wall time between frames [s] (0.008; 0 for a lock-step loopback robot)");
   cmd->add_option("--laps", o->laps, "laps to walk (2)");
-  cmd->add_option("--box-gap-m", o->box_gap_m, "distance between the boxes' facing sides [m] (2.2)");
-  cmd->add_option("--start-gap-m", o->start_gap_m, "first box to the robot's body origin at the start [m] (0.2)");
-  cmd->add_option("--lap-time-limit-s", o->lap_time_limit_s, "abort a lap without a box after this long [s] (30)");
-  cmd->add_option("--turn-rad-per-cycle", o->turn_rad_per_cycle, "steering of the turn between laps [rad per trot cycle] (0.35)");
-  cmd->add_option("--turn-efficiency", o->turn_efficiency, "achieved / commanded yaw of the turn, measured on your carpet (1)");
-  cmd->add_option("--steering-trim", o->steering_trim, "steering while walking a lap, against drift [rad per trot cycle] (0)");
-  cmd->add_option("--pwm-attribute", o->pwm_attribute, "read each joint's PWM duty from this URBI attribute, e.g. PWM (not read unless given: the ERS-7's device list has no such attribute)");
-  cmd->add_option("--floor-marks-m", o->floor_marks_m, "each lap's distance measured between marks on the floor [m], one per lap (logged instead of the course geometry's)")->delimiter(',');
-  cmd->add_flag("--no-battery", o->no_battery, "do not read battery.val (the charge) at connect and at the stop");
-  cmd->add_option("--min-battery", o->min_battery, "refuse to power the motors below this charge [0, 1] (0.2)");
-  cmd->add_flag("--no-watchdog", o->no_watchdog, "load no watchdog on the robot (it turns the motors off 1 s after the last frame, should this PC die)");
-  cmd->add_flag("--no-vision", o->no_vision, "do not read the colour recognition (ball.visible, ball.x): laps by the steering trim, the turn by dead reckoning");
-  cmd->add_flag("--keep-motors-on", o->keep_motors_on, "leave the motors powered after a completed trial");
+  cmd->add_option("--box-gap-m", o->box_gap_m,
+                  "distance between the boxes' facing sides [m] (2.2)");
+  cmd->add_option("--start-gap-m", o->start_gap_m,
+                  "first box to the robot's body origin at the start [m] (0.2)");
+  cmd->add_option("--lap-time-limit-s", o->lap_time_limit_s,
+                  "abort a lap without a box after this long [s] (30)");
+  cmd->add_option("--turn-rad-per-cycle", o->turn_rad_per_cycle,
+                  "steering of the turn between laps [rad per trot cycle] (0.35)");
+  cmd->add_option("--turn-efficiency", o->turn_efficiency,
+                  "achieved / commanded yaw of the turn, measured on your carpet (1)");
+  cmd->add_option("--steering-trim", o->steering_trim,
+                  "steering while walking a lap, against drift [rad per trot cycle] (0)");
+  cmd->add_option("--pwm-attribute", o->pwm_attribute,
+                  "read each joint's PWM duty from this URBI attribute, e.g. PWM (not read unless "
+                  "given: the ERS-7's device list has no such attribute)");
+  cmd->add_option("--floor-marks-m", o->floor_marks_m,
+                  "each lap's distance measured between marks on the floor [m], one per lap "
+                  "(logged instead of the course geometry's)")
+      ->delimiter(',');
+  cmd->add_flag("--no-battery", o->no_battery,
+                "do not read battery.val (the charge) at connect and at the stop");
+  cmd->add_option("--min-battery", o->min_battery,
+                  "refuse to power the motors below this charge [0, 1] (0.2)");
+  cmd->add_flag("--no-watchdog", o->no_watchdog,
+                "load no watchdog on the robot (it turns the motors off 1 s after the last frame, "
+                "should this PC die)");
+  cmd->add_flag("--no-vision", o->no_vision,
+                "do not read the colour recognition (ball.visible, ball.x): laps by the steering "
+                "trim, the turn by dead reckoning");
+  cmd->add_flag("--keep-motors-on", o->keep_motors_on,
+                "leave the motors powered after a completed trial");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
   cmd->callback([o, &status] {
     const GaitSource source = gait_source(*o);
@@ -226,8 +253,8 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
     for (int g = 0; g < aibo::kGeneCount; ++g) {
       if (clamp.clamped[g]) {
         std::cerr << "wearlab aibo trial: gene " << aibo::gene_table()[g].id << " = "
-                  << source.genes.value(g) << " clamped to its safe range: "
-                  << clamp.genes.value(g) << "\n";
+                  << source.genes.value(g) << " clamped to its safe range: " << clamp.genes.value(g)
+                  << "\n";
       }
     }
 
@@ -248,9 +275,9 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
                                   " (expected one per lap)");
     }
     aibo::LapLogAppender log(out, o->laps);
-    const std::filesystem::path telemetry_dir =
-        o->telemetry_dir.empty() ? out.parent_path() / "telemetry"
-                                 : std::filesystem::absolute(o->telemetry_dir);
+    const std::filesystem::path telemetry_dir = o->telemetry_dir.empty()
+                                                    ? out.parent_path() / "telemetry"
+                                                    : std::filesystem::absolute(o->telemetry_dir);
 
     aibo::RobotTrialOptions options;
     options.host = o->host;
@@ -355,26 +382,35 @@ void apply_fault(const std::string& text, aibo::UrbiFaults& faults) {
   } else if (key == "garbage-after") {
     faults.garbage_after_frames = n;
   } else {
-    throw std::invalid_argument("--fault '" + text +
-                                "': unknown fault (drop-after:N, delay:S, delay-after:N, garbage-after:N)");
+    throw std::invalid_argument(
+        "--fault '" + text +
+        "': unknown fault (drop-after:N, delay:S, delay-after:N, garbage-after:N)");
   }
 }
 
 void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
   auto o = std::make_shared<ServeOptions>();
-  CLI::App* cmd = aibo.add_subcommand("serve-sim", "a loopback ERS-7 speaking URBI, backed by the simulator");
+  CLI::App* cmd =
+      aibo.add_subcommand("serve-sim", "a loopback ERS-7 speaking URBI, backed by the simulator");
   cmd->add_option("--bind", o->bind, "numeric address to listen on (127.0.0.1)");
   cmd->add_option("--port", o->port, "TCP port (54000; 0 picks a free one)");
-  cmd->add_option("--fault", o->faults, "transport fault: drop-after:N, delay:S, delay-after:N, garbage-after:N (repeatable)");
-  cmd->add_option("--clock", o->clock, "lock-step (one frame per joint command, the default) or wall-clock");
+  cmd->add_option(
+      "--fault", o->faults,
+      "transport fault: drop-after:N, delay:S, delay-after:N, garbage-after:N (repeatable)");
+  cmd->add_option("--clock", o->clock,
+                  "lock-step (one frame per joint command, the default) or wall-clock");
   cmd->add_option("--params", o->params_file, "calibrated simulator parameters (TOML)");
   cmd->add_option("--urdf", o->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");
   cmd->add_option("--servos", o->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
-  cmd->add_option("--box-gap-m", o->box_gap_m, "distance between the boxes' facing sides [m] (2.2)");
+  cmd->add_option("--box-gap-m", o->box_gap_m,
+                  "distance between the boxes' facing sides [m] (2.2)");
   cmd->add_option("--box-width-m", o->box_width_m, "width of each box [m] (0.15)");
-  cmd->add_option("--start-gap-m", o->start_gap_m, "first box to the robot's body origin at the start [m] (0.2)");
+  cmd->add_option("--start-gap-m", o->start_gap_m,
+                  "first box to the robot's body origin at the start [m] (0.2)");
   cmd->add_option("--battery", o->battery, "the charge battery.val reads [0, 1] (0.9)");
-  cmd->add_option("--seed", o->seed, "draw the start pose (heading, lateral offset) and the paw friction from this seed (default: the nominal start)");
+  cmd->add_option("--seed", o->seed,
+                  "draw the start pose (heading, lateral offset) and the paw friction from this "
+                  "seed (default: the nominal start)");
   cmd->callback([o, &status] {
     aibo::UrbiServerOptions options;
     options.bind_address = o->bind;
@@ -388,7 +424,8 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
     }
     for (const auto& f : o->faults) apply_fault(f, options.faults);
     if (!(o->battery >= 0.0 && o->battery <= 1.0)) {
-      throw std::invalid_argument("--battery " + std::to_string(o->battery) + ": expected a charge in [0, 1]");
+      throw std::invalid_argument("--battery " + std::to_string(o->battery) +
+                                  ": expected a charge in [0, 1]");
     }
     options.battery_level = o->battery;
     if (!(o->box_gap_m > 0.0) || !(o->box_width_m > 0.0)) {
@@ -399,8 +436,8 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
     if (!o->params_file.empty()) params = aibo::load_simulator_params(o->params_file);
     const std::filesystem::path urdf =
         o->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : std::filesystem::path(o->urdf);
-    const std::filesystem::path servos = o->servos.empty() ? default_robot_dir() / "servos.toml"
-                                                           : std::filesystem::path(o->servos);
+    const std::filesystem::path servos =
+        o->servos.empty() ? default_robot_dir() / "servos.toml" : std::filesystem::path(o->servos);
     const aibo::SimulatedRobotModel robot(urdf, servos, params);
     aibo::Course course;
     course.box_gap_m = o->box_gap_m;
@@ -432,8 +469,8 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
       server.serve(interrupted);
     }
     const aibo::UrbiServerStats s = server.stats();
-    std::cerr << "wearlab aibo serve-sim: served " << s.connections << " connections, "
-              << s.frames << " frames, " << std::fixed << std::setprecision(3) << s.robot_time_s
+    std::cerr << "wearlab aibo serve-sim: served " << s.connections << " connections, " << s.frames
+              << " frames, " << std::fixed << std::setprecision(3) << s.robot_time_s
               << " s of robot time\n";
     status.exit_code = 0;
   });
@@ -442,7 +479,8 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
 }  // namespace
 
 void add_aibo_command(CLI::App& root, CommandStatus& status) {
-  CLI::App* aibo = root.add_subcommand("aibo", "drive a real ERS-7 over URBI, or serve a simulated one");
+  CLI::App* aibo =
+      root.add_subcommand("aibo", "drive a real ERS-7 over URBI, or serve a simulated one");
   aibo->require_subcommand(1);
   add_trial(*aibo, status);
   add_serve_sim(*aibo, status);

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "aibo/sim/simulated_robot.h"
 #include "aibo/validation/calibration.h"
 #include "aibo/validation/lap_log.h"
-#include "aibo/sim/simulated_robot.h"
 #include "cli/commands.h"
 #include "study/output_files.h"
 
@@ -39,17 +39,23 @@ struct CalibrateOptions {
   bool json = false;
 };
 
-nlohmann::json json_number(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+nlohmann::json json_number(double v) {
+  return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+}
 
 nlohmann::json stats_json(const aibo::SpeedErrorStats& s) {
-  return {{"trials", s.count}, {"mae_cm_s", json_number(s.mae_cm_s)},
-          {"bias_cm_s", json_number(s.bias_cm_s)}, {"rmse_cm_s", json_number(s.rmse_cm_s)},
+  return {{"trials", s.count},
+          {"mae_cm_s", json_number(s.mae_cm_s)},
+          {"bias_cm_s", json_number(s.bias_cm_s)},
+          {"rmse_cm_s", json_number(s.rmse_cm_s)},
           {"spearman", json_number(s.spearman)}};
 }
 
 nlohmann::json params_json(const aibo::SimulatorParams& p) {
-  return {{"paw_friction", p.paw_friction}, {"servo_stiffness_scale", p.servo_stiffness_scale},
-          {"torque_scale", p.torque_scale}, {"gait_timing_factor", p.gait_timing_factor},
+  return {{"paw_friction", p.paw_friction},
+          {"servo_stiffness_scale", p.servo_stiffness_scale},
+          {"torque_scale", p.torque_scale},
+          {"gait_timing_factor", p.gait_timing_factor},
           {"motor_speed_scale", p.motor_speed_scale}};
 }
 
@@ -63,7 +69,8 @@ double bound_value(const std::string& text, const std::string& item) {
     used = 0;
   }
   if (used == 0 || used != text.size()) {
-    throw std::invalid_argument("--free '" + item + "': bound '" + text + "' is not a number (expected name=lower:upper)");
+    throw std::invalid_argument("--free '" + item + "': bound '" + text +
+                                "' is not a number (expected name=lower:upper)");
   }
   return v;
 }
@@ -88,7 +95,8 @@ std::vector<aibo::ParameterBounds> free_parameters(const std::string& list) {
     }
     free.push_back(b);
   }
-  if (free.empty()) throw std::invalid_argument("--free '" + list + "': expected at least one parameter name");
+  if (free.empty())
+    throw std::invalid_argument("--free '" + list + "': expected at least one parameter name");
   return free;
 }
 
@@ -114,8 +122,8 @@ std::string file_comment(const CalibrateOptions& o, const aibo::CalibrationSetti
   std::ostringstream c;
   c << "simulator parameters fitted by wearlab calibrate (docs/calibration.md)\n"
     << "log: " << o.log_file << " (lap distance " << aibo::to_string(settings.lap_distance) << ")\n"
-    << "learner " << settings.learner << ", budget " << settings.budget << ", seed " << settings.seed
-    << "\nfree:";
+    << "learner " << settings.learner << ", budget " << settings.budget << ", seed "
+    << settings.seed << "\nfree:";
   for (const aibo::ParameterBounds& b : settings.free) {
     c << " " << aibo::parameter_name(b.parameter) << " [" << b.lower << ", " << b.upper << "]";
   }
@@ -128,24 +136,35 @@ std::string file_comment(const CalibrateOptions& o, const aibo::CalibrationSetti
 
 void add_calibrate_command(CLI::App& root, CommandStatus& status) {
   auto o = std::make_shared<CalibrateOptions>();
-  CLI::App* cmd = root.add_subcommand("calibrate", "fit simulator parameters to a lap log's speeds");
-  cmd->add_option("--log", o->log_file, "lap log (minimal or rich CSV, docs/lap-log-format.md)")->required();
-  cmd->add_option("--out", o->out_file, "params file to write (TOML; what --params takes)")->required();
-  cmd->add_option("--budget", o->budget, "parameter sets to evaluate, each one trial per logged trial (default 40)");
+  CLI::App* cmd =
+      root.add_subcommand("calibrate", "fit simulator parameters to a lap log's speeds");
+  cmd->add_option("--log", o->log_file, "lap log (minimal or rich CSV, docs/lap-log-format.md)")
+      ->required();
+  cmd->add_option("--out", o->out_file, "params file to write (TOML; what --params takes)")
+      ->required();
+  cmd->add_option("--budget", o->budget,
+                  "parameter sets to evaluate, each one trial per logged trial (default 40)");
   cmd->add_option("--seed", o->seed, "the learner's seed (default 1)");
-  cmd->add_flag("--loo", o->loo, "also the leave-one-out error: calibrate without each trial, then predict it");
-  cmd->add_option("--free", o->free, "comma-separated parameters to fit, each `name` (default bounds) or `name=lower:upper` (default: all five)");
-  cmd->add_option("--params", o->params_file, "starting values, and values of the parameters not fitted (TOML)");
+  cmd->add_flag("--loo", o->loo,
+                "also the leave-one-out error: calibrate without each trial, then predict it");
+  cmd->add_option("--free", o->free,
+                  "comma-separated parameters to fit, each `name` (default bounds) or "
+                  "`name=lower:upper` (default: all five)");
+  cmd->add_option("--params", o->params_file,
+                  "starting values, and values of the parameters not fitted (TOML)");
   cmd->add_option("--learner", o->learner, "the learner searching the parameters (default cmaes)");
   cmd->add_option("--urdf", o->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");
   cmd->add_option("--servos", o->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
-  cmd->add_option("--lap-distance", o->lap_distance,
-                  "a log row without per-lap distances: its lap_distance_m is `nominal` (default) or "
-                  "`walked` (as `wearlab validate --lap-distance`)");
-  cmd->add_option("--jobs", o->jobs, "threads replaying the trials of one parameter set (default: all cores)");
+  cmd->add_option(
+      "--lap-distance", o->lap_distance,
+      "a log row without per-lap distances: its lap_distance_m is `nominal` (default) or "
+      "`walked` (as `wearlab validate --lap-distance`)");
+  cmd->add_option("--jobs", o->jobs,
+                  "threads replaying the trials of one parameter set (default: all cores)");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
   cmd->callback([o, &status] {
-    if (o->jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(o->jobs) + ": expected >= 1");
+    if (o->jobs < 0)
+      throw std::invalid_argument("--jobs " + std::to_string(o->jobs) + ": expected >= 1");
     const aibo::LapLog log = aibo::read_lap_log(o->log_file);
     aibo::CalibrationSettings settings;
     settings.free = free_parameters(o->free);
@@ -154,7 +173,8 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
     settings.seed = o->seed;
     settings.learner = o->learner;
     settings.lap_distance = aibo::parse_lap_distance_reading(o->lap_distance);
-    settings.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    settings.jobs =
+        o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     settings.validate();
     const aibo::RobotFiles files{
         o->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : fs::path(o->urdf),
@@ -172,11 +192,13 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
     std::string stage = "fit";
     int folds_done = 0;
     const int folds = static_cast<int>(aibo::calibration_rows(log).size());
-    settings.on_evaluation = [&, budget = settings.budget](int i, const aibo::CalibrationEvaluation& e) {
+    settings.on_evaluation = [&, budget = settings.budget](int i,
+                                                           const aibo::CalibrationEvaluation& e) {
       std::cerr << "wearlab calibrate: " << stage;
       if (stage != "fit") std::cerr << " fold " << folds_done + 1 << "/" << folds;
       std::cerr << ": evaluation " << i + 1 << "/" << budget << ": loss " << std::fixed
-                << std::setprecision(3) << e.loss_cm2_s2 << " cm^2/s^2 (" << params_text(e.params) << ")\n";
+                << std::setprecision(3) << e.loss_cm2_s2 << " cm^2/s^2 (" << params_text(e.params)
+                << ")\n";
       if (stage != "fit" && i + 1 == budget) ++folds_done;
     };
     const aibo::CalibrationResult fit = aibo::calibrate(files, log, settings);
@@ -185,33 +207,44 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
       stage = "leave-one-out";
       loo = aibo::leave_one_out(files, log, settings);
     }
-    study::write_file_atomically(o->out_file,
-                                 aibo::simulator_params_toml(fit.params, file_comment(*o, settings, fit, loo)));
+    study::write_file_atomically(
+        o->out_file, aibo::simulator_params_toml(fit.params, file_comment(*o, settings, fit, loo)));
 
     if (o->json) {
       nlohmann::json trials = nlohmann::json::array();
       for (std::size_t k = 0; k < fit.rows.size(); ++k) {
-        trials.push_back({{"trial_id", fit.trial_ids[k]}, {"real_speed_cm_s", fit.real_speed_cm_s[k]},
+        trials.push_back({{"trial_id", fit.trial_ids[k]},
+                          {"real_speed_cm_s", fit.real_speed_cm_s[k]},
                           {"start_speed_cm_s", fit.history.front().sim_speed_cm_s[k]},
                           {"fitted_speed_cm_s", fit.fitted_speed_cm_s[k]},
                           {"error_cm_s", fit.fitted_speed_cm_s[k] - fit.real_speed_cm_s[k]}});
       }
       nlohmann::json free = nlohmann::json::array();
       for (const aibo::ParameterBounds& b : settings.free) {
-        free.push_back({{"name", std::string(aibo::parameter_name(b.parameter))}, {"lower", b.lower},
+        free.push_back({{"name", std::string(aibo::parameter_name(b.parameter))},
+                        {"lower", b.lower},
                         {"upper", b.upper}});
       }
-      nlohmann::json out = {{"log", o->log_file}, {"out", o->out_file}, {"learner", settings.learner},
-                            {"budget", settings.budget}, {"seed", settings.seed}, {"free", free},
-                            {"params", params_json(fit.params)}, {"loss_cm2_s2", fit.loss_cm2_s2},
-                            {"mae_cm_s", json_number(fit.fit.mae_cm_s)}, {"fit", stats_json(fit.fit)},
-                            {"start_fit", stats_json(fit.start_fit)}, {"trials", trials}};
+      nlohmann::json out = {{"log", o->log_file},
+                            {"out", o->out_file},
+                            {"learner", settings.learner},
+                            {"budget", settings.budget},
+                            {"seed", settings.seed},
+                            {"free", free},
+                            {"params", params_json(fit.params)},
+                            {"loss_cm2_s2", fit.loss_cm2_s2},
+                            {"mae_cm_s", json_number(fit.fit.mae_cm_s)},
+                            {"fit", stats_json(fit.fit)},
+                            {"start_fit", stats_json(fit.start_fit)},
+                            {"trials", trials}};
       if (loo) {
         nlohmann::json predictions = nlohmann::json::array();
         for (const aibo::LeaveOneOutPrediction& p : loo->predictions) {
-          predictions.push_back({{"trial_id", p.trial_id}, {"real_speed_cm_s", p.real_speed_cm_s},
+          predictions.push_back({{"trial_id", p.trial_id},
+                                 {"real_speed_cm_s", p.real_speed_cm_s},
                                  {"predicted_speed_cm_s", p.predicted_speed_cm_s},
-                                 {"error_cm_s", p.error_cm_s}, {"params", params_json(p.params)},
+                                 {"error_cm_s", p.error_cm_s},
+                                 {"params", params_json(p.params)},
                                  {"fit_loss_cm2_s2", p.fit_loss_cm2_s2}});
         }
         nlohmann::json l = stats_json(loo->stats);
@@ -223,11 +256,13 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
       std::cout << std::fixed << std::setprecision(2);
       std::cout << std::left << std::setw(18) << "trial_id" << std::right << std::setw(16)
                 << "real_speed_cm_s" << std::setw(17) << "start_speed_cm_s" << std::setw(18)
-                << "fitted_speed_cm_s" << std::setw(12) << "error_cm_s" << "\n";
+                << "fitted_speed_cm_s" << std::setw(12) << "error_cm_s"
+                << "\n";
       for (std::size_t k = 0; k < fit.rows.size(); ++k) {
         std::cout << std::left << std::setw(18) << fit.trial_ids[k] << std::right << std::setw(16)
-                  << fit.real_speed_cm_s[k] << std::setw(17) << fit.history.front().sim_speed_cm_s[k]
-                  << std::setw(18) << fit.fitted_speed_cm_s[k] << std::setw(12) << std::showpos
+                  << fit.real_speed_cm_s[k] << std::setw(17)
+                  << fit.history.front().sim_speed_cm_s[k] << std::setw(18)
+                  << fit.fitted_speed_cm_s[k] << std::setw(12) << std::showpos
                   << fit.fitted_speed_cm_s[k] - fit.real_speed_cm_s[k] << std::noshowpos << "\n";
       }
       std::cout << "start: " << stats_text(fit.start_fit) << "\n"

@@ -14,7 +14,9 @@ std::filesystem::path data_dir() {
   return WEARLAB_DATA_DIR;
 }
 
-std::filesystem::path default_robot_dir() { return data_dir() / "robots" / "aibo_ers7"; }
+std::filesystem::path default_robot_dir() {
+  return data_dir() / "robots" / "aibo_ers7";
+}
 
 aibo::GaitGenes load_genes(const GeneSource& source) {
   const int sources =

@@ -50,9 +50,8 @@ TrialRun walk_trial(const aibo::GaitGenes& genes, const TrialInputs& inputs,
   if (!inputs.params_file.empty()) params = aibo::load_simulator_params(inputs.params_file);
   const std::filesystem::path urdf = inputs.urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf"
                                                          : std::filesystem::path(inputs.urdf);
-  const std::filesystem::path servos = inputs.servos.empty()
-                                           ? default_robot_dir() / "servos.toml"
-                                           : std::filesystem::path(inputs.servos);
+  const std::filesystem::path servos = inputs.servos.empty() ? default_robot_dir() / "servos.toml"
+                                                             : std::filesystem::path(inputs.servos);
   const aibo::SimulatedRobotModel robot(urdf, servos, params);
   aibo::TrialProtocol protocol;
   aibo::TrialConditions conditions;
@@ -69,26 +68,44 @@ TrialRun walk_trial(const aibo::GaitGenes& genes, const TrialInputs& inputs,
 nlohmann::json trial_json(const aibo::TrialResult& r) {
   nlohmann::json servos = nlohmann::json::array();
   for (const auto& s : r.servos) {
-    servos.push_back({{"servo", s.joint}, {"joint_type", s.joint_type},
-                      {"winding_peak_c", s.winding_peak_c}, {"housing_peak_c", s.housing_peak_c},
-                      {"energy_j", s.energy_j}, {"peak_torque_nm", s.peak_torque_nm},
-                      {"life_gear_wear", s.life_gear_wear}, {"life_gear_fatigue", s.life_gear_fatigue},
-                      {"life_bearing", s.life_bearing}, {"life_brush", s.life_brush},
-                      {"life_insulation", s.life_insulation}, {"life_used", s.life_used}});
+    servos.push_back({{"servo", s.joint},
+                      {"joint_type", s.joint_type},
+                      {"winding_peak_c", s.winding_peak_c},
+                      {"housing_peak_c", s.housing_peak_c},
+                      {"energy_j", s.energy_j},
+                      {"peak_torque_nm", s.peak_torque_nm},
+                      {"life_gear_wear", s.life_gear_wear},
+                      {"life_gear_fatigue", s.life_gear_fatigue},
+                      {"life_bearing", s.life_bearing},
+                      {"life_brush", s.life_brush},
+                      {"life_insulation", s.life_insulation},
+                      {"life_used", s.life_used}});
   }
-  return {{"speed_cm_s", r.speed_cm_s}, {"true_speed_cm_s", r.true_speed_cm_s},
-          {"lap_times_s", r.lap_times_s}, {"lap_distances_m", r.lap_distances_m},
+  return {{"speed_cm_s", r.speed_cm_s},
+          {"true_speed_cm_s", r.true_speed_cm_s},
+          {"lap_times_s", r.lap_times_s},
+          {"lap_distances_m", r.lap_distances_m},
           {"laps_completed", r.laps_completed},
-          {"fell", r.fell}, {"fell_in_lap", r.fell_in_lap}, {"timed_out", r.timed_out},
-          {"blew_up", r.blew_up}, {"end_reason", r.end_reason}, {"distance_m", r.distance_m},
-          {"sim_time_s", r.sim_time_s}, {"lateral_drift_m", r.lateral_drift_m},
-          {"energy_j", r.energy_j}, {"mechanical_work_j", r.mechanical_work_j},
-          {"clamped_genes", r.clamped_genes}, {"unreachable_targets", r.unreachable_targets},
+          {"fell", r.fell},
+          {"fell_in_lap", r.fell_in_lap},
+          {"timed_out", r.timed_out},
+          {"blew_up", r.blew_up},
+          {"end_reason", r.end_reason},
+          {"distance_m", r.distance_m},
+          {"sim_time_s", r.sim_time_s},
+          {"lateral_drift_m", r.lateral_drift_m},
+          {"energy_j", r.energy_j},
+          {"mechanical_work_j", r.mechanical_work_j},
+          {"clamped_genes", r.clamped_genes},
+          {"unreachable_targets", r.unreachable_targets},
           {"torque_limited_share", r.torque_limited_share},
           {"available_torque_min_nm", r.available_torque_min_nm},
-          {"life_used_max", r.life_used_max}, {"life_used_sum", r.life_used_sum},
-          {"winding_peak_c", r.winding_peak_c}, {"plausibility", plausibility_json(r.plausibility)},
-          {"realtime_factor", r.realtime_factor}, {"servos", servos}};
+          {"life_used_max", r.life_used_max},
+          {"life_used_sum", r.life_used_sum},
+          {"winding_peak_c", r.winding_peak_c},
+          {"plausibility", plausibility_json(r.plausibility)},
+          {"realtime_factor", r.realtime_factor},
+          {"servos", servos}};
 }
 
 nlohmann::json life_json(const aibo::ServiceLifeRun& run) {

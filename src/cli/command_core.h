@@ -21,11 +21,11 @@ namespace wearlab::cli {
 
 /// What `wearlab trial` walks (its options other than the gene source and the output).
 struct TrialInputs {
-  std::string params_file;             ///< calibrated simulator parameters (TOML); empty: defaults
-  std::string urdf;                    ///< robot URDF; empty: robots/aibo_ers7/aibo_ers7.urdf
-  std::string servos;                  ///< servo table; empty: robots/aibo_ers7/servos.toml
-  std::optional<std::uint64_t> seed;   ///< draws noisy trial conditions; empty: noise-free
-  bool wear_feedback = true;           ///< grown backlash and friction change the physics
+  std::string params_file;            ///< calibrated simulator parameters (TOML); empty: defaults
+  std::string urdf;                   ///< robot URDF; empty: robots/aibo_ers7/aibo_ers7.urdf
+  std::string servos;                 ///< servo table; empty: robots/aibo_ers7/servos.toml
+  std::optional<std::uint64_t> seed;  ///< draws noisy trial conditions; empty: noise-free
+  bool wear_feedback = true;          ///< grown backlash and friction change the physics
 };
 
 /// A walked trial and which genes were moved into their safe range before it.

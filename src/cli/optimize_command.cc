@@ -73,10 +73,10 @@ void write_trace(const std::string& path, const deal::FunctionRunResult& result,
   }
   out << "\n";
   for (const auto& row : result.trace) {
-    out << row.candidate << "," << (row.evaluation > 0 ? std::to_string(row.evaluation) : "")
-        << "," << row.phase << "," << row.origin << "," << (row.clamped ? 1 : 0) << ",\""
-        << row.rejected_reason << "\"," << number(row.measured) << "," << number(row.value)
-        << "," << number(row.best_value);
+    out << row.candidate << "," << (row.evaluation > 0 ? std::to_string(row.evaluation) : "") << ","
+        << row.phase << "," << row.origin << "," << (row.clamped ? 1 : 0) << ",\""
+        << row.rejected_reason << "\"," << number(row.measured) << "," << number(row.value) << ","
+        << number(row.best_value);
     for (Eigen::Index g = 0; g < row.genes.size(); ++g) {
       out << "," << number(row.genes[g]);
     }
@@ -110,8 +110,8 @@ void run_optimize(OptimizeArgs& args, CommandStatus& status) {
     j["stop_reason"] = result.stop_reason;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "learner " << args.run.learner << " on " << args.run.function << " (n = "
-              << args.run.dimension << ", seed " << args.run.seed << ")\n"
+    std::cout << "learner " << args.run.learner << " on " << args.run.function
+              << " (n = " << args.run.dimension << ", seed " << args.run.seed << ")\n"
               << "best_value " << number(result.best_value) << "\n"
               << "best_evaluated_value " << number(result.best_evaluated_value) << "\n"
               << "evaluations " << result.evaluations << " (rejected " << result.rejected

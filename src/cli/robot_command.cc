@@ -27,10 +27,14 @@ struct RobotCheckOptions {
 
 const char* type_name(physics::JointType type) {
   switch (type) {
-    case physics::JointType::kRevolute: return "revolute";
-    case physics::JointType::kContinuous: return "continuous";
-    case physics::JointType::kPrismatic: return "prismatic";
-    case physics::JointType::kFixed: return "fixed";
+    case physics::JointType::kRevolute:
+      return "revolute";
+    case physics::JointType::kContinuous:
+      return "continuous";
+    case physics::JointType::kPrismatic:
+      return "prismatic";
+    case physics::JointType::kFixed:
+      return "fixed";
   }
   return "unknown";
 }
@@ -81,8 +85,8 @@ nlohmann::json to_json(const physics::RobotModel& model, const std::vector<std::
 
 void print_text(const physics::RobotModel& model, const std::vector<std::string>& warnings,
                 const physics::StandReport& stand) {
-  std::cout << "robot '" << model.name() << "' (" << model.source_file().string() << "): "
-            << model.bodies().size() << " bodies, " << model.joints().size() << " joints ("
+  std::cout << "robot '" << model.name() << "' (" << model.source_file().string()
+            << "): " << model.bodies().size() << " bodies, " << model.joints().size() << " joints ("
             << model.num_actuated() << " movable), mass " << std::setprecision(6)
             << model.total_mass_kg() << " kg, " << (model.fixed_base() ? "fixed" : "floating")
             << " base\n";
@@ -101,11 +105,12 @@ void print_text(const physics::RobotModel& model, const std::vector<std::string>
     }
     std::cout << "\n";
   }
-  std::cout << "warnings: " << (warnings.empty() ? "none" : std::to_string(warnings.size())) << "\n";
+  std::cout << "warnings: " << (warnings.empty() ? "none" : std::to_string(warnings.size()))
+            << "\n";
   for (const std::string& warning : warnings) std::cout << "  " << warning << "\n";
   std::cout << std::fixed << std::setprecision(4) << "stand: " << stand.duration_s
-            << " s of PD at the reference pose: base height " << stand.base_height_start_m
-            << " -> " << stand.base_height_end_m << " m, "
+            << " s of PD at the reference pose: base height " << stand.base_height_start_m << " -> "
+            << stand.base_height_end_m << " m, "
             << (stand.healthy ? "healthy" : "unhealthy: " + stand.problem) << "\n";
   std::cout << std::setprecision(0) << "speed: " << stand.steps_per_s << " steps/s\n";
 }

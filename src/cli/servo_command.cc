@@ -60,8 +60,9 @@ void write_row(std::ostream& out, double time_s, const wear::ServoBank& bank, in
   out << number(time_s) << "," << wear::kServoNames[servo] << ","
       << wear::joint_type_name(bank.table().joint_type(servo)) << "," << number(r.torque_nm) << ","
       << number(r.speed_rad_s) << "," << number(r.current_a) << "," << number(r.copper_loss_w)
-      << "," << number(s.winding_k - wear::kZeroCelsiusK) << "," << number(s.housing_k - wear::kZeroCelsiusK)
-      << "," << number(r.available_torque_nm) << "," << number(r.derating);
+      << "," << number(s.winding_k - wear::kZeroCelsiusK) << ","
+      << number(s.housing_k - wear::kZeroCelsiusK) << "," << number(r.available_torque_nm) << ","
+      << number(r.derating);
   for (int m = 0; m < wear::kMechanismCount; ++m) {
     out << "," << number(s.damage.of(static_cast<wear::Mechanism>(m)));
   }

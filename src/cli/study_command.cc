@@ -20,7 +20,9 @@ namespace {
 // current trial, with every finished trial kept on disk
 std::atomic<bool> interrupted{false};
 
-extern "C" void on_study_interrupt(int) { interrupted.store(true); }
+extern "C" void on_study_interrupt(int) {
+  interrupted.store(true);
+}
 
 struct StudyCommandOptions {
   std::string spec;
@@ -34,9 +36,11 @@ struct StudyCommandOptions {
 };
 
 // the tables, where they were written, and the figures
-void report(const StudyCommandOptions& o, const std::filesystem::path& out, const study::StudyOutcome& outcome) {
+void report(const StudyCommandOptions& o, const std::filesystem::path& out,
+            const study::StudyOutcome& outcome) {
   std::cout << outcome.table;
-  std::cout << "wrote " << (out / "trials.csv").string() << ", servos.csv, runs.csv, summary.csv, meta.json\n";
+  std::cout << "wrote " << (out / "trials.csv").string()
+            << ", servos.csv, runs.csv, summary.csv, meta.json\n";
   if (!o.no_plot && draw_study_figures(out, std::cerr)) {
     std::cout << "figures in " << out.string() << " (SVG, PDF and PNG)\n";
   }
@@ -46,18 +50,23 @@ void report(const StudyCommandOptions& o, const std::filesystem::path& out, cons
 
 void add_study_command(CLI::App& root, CommandStatus& status) {
   auto o = std::make_shared<StudyCommandOptions>();
-  CLI::App* cmd = root.add_subcommand("study", "run a study: learners x seeds x trial budget, in parallel, resumable");
+  CLI::App* cmd = root.add_subcommand(
+      "study", "run a study: learners x seeds x trial budget, in parallel, resumable");
   cmd->add_option("spec", o->spec, "study spec (TOML); default: the embedded studies/quick.toml");
   cmd->add_option("--out", o->out, "output folder (default: wearlab-out/<study name>)");
-  cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores; under mpirun: threads per rank, default 1)");
+  cmd->add_option("--jobs", o->jobs,
+                  "worker threads (default: all cores; under mpirun: threads per rank, default 1)");
   cmd->add_flag("--resume", o->resume, "continue the study already in the output folder");
   cmd->add_flag("--force-resume", o->force_resume,
-                "with --resume: continue even when the inputs or the wearlab binary changed (recorded in provenance.json)");
+                "with --resume: continue even when the inputs or the wearlab binary changed "
+                "(recorded in provenance.json)");
   cmd->add_flag("--no-plot", o->no_plot, "do not draw the figures at the end");
   cmd->add_option("--shard", o->shard,
-                  "run only the I-th of N disjoint slices of the runs (I/N, for job arrays; combine with --merge)");
-  cmd->add_option("--merge", o->merge,
-                  "combine the finished shard folders given into --out (SPEC: theirs, when not given)")
+                  "run only the I-th of N disjoint slices of the runs (I/N, for job arrays; "
+                  "combine with --merge)");
+  cmd->add_option(
+         "--merge", o->merge,
+         "combine the finished shard folders given into --out (SPEC: theirs, when not given)")
       ->expected(1, -1);
   cmd->callback([o, &status] {
     const std::filesystem::path base = data_dir();
@@ -66,28 +75,32 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
       throw std::invalid_argument("--merge takes neither --shard nor --resume");
     }
     if (!o->merge.empty() && !launcher.empty()) {
-      throw std::invalid_argument("--merge runs as one process, not under an MPI launcher (" + launcher + ")");
+      throw std::invalid_argument("--merge runs as one process, not under an MPI launcher (" +
+                                  launcher + ")");
     }
     const study::StudySpec spec =
         !o->spec.empty() ? study::load_study_spec(o->spec, base)
         : !o->merge.empty()
-            ? study::parse_study_spec(study::shard_spec_text(o->merge.front()),
-                                      (std::filesystem::path(o->merge.front()) / "spec.toml").string(), base)
+            ? study::parse_study_spec(
+                  study::shard_spec_text(o->merge.front()),
+                  (std::filesystem::path(o->merge.front()) / "spec.toml").string(), base)
             : study::parse_study_spec(kQuickStudyToml, "studies/quick.toml (embedded)", base);
     study::StudyOptions options;
-    options.out_dir = o->out.empty() ? std::filesystem::path("wearlab-out") / spec.name : std::filesystem::path(o->out);
+    options.out_dir = o->out.empty() ? std::filesystem::path("wearlab-out") / spec.name
+                                     : std::filesystem::path(o->out);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     // under MPI --jobs is threads per rank, one unless given (ranks are placed one per core)
     options.jobs = o->jobs > 0 ? o->jobs : launcher.empty() ? static_cast<int>(cores) : 1;
-    if (o->jobs < 0) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o->jobs));
+    if (o->jobs < 0)
+      throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o->jobs));
     if (!o->merge.empty()) {
       study::MergeOptions merge;
       merge.out_dir = options.out_dir;
       merge.shard_dirs.assign(o->merge.begin(), o->merge.end());
       merge.jobs = options.jobs;
       merge.git_commit = WEARLAB_GIT_COMMIT;
-      std::cerr << "wearlab study: merging " << o->merge.size() << " shards of " << spec.name << " -> "
-                << options.out_dir.string() << "\n";
+      std::cerr << "wearlab study: merging " << o->merge.size() << " shards of " << spec.name
+                << " -> " << options.out_dir.string() << "\n";
       report(*o, options.out_dir, study::merge_shards(spec, merge, std::cerr));
       status.exit_code = 0;
       return;
@@ -104,15 +117,16 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
     std::signal(SIGINT, on_study_interrupt);
     std::signal(SIGTERM, on_study_interrupt);
 
-    const std::string what = std::to_string(spec.learners.size()) + " learners x " + std::to_string(spec.seeds) +
-                             " seeds, " + std::to_string(spec.budget) + " trials per run" +
-                             (o->shard.empty() ? "" : ", shard " + o->shard);
+    const std::string what = std::to_string(spec.learners.size()) + " learners x " +
+                             std::to_string(spec.seeds) + " seeds, " + std::to_string(spec.budget) +
+                             " trials per run" + (o->shard.empty() ? "" : ", shard " + o->shard);
     if (!launcher.empty()) {
       // under mpirun/srun: every rank runs this; rank 0 alone prints and writes
       const study::MpiSession session;
       if (session.rank() == 0) {
-        std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << session.size() << " MPI ranks x "
-                  << options.jobs << " threads -> " << options.out_dir.string() << "\n";
+        std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << session.size()
+                  << " MPI ranks x " << options.jobs << " threads -> " << options.out_dir.string()
+                  << "\n";
       }
       const study::StudyOutcome outcome = study::run_study_mpi(session, spec, options, std::cerr);
       status.exit_code = session.rank() != 0 || outcome.complete ? 0 : 130;
@@ -124,8 +138,8 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
       }
       return;
     }
-    std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << options.jobs << " jobs -> "
-              << options.out_dir.string() << "\n";
+    std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << options.jobs
+              << " jobs -> " << options.out_dir.string() << "\n";
     const study::StudyOutcome outcome = study::run_study(spec, options, std::cerr);
     if (!outcome.complete) {
       status.exit_code = 130;

@@ -38,20 +38,23 @@ void print_text(const aibo::TrialResult& r) {
   std::cout << "\n" << std::setprecision(2);
   std::cout << "fell: " << (r.fell ? "yes (lap " + std::to_string(r.fell_in_lap) + ")" : "no")
             << ", distance " << r.distance_m << " m, lateral drift " << std::setprecision(3)
-            << r.lateral_drift_m << " m, simulated " << std::setprecision(2) << r.sim_time_s << " s\n";
+            << r.lateral_drift_m << " m, simulated " << std::setprecision(2) << r.sim_time_s
+            << " s\n";
   std::cout << "energy: " << r.energy_j << " J electrical, " << r.mechanical_work_j
             << " J mechanical; clamped genes: " << r.clamped_genes
             << "; unreachable paw frames: " << r.unreachable_targets << "\n";
   std::cout << "torque-limited servo steps: " << 100.0 * r.torque_limited_share
             << " %; smallest holding torque: " << r.available_torque_min_nm << " N·m\n";
   const aibo::Plausibility& p = r.plausibility;
-  std::cout << std::setprecision(3) << "plausibility: stance contact >= "
-            << p.stance_contact_fraction_min << ", double touchdowns " << p.double_touchdowns
-            << ", slip <= " << p.slip_per_stance_mm_max << " mm/stance, joint speed <= "
-            << p.joint_speed_max_rad_s << " rad/s (" << 100.0 * p.joint_speed_over_no_load_fraction
-            << " % over no-load), torque-limited " << 100.0 * p.torque_limited_fraction
-            << " %, stance sag " << p.stance_sag_mm << " mm, cost of transport "
-            << p.cost_of_transport << "; realtime x" << r.realtime_factor << "\n"
+  std::cout << std::setprecision(3)
+            << "plausibility: stance contact >= " << p.stance_contact_fraction_min
+            << ", double touchdowns " << p.double_touchdowns
+            << ", slip <= " << p.slip_per_stance_mm_max
+            << " mm/stance, joint speed <= " << p.joint_speed_max_rad_s << " rad/s ("
+            << 100.0 * p.joint_speed_over_no_load_fraction << " % over no-load), torque-limited "
+            << 100.0 * p.torque_limited_fraction << " %, stance sag " << p.stance_sag_mm
+            << " mm, cost of transport " << p.cost_of_transport << "; realtime x"
+            << r.realtime_factor << "\n"
             << std::setprecision(2);
   std::cout << "servo    type  winding_peak_c  housing_peak_c  energy_j  peak_torque_nm  life_used"
                "  (gear_wear gear_fatigue bearing brush insulation)\n";
@@ -72,22 +75,29 @@ void print_text(const aibo::TrialResult& r) {
 
 void add_trial_command(CLI::App& root, CommandStatus& status) {
   auto options = std::make_shared<TrialOptions>();
-  CLI::App* cmd = root.add_subcommand("trial", "walk one gait through the two-lap trial in the simulator");
+  CLI::App* cmd =
+      root.add_subcommand("trial", "walk one gait through the two-lap trial in the simulator");
   cmd->add_option("--genes", options->genes.genes_file,
                   "genes from a TOML file ([genes] g01 = ...)");
   cmd->add_option("--log", options->genes.log_file,
                   "genes from a row of a lap log (with --trial-id)");
   cmd->add_option("--trial-id", options->genes.trial_id, "the lap-log row to walk");
   cmd->add_option("--preset", options->genes.preset,
-                  "a named gait: default, thesis-gen002 (the default), thesis-gen047, thesis-gen050, thesis-gen095");
+                  "a named gait: default, thesis-gen002 (the default), thesis-gen047, "
+                  "thesis-gen050, thesis-gen095");
   cmd->add_option("--params", options->params_file, "calibrated simulator parameters (TOML)");
   cmd->add_option("--urdf", options->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");
-  cmd->add_option("--servos", options->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
-  cmd->add_option("--seed", options->seed, "draw noisy trial conditions (lap timing, start pose, friction) from this seed");
-  cmd->add_option("--trace", options->trace_file, "write per-frame joint angles, torques, speeds and body pose as CSV");
-  cmd->add_option("--html", options->html_file,
-                  "write the trial as a self-contained HTML page with a 3-D replay (as wearlab view does)");
-  cmd->add_flag("--no-wear-feedback", options->no_wear_feedback, "keep backlash and friction at their new values");
+  cmd->add_option("--servos", options->servos,
+                  "servo table (default: robots/aibo_ers7/servos.toml)");
+  cmd->add_option("--seed", options->seed,
+                  "draw noisy trial conditions (lap timing, start pose, friction) from this seed");
+  cmd->add_option("--trace", options->trace_file,
+                  "write per-frame joint angles, torques, speeds and body pose as CSV");
+  cmd->add_option(
+      "--html", options->html_file,
+      "write the trial as a self-contained HTML page with a 3-D replay (as wearlab view does)");
+  cmd->add_flag("--no-wear-feedback", options->no_wear_feedback,
+                "keep backlash and friction at their new values");
   cmd->add_flag("--json", options->json, "machine-readable result on stdout");
   cmd->callback([options, &status] {
     if (!options->html_file.empty()) require_viewer();
@@ -112,13 +122,14 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
     if (!options->trace_file.empty()) aibo::write_trace_csv(options->trace_file, trace);
     if (!options->html_file.empty()) {
       // the page is made from the trace CSV, so that it is the page `wearlab view` makes
-      const std::filesystem::path csv = options->trace_file.empty()
-                                            ? std::filesystem::path(options->html_file + ".trace.csv")
-                                            : std::filesystem::path(options->trace_file);
+      const std::filesystem::path csv =
+          options->trace_file.empty() ? std::filesystem::path(options->html_file + ".trace.csv")
+                                      : std::filesystem::path(options->trace_file);
       if (options->trace_file.empty()) aibo::write_trace_csv(csv, trace);
       const GeneSource& g = options->genes;
       const std::string title =
-          "wearlab trial " + (!g.genes_file.empty() ? std::filesystem::path(g.genes_file).filename().string()
+          "wearlab trial " + (!g.genes_file.empty()
+                                  ? std::filesystem::path(g.genes_file).filename().string()
                               : !g.log_file.empty() ? g.log_file + " " + g.trial_id
                               : !g.preset.empty()   ? g.preset
                                                     : std::string("thesis-gen002"));

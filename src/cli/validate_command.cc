@@ -9,11 +9,11 @@
 #include <sstream>
 #include <thread>
 
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
-#include "aibo/validation/lap_log.h"
 #include "aibo/sim/simulated_robot.h"
+#include "aibo/validation/lap_log.h"
 #include "aibo/validation/validation.h"
 #include "cli/commands.h"
 #include "study/output_files.h"
@@ -39,8 +39,12 @@ struct ValidateOptions {
 };
 
 // a number for a CSV cell or a JSON value: empty / null when NaN
-std::string cell(double v) { return std::isnan(v) ? "" : study::format_number(v); }
-nlohmann::json json_number(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+std::string cell(double v) {
+  return std::isnan(v) ? "" : study::format_number(v);
+}
+nlohmann::json json_number(double v) {
+  return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+}
 
 std::string validation_csv(const aibo::ValidationReport& report) {
   std::ostringstream out;
@@ -87,8 +91,10 @@ std::string summary_csv(const aibo::ValidationReport& report, const std::string&
 }
 
 nlohmann::json params_json(const aibo::SimulatorParams& p) {
-  return {{"paw_friction", p.paw_friction}, {"servo_stiffness_scale", p.servo_stiffness_scale},
-          {"torque_scale", p.torque_scale}, {"gait_timing_factor", p.gait_timing_factor},
+  return {{"paw_friction", p.paw_friction},
+          {"servo_stiffness_scale", p.servo_stiffness_scale},
+          {"torque_scale", p.torque_scale},
+          {"gait_timing_factor", p.gait_timing_factor},
           {"motor_speed_scale", p.motor_speed_scale}};
 }
 
@@ -96,9 +102,14 @@ nlohmann::json report_json(const aibo::ValidationReport& report, const std::stri
                            const std::vector<std::string>& files) {
   nlohmann::json trials = nlohmann::json::array();
   for (const aibo::TrialReplay& t : report.trials) {
-    nlohmann::json row = {{"trial_id", t.trial_id}, {"line", t.line}, {"generation", t.generation},
-                          {"status", t.status}, {"laps", t.laps}, {"lap_distance_m", t.lap_distance_m},
-                          {"replayed", t.replayed}, {"note", t.note},
+    nlohmann::json row = {{"trial_id", t.trial_id},
+                          {"line", t.line},
+                          {"generation", t.generation},
+                          {"status", t.status},
+                          {"laps", t.laps},
+                          {"lap_distance_m", t.lap_distance_m},
+                          {"replayed", t.replayed},
+                          {"note", t.note},
                           {"real_speed_cm_s", t.real_speed_cm_s ? nlohmann::json(*t.real_speed_cm_s)
                                                                 : nlohmann::json(nullptr)}};
     if (t.replayed) {
@@ -119,27 +130,37 @@ nlohmann::json report_json(const aibo::ValidationReport& report, const std::stri
     trials.push_back(row);
   }
   const aibo::SpeedErrorStats& s = report.stats;
-  return {{"log", log_file}, {"params", params_json(report.params)},
+  return {{"log", log_file},
+          {"params", params_json(report.params)},
           {"lap_distance", std::string(aibo::to_string(report.lap_distance))},
-          {"trials_compared", s.count}, {"mae_cm_s", json_number(s.mae_cm_s)},
-          {"bias_cm_s", json_number(s.bias_cm_s)}, {"rmse_cm_s", json_number(s.rmse_cm_s)},
-          {"spearman", json_number(s.spearman)}, {"trials", trials}, {"files", files}};
+          {"trials_compared", s.count},
+          {"mae_cm_s", json_number(s.mae_cm_s)},
+          {"bias_cm_s", json_number(s.bias_cm_s)},
+          {"rmse_cm_s", json_number(s.rmse_cm_s)},
+          {"spearman", json_number(s.spearman)},
+          {"trials", trials},
+          {"files", files}};
 }
 
 void print_table(const aibo::ValidationReport& report) {
   std::cout << std::fixed << std::setprecision(2);
   std::cout << std::left << std::setw(18) << "trial_id" << std::right << std::setw(16)
             << "real_speed_cm_s" << std::setw(16) << "sim_speed_cm_s" << std::setw(12)
-            << "error_cm_s" << "  sim_end   joint_rms_error_rad (mean over joints)\n";
+            << "error_cm_s"
+            << "  sim_end   joint_rms_error_rad (mean over joints)\n";
   for (const aibo::TrialReplay& t : report.trials) {
     std::cout << std::left << std::setw(18) << t.trial_id << std::right << std::setw(16);
-    if (t.real_speed_cm_s) std::cout << *t.real_speed_cm_s; else std::cout << "-";
+    if (t.real_speed_cm_s)
+      std::cout << *t.real_speed_cm_s;
+    else
+      std::cout << "-";
     if (!t.replayed) {
       std::cout << "  not replayed: " << t.note << "\n";
       continue;
     }
     std::cout << std::setw(16) << t.sim_speed_cm_s << std::setw(12) << std::showpos << t.error_cm_s
-              << std::noshowpos << "  " << std::left << std::setw(10) << t.sim_end_reason << std::right;
+              << std::noshowpos << "  " << std::left << std::setw(10) << t.sim_end_reason
+              << std::right;
     if (t.joints && t.joints->frames > 0) {
       double sum = 0.0;
       for (double e : t.joints->rms_error_rad) sum += e;
@@ -154,9 +175,9 @@ void print_table(const aibo::ValidationReport& report) {
   }
   const aibo::SpeedErrorStats& s = report.stats;
   std::cout << "trials compared: " << s.count << " of " << report.trials.size() << "\n"
-            << "MAE " << s.mae_cm_s << " cm/s, bias " << std::showpos << s.bias_cm_s << std::noshowpos
-            << " cm/s, RMSE " << s.rmse_cm_s << " cm/s, Spearman " << std::setprecision(3)
-            << s.spearman << "\n";
+            << "MAE " << s.mae_cm_s << " cm/s, bias " << std::showpos << s.bias_cm_s
+            << std::noshowpos << " cm/s, RMSE " << s.rmse_cm_s << " cm/s, Spearman "
+            << std::setprecision(3) << s.spearman << "\n";
 }
 
 // draws DIR/validation.{png,svg} with studies/plot_validation.py; false (and a note on
@@ -167,12 +188,13 @@ bool draw_figure(const fs::path& dir) {
     return false;
   }
   const fs::path script = data_dir() / "studies" / "plot_validation.py";
-  const std::string command = std::string(kPython) + " " + study::shell_quote(script.string()) + " " +
-                              study::shell_quote(dir.string()) + " > /dev/null";
+  const std::string command = std::string(kPython) + " " + study::shell_quote(script.string()) +
+                              " " + study::shell_quote(dir.string()) + " > /dev/null";
   const int raw = std::system(command.c_str());
   const int code = WIFEXITED(raw) ? WEXITSTATUS(raw) : 1;
   if (code != 0) {
-    std::cerr << "wearlab validate: plotting failed (exit code " << code << "); the CSV is complete\n";
+    std::cerr << "wearlab validate: plotting failed (exit code " << code
+              << "); the CSV is complete\n";
     return false;
   }
   return true;
@@ -182,30 +204,41 @@ bool draw_figure(const fs::path& dir) {
 
 void add_validate_command(CLI::App& root, CommandStatus& status) {
   auto o = std::make_shared<ValidateOptions>();
-  CLI::App* cmd = root.add_subcommand("validate", "replay a lap log in the simulator and report the speed error");
-  cmd->add_option("--log", o->log_file, "lap log (minimal or rich CSV, docs/lap-log-format.md)")->required();
-  cmd->add_option("--params", o->params_file, "simulator parameters (TOML, as `wearlab calibrate` writes)");
-  cmd->add_option("--out", o->out_dir, "output folder for validation.csv and the figure (default: wearlab-out/validation)");
+  CLI::App* cmd = root.add_subcommand(
+      "validate", "replay a lap log in the simulator and report the speed error");
+  cmd->add_option("--log", o->log_file, "lap log (minimal or rich CSV, docs/lap-log-format.md)")
+      ->required();
+  cmd->add_option("--params", o->params_file,
+                  "simulator parameters (TOML, as `wearlab calibrate` writes)");
+  cmd->add_option(
+      "--out", o->out_dir,
+      "output folder for validation.csv and the figure (default: wearlab-out/validation)");
   cmd->add_option("--urdf", o->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");
   cmd->add_option("--servos", o->servos, "servo table (default: robots/aibo_ers7/servos.toml)");
-  cmd->add_option("--lap-distance", o->lap_distance,
-                  "a log row without per-lap distances: its lap_distance_m is `nominal` (walked on the "
-                  "thesis's course, speed by the row's rule; default) or `walked` (course scaled to it)");
+  cmd->add_option(
+      "--lap-distance", o->lap_distance,
+      "a log row without per-lap distances: its lap_distance_m is `nominal` (walked on the "
+      "thesis's course, speed by the row's rule; default) or `walked` (course scaled to it)");
   cmd->add_option("--jobs", o->jobs, "threads replaying trials (default: all cores)");
   cmd->add_flag("--no-figure", o->no_figure, "write the CSVs only");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
   cmd->callback([o, &status] {
-    if (o->jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(o->jobs) + ": expected >= 1");
+    if (o->jobs < 0)
+      throw std::invalid_argument("--jobs " + std::to_string(o->jobs) + ": expected >= 1");
     const aibo::LapDistanceReading reading = aibo::parse_lap_distance_reading(o->lap_distance);
     const aibo::LapLog log = aibo::read_lap_log(o->log_file);
     aibo::SimulatorParams params;
     if (!o->params_file.empty()) params = aibo::load_simulator_params(o->params_file);
-    const fs::path urdf = o->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : fs::path(o->urdf);
-    const fs::path servos = o->servos.empty() ? default_robot_dir() / "servos.toml" : fs::path(o->servos);
+    const fs::path urdf =
+        o->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : fs::path(o->urdf);
+    const fs::path servos =
+        o->servos.empty() ? default_robot_dir() / "servos.toml" : fs::path(o->servos);
     const aibo::SimulatedRobotModel robot(urdf, servos, params);
-    const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int jobs =
+        o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-    std::cerr << "wearlab validate: replaying " << log.rows.size() << " trial(s) of " << o->log_file << "\n";
+    std::cerr << "wearlab validate: replaying " << log.rows.size() << " trial(s) of " << o->log_file
+              << "\n";
     const aibo::ValidationReport report = aibo::validate_lap_log(robot, log, jobs, reading);
 
     const fs::path dir(o->out_dir);

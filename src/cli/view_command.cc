@@ -7,9 +7,9 @@
 #include "cli/commands.h"
 #include "physics/robot_model.h"
 #include "view/trace_table.h"
+#include "view/viewer_assets.h"
 #include "view/viewer_page.h"
 #include "view/viewer_scene.h"
-#include "view/viewer_assets.h"
 
 namespace wearlab::cli {
 namespace {
@@ -51,8 +51,9 @@ void write_trial_page(const std::filesystem::path& trace_csv, const std::filesys
 
 void add_view_command(CLI::App& root, CommandStatus& status) {
   auto o = std::make_shared<ViewOptions>();
-  CLI::App* cmd = root.add_subcommand(
-      "view", "write a trial trace (wearlab trial --trace) as one self-contained HTML page with a 3-D replay");
+  CLI::App* cmd = root.add_subcommand("view",
+                                      "write a trial trace (wearlab trial --trace) as one "
+                                      "self-contained HTML page with a 3-D replay");
   cmd->add_option("trace", o->trace, "trace CSV written by wearlab trial --trace")->required();
   cmd->add_option("--out", o->out, "the HTML page to write")->required();
   cmd->add_option("--urdf", o->urdf, "robot URDF (default: robots/aibo_ers7/aibo_ers7.urdf)");

@@ -76,8 +76,7 @@ Eigen::VectorXd BayesianOptimization::uniform_point() {
   return u;
 }
 
-Eigen::VectorXd BayesianOptimization::maximise_acquisition(const GaussianProcess& gp,
-                                                           double best) {
+Eigen::VectorXd BayesianOptimization::maximise_acquisition(const GaussianProcess& gp, double best) {
   const int n = space().dimension();
   double best_ei = -1.0;
   Eigen::VectorXd best_x = uniform_point();

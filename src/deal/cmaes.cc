@@ -16,8 +16,8 @@ void CmaesSettings::validate() const {
                   "a fraction of the range in (0, 1]");
   require_setting(population_size == 0 || population_size >= 2, "cmaes", "population_size",
                   population_size, "0 (the default 4 + floor(3 ln n)) or an integer >= 2");
-  require_setting(bound_margin > 0.0 && bound_margin <= 0.5, "cmaes", "bound_margin",
-                  bound_margin, "a fraction in (0, 0.5]");
+  require_setting(bound_margin > 0.0 && bound_margin <= 0.5, "cmaes", "bound_margin", bound_margin,
+                  "a fraction in (0, 0.5]");
 }
 
 CmaesSettings parse_cmaes_settings(const SettingsList& list) {
@@ -39,9 +39,8 @@ Cmaes::Cmaes(const CmaesSettings& settings, const SearchSpace& space,
   settings_.validate();
   const double n = n_;
   // Hansen's defaults (tutorial Table 1)
-  lambda_ = settings_.population_size > 0
-                ? settings_.population_size
-                : 4 + static_cast<int>(std::floor(3.0 * std::log(n)));
+  lambda_ = settings_.population_size > 0 ? settings_.population_size
+                                          : 4 + static_cast<int>(std::floor(3.0 * std::log(n)));
   mu_ = lambda_ / 2;
   weights_.resize(mu_);
   for (int i = 0; i < mu_; ++i) {
@@ -53,7 +52,8 @@ Cmaes::Cmaes(const CmaesSettings& settings, const SearchSpace& space,
   ds_ = 1.0 + 2.0 * std::max(0.0, std::sqrt((mu_eff_ - 1.0) / (n + 1.0)) - 1.0) + cs_;
   cc_ = (4.0 + mu_eff_ / n) / (n + 4.0 + 2.0 * mu_eff_ / n);
   c1_ = 2.0 / ((n + 1.3) * (n + 1.3) + mu_eff_);
-  cmu_ = std::min(1.0 - c1_, 2.0 * (mu_eff_ - 2.0 + 1.0 / mu_eff_) / ((n + 2.0) * (n + 2.0) + mu_eff_));
+  cmu_ = std::min(1.0 - c1_,
+                  2.0 * (mu_eff_ - 2.0 + 1.0 / mu_eff_) / ((n + 2.0) * (n + 2.0) + mu_eff_));
   chi_n_ = std::sqrt(n) * (1.0 - 1.0 / (4.0 * n) + 1.0 / (21.0 * n * n));
   sigma_ = settings_.sigma0;
   cov_ = Eigen::MatrixXd::Identity(n_, n_);
@@ -64,7 +64,9 @@ Cmaes::Cmaes(const CmaesSettings& settings, const SearchSpace& space,
   costs_ = Eigen::VectorXd::Zero(lambda_);
 }
 
-std::unique_ptr<Learner> Cmaes::clone() const { return std::make_unique<Cmaes>(*this); }
+std::unique_ptr<Learner> Cmaes::clone() const {
+  return std::make_unique<Cmaes>(*this);
+}
 
 void Cmaes::start(const std::vector<Eigen::VectorXd>& population,
                   const std::vector<double>& values) {
@@ -122,8 +124,7 @@ void Cmaes::update() {
   // rank the samples by cost (stable: ties keep sampling order)
   std::vector<int> order(static_cast<std::size_t>(lambda_));
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return costs_[a] < costs_[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return costs_[a] < costs_[b]; });
   Eigen::MatrixXd steps(n_, mu_);  // y_{i:λ} = (x_{i:λ} - m) / σ
   for (int i = 0; i < mu_; ++i) {
     steps.col(i) = (samples_.col(order[static_cast<std::size_t>(i)]) - mean_) / sigma_;
@@ -140,8 +141,7 @@ void Cmaes::update() {
   const bool hsig =
       ps_norm / std::sqrt(1.0 - std::pow(1.0 - cs_, 2.0 * (generation_ + 1))) < hsig_bound;
   // covariance path and rank-one plus rank-mu update
-  path_c_ = (1.0 - cc_) * path_c_ +
-            (hsig ? std::sqrt(cc_ * (2.0 - cc_) * mu_eff_) : 0.0) * step_w;
+  path_c_ = (1.0 - cc_) * path_c_ + (hsig ? std::sqrt(cc_ * (2.0 - cc_) * mu_eff_) : 0.0) * step_w;
   const double delta_h = hsig ? 0.0 : cc_ * (2.0 - cc_);
   Eigen::MatrixXd rank_mu = steps * weights_.asDiagonal() * steps.transpose();
   cov_ = (1.0 + c1_ * delta_h - c1_ - cmu_) * cov_ + c1_ * path_c_ * path_c_.transpose() +
@@ -158,8 +158,8 @@ void Cmaes::update() {
 }
 
 void Cmaes::write_state(std::ostream& out) const {
-  out << "generation " << generation_ << " next " << next_sample_ << " told "
-      << told_in_generation_ << "\nmean ";
+  out << "generation " << generation_ << " next " << next_sample_ << " told " << told_in_generation_
+      << "\nmean ";
   write_vector(out, mean_);
   out << "\nsigma ";
   write_vector(out, Eigen::VectorXd::Constant(1, sigma_));

@@ -20,9 +20,9 @@ namespace wearlab::deal {
 
 /// Settings of CMA-ES.
 struct CmaesSettings {
-  double sigma0 = 0.3;       ///< initial step size, as a fraction of each gene's range
-  int population_size = 0;   ///< λ; 0: Hansen's default 4 + ⌊3 ln n⌋
-  double bound_margin = 0.05;///< margin a of the bound transform, fraction of the range
+  double sigma0 = 0.3;         ///< initial step size, as a fraction of each gene's range
+  int population_size = 0;     ///< λ; 0: Hansen's default 4 + ⌊3 ln n⌋
+  double bound_margin = 0.05;  ///< margin a of the bound transform, fraction of the range
 
   /// Throws std::invalid_argument naming the setting and its value when impossible.
   void validate() const;
@@ -80,17 +80,17 @@ class Cmaes final : public Learner {
   // distribution state, normalised genotype coordinates
   Eigen::VectorXd mean_;
   double sigma_ = 0.0;
-  Eigen::MatrixXd cov_;      // C (n x n)
-  Eigen::MatrixXd basis_;    // B, eigenvectors of C (n x n)
-  Eigen::VectorXd scale_;    // D, square roots of the eigenvalues (n x 1)
-  Eigen::VectorXd path_c_;   // p_c
-  Eigen::VectorXd path_s_;   // p_σ
+  Eigen::MatrixXd cov_;     // C (n x n)
+  Eigen::MatrixXd basis_;   // B, eigenvectors of C (n x n)
+  Eigen::VectorXd scale_;   // D, square roots of the eigenvalues (n x 1)
+  Eigen::VectorXd path_c_;  // p_c
+  Eigen::VectorXd path_s_;  // p_σ
   int generation_ = 0;
   // the current generation
-  Eigen::MatrixXd samples_;  // genotypes, reflected into the principal domain (n x λ)
-  std::vector<bool> clamped_; // whether each sample left the box before reflection
-  Eigen::VectorXd costs_;    // -value per sample (λ x 1)
-  int next_sample_ = 0;      // samples asked in this generation
+  Eigen::MatrixXd samples_;    // genotypes, reflected into the principal domain (n x λ)
+  std::vector<bool> clamped_;  // whether each sample left the box before reflection
+  Eigen::VectorXd costs_;      // -value per sample (λ x 1)
+  int next_sample_ = 0;        // samples asked in this generation
   int told_in_generation_ = 0;
 };
 

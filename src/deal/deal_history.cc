@@ -88,11 +88,12 @@ HistoryStatistics history_statistics(const DealHistory& history, int dimension,
                                 "deviation reference needs two)");
   }
   if (history.reference_count == 1) {
-    throw std::invalid_argument("DEAL history: reference_count = 1, expected 0 (the "
-                                "individuals' count) or at least 2");
+    throw std::invalid_argument(
+        "DEAL history: reference_count = 1, expected 0 (the "
+        "individuals' count) or at least 2");
   }
   HistoryStatistics stats;
-  stats.count = history.reference_count > 0 ? history.reference_count
+  stats.count = history.reference_count > 0   ? history.reference_count
                 : history.individuals.empty() ? 7
                                               : static_cast<int>(history.individuals.size());
   if (history.deviation_reference) {
@@ -109,8 +110,9 @@ HistoryStatistics history_statistics(const DealHistory& history, int dimension,
   } else if (!fallback_population.empty()) {
     stats.mean = population_mean(fallback_population);
   } else {
-    throw std::invalid_argument("DEAL history: no mean, no individuals and no population to take "
-                                "the mean from");
+    throw std::invalid_argument(
+        "DEAL history: no mean, no individuals and no population to take "
+        "the mean from");
   }
   return stats;
 }
@@ -119,9 +121,7 @@ Eigen::VectorXd temporal_candidate_deviation(const HistoryStatistics& stats,
                                              const Eigen::VectorXd& child) {
   const double n = stats.count;
   const Eigen::ArrayXd d2 = (child - stats.mean).array().square();
-  return ((n * stats.deviation.array().square() + n / (n + 1.0) * d2) / (n + 1.0))
-      .sqrt()
-      .matrix();
+  return ((n * stats.deviation.array().square() + n / (n + 1.0) * d2) / (n + 1.0)).sqrt().matrix();
 }
 
 int divergence_count(const HistoryStatistics& stats, const Eigen::VectorXd& child) {

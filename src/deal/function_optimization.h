@@ -21,11 +21,11 @@ namespace wearlab::deal {
 
 /// What to run.
 struct FunctionRunOptions {
-  std::string learner;            ///< factory name
-  SettingsList settings;          ///< learner settings
-  std::string function;           ///< test-function name ("noisy-sphere", ...)
-  int dimension = 10;             ///< n >= 1
-  int budget = 1000;              ///< evaluations (told values), >= 1
+  std::string learner;    ///< factory name
+  SettingsList settings;  ///< learner settings
+  std::string function;   ///< test-function name ("noisy-sphere", ...)
+  int dimension = 10;     ///< n >= 1
+  int budget = 1000;      ///< evaluations (told values), >= 1
   std::uint64_t seed = 1;
   double target = 1e-8;           ///< f value defining "reached"
   double noise_level = 0.1;       ///< β of the noisy variants
@@ -36,16 +36,16 @@ struct FunctionRunOptions {
 
 /// One proposal of the run.
 struct FunctionTraceRow {
-  std::int64_t candidate = 0;      ///< 0-based proposal index over the whole run
-  int evaluation = 0;              ///< 1-based evaluation count; 0 when rejected
-  std::string phase;               ///< learner running ("ga" in DEAL's first phase)
-  std::string origin;              ///< the candidate's origin
+  std::int64_t candidate = 0;  ///< 0-based proposal index over the whole run
+  int evaluation = 0;          ///< 1-based evaluation count; 0 when rejected
+  std::string phase;           ///< learner running ("ga" in DEAL's first phase)
+  std::string origin;          ///< the candidate's origin
   bool clamped = false;
-  std::string rejected_reason;     ///< empty when evaluated
-  double measured = 0.0;           ///< f as measured (noisy variants: with noise)
-  double value = 0.0;              ///< noise-free f
-  double best_value = 0.0;         ///< lowest noise-free f evaluated so far
-  Eigen::VectorXd genes;           ///< (n x 1)
+  std::string rejected_reason;  ///< empty when evaluated
+  double measured = 0.0;        ///< f as measured (noisy variants: with noise)
+  double value = 0.0;           ///< noise-free f
+  double best_value = 0.0;      ///< lowest noise-free f evaluated so far
+  Eigen::VectorXd genes;        ///< (n x 1)
 };
 
 /// The outcome.

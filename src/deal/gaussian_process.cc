@@ -34,7 +34,8 @@ std::vector<Eigen::MatrixXd> squared_differences(const Eigen::MatrixXd& inputs) 
   std::vector<Eigen::MatrixXd> diffs;
   for (Eigen::Index d = 0; d < inputs.rows(); ++d) {
     const Eigen::RowVectorXd row = inputs.row(d);
-    diffs.push_back((row.replicate(n, 1).transpose() - row.replicate(n, 1)).array().square().matrix());
+    diffs.push_back(
+        (row.replicate(n, 1).transpose() - row.replicate(n, 1)).array().square().matrix());
   }
   return diffs;
 }
@@ -56,8 +57,9 @@ void GaussianProcess::condition(const std::vector<Eigen::MatrixXd>& squared_diff
   if (inputs_.cols() != targets_.size() || inputs_.cols() < 1 ||
       hyper_.log_length_scales.size() != inputs_.rows() ||
       static_cast<Eigen::Index>(squared_differences.size()) != inputs_.rows()) {
-    throw std::invalid_argument("GaussianProcess: inconsistent sizes of inputs, targets and "
-                                "length scales");
+    throw std::invalid_argument(
+        "GaussianProcess: inconsistent sizes of inputs, targets and "
+        "length scales");
   }
   inverse_length_ = (-hyper_.log_length_scales.array()).exp().matrix();
   signal_ = std::exp(hyper_.log_signal_variance);
@@ -87,8 +89,7 @@ void GaussianProcess::condition(const std::vector<Eigen::MatrixXd>& squared_diff
     return;
   }
   alpha_ = llt_.solve(targets_);
-  log_likelihood_ = -0.5 * targets_.dot(alpha_) -
-                    llt_.matrixLLT().diagonal().array().log().sum() -
+  log_likelihood_ = -0.5 * targets_.dot(alpha_) - llt_.matrixLLT().diagonal().array().log().sum() -
                     0.5 * static_cast<double>(n) * std::log(2.0 * std::numbers::pi);
 }
 
@@ -124,13 +125,12 @@ Eigen::VectorXd GaussianProcess::log_marginal_likelihood_gradient(
 }
 
 Eigen::VectorXd GaussianProcess::kernel_vector(const Eigen::VectorXd& x) const {
-  const Eigen::ArrayXd r =
-      ((inputs_.colwise() - x).array().colwise() * inverse_length_.array())
-          .matrix()
-          .colwise()
-          .norm()
-          .transpose()
-          .array();
+  const Eigen::ArrayXd r = ((inputs_.colwise() - x).array().colwise() * inverse_length_.array())
+                               .matrix()
+                               .colwise()
+                               .norm()
+                               .transpose()
+                               .array();
   return (signal_ * (1.0 + kSqrt5 * r + 5.0 / 3.0 * r.square()) * (-kSqrt5 * r).exp()).matrix();
 }
 
@@ -149,7 +149,8 @@ GpHyperparameters fit_gp_hyperparameters(const Eigen::MatrixXd& inputs,
     throw std::invalid_argument("fit_gp_hyperparameters: no starting point");
   }
   const std::vector<Eigen::MatrixXd> diffs = squared_differences(inputs);
-  Eigen::VectorXd best_theta = starts.front().packed().cwiseMax(bounds.lower).cwiseMin(bounds.upper);
+  Eigen::VectorXd best_theta =
+      starts.front().packed().cwiseMax(bounds.lower).cwiseMin(bounds.upper);
   double best_value = -std::numeric_limits<double>::infinity();
   for (const GpHyperparameters& start : starts) {
     // iRprop+: per-parameter steps grow while the gradient keeps its sign

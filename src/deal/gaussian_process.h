@@ -11,8 +11,8 @@
 
 #include <vector>
 
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
 
 namespace wearlab::deal {
 
@@ -68,11 +68,11 @@ class GaussianProcess {
   Eigen::MatrixXd inputs_;
   Eigen::VectorXd targets_;
   GpHyperparameters hyper_;
-  Eigen::VectorXd inverse_length_;  // 1 / ℓ_d
-  double signal_ = 1.0;             // s²
+  Eigen::VectorXd inverse_length_;   // 1 / ℓ_d
+  double signal_ = 1.0;              // s²
   Eigen::MatrixXd scaled_distance_;  // r_ij (N x N)
   Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::VectorXd alpha_;           // K⁻¹ y
+  Eigen::VectorXd alpha_;  // K⁻¹ y
   double log_likelihood_ = 0.0;
 };
 

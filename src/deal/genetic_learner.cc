@@ -90,10 +90,9 @@ std::vector<Eigen::VectorXd> population_or_sample(const SearchSpace& space,
   space.validate();
   if (!given.empty()) {
     if (static_cast<int>(given.size()) != size) {
-      throw std::invalid_argument(learner + ": initial population of " +
-                                  std::to_string(given.size()) +
-                                  " individuals, expected population_size = " +
-                                  std::to_string(size) + " (or none)");
+      throw std::invalid_argument(
+          learner + ": initial population of " + std::to_string(given.size()) +
+          " individuals, expected population_size = " + std::to_string(size) + " (or none)");
     }
     return given;
   }
@@ -119,11 +118,11 @@ int checked_dimension(const SearchSpace& space) {
 GeneticLearner::GeneticLearner(const GaSettings& settings, const SearchSpace& space,
                                const std::vector<Eigen::VectorXd>& initial_population,
                                const std::vector<double>& initial_values, std::uint64_t seed)
-    : Learner(space,
-              (settings.validate(checked_dimension(space), "ga"),
-               population_or_sample(space, initial_population, settings.population_size, seed,
-                                    "ga")),
-              initial_values, seed),
+    : Learner(
+          space,
+          (settings.validate(checked_dimension(space), "ga"),
+           population_or_sample(space, initial_population, settings.population_size, seed, "ga")),
+          initial_values, seed),
       settings_(settings),
       region_lower_(space.lower),
       region_upper_(space.upper),
@@ -151,9 +150,8 @@ GeneticLearner::GeneticLearner(const DealSettings& settings, const DealHistory& 
       population_or_sample(space, initial_population, settings.ga.population_size, seed, "deal"));
   screening_ = settings.screening;
   // the tolerant threshold: the safe region around the history, inside the box
-  const Eigen::VectorXd half_width =
-      (settings.tolerant_sigmas * stats_.deviation)
-          .cwiseMax(settings.tolerant_min_fraction * space.width());
+  const Eigen::VectorXd half_width = (settings.tolerant_sigmas * stats_.deviation)
+                                         .cwiseMax(settings.tolerant_min_fraction * space.width());
   region_lower_ = (stats_.mean - half_width).cwiseMax(space.lower);
   region_upper_ = (stats_.mean + half_width).cwiseMin(space.upper);
   const auto explicit_bound = [&](const std::optional<Eigen::VectorXd>& bound, const char* key) {
@@ -187,8 +185,8 @@ std::unique_ptr<Learner> GeneticLearner::clone() const {
 void GeneticLearner::start(const std::vector<Eigen::VectorXd>& population,
                            const std::vector<double>& values) {
   population_ = population;
-  fitness_ = Eigen::Map<const Eigen::VectorXd>(values.data(),
-                                               static_cast<Eigen::Index>(values.size()));
+  fitness_ =
+      Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
 Candidate GeneticLearner::propose() {

@@ -32,14 +32,14 @@ enum class Replacement {
 
 /// Settings of the standard GA (keys as in the study spec).
 struct GaSettings {
-  int population_size = 12;                ///< thesis Table 3.2, "12 Individuals"
-  double mutation_probability = 0.82;      ///< §3.2.1, "more than 82 percent"
-  double gene_mutation_probability = 0.25; ///< §3.2.1 and Table 3.2, "25%"
-  int mutated_gene_count = 0;              ///< > 0: exactly this many genes per mutation
-  int mutation_constant_count = 12;        ///< Figure 3.28, "Array of Twelve Constant Values"
-  double mutation_constant_scale = 1.0;    ///< constants = scale × step × {±1..±count/2}
-  int replacement = 0;                     ///< a Replacement value
-  bool inherit_replaced_fitness = false;   ///< §3.2.1 read literally (see docs/learners.md)
+  int population_size = 12;                 ///< thesis Table 3.2, "12 Individuals"
+  double mutation_probability = 0.82;       ///< §3.2.1, "more than 82 percent"
+  double gene_mutation_probability = 0.25;  ///< §3.2.1 and Table 3.2, "25%"
+  int mutated_gene_count = 0;               ///< > 0: exactly this many genes per mutation
+  int mutation_constant_count = 12;         ///< Figure 3.28, "Array of Twelve Constant Values"
+  double mutation_constant_scale = 1.0;     ///< constants = scale × step × {±1..±count/2}
+  int replacement = 0;                      ///< a Replacement value
+  bool inherit_replaced_fitness = false;    ///< §3.2.1 read literally (see docs/learners.md)
 
   /// Throws std::invalid_argument naming the setting and its value when impossible for
   /// `dimension` genes; `learner` prefixes the message.
@@ -57,10 +57,10 @@ struct GaSettings {
 /// run showed to be walkable, widened to keep a gene with σ_ref = 0 searchable
 /// (tolerant_min_fraction = 1 makes it the whole box).
 struct DealSettings {
-  GaSettings ga;  ///< the GA's settings, keys as in GaSettings
-  int diversity_reference = 12;  ///< §3.3.3, "a minimum twelve-gene diversity value"
-  bool screening = true;         ///< false: no divergent threshold (every child is walked)
-  double tolerant_sigmas = 3.0;  ///< half-width of the safe region in σ_ref, > 0
+  GaSettings ga;                        ///< the GA's settings, keys as in GaSettings
+  int diversity_reference = 12;         ///< §3.3.3, "a minimum twelve-gene diversity value"
+  bool screening = true;                ///< false: no divergent threshold (every child is walked)
+  double tolerant_sigmas = 3.0;         ///< half-width of the safe region in σ_ref, > 0
   double tolerant_min_fraction = 0.25;  ///< smallest half-width, fraction of the box width, (0, 1]
 
   /// As GaSettings::validate, plus 1 <= diversity_reference <= dimension and the tolerant
@@ -90,8 +90,8 @@ class GeneticLearner : public Learner {
 
   /// DEAL, with its history (and optional explicit safe region) in `history`. Throws
   /// std::invalid_argument for a history of fewer than two individuals.
-  GeneticLearner(const DealSettings& settings, const DealHistory& history,
-                 const SearchSpace& space, const std::vector<Eigen::VectorXd>& initial_population,
+  GeneticLearner(const DealSettings& settings, const DealHistory& history, const SearchSpace& space,
+                 const std::vector<Eigen::VectorXd>& initial_population,
                  const std::vector<double>& initial_values, std::uint64_t seed);
 
   std::string name() const override { return deal_ ? "deal" : "ga"; }
@@ -126,10 +126,10 @@ class GeneticLearner : public Learner {
   HistoryStatistics stats_;
   Eigen::VectorXd region_lower_;  // clamping region: box (GA) or safe region ∩ box (DEAL)
   Eigen::VectorXd region_upper_;
-  Eigen::MatrixXd constants_;     // mutation constants (n_genes x count)
+  Eigen::MatrixXd constants_;  // mutation constants (n_genes x count)
   std::vector<Eigen::VectorXd> population_;
   Eigen::VectorXd fitness_;
-  std::int64_t offspring_ = 0;    // children proposed
+  std::int64_t offspring_ = 0;  // children proposed
 };
 
 }  // namespace wearlab::deal

@@ -59,9 +59,9 @@ struct MutationParameters {
 
 /// A mutated child.
 struct Mutation {
-  Eigen::VectorXd genes;   ///< (n x 1), before any clamping
-  bool mutated = false;    ///< whether the child was chosen for mutation
-  int mutated_genes = 0;   ///< how many genes received a constant
+  Eigen::VectorXd genes;  ///< (n x 1), before any clamping
+  bool mutated = false;   ///< whether the child was chosen for mutation
+  int mutated_genes = 0;  ///< how many genes received a constant
 };
 
 /// Mutation (thesis §3.2.1): with `individual_probability` the child is mutated; then the

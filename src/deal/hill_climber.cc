@@ -38,7 +38,9 @@ HillClimber::HillClimber(const HillClimbingSettings& settings, const SearchSpace
   settings_.validate(space.dimension());
 }
 
-std::unique_ptr<Learner> HillClimber::clone() const { return std::make_unique<HillClimber>(*this); }
+std::unique_ptr<Learner> HillClimber::clone() const {
+  return std::make_unique<HillClimber>(*this);
+}
 
 void HillClimber::start(const std::vector<Eigen::VectorXd>& population,
                         const std::vector<double>& values) {

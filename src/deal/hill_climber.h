@@ -71,9 +71,9 @@ class HillClimber final : public Learner {
   Eigen::VectorXd max_array_;  // largest constant per gene (n x 1), gene units
   Eigen::VectorXd current_;
   double current_value_ = 0.0;
-  int counter_ = 0;            // p in [0, L]
-  int direction_ = 1;          // +1 counting up, -1 counting down
-  int gene_cursor_ = 0;        // first gene of the next block (genes_per_step > 0)
+  int counter_ = 0;      // p in [0, L]
+  int direction_ = 1;    // +1 counting up, -1 counting down
+  int gene_cursor_ = 0;  // first gene of the next block (genes_per_step > 0)
 };
 
 }  // namespace wearlab::deal

@@ -86,7 +86,8 @@ Eigen::VectorXd read_deviation_reference_csv(const std::filesystem::path& path) 
   const auto rows = read_rows(path, header);
   const auto it = std::find(header.begin(), header.end(), "sigma_pop");
   if (it == header.end()) {
-    throw std::invalid_argument(where(path, 1) + ": no sigma_pop column, expected columns gene, "
+    throw std::invalid_argument(where(path, 1) +
+                                ": no sigma_pop column, expected columns gene, "
                                 "name, sigma_pop");
   }
   if (rows.empty()) {

@@ -15,8 +15,9 @@ Learner::Learner(const SearchSpace& space, const std::vector<Eigen::VectorXd>& i
     const std::string what = "initial individual " + std::to_string(i + 1);
     space_.check_genes(initial_population[i], what);
     if (!space_.contains(initial_population[i])) {
-      throw std::invalid_argument(what + " lies outside the search space, expected every gene "
-                                         "within [lower, upper]");
+      throw std::invalid_argument(what +
+                                  " lies outside the search space, expected every gene "
+                                  "within [lower, upper]");
     }
   }
   if (!initial_values.empty() && initial_values.size() != initial_population.size()) {
@@ -92,7 +93,9 @@ ScreenResult Learner::screen(const Candidate& candidate) {
   return result;
 }
 
-ScreenResult Learner::judge(const Candidate&) { return ScreenResult::accept(); }
+ScreenResult Learner::judge(const Candidate&) {
+  return ScreenResult::accept();
+}
 
 void Learner::observe_cost(const Candidate&, double, double) {}
 
@@ -112,8 +115,7 @@ void Learner::tell(const Candidate& candidate, double measured_value, double cos
   }
   if (!std::isfinite(cost) || cost < 0.0) {
     throw std::invalid_argument("tell: candidate " + std::to_string(candidate.id) + " cost " +
-                                std::to_string(cost) +
-                                ", expected a finite robot life used >= 0");
+                                std::to_string(cost) + ", expected a finite robot life used >= 0");
   }
   phase_ = Phase::kIdle;
   ++told_;

@@ -32,10 +32,10 @@ namespace wearlab::deal {
 
 /// A proposed individual.
 struct Candidate {
-  std::int64_t id = -1;    ///< 0-based index of the ask that produced it
-  Eigen::VectorXd genes;   ///< inside the search space (n x 1)
-  bool clamped = false;    ///< whether genes were moved back into the allowed region
-  std::string origin;      ///< how it was made: "initial", "offspring", "sample", ...
+  std::int64_t id = -1;   ///< 0-based index of the ask that produced it
+  Eigen::VectorXd genes;  ///< inside the search space (n x 1)
+  bool clamped = false;   ///< whether genes were moved back into the allowed region
+  std::string origin;     ///< how it was made: "initial", "offspring", "sample", ...
 };
 
 /// A learner's verdict on its own candidate before any trial.
@@ -51,9 +51,9 @@ struct ScreenResult {
 
 /// The best individual told so far.
 struct Best {
-  Eigen::VectorXd genes;  ///< (n x 1); before any tell, the first initial individual
-  double value = 0.0;     ///< its told value (meaningful only when `evaluated`)
-  bool evaluated = false; ///< whether any value has been told yet
+  Eigen::VectorXd genes;   ///< (n x 1); before any tell, the first initial individual
+  double value = 0.0;      ///< its told value (meaningful only when `evaluated`)
+  bool evaluated = false;  ///< whether any value has been told yet
 };
 
 /// Abstract learner. Derived classes are copyable values; `clone()` copies one.
@@ -152,8 +152,8 @@ class Learner {
 
   SearchSpace space_;
   Rng rng_;
-  std::vector<Eigen::VectorXd> initial_;   // initial population (clamped into the box)
-  std::vector<double> initial_values_;     // values known so far, in order
+  std::vector<Eigen::VectorXd> initial_;  // initial population (clamped into the box)
+  std::vector<double> initial_values_;    // values known so far, in order
   bool started_ = false;
   std::int64_t next_id_ = 0;
   std::int64_t told_ = 0;

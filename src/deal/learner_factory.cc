@@ -14,15 +14,25 @@
 namespace wearlab::deal {
 
 const std::vector<std::string>& learner_names() {
-  static const std::vector<std::string> names = {
-      "deal", "ga", "hill-climbing", "cmaes", "one-plus-one-es", "policy-gradient",
-      "bayesian-optimization", "random-search", "deal-wear"};
+  static const std::vector<std::string> names = {"deal",
+                                                 "ga",
+                                                 "hill-climbing",
+                                                 "cmaes",
+                                                 "one-plus-one-es",
+                                                 "policy-gradient",
+                                                 "bayesian-optimization",
+                                                 "random-search",
+                                                 "deal-wear"};
   return names;
 }
 
-bool uses_history(const std::string& name) { return name == "deal" || name == "deal-wear"; }
+bool uses_history(const std::string& name) {
+  return name == "deal" || name == "deal-wear";
+}
 
-bool has_population(const std::string& name) { return uses_history(name) || name == "ga"; }
+bool has_population(const std::string& name) {
+  return uses_history(name) || name == "ga";
+}
 
 std::unique_ptr<Learner> make_learner(const std::string& name, const SettingsList& settings,
                                       const SearchSpace& space,
@@ -53,8 +63,8 @@ std::unique_ptr<Learner> make_learner(const std::string& name, const SettingsLis
     return std::make_unique<GeneticLearner>(parse_ga_settings(settings), space, pop, values, seed);
   }
   if (name == "hill-climbing") {
-    return std::make_unique<HillClimber>(parse_hill_climbing_settings(settings), space, pop,
-                                         values, seed);
+    return std::make_unique<HillClimber>(parse_hill_climbing_settings(settings), space, pop, values,
+                                         seed);
   }
   if (name == "cmaes") {
     return std::make_unique<Cmaes>(parse_cmaes_settings(settings), space, pop, values, seed);
@@ -68,8 +78,8 @@ std::unique_ptr<Learner> make_learner(const std::string& name, const SettingsLis
                                             values, seed);
   }
   if (name == "bayesian-optimization") {
-    return std::make_unique<BayesianOptimization>(
-        parse_bayesian_optimization_settings(settings), space, pop, values, seed);
+    return std::make_unique<BayesianOptimization>(parse_bayesian_optimization_settings(settings),
+                                                  space, pop, values, seed);
   }
   if (name == "random-search") {
     return std::make_unique<RandomSearch>(parse_random_search_settings(settings), space, pop,

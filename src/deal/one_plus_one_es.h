@@ -19,8 +19,8 @@ namespace wearlab::deal {
 
 /// Settings of the (1+1)-ES.
 struct OnePlusOneEsSettings {
-  double sigma0 = 0.3;        ///< initial step size, as a fraction of each gene's range
-  double bound_margin = 0.05; ///< margin a of the bound transform, fraction of the range
+  double sigma0 = 0.3;         ///< initial step size, as a fraction of each gene's range
+  double bound_margin = 0.05;  ///< margin a of the bound transform, fraction of the range
 
   /// Throws std::invalid_argument naming the setting and its value when impossible.
   void validate() const;
@@ -52,7 +52,7 @@ class OnePlusOneEs final : public Learner {
 
  private:
   OnePlusOneEsSettings settings_;
-  Eigen::VectorXd parent_;     // normalised (n x 1)
+  Eigen::VectorXd parent_;  // normalised (n x 1)
   double parent_value_ = 0.0;
   Eigen::VectorXd offspring_;  // normalised, after the bound transform (n x 1)
   double sigma_ = 0.0;

@@ -48,8 +48,8 @@ void SettingsReader::read(const std::string& key, double& value) {
 
 void SettingsReader::read(const std::string& key, int& value) {
   if (const double* v = find(key)) {
-    require_setting(std::isfinite(*v) && std::floor(*v) == *v && std::abs(*v) < 1e9, learner_,
-                    key, *v, "an integer");
+    require_setting(std::isfinite(*v) && std::floor(*v) == *v && std::abs(*v) < 1e9, learner_, key,
+                    *v, "an integer");
     value = static_cast<int>(*v);
   }
 }

@@ -6,7 +6,9 @@
 
 namespace wearlab::deal {
 
-double sphere(const Eigen::VectorXd& x) { return x.squaredNorm(); }
+double sphere(const Eigen::VectorXd& x) {
+  return x.squaredNorm();
+}
 
 double ellipsoid(const Eigen::VectorXd& x) {
   const Eigen::Index n = x.size();
@@ -37,8 +39,8 @@ double rastrigin(const Eigen::VectorXd& x) {
 }
 
 std::string TestFunction::name() const {
-  const char* base = kind == TestFunctionKind::kSphere      ? "sphere"
-                     : kind == TestFunctionKind::kEllipsoid ? "ellipsoid"
+  const char* base = kind == TestFunctionKind::kSphere       ? "sphere"
+                     : kind == TestFunctionKind::kEllipsoid  ? "ellipsoid"
                      : kind == TestFunctionKind::kRosenbrock ? "rosenbrock"
                                                              : "rastrigin";
   return (noisy ? std::string("noisy-") : std::string()) + base;

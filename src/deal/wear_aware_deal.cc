@@ -18,8 +18,8 @@ void WearAwareDealSettings::validate(int dimension) const {
   require_setting(wear_min_trials >= wear_neighbours, "deal-wear", "wear_min_trials",
                   wear_min_trials,
                   "an integer >= wear_neighbours = " + std::to_string(wear_neighbours));
-  require_setting(wear_max_rejections >= 1, "deal-wear", "wear_max_rejections",
-                  wear_max_rejections, "an integer >= 1");
+  require_setting(wear_max_rejections >= 1, "deal-wear", "wear_max_rejections", wear_max_rejections,
+                  "an integer >= 1");
 }
 
 const std::vector<std::string>& wear_setting_keys() {
@@ -92,8 +92,8 @@ WearAwareDeal::WearAwareDeal(const WearAwareDealSettings& settings, const DealHi
                              const std::vector<Eigen::VectorXd>& initial_population,
                              const std::vector<double>& initial_values, std::uint64_t seed,
                              const std::vector<double>& initial_costs)
-    : GeneticLearner(validated(settings, space), history, space, initial_population,
-                     initial_values, seed),
+    : GeneticLearner(validated(settings, space), history, space, initial_population, initial_values,
+                     seed),
       settings_(settings) {
   if (initial_costs.empty()) {
     return;
@@ -111,8 +111,7 @@ WearAwareDeal::WearAwareDeal(const WearAwareDealSettings& settings, const DealHi
                                   std::to_string(initial_costs[i]) +
                                   ", expected a finite robot life used >= 0");
     }
-    trial_points_.push_back(
-        (initial_population[i] - space.lower).cwiseQuotient(space.width()));
+    trial_points_.push_back((initial_population[i] - space.lower).cwiseQuotient(space.width()));
     trial_costs_.push_back(initial_costs[i]);
   }
 }
@@ -132,11 +131,10 @@ ScreenResult WearAwareDeal::judge(const Candidate& candidate) {
   }
   // the bar rises from the wear_quantile quantile to the largest cost seen over
   // wear_max_rejections rejections in a row, so the cheapest-looking child is walked first
-  const double relax = std::min(1.0, static_cast<double>(rejections_in_a_row_) /
-                                         settings_.wear_max_rejections);
+  const double relax =
+      std::min(1.0, static_cast<double>(rejections_in_a_row_) / settings_.wear_max_rejections);
   const double quantile = settings_.wear_quantile + (1.0 - settings_.wear_quantile) * relax;
-  const Eigen::VectorXd x =
-      (candidate.genes - space().lower).cwiseQuotient(space().width());
+  const Eigen::VectorXd x = (candidate.genes - space().lower).cwiseQuotient(space().width());
   const double predicted =
       nearest_neighbour_cost(trial_points_, trial_costs_, x, settings_.wear_neighbours);
   const double limit = linear_quantile(trial_costs_, quantile);

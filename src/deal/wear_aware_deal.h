@@ -24,11 +24,11 @@ namespace wearlab::deal {
 
 /// Settings of the wear-aware DEAL: DEAL's plus the wear screen's.
 struct WearAwareDealSettings {
-  DealSettings deal;          ///< DEAL's settings, keys as in DealSettings
-  int wear_neighbours = 3;    ///< k of the k-nearest-neighbour cost model, >= 1
-  double wear_quantile = 0.5; ///< reject above this quantile of the costs seen, in (0, 1)
-  int wear_min_trials = 12;   ///< trials with a cost before the screen acts, >= wear_neighbours
-  int wear_max_rejections = 5;   ///< rejections in a row over which the quantile rises to 1, >= 1
+  DealSettings deal;            ///< DEAL's settings, keys as in DealSettings
+  int wear_neighbours = 3;      ///< k of the k-nearest-neighbour cost model, >= 1
+  double wear_quantile = 0.5;   ///< reject above this quantile of the costs seen, in (0, 1)
+  int wear_min_trials = 12;     ///< trials with a cost before the screen acts, >= wear_neighbours
+  int wear_max_rejections = 5;  ///< rejections in a row over which the quantile rises to 1, >= 1
 
   /// As DealSettings::validate, plus the ranges above.
   void validate(int dimension) const;

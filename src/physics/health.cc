@@ -9,11 +9,16 @@ namespace wearlab::physics {
 
 std::string_view to_string(HealthStatus status) {
   switch (status) {
-    case HealthStatus::kOk: return "ok";
-    case HealthStatus::kNotFinite: return "not_finite";
-    case HealthStatus::kRunaway: return "runaway";
-    case HealthStatus::kForbiddenContact: return "forbidden_contact";
-    case HealthStatus::kTiltExceeded: return "tilt_exceeded";
+    case HealthStatus::kOk:
+      return "ok";
+    case HealthStatus::kNotFinite:
+      return "not_finite";
+    case HealthStatus::kRunaway:
+      return "runaway";
+    case HealthStatus::kForbiddenContact:
+      return "forbidden_contact";
+    case HealthStatus::kTiltExceeded:
+      return "tilt_exceeded";
   }
   return "unknown";
 }
@@ -65,8 +70,10 @@ HealthReport HealthMonitor::check(const World& world) const {
 
 std::string HealthMonitor::describe(const HealthReport& report) const {
   switch (report.status) {
-    case HealthStatus::kOk: return "ok";
-    case HealthStatus::kNotFinite: return "the simulation state is not finite";
+    case HealthStatus::kOk:
+      return "ok";
+    case HealthStatus::kNotFinite:
+      return "the simulation state is not finite";
     case HealthStatus::kRunaway:
       if (report.index >= 0) {
         return "joint '" + model_->actuated_joint(report.index).name + "' runs away at " +

@@ -5,21 +5,22 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Geometry>
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <LinearMath/btConvexHullComputer.h>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <Eigen/Geometry>
+#include <assimp/Importer.hpp>
 
 namespace wearlab::physics {
 
 Mesh load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw std::invalid_argument(file.string() + ": mesh file not found; expected a readable "
+    throw std::invalid_argument(file.string() +
+                                ": mesh file not found; expected a readable "
                                 "mesh file (OBJ, STL, DAE, ...)");
   }
 
@@ -30,8 +31,7 @@ Mesh load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) 
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                           aiProcess_PreTransformVertices |
-                                           aiProcess_SortByPType);
+                                           aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr) {
     throw std::invalid_argument(file.string() + ": assimp could not read the mesh (" +
                                 importer.GetErrorString() + "); expected a valid mesh file");

@@ -81,7 +81,8 @@ double PdServo::command_nm(double target_rad, double target_rad_s, double positi
       const double engaged_error_rad = error_rad - std::copysign(half_band_rad, error_rad);
       const double output_nm = torque_nm(target_rad, target_rad_s, position_rad, velocity_rad_s);
       const bool pushing_up = engaged_error_rad > 0.0;
-      const bool saturated = pushing_up ? output_nm >= torque_upper_nm_ : output_nm <= torque_lower_nm_;
+      const bool saturated =
+          pushing_up ? output_nm >= torque_upper_nm_ : output_nm <= torque_lower_nm_;
       if (!saturated) {
         integral_nm_ += integral_gain_nm_rad_s_ * engaged_error_rad * time_step_s_;
         integral_nm_ = std::clamp(integral_nm_, std::min(torque_lower_nm_, 0.0),

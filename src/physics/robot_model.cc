@@ -10,9 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
 
 namespace wearlab::physics {
 namespace {
@@ -115,8 +115,8 @@ void check_geometry_element(const Where& file, const TiXmlElement& element,
     }
     check_numbers(file, *shape, "scale", 3, false, owner);
   } else {
-    fail({file.file, shape->Row()}, owner + ": unknown geometry <" + kind +
-                                        ">; expected one of sphere, box, cylinder, mesh");
+    fail({file.file, shape->Row()},
+         owner + ": unknown geometry <" + kind + ">; expected one of sphere, box, cylinder, mesh");
   }
 }
 
@@ -144,8 +144,8 @@ XmlRobot check_xml(const std::string& file, const std::string& text) {
   TiXmlDocument doc;
   doc.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
-    fail({file, doc.ErrorRow()}, std::string("XML error: ") + doc.ErrorDesc() +
-                                     "; expected a well-formed URDF file");
+    fail({file, doc.ErrorRow()},
+         std::string("XML error: ") + doc.ErrorDesc() + "; expected a well-formed URDF file");
   }
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || robot->ValueStr() != "robot") {
@@ -172,8 +172,9 @@ XmlRobot check_xml(const std::string& file, const std::string& text) {
       check_origin({file, 0}, *inertial, owner);
       const TiXmlElement* mass = inertial->FirstChildElement("mass");
       if (mass == nullptr) {
-        fail({file, inertial->Row()}, owner + ": <inertial> has no <mass>; expected "
-                                              "<mass value=\"...\"/> [kg]");
+        fail({file, inertial->Row()}, owner +
+                                          ": <inertial> has no <mass>; expected "
+                                          "<mass value=\"...\"/> [kg]");
       }
       check_numbers({file, 0}, *mass, "value", 1, true, owner);
       const TiXmlElement* inertia = inertial->FirstChildElement("inertia");
@@ -190,8 +191,8 @@ XmlRobot check_xml(const std::string& file, const std::string& text) {
       check_geometry_element({file, 0}, *visual, owner);
       record.visual_lines.push_back(visual->Row());
     }
-    for (const TiXmlElement* collision = link->FirstChildElement("collision");
-         collision != nullptr; collision = collision->NextSiblingElement("collision")) {
+    for (const TiXmlElement* collision = link->FirstChildElement("collision"); collision != nullptr;
+         collision = collision->NextSiblingElement("collision")) {
       check_geometry_element({file, 0}, *collision, owner);
       record.collision_lines.push_back(collision->Row());
     }
@@ -202,8 +203,8 @@ XmlRobot check_xml(const std::string& file, const std::string& text) {
         check_numbers({file, 0}, *friction, "value", 1, true, owner);
         const double mu = std::stod(friction->Attribute("value"));
         if (mu < 0.0) {
-          fail({file, friction->Row()}, owner + ": <lateral_friction value=\"" +
-                                            format_number(mu) + "\">; expected >= 0");
+          fail({file, friction->Row()},
+               owner + ": <lateral_friction value=\"" + format_number(mu) + "\">; expected >= 0");
         }
         record.lateral_friction = mu;
       }
@@ -225,8 +226,9 @@ XmlRobot check_xml(const std::string& file, const std::string& text) {
     }
     const char* type = joint->Attribute("type");
     if (type == nullptr) {
-      fail(at, owner + " has no 'type' attribute; expected revolute, continuous, prismatic or "
-                       "fixed");
+      fail(at, owner +
+                   " has no 'type' attribute; expected revolute, continuous, prismatic or "
+                   "fixed");
     }
     const std::string type_name = type;
     if (type_name != "revolute" && type_name != "continuous" && type_name != "prismatic" &&
@@ -306,7 +308,8 @@ std::filesystem::path resolve_mesh_path(const std::filesystem::path& urdf,
   const std::string rest_text = filename.substr(kPackage.size());
   const std::size_t slash = rest_text.find('/');
   const std::string package = rest_text.substr(0, slash);
-  const fs::path rest = slash == std::string::npos ? fs::path() : fs::path(rest_text.substr(slash + 1));
+  const fs::path rest =
+      slash == std::string::npos ? fs::path() : fs::path(rest_text.substr(slash + 1));
   std::vector<fs::path> candidates;
   for (const fs::path& dir : package_paths) {
     if (dir.filename() == package) candidates.push_back(dir / rest);
@@ -328,16 +331,15 @@ std::filesystem::path resolve_mesh_path(const std::filesystem::path& urdf,
 
 // a URDF <visual>/<collision> geometry as a Geometry, meshes loaded
 Geometry make_geometry(const urdf::Geometry& source, const urdf::Pose& origin, bool collision,
-                       const std::filesystem::path& urdf, const Where& at,
-                       const std::string& owner, const LoadOptions& options,
-                       std::vector<std::string>& warnings) {
+                       const std::filesystem::path& urdf, const Where& at, const std::string& owner,
+                       const LoadOptions& options, std::vector<std::string>& warnings) {
   const std::string role = collision ? "<collision>" : "<visual>";
   Geometry out;
   out.origin = to_isometry(origin);
   auto require_positive = [&](double value, const std::string& what) {
     if (!(value > 0.0)) {
-      fail(at, owner + ": " + role + " " + what + " is " + format_number(value) +
-                   "; expected > 0 m");
+      fail(at,
+           owner + ": " + role + " " + what + " is " + format_number(value) + "; expected > 0 m");
     }
   };
   switch (source.type) {
@@ -408,8 +410,8 @@ Geometry make_geometry(const urdf::Geometry& source, const urdf::Pose& origin, b
 std::string inertia_problem(const Eigen::Matrix3d& inertia) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
   const Eigen::Vector3d moments = solver.eigenvalues();
-  const std::string listed = format_number(moments[0]) + ", " + format_number(moments[1]) +
-                             ", " + format_number(moments[2]);
+  const std::string listed = format_number(moments[0]) + ", " + format_number(moments[1]) + ", " +
+                             format_number(moments[2]);
   if (!(moments.minCoeff() > 0.0)) {
     return "the inertia tensor is not positive definite (principal moments " + listed +
            " kg m^2); expected all > 0";
@@ -483,8 +485,8 @@ int RobotModel::link_index(std::string_view name) const {
 int RobotModel::joint_index(std::string_view name) const {
   const int index = find_joint(name);
   if (index < 0) {
-    throw std::invalid_argument(source_file_.string() + ": no joint named '" +
-                                std::string(name) + "'");
+    throw std::invalid_argument(source_file_.string() + ": no joint named '" + std::string(name) +
+                                "'");
   }
   return index;
 }
@@ -513,9 +515,9 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
   const std::string file = urdf.string();
   if (options.hull_vertex_budget < 0 ||
       (options.hull_vertex_budget > 0 && options.hull_vertex_budget < 42)) {
-    throw std::invalid_argument(file + ": load option hull_vertex_budget = " +
-                                std::to_string(options.hull_vertex_budget) +
-                                "; expected 0 (no simplification) or at least 42");
+    throw std::invalid_argument(
+        file + ": load option hull_vertex_budget = " + std::to_string(options.hull_vertex_budget) +
+        "; expected 0 (no simplification) or at least 42");
   }
   if (!(options.placeholder_mass_fraction >= 0.0 && options.placeholder_mass_fraction < 1.0)) {
     throw std::invalid_argument(file + ": load option placeholder_mass_fraction = " +
@@ -527,7 +529,8 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
 
   const urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(text);
   if (!parsed) {
-    throw std::invalid_argument(file + ": urdfdom rejected the file (its message is on stderr); "
+    throw std::invalid_argument(file +
+                                ": urdfdom rejected the file (its message is on stderr); "
                                 "expected a valid URDF");
   }
 
@@ -549,8 +552,8 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
     for (std::size_t i = 0; i < source->collision_array.size(); ++i) {
       const urdf::Collision& collision = *source->collision_array[i];
       link.collisions.push_back(make_geometry(*collision.geometry, collision.origin, true, urdf,
-                                              {file, record.collision_lines.at(i)}, owner,
-                                              options, model.warnings_));
+                                              {file, record.collision_lines.at(i)}, owner, options,
+                                              model.warnings_));
     }
     for (std::size_t i = 0; i < source->visual_array.size(); ++i) {
       const urdf::Visual& visual = *source->visual_array[i];
@@ -575,10 +578,18 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
     joint.child_link = link_of.at(source->child_link_name);
     joint.origin = to_isometry(source->parent_to_joint_origin_transform);
     switch (source->type) {
-      case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
-      case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
-      case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
-      default: joint.type = JointType::kFixed; break;
+      case urdf::Joint::REVOLUTE:
+        joint.type = JointType::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        joint.type = JointType::kContinuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        joint.type = JointType::kPrismatic;
+        break;
+      default:
+        joint.type = JointType::kFixed;
+        break;
     }
     if (joint.type != JointType::kFixed) {
       const Eigen::Vector3d axis(source->axis.x, source->axis.y, source->axis.z);
@@ -596,20 +607,19 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
       const urdf::JointLimits& limits = *source->limits;
       if (joint.type != JointType::kContinuous) {
         if (!(limits.lower <= limits.upper)) {
-          fail(limit_at, owner + ": <limit lower=\"" + format_number(limits.lower) +
-                             "\" upper=\"" + format_number(limits.upper) +
-                             "\">; expected lower <= upper");
+          fail(limit_at, owner + ": <limit lower=\"" + format_number(limits.lower) + "\" upper=\"" +
+                             format_number(limits.upper) + "\">; expected lower <= upper");
         }
         joint.lower = limits.lower;
         joint.upper = limits.upper;
       }
       if (!(limits.velocity > 0.0)) {
-        fail(limit_at, owner + ": <limit velocity=\"" + format_number(limits.velocity) +
-                           "\">; expected > 0");
+        fail(limit_at,
+             owner + ": <limit velocity=\"" + format_number(limits.velocity) + "\">; expected > 0");
       }
       if (!(limits.effort > 0.0)) {
-        fail(limit_at, owner + ": <limit effort=\"" + format_number(limits.effort) +
-                           "\">; expected > 0");
+        fail(limit_at,
+             owner + ": <limit effort=\"" + format_number(limits.effort) + "\">; expected > 0");
       }
       joint.velocity_limit = limits.velocity;
       joint.effort_limit = limits.effort;
@@ -668,8 +678,8 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
     for (auto it = link.child_joints.rbegin(); it != link.child_joints.rend(); ++it) {
       const Joint& joint = model.joints_[*it];
       const Eigen::Isometry3d joint_pose = visit.pose_in_body * joint.origin;
-      stack.push_back({joint.child_link, joint.type == JointType::kFixed ? visit.body : -1 - *it,
-                       joint_pose});
+      stack.push_back(
+          {joint.child_link, joint.type == JointType::kFixed ? visit.body : -1 - *it, joint_pose});
     }
   }
 
@@ -726,9 +736,8 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
       invalid_links.push_back(file + ":" + std::to_string(link.line) + ": link '" + link.name +
                               "': " + link_inertia_problem[index]);
     }
-    const std::string merged = body.links.size() > 1
-                                   ? " (merged with every link fixed to it)"
-                                   : std::string();
+    const std::string merged =
+        body.links.size() > 1 ? " (merged with every link fixed to it)" : std::string();
     if (body_problem.empty() && !massless) {
       for (const std::string& problem : invalid_links) {
         model.warnings_.push_back(problem + "; accepted: the body it is fixed in (head link '" +

@@ -216,8 +216,7 @@ class RobotModel {
   const Joint& actuated_joint(int i) const { return joints_[actuated_joints_.at(i)]; }
 
  private:
-  friend RobotModel load_robot_model(const std::filesystem::path& urdf,
-                                     const LoadOptions& options);
+  friend RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions& options);
   RobotModel() = default;
 
   std::string name_;

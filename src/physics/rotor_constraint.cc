@@ -20,7 +20,8 @@ int island_of(const btMultiBody* body) {
 // the row acts on body A alone: with no body B, the solver does not compute a second (zero)
 // articulated-body response per row, which halves the row's setup cost
 RotorConstraint::RotorConstraint(btMultiBody* body, int link)
-    : btMultiBodyConstraint(body, nullptr, link, -1, 1, false, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+    : btMultiBodyConstraint(body, nullptr, link, -1, 1, false,
+                            MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
   finalizeMultiDof();
 }
 
@@ -36,7 +37,9 @@ void RotorConstraint::set_drive(double motor_torque_nm, double joint_speed_rad_s
   setMaxAppliedImpulse(gear_torque_limit_nm_ * time_step_s);
 }
 
-double RotorConstraint::gear_torque_nm() const { return m_data[0] / time_step_s_; }
+double RotorConstraint::gear_torque_nm() const {
+  return m_data[0] / time_step_s_;
+}
 
 void RotorConstraint::finalizeMultiDof() {
   allocateJacobiansMultiDof();
@@ -44,8 +47,12 @@ void RotorConstraint::finalizeMultiDof() {
   jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;
 }
 
-int RotorConstraint::getIslandIdA() const { return island_of(m_bodyA); }
-int RotorConstraint::getIslandIdB() const { return island_of(m_bodyA); }
+int RotorConstraint::getIslandIdA() const {
+  return island_of(m_bodyA);
+}
+int RotorConstraint::getIslandIdB() const {
+  return island_of(m_bodyA);
+}
 
 void RotorConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                            btMultiBodyJacobianData& data,
@@ -58,8 +65,8 @@ void RotorConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   row.m_orgConstraint = this;
   row.m_orgDofIndex = 0;
   const btVector3 zero(0, 0, 0);
-  fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero, 0.0,
-                          info, -m_maxAppliedImpulse, m_maxAppliedImpulse);
+  fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero, 0.0, info,
+                          -m_maxAppliedImpulse, m_maxAppliedImpulse);
 
   // the row's own effective inverse inertia d = J M⁻¹ Jᵀ, and the joint speed before the
   // solve; then rewrite the row so that its fixed point is q̇⁺ + λ/A = target

@@ -20,7 +20,8 @@ double lowest_z_m(const Geometry& geometry, const Eigen::Isometry3d& link_pose) 
   const Eigen::Matrix3d& r = pose.linear();
   const double centre_z = pose.translation().z();
   switch (geometry.type) {
-    case GeometryType::kSphere: return centre_z - geometry.radius_m;
+    case GeometryType::kSphere:
+      return centre_z - geometry.radius_m;
     case GeometryType::kBox: {
       const Eigen::Vector3d half = 0.5 * geometry.box_size_m;
       return centre_z - (std::abs(r(2, 0)) * half.x() + std::abs(r(2, 1)) * half.y() +
@@ -33,7 +34,8 @@ double lowest_z_m(const Geometry& geometry, const Eigen::Isometry3d& link_pose) 
     }
     case GeometryType::kMesh: {
       double lowest = std::numeric_limits<double>::infinity();
-      for (const Eigen::Vector3d& v : geometry.hull_vertices_m) lowest = std::min(lowest, (pose * v).z());
+      for (const Eigen::Vector3d& v : geometry.hull_vertices_m)
+        lowest = std::min(lowest, (pose * v).z());
       return lowest;
     }
   }
@@ -52,12 +54,12 @@ StandGains stand_gains(double mass_kg, double height_m, double time_step_s) {
 }
 
 StandReport run_stand(const RobotModel& model, const StandOptions& options) {
-  if (!(options.duration_s > 0.0) || !(options.clearance_m >= 0.0) || !(options.max_tilt_rad > 0.0)) {
+  if (!(options.duration_s > 0.0) || !(options.clearance_m >= 0.0) ||
+      !(options.max_tilt_rad > 0.0)) {
     throw std::invalid_argument("stand options: duration_s, clearance_m, max_tilt_rad = " +
                                 std::to_string(options.duration_s) + ", " +
                                 std::to_string(options.clearance_m) + ", " +
-                                std::to_string(options.max_tilt_rad) +
-                                "; expected > 0, >= 0, > 0");
+                                std::to_string(options.max_tilt_rad) + "; expected > 0, >= 0, > 0");
   }
   StandReport report;
   for (int j = 0; j < model.num_actuated(); ++j) {
@@ -86,14 +88,16 @@ StandReport run_stand(const RobotModel& model, const StandOptions& options) {
   WorldSettings settings = options.settings;
   settings.joint_armature_kg_m2.assign(static_cast<std::size_t>(n), gains.armature_kg_m2);
   settings.joint_gear_torque_limit_nm.clear();
-  World world(model, settings, InitialState{.base_position_m = start, .joint_positions = report.pose});
+  World world(model, settings,
+              InitialState{.base_position_m = start, .joint_positions = report.pose});
   report.world_warnings = world.warnings();
 
   HealthLimits limits;
   limits.max_roll_rad = options.max_tilt_rad;
   limits.max_pitch_rad = options.max_tilt_rad;
   for (int l : model.bodies()[0].links) {
-    if (!model.links()[l].collisions.empty()) limits.forbidden_contact_links.push_back(model.links()[l].name);
+    if (!model.links()[l].collisions.empty())
+      limits.forbidden_contact_links.push_back(model.links()[l].name);
   }
   const HealthMonitor monitor(model, limits);
 

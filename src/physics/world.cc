@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Eigenvalues>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -23,6 +22,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <Eigen/Eigenvalues>
 
 #include "physics/joint_limit_constraint.h"
 #include "physics/rotor_constraint.h"
@@ -30,14 +30,21 @@
 namespace wearlab::physics {
 namespace {
 
-btVector3 to_bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+btVector3 to_bt(const Eigen::Vector3d& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
 
-Eigen::Vector3d to_eigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+Eigen::Vector3d to_eigen(const btVector3& v) {
+  return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
 
-btQuaternion to_bt(const Eigen::Quaterniond& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
+btQuaternion to_bt(const Eigen::Quaterniond& q) {
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
 
 btTransform to_bt(const Eigen::Isometry3d& pose) {
-  return btTransform(to_bt(Eigen::Quaterniond(pose.linear())), to_bt(Eigen::Vector3d(pose.translation())));
+  return btTransform(to_bt(Eigen::Quaterniond(pose.linear())),
+                     to_bt(Eigen::Vector3d(pose.translation())));
 }
 
 Eigen::Isometry3d to_eigen(const btTransform& pose) {
@@ -149,7 +156,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<TableCollider>> colliders;  // per body, may be null
   std::vector<std::unique_ptr<JointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> friction_motors;  // per actuated joint
-  std::vector<std::unique_ptr<RotorConstraint>> rotors;                  // per actuated joint
+  std::vector<std::unique_ptr<RotorConstraint>> rotors;                 // per actuated joint
   std::vector<std::uint8_t> allowed_pairs;                              // bodies x bodies
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, std::string>> overlapping;
@@ -242,9 +249,9 @@ void World::Impl::build(const InitialState& initial) {
             .transpose();
     const btQuaternion rotation = to_bt(Eigen::Quaterniond(parent_to_child));
     const btVector3 axis = to_bt(Eigen::Vector3d(child_frame.linear().transpose() * joint.axis));
-    const btVector3 parent_com_to_pivot = to_bt(Eigen::Vector3d(
-        parent_frame.linear().transpose() *
-        (body.joint_in_parent.translation() - parent_frame.translation())));
+    const btVector3 parent_com_to_pivot =
+        to_bt(Eigen::Vector3d(parent_frame.linear().transpose() *
+                              (body.joint_in_parent.translation() - parent_frame.translation())));
     const btVector3 pivot_to_com =
         to_bt(Eigen::Vector3d(child_frame.linear().transpose() * child_frame.translation()));
     if (joint.type == JointType::kPrismatic) {
@@ -263,8 +270,8 @@ void World::Impl::build(const InitialState& initial) {
   mb.setCanSleep(false);
 
   // initial pose and velocities
-  const Eigen::Isometry3d root_pose = Eigen::Translation3d(initial.base_position_m) *
-                                      initial.base_orientation.normalized();
+  const Eigen::Isometry3d root_pose =
+      Eigen::Translation3d(initial.base_position_m) * initial.base_orientation.normalized();
   const Eigen::Isometry3d base_pose = root_pose * body_to_bullet[0];
   mb.setBaseWorldTransform(to_bt(base_pose));
   if (!fixed) {
@@ -300,7 +307,9 @@ void World::Impl::build(const InitialState& initial) {
     for (int b = 0; b < num_bodies; ++b) {
       bool allowed = a != b;
       switch (settings.self_collision) {
-        case SelfCollision::kOff: allowed = false; break;
+        case SelfCollision::kOff:
+          allowed = false;
+          break;
         case SelfCollision::kNonAdjacent:
           allowed = allowed && bodies[a].parent_body != b && bodies[b].parent_body != a;
           break;
@@ -346,7 +355,8 @@ void World::Impl::build(const InitialState& initial) {
             break;
           case GeometryType::kMesh: {
             auto hull = std::make_unique<btConvexHullShape>();
-            for (const Eigen::Vector3d& v : geometry.hull_vertices_m) hull->addPoint(to_bt(v), false);
+            for (const Eigen::Vector3d& v : geometry.hull_vertices_m)
+              hull->addPoint(to_bt(v), false);
             hull->recalcLocalAabb();
             hull->setMargin(margin_m);
             shape = std::move(hull);
@@ -450,11 +460,12 @@ void World::Impl::exclude_overlapping_pairs() {
       const std::string& second = links[bodies[b].head_link].name;
       overlapping.emplace_back(first, second);
       warnings.push_back("the bodies of links '" + first + "' and '" + second +
-                         "' overlap at the reference pose by " +
-                         format_mm(-overlap.deepest_m) + " mm; their collision is filtered out");
+                         "' overlap at the reference pose by " + format_mm(-overlap.deepest_m) +
+                         " mm; their collision is filtered out");
     }
   }
-  for (int i = 0; i < mb.getNumLinks(); ++i) mb.setJointPos(i, initial_q[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < mb.getNumLinks(); ++i)
+    mb.setJointPos(i, initial_q[static_cast<std::size_t>(i)]);
 }
 
 void World::Impl::refresh() {
@@ -471,7 +482,8 @@ void World::Impl::refresh() {
   const btVector3 base = mb.getBasePos();
   const btVector3 v = mb.getBaseVel();
   const btVector3 w = mb.getBaseOmega();
-  for (int i = 0; i < 3; ++i) ok = ok && std::isfinite(base[i]) && std::isfinite(v[i]) && std::isfinite(w[i]);
+  for (int i = 0; i < 3; ++i)
+    ok = ok && std::isfinite(base[i]) && std::isfinite(v[i]) && std::isfinite(w[i]);
   finite = ok;
   if (!finite) return;
   mb.forwardKinematics(scratch_rotation, scratch_origin);
@@ -522,21 +534,23 @@ World::World(const RobotModel& model, const WorldSettings& settings, const Initi
   require(settings.contact_erp > 0.0 && settings.contact_erp <= 1.0,
           "contact_erp = " + std::to_string(settings.contact_erp) + "; expected in (0, 1]");
   require(std::isfinite(settings.contact_stiffness_n_m) && settings.contact_stiffness_n_m >= 0.0 &&
-              std::isfinite(settings.contact_damping_n_s_m) && settings.contact_damping_n_s_m >= 0.0,
+              std::isfinite(settings.contact_damping_n_s_m) &&
+              settings.contact_damping_n_s_m >= 0.0,
           "contact stiffness " + std::to_string(settings.contact_stiffness_n_m) + " N/m, damping " +
               std::to_string(settings.contact_damping_n_s_m) + " N s/m; expected both >= 0");
   require(settings.joint_limit_erp > 0.0 && settings.joint_limit_erp <= 1.0,
           "joint_limit_erp = " + std::to_string(settings.joint_limit_erp) + "; expected in (0, 1]");
-  require(std::isfinite(settings.collision_margin_m) && settings.collision_margin_m >= 0.0,
-          "collision_margin_m = " + std::to_string(settings.collision_margin_m) + "; expected >= 0 m");
+  require(
+      std::isfinite(settings.collision_margin_m) && settings.collision_margin_m >= 0.0,
+      "collision_margin_m = " + std::to_string(settings.collision_margin_m) + "; expected >= 0 m");
   require(settings.max_joint_speed > 0.0,
           "max_joint_speed = " + std::to_string(settings.max_joint_speed) + "; expected > 0");
   const std::size_t n = static_cast<std::size_t>(model.num_actuated());
   auto check_joint_array = [&](const std::vector<double>& values, const std::string& what) {
     if (!values.empty() && values.size() != n) {
-      throw std::invalid_argument("initial state: " + what + " has " + std::to_string(values.size()) +
-                                  " entries; expected " + std::to_string(n) +
-                                  " (one per actuated joint) or none");
+      throw std::invalid_argument("initial state: " + what + " has " +
+                                  std::to_string(values.size()) + " entries; expected " +
+                                  std::to_string(n) + " (one per actuated joint) or none");
     }
     for (double value : values) {
       if (!std::isfinite(value)) {
@@ -552,8 +566,8 @@ World::World(const RobotModel& model, const WorldSettings& settings, const Initi
     if (position < joint.lower || position > joint.upper) {
       throw std::invalid_argument("initial state: joint '" + joint.name + "' position " +
                                   std::to_string(position) + " is outside its limits [" +
-                                  std::to_string(joint.lower) + ", " +
-                                  std::to_string(joint.upper) + "]");
+                                  std::to_string(joint.lower) + ", " + std::to_string(joint.upper) +
+                                  "]");
     }
   }
   if (!initial.base_position_m.allFinite() || !initial.base_orientation.coeffs().allFinite() ||
@@ -588,9 +602,15 @@ World::~World() = default;
 World::World(World&& other) noexcept = default;
 World& World::operator=(World&& other) noexcept = default;
 
-const RobotModel& World::model() const { return *impl_->model; }
-const WorldSettings& World::settings() const { return impl_->settings; }
-const std::vector<std::string>& World::warnings() const { return impl_->warnings; }
+const RobotModel& World::model() const {
+  return *impl_->model;
+}
+const WorldSettings& World::settings() const {
+  return impl_->settings;
+}
+const std::vector<std::string>& World::warnings() const {
+  return impl_->warnings;
+}
 const std::vector<std::pair<std::string, std::string>>& World::overlapping_pairs() const {
   return impl_->overlapping;
 }
@@ -626,8 +646,7 @@ double World::joint_friction(int joint) const {
 }
 
 void World::set_joint_armature(int joint, double armature_kg_m2, double gear_torque_limit_nm) {
-  if (!(std::isfinite(armature_kg_m2) && armature_kg_m2 >= 0.0) ||
-      !(gear_torque_limit_nm > 0.0)) {
+  if (!(std::isfinite(armature_kg_m2) && armature_kg_m2 >= 0.0) || !(gear_torque_limit_nm > 0.0)) {
     throw std::invalid_argument("set_joint_armature: armature " + std::to_string(armature_kg_m2) +
                                 " kg m2, gear torque limit " +
                                 std::to_string(gear_torque_limit_nm) + " for joint " +
@@ -641,7 +660,8 @@ void World::set_joint_armature(int joint, double armature_kg_m2, double gear_tor
     s.rotors[j] = std::make_unique<RotorConstraint>(s.multi_body.get(), s.bullet_link[j]);
   }
   if (current == 0.0 && armature_kg_m2 > 0.0) s.dynamics.addMultiBodyConstraint(s.rotors[j].get());
-  if (current > 0.0 && armature_kg_m2 == 0.0) s.dynamics.removeMultiBodyConstraint(s.rotors[j].get());
+  if (current > 0.0 && armature_kg_m2 == 0.0)
+    s.dynamics.removeMultiBodyConstraint(s.rotors[j].get());
   current = armature_kg_m2;
   if (armature_kg_m2 > 0.0) s.rotors[j]->set_rotor(armature_kg_m2, gear_torque_limit_nm);
 }
@@ -678,12 +698,22 @@ void World::step() {
 double World::time_s() const {
   return static_cast<double>(impl_->steps) * impl_->settings.time_step_s;
 }
-std::int64_t World::step_count() const { return impl_->steps; }
-bool World::state_finite() const { return impl_->finite; }
+std::int64_t World::step_count() const {
+  return impl_->steps;
+}
+bool World::state_finite() const {
+  return impl_->finite;
+}
 
-std::span<const double> World::joint_positions() const { return impl_->q; }
-std::span<const double> World::joint_velocities() const { return impl_->qd; }
-std::span<const double> World::applied_torques() const { return impl_->applied; }
+std::span<const double> World::joint_positions() const {
+  return impl_->q;
+}
+std::span<const double> World::joint_velocities() const {
+  return impl_->qd;
+}
+std::span<const double> World::applied_torques() const {
+  return impl_->applied;
+}
 double World::joint_position(int joint) const {
   return impl_->q.at(static_cast<std::size_t>(joint));
 }
@@ -718,7 +748,9 @@ Eigen::Matrix3d World::base_rotation() const {
   return link_pose(impl_->model->root_link()).linear();
 }
 
-Eigen::Quaterniond World::base_orientation() const { return Eigen::Quaterniond(base_rotation()); }
+Eigen::Quaterniond World::base_orientation() const {
+  return Eigen::Quaterniond(base_rotation());
+}
 
 Eigen::Vector3d World::base_rpy_rad() const {
   const Eigen::Matrix3d r = base_rotation();
@@ -746,7 +778,9 @@ double World::link_ground_normal_force_n(int link) const {
   return impl_->normal_force_n.at(static_cast<std::size_t>(link));
 }
 
-std::span<const std::uint8_t> World::ground_contacts() const { return impl_->contact; }
+std::span<const std::uint8_t> World::ground_contacts() const {
+  return impl_->contact;
+}
 
 double World::kinetic_energy_j() const {
   const Impl& s = *impl_;
@@ -762,7 +796,8 @@ double World::kinetic_energy_j() const {
                 0.5 * (inertia.x() * w.x() * w.x() + inertia.y() * w.y() * w.y() +
                        inertia.z() * w.z() * w.z());
   }
-  for (std::size_t j = 0; j < s.armature.size(); ++j) energy_j += 0.5 * s.armature[j] * s.qd[j] * s.qd[j];
+  for (std::size_t j = 0; j < s.armature.size(); ++j)
+    energy_j += 0.5 * s.armature[j] * s.qd[j] * s.qd[j];
   return energy_j;
 }
 
@@ -771,12 +806,15 @@ double World::potential_energy_j() const {
   const btMultiBody& mb = *s.multi_body;
   double energy_j = -mb.getBaseMass() * to_eigen(mb.getBasePos()).dot(s.settings.gravity_m_s2);
   for (int i = 0; i < mb.getNumLinks(); ++i) {
-    energy_j -= mb.getLinkMass(i) *
-                to_eigen(mb.getLink(i).m_cachedWorldTransform.getOrigin()).dot(s.settings.gravity_m_s2);
+    energy_j -=
+        mb.getLinkMass(i) *
+        to_eigen(mb.getLink(i).m_cachedWorldTransform.getOrigin()).dot(s.settings.gravity_m_s2);
   }
   return energy_j;
 }
 
-double World::mechanical_energy_j() const { return kinetic_energy_j() + potential_energy_j(); }
+double World::mechanical_energy_j() const {
+  return kinetic_energy_j() + potential_energy_j();
+}
 
 }  // namespace wearlab::physics

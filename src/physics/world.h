@@ -106,8 +106,8 @@ struct InitialState {
 ///
 /// The `RobotModel` must outlive the World. Joint arrays are in `RobotModel::actuated_joints()`
 /// order; link indices are `RobotModel::links()` indices. Stepping and sensing do not allocate
-/// once Bullet's internal arrays have grown to their working size. Once the state is not finite, `step` stops calling Bullet
-/// and only advances the clock; `state_finite()` says so.
+/// once Bullet's internal arrays have grown to their working size. Once the state is not finite,
+/// `step` stops calling Bullet and only advances the clock; `state_finite()` says so.
 ///
 /// Example:
 /// @code
@@ -210,8 +210,8 @@ class World {
   /// Pose of link `link`'s frame in the world.
   Eigen::Isometry3d link_pose(int link) const;
   /// World position [m] of a point fixed in link `link`, given in the link frame [m] (3).
-  Eigen::Vector3d link_point_m(int link,
-                               const Eigen::Vector3d& point_in_link_m = Eigen::Vector3d::Zero()) const;
+  Eigen::Vector3d link_point_m(
+      int link, const Eigen::Vector3d& point_in_link_m = Eigen::Vector3d::Zero()) const;
 
   /// True when link `link` touched the ground in the last step (a contact point with a
   /// positive normal impulse or no separation).

@@ -26,7 +26,8 @@ std::string holder_of(int fd) {
 FolderLock::FolderLock(const std::filesystem::path& folder) : path_(folder / "lock") {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw std::invalid_argument(path_.string() + ": cannot create the lock file: " + std::strerror(errno));
+    throw std::invalid_argument(path_.string() +
+                                ": cannot create the lock file: " + std::strerror(errno));
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
@@ -34,13 +35,15 @@ FolderLock::FolderLock(const std::filesystem::path& folder) : path_(folder / "lo
     ::close(fd_);
     fd_ = -1;
     if (error == EWOULDBLOCK) {
-      throw std::invalid_argument(folder.string() + ": in use by another wearlab process (pid " + holder +
-                                  ", lock file " + path_.string() + "); wait for it or stop it");
+      throw std::invalid_argument(folder.string() + ": in use by another wearlab process (pid " +
+                                  holder + ", lock file " + path_.string() +
+                                  "); wait for it or stop it");
     }
     throw std::invalid_argument(path_.string() + ": cannot lock: " + std::strerror(error));
   }
   const std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+  if (::ftruncate(fd_, 0) != 0 ||
+      ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
     const int error = errno;
     ::close(fd_);
     fd_ = -1;

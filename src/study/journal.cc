@@ -54,7 +54,9 @@ constexpr std::int64_t kMaxCount = std::numeric_limits<std::int64_t>::max() / 4;
 
 // ---- servo state <-> journal -------------------------------------------------------------
 
-json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json optional_json(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
 std::optional<double> optional_from(const json& j) {
   if (j.is_null()) return std::nullopt;
@@ -65,14 +67,29 @@ json bank_to_json(const wear::ServoBankState& state) {
   json servos = json::array();
   for (const wear::ServoState& s : state.servos) {
     const wear::ServoCounters& c = s.counters;
-    servos.push_back({s.winding_k, s.housing_k, s.damage.gear_wear, s.damage.gear_fatigue,
-                      s.damage.bearing, s.damage.brush, s.damage.insulation,
-                      s.electrical_energy_j, s.heat_lost_j, s.work_j, s.last_torque_nm,
-                      s.peak_winding_k, optional_json(s.first_derating_s),
-                      optional_json(s.first_over_temperature_s), c.derating_events,
-                      c.over_temperature_events, c.runaway_intervals, c.solver_failures,
-                      c.bad_inputs, s.damage.gear_fatigue_low, s.damage.gear_fatigue_high,
-                      s.fatigue_closed, s.rainflow.stack()});
+    servos.push_back({s.winding_k,
+                      s.housing_k,
+                      s.damage.gear_wear,
+                      s.damage.gear_fatigue,
+                      s.damage.bearing,
+                      s.damage.brush,
+                      s.damage.insulation,
+                      s.electrical_energy_j,
+                      s.heat_lost_j,
+                      s.work_j,
+                      s.last_torque_nm,
+                      s.peak_winding_k,
+                      optional_json(s.first_derating_s),
+                      optional_json(s.first_over_temperature_s),
+                      c.derating_events,
+                      c.over_temperature_events,
+                      c.runaway_intervals,
+                      c.solver_failures,
+                      c.bad_inputs,
+                      s.damage.gear_fatigue_low,
+                      s.damage.gear_fatigue_high,
+                      s.fatigue_closed,
+                      s.rainflow.stack()});
   }
   return {{"time_s", state.time_s}, {"ambient_k", state.ambient_k}, {"servos", servos}};
 }
@@ -84,7 +101,8 @@ wear::ServoBankState bank_from_json(const json& j) {
   state.ambient_k = number(j.at("ambient_k"));
   const json& servos = j.at("servos");
   if (!servos.is_array() || servos.size() != state.servos.size()) {
-    throw std::invalid_argument("bank.servos: expected " + std::to_string(state.servos.size()) + " servos");
+    throw std::invalid_argument("bank.servos: expected " + std::to_string(state.servos.size()) +
+                                " servos");
   }
   for (std::size_t i = 0; i < state.servos.size(); ++i) {
     const json& a = array_of(servos[i], 19, "bank servo");
@@ -114,7 +132,8 @@ wear::ServoBankState bank_from_json(const json& j) {
       s.damage.gear_fatigue_high = number(a[20]);
       const std::vector<double> closed = numbers(a[21], "fatigue_closed");
       if (closed.size() != s.fatigue_closed.size()) {
-        throw std::invalid_argument("fatigue_closed: expected " + std::to_string(s.fatigue_closed.size()) + " values");
+        throw std::invalid_argument("fatigue_closed: expected " +
+                                    std::to_string(s.fatigue_closed.size()) + " values");
       }
       std::copy(closed.begin(), closed.end(), s.fatigue_closed.begin());
       s.rainflow = wear::RainflowCounter(numbers(a[22], "rainflow"));
@@ -131,7 +150,8 @@ json servo_summary_to_json(const aibo::ServoTrialSummary& s) {
                       s.life_insulation, s.life_used});
 }
 
-aibo::ServoTrialSummary servo_summary_from_json(const json& j, int servo, const wear::ServoTable& table) {
+aibo::ServoTrialSummary servo_summary_from_json(const json& j, int servo,
+                                                const wear::ServoTable& table) {
   const json& a = array_of(j, 10, "servo summary");
   aibo::ServoTrialSummary s;
   s.joint = std::string(wear::kServoNames[servo]);
@@ -164,17 +184,19 @@ JournalEntry record_from_json(const json& j, const wear::ServoTable& table) {
   JournalEntry e;
   ProposalRecord& r = e.record;
   r.candidate = integer(j.at("candidate"), 0, kMaxCount);
-  if (!j.at("trial").is_null()) r.trial = static_cast<int>(integer(j.at("trial"), 1, std::numeric_limits<int>::max()));
+  if (!j.at("trial").is_null())
+    r.trial = static_cast<int>(integer(j.at("trial"), 1, std::numeric_limits<int>::max()));
   r.phase = text(j.at("phase"));
   r.origin = text(j.at("origin"));
   r.clamped = boolean(j.at("clamped"));
   r.rejected_reason = text(j.at("rejected_reason"));
   const std::vector<double> genes = numbers(j.at("genes"), "genes");
   if (genes.size() != static_cast<std::size_t>(aibo::kGeneCount)) {
-    throw std::invalid_argument("genes: expected " + std::to_string(aibo::kGeneCount) + " values, got " +
-                                std::to_string(genes.size()));
+    throw std::invalid_argument("genes: expected " + std::to_string(aibo::kGeneCount) +
+                                " values, got " + std::to_string(genes.size()));
   }
-  r.genes = Eigen::Map<const Eigen::VectorXd>(genes.data(), static_cast<Eigen::Index>(genes.size()));
+  r.genes =
+      Eigen::Map<const Eigen::VectorXd>(genes.data(), static_cast<Eigen::Index>(genes.size()));
   r.speed_cm_s = number(j.at("speed_cm_s"));
   r.true_speed_cm_s = number(j.at("true_speed_cm_s"));
   r.best_speed_cm_s = number(j.at("best_speed_cm_s"));
@@ -183,20 +205,23 @@ JournalEntry record_from_json(const json& j, const wear::ServoTable& table) {
   r.end_reason = text(j.at("end_reason"));
   r.energy_j = number(j.at("energy_j"));
   r.life_used_max = number(j.at("life_used_max"));
-  r.life_used_max_low = j.contains("life_used_max_low") ? number(j.at("life_used_max_low")) : r.life_used_max;
-  r.life_used_max_high = j.contains("life_used_max_high") ? number(j.at("life_used_max_high")) : r.life_used_max;
+  r.life_used_max_low =
+      j.contains("life_used_max_low") ? number(j.at("life_used_max_low")) : r.life_used_max;
+  r.life_used_max_high =
+      j.contains("life_used_max_high") ? number(j.at("life_used_max_high")) : r.life_used_max;
   r.life_used_sum = number(j.at("life_used_sum"));
   r.winding_peak_c = number(j.at("winding_peak_c"));
   const json& servos = array_of(j.at("servos"), 0, "servos");
   const std::size_t expected_servos = r.trial ? static_cast<std::size_t>(wear::kServoCount) : 0;
   if (servos.size() != expected_servos) {
-    throw std::invalid_argument("servos: expected " + std::to_string(expected_servos) + " summaries, got " +
-                                std::to_string(servos.size()));
+    throw std::invalid_argument("servos: expected " + std::to_string(expected_servos) +
+                                " summaries, got " + std::to_string(servos.size()));
   }
   int servo = 0;
   for (const json& s : servos) r.servos.push_back(servo_summary_from_json(s, servo++, table));
   if (j.contains("bank") != r.trial.has_value()) {
-    throw std::invalid_argument(r.trial ? "bank: missing for a walked proposal" : "bank: present for a rejected proposal");
+    throw std::invalid_argument(r.trial ? "bank: missing for a walked proposal"
+                                        : "bank: present for a rejected proposal");
   }
   if (j.contains("bank")) e.bank = bank_from_json(j.at("bank"));
   return e;
@@ -265,9 +290,9 @@ JournalContents parse_journal(std::string_view text, const std::string& source_n
         contents.torn_tail = true;
         break;
       }
-      throw std::invalid_argument(source_name + ":" + std::to_string(line_number) +
-                                  ": corrupt journal line (" + e.what() +
-                                  "); only a torn last line is recomputed, so the journal is left as it is");
+      throw std::invalid_argument(
+          source_name + ":" + std::to_string(line_number) + ": corrupt journal line (" + e.what() +
+          "); only a torn last line is recomputed, so the journal is left as it is");
     }
     pos = end + 1;
     contents.good_bytes = pos;

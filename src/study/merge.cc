@@ -27,7 +27,8 @@ std::string read_text(const fs::path& path) {
 json digests_only(const json& inputs) {
   json out = json::object();
   for (const auto& [role, digest] : inputs.items()) {
-    out[role] = digest.contains("sha256") ? digest.at("sha256") : digest.value("error", json("unreadable"));
+    out[role] =
+        digest.contains("sha256") ? digest.at("sha256") : digest.value("error", json("unreadable"));
   }
   return out;
 }
@@ -35,13 +36,14 @@ json digests_only(const json& inputs) {
 // the meta.json keys every shard must share with this binary: what made its numbers (the
 // source tree's state at run time, `git_commit` and `git_dirty`, is not: the tree may move
 // while the same binary runs; each shard's is kept in merged_from)
-const char* const kSameEverywhere[] = {"spec_sha256", "seed", "build_git_commit", "build", "libraries"};
+const char* const kSameEverywhere[] = {"spec_sha256", "seed", "build_git_commit", "build",
+                                       "libraries"};
 
-void require_same(const fs::path& dir, const std::string& key, const json& value, const std::string& other_name,
-                  const json& other) {
+void require_same(const fs::path& dir, const std::string& key, const json& value,
+                  const std::string& other_name, const json& other) {
   if (value == other) return;
-  throw std::invalid_argument(dir.string() + ": meta.json '" + key + "' is " + value.dump() + " but " + other_name +
-                              " has " + other.dump() +
+  throw std::invalid_argument(dir.string() + ": meta.json '" + key + "' is " + value.dump() +
+                              " but " + other_name + " has " + other.dump() +
                               "; shards of different specs, inputs or builds cannot be merged");
 }
 
@@ -53,12 +55,14 @@ struct ShardFolder {
 
 ShardFolder read_shard(const StudySpec& spec, const fs::path& dir) {
   if (shard_spec_text(dir) != spec.source_text) {
-    throw std::invalid_argument(dir.string() + ": spec.toml differs from " + spec.source_path.string() +
+    throw std::invalid_argument(dir.string() + ": spec.toml differs from " +
+                                spec.source_path.string() +
                                 ": a shard of another study cannot be merged");
   }
   const fs::path meta_path = dir / "meta.json";
   if (!fs::exists(meta_path)) {
-    throw std::invalid_argument(dir.string() + ": no meta.json: the shard has not finished (finish it with the "
+    throw std::invalid_argument(dir.string() +
+                                ": no meta.json: the shard has not finished (finish it with the "
                                 "same --shard I/N and --resume)");
   }
   ShardFolder folder;
@@ -69,7 +73,8 @@ ShardFolder read_shard(const StudySpec& spec, const fs::path& dir) {
     throw std::invalid_argument(meta_path.string() + ": not JSON: " + e.what());
   }
   if (!folder.meta.contains("shard")) {
-    throw std::invalid_argument(meta_path.string() + ": has no 'shard': the folder is not a shard of a study");
+    throw std::invalid_argument(meta_path.string() +
+                                ": has no 'shard': the folder is not a shard of a study");
   }
   const json& s = folder.meta.at("shard");
   folder.shard = {s.at("index").get<int>(), s.at("count").get<int>()};
@@ -77,11 +82,13 @@ ShardFolder read_shard(const StudySpec& spec, const fs::path& dir) {
   require_same(dir, "shard.runs", s.at("runs"), "this binary's shard " + shard_text(folder.shard),
                expected.at("runs"));
   for (const auto& run : expected.at("runs")) {
-    const fs::path journal = dir / "runs" / (run.at("learner").get<std::string>() + "-seed" +
-                                             std::to_string(run.at("seed").get<int>()) + ".jsonl");
+    const fs::path journal = dir / "runs" /
+                             (run.at("learner").get<std::string>() + "-seed" +
+                              std::to_string(run.at("seed").get<int>()) + ".jsonl");
     if (!fs::exists(journal)) {
-      throw std::invalid_argument(dir.string() + ": shard " + shard_text(folder.shard) + " has no journal " +
-                                  journal.filename().string() + ": the shard is incomplete");
+      throw std::invalid_argument(dir.string() + ": shard " + shard_text(folder.shard) +
+                                  " has no journal " + journal.filename().string() +
+                                  ": the shard is incomplete");
     }
   }
   return folder;
@@ -123,15 +130,17 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
     for (const char* key : kSameEverywhere) {
       require_same(s.dir, key, s.meta.value(key, json()), "this binary", mine.at(key));
     }
-    require_same(s.dir, "inputs_sha256", digests_only(s.meta.value("inputs_sha256", json::object())),
-                 "this binary", digests_only(input_digests(spec)));
+    require_same(s.dir, "inputs_sha256",
+                 digests_only(s.meta.value("inputs_sha256", json::object())), "this binary",
+                 digests_only(input_digests(spec)));
     if (s.shard.count != first.shard.count) {
       throw std::invalid_argument(s.dir.string() + ": is shard " + shard_text(s.shard) + " but " +
                                   first.dir.string() + " is shard " + shard_text(first.shard) +
                                   ": shards of different splits cannot be merged");
     }
     if (!seen.insert(s.shard.index).second) {
-      throw std::invalid_argument(s.dir.string() + ": shard " + shard_text(s.shard) + " is given twice");
+      throw std::invalid_argument(s.dir.string() + ": shard " + shard_text(s.shard) +
+                                  " is given twice");
     }
   }
   for (int i = 1; i <= first.shard.count; ++i) {
@@ -150,8 +159,8 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
       fs::copy_file(from, journal_path(options.out_dir, spec, r.learner, r.seed));
     }
     json entry = {{"dir", fs::absolute(s.dir).string()}, {"shard", shard_text(s.shard)}};
-    for (const char* key :
-         {"host", "jobs", "started_utc", "finished_utc", "wall_s", "trials_this_session", "git_commit", "git_dirty"}) {
+    for (const char* key : {"host", "jobs", "started_utc", "finished_utc", "wall_s",
+                            "trials_this_session", "git_commit", "git_dirty"}) {
       if (s.meta.contains(key)) entry[key] = s.meta.at(key);
     }
     merged_from.push_back(entry);
@@ -168,7 +177,8 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
   if (!outcome.complete) {
     std::string unfinished;
     for (const RunRecord& r : outcome.runs) {
-      if (!r.finished) unfinished += " " + spec.learners[r.learner].label + "-seed" + std::to_string(r.seed);
+      if (!r.finished)
+        unfinished += " " + spec.learners[r.learner].label + "-seed" + std::to_string(r.seed);
     }
     fs::remove_all(runs_dir);
     throw std::invalid_argument("merge: the shards' journals of" + unfinished +

@@ -39,19 +39,24 @@ std::string mpi_launcher_variable() {
 
 #ifndef WEARLAB_HAVE_MPI
 
-bool built_with_mpi() { return false; }
+bool built_with_mpi() {
+  return false;
+}
 
 MpiSession::MpiSession() {
   const std::string launcher = mpi_launcher_variable();
-  const std::string how = launcher.empty() ? std::string() : " but was started by an MPI launcher (" + launcher + ")";
-  throw std::invalid_argument("this wearlab was built without MPI" + how +
-                              ": install libopenmpi-dev and openmpi-bin and configure with -DWEARLAB_MPI=ON, "
-                              "or run it without mpirun (use --shard I/N for job arrays)");
+  const std::string how =
+      launcher.empty() ? std::string() : " but was started by an MPI launcher (" + launcher + ")";
+  throw std::invalid_argument(
+      "this wearlab was built without MPI" + how +
+      ": install libopenmpi-dev and openmpi-bin and configure with -DWEARLAB_MPI=ON, "
+      "or run it without mpirun (use --shard I/N for job arrays)");
 }
 
 MpiSession::~MpiSession() = default;
 
-StudyOutcome run_study_mpi(const MpiSession&, const StudySpec&, const StudyOptions&, std::ostream&) {
+StudyOutcome run_study_mpi(const MpiSession&, const StudySpec&, const StudyOptions&,
+                           std::ostream&) {
   throw std::invalid_argument("this wearlab was built without MPI");
 }
 
@@ -99,7 +104,8 @@ std::string encode(const Packet& p) {
 
 Packet decode(const std::string& bytes) {
   if (bytes.size() < kHeaderBytes) {
-    throw std::runtime_error("MPI message of " + std::to_string(bytes.size()) + " bytes: too short");
+    throw std::runtime_error("MPI message of " + std::to_string(bytes.size()) +
+                             " bytes: too short");
   }
   Packet p;
   std::memcpy(&p.slot, bytes.data(), 8);
@@ -149,8 +155,10 @@ class Postbox {
     for (Envelope& e : out) {
       pending_.push_back({encode(e.packet), MPI_REQUEST_NULL});
       auto& [bytes, request] = pending_.back();
-      if (bytes.size() > static_cast<std::size_t>(INT32_MAX)) throw std::runtime_error("MPI message over 2 GiB");
-      MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, e.peer, e.tag, MPI_COMM_WORLD, &request);
+      if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
+        throw std::runtime_error("MPI message over 2 GiB");
+      MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, e.peer, e.tag,
+                MPI_COMM_WORLD, &request);
     }
     for (auto it = pending_.begin(); it != pending_.end();) {
       int done = 0;
@@ -173,7 +181,8 @@ class Postbox {
     int count = 0;
     MPI_Get_count(&status, MPI_BYTE, &count);
     std::string bytes(static_cast<std::size_t>(count), '\0');
-    MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
     return Envelope{status.MPI_SOURCE, status.MPI_TAG, decode(bytes)};
   }
 
@@ -191,7 +200,9 @@ class Postbox {
 class Coordinator {
  public:
   Coordinator(int ranks, int threads, const std::atomic<bool>* stop)
-      : ranks_(ranks), threads_(threads), stop_(stop),
+      : ranks_(ranks),
+        threads_(threads),
+        stop_(stop),
         busy_(static_cast<std::size_t>(ranks * threads), false),
         inboxes_(static_cast<std::size_t>(ranks * threads)) {}
 
@@ -204,7 +215,8 @@ class Coordinator {
       ~Release() { c.release(slot); }
     } release{*this, slot};
     try {
-      if (slot < threads_) return execute_run(context, run.learner, run.seed, journal, &halt_, on_trial);
+      if (slot < threads_)
+        return execute_run(context, run.learner, run.seed, journal, &halt_, on_trial);
       return run_elsewhere(context, run, journal, slot, on_trial);
     } catch (...) {
       failed_ = true;
@@ -274,12 +286,15 @@ class Coordinator {
     // the journal so far, without a torn last line (a crash mid-write), which would otherwise
     // sit between the old lines and the new
     std::string existing = read_bytes(journal);
-    const std::size_t whole = existing.rfind('\n') == std::string::npos ? 0 : existing.rfind('\n') + 1;
+    const std::size_t whole =
+        existing.rfind('\n') == std::string::npos ? 0 : existing.rfind('\n') + 1;
     if (whole != existing.size()) {
       existing.resize(whole);
       fs::resize_file(journal, whole);
     }
-    postbox_.post(rank, kTask, {slot, static_cast<std::int64_t>(run.learner), run.seed, 0.0, std::move(existing)});
+    postbox_.post(
+        rank, kTask,
+        {slot, static_cast<std::int64_t>(run.learner), run.seed, 0.0, std::move(existing)});
 
     Inbox& inbox = inboxes_[static_cast<std::size_t>(slot)];
     bool finished = false;
@@ -309,8 +324,9 @@ class Coordinator {
     const std::atomic<bool> no_new_trial{true};
     RunRecord record = execute_run(context, run.learner, run.seed, journal, &no_new_trial);
     if (finished && !record.finished) {
-      throw std::runtime_error("rank " + std::to_string(rank) + ": run " + label + " seed " + std::to_string(run.seed) +
-                               ": finished there, but its journal on rank 0 stops before the budget");
+      throw std::runtime_error(
+          "rank " + std::to_string(rank) + ": run " + label + " seed " + std::to_string(run.seed) +
+          ": finished there, but its journal on rank 0 stops before the budget");
     }
     return record;
   }
@@ -334,10 +350,15 @@ class Coordinator {
 // a context (the study would not load here) it answers every run with `context_error`.
 class Worker {
  public:
-  Worker(const StudySpec& spec, const StudyContext* context, std::string context_error, int rank, int threads,
-         const std::atomic<bool>* stop)
-      : spec_(spec), context_(context), context_error_(std::move(context_error)), rank_(rank), threads_(threads),
-        stop_(stop), queues_(static_cast<std::size_t>(threads)) {
+  Worker(const StudySpec& spec, const StudyContext* context, std::string context_error, int rank,
+         int threads, const std::atomic<bool>* stop)
+      : spec_(spec),
+        context_(context),
+        context_error_(std::move(context_error)),
+        rank_(rank),
+        threads_(threads),
+        stop_(stop),
+        queues_(static_cast<std::size_t>(threads)) {
     const char* tmp = std::getenv("TMPDIR");
     scratch_ = fs::path(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") /
                ("wearlab-rank" + std::to_string(rank) + "-" + std::to_string(::getpid()));
@@ -431,18 +452,20 @@ class Worker {
         postbox_.post(0, kChunk, {slot, trials, 0, best_true, std::move(bytes)});
         trials = 0;
       };
-      const RunRecord record = execute_run(*context_, learner, seed, journal, &halt_, [&](const ProposalRecord& p) {
-        ++trials;
-        best_true = std::max(best_true, p.best_true_speed_cm_s);
-        flush();
-      });
+      const RunRecord record =
+          execute_run(*context_, learner, seed, journal, &halt_, [&](const ProposalRecord& p) {
+            ++trials;
+            best_true = std::max(best_true, p.best_true_speed_cm_s);
+            flush();
+          });
       flush();
       postbox_.post(0, kDone, {slot, record.finished ? 1 : 0, 0, 0.0, {}});
       fs::remove(journal);
     } catch (const std::exception& e) {
-      postbox_.post(0, kFail, {slot, 0, 0, 0.0,
-                               "rank " + std::to_string(rank_) + " (" + host_name() + "): run " + label + " seed " +
-                                   std::to_string(seed) + ": " + e.what()});
+      postbox_.post(0, kFail,
+                    {slot, 0, 0, 0.0,
+                     "rank " + std::to_string(rank_) + " (" + host_name() + "): run " + label +
+                         " seed " + std::to_string(seed) + ": " + e.what()});
     }
   }
 
@@ -461,7 +484,9 @@ class Worker {
 
 }  // namespace
 
-bool built_with_mpi() { return true; }
+bool built_with_mpi() {
+  return true;
+}
 
 MpiSession::MpiSession() {
   int provided = 0;
@@ -475,11 +500,14 @@ MpiSession::MpiSession() {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  MPI_Finalize();
+}
 
-StudyOutcome run_study_mpi(const MpiSession& session, const StudySpec& spec, const StudyOptions& options,
-                           std::ostream& log) {
-  if (options.jobs < 1) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(options.jobs));
+StudyOutcome run_study_mpi(const MpiSession& session, const StudySpec& spec,
+                           const StudyOptions& options, std::ostream& log) {
+  if (options.jobs < 1)
+    throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(options.jobs));
   if (session.rank() != 0) {
     // a rank that cannot load the study still serves rank 0 (which, loading the same spec,
     // most likely fails first and sends everyone home), so that every rank reaches MPI_Finalize
@@ -508,7 +536,8 @@ StudyOutcome run_study_mpi(const MpiSession& session, const StudySpec& spec, con
   StudyOptions ranked = options;
   ranked.jobs = session.size() * options.jobs;
   if (ranked.runs.empty()) ranked.runs = runs_longest_first(spec);
-  ranked.run_function = [&](const StudyContext& context, RunId run, const fs::path& journal, const std::atomic<bool>*,
+  ranked.run_function = [&](const StudyContext& context, RunId run, const fs::path& journal,
+                            const std::atomic<bool>*,
                             const std::function<void(const ProposalRecord&)>& on_trial) {
     return coordinator.run(context, run, journal, on_trial);
   };

@@ -45,7 +45,7 @@ class MpiSession {
 /// is done, with an empty outcome, and writes nothing. `options.runs` (a shard) is kept; empty,
 /// every run is handed out longest first. A run that fails on any rank stops the job: rank 0
 /// throws std::runtime_error naming the rank, the run and the reason.
-StudyOutcome run_study_mpi(const MpiSession& session, const StudySpec& spec, const StudyOptions& options,
-                           std::ostream& log);
+StudyOutcome run_study_mpi(const MpiSession& session, const StudySpec& spec,
+                           const StudyOptions& options, std::ostream& log);
 
 }  // namespace wearlab::study

@@ -28,7 +28,8 @@ void write_all(int fd, std::string_view data, const std::filesystem::path& path)
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path tmp = path.string() + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::invalid_argument(tmp.string() + ": cannot create: " + std::strerror(errno));
+  if (fd < 0)
+    throw std::invalid_argument(tmp.string() + ": cannot create: " + std::strerror(errno));
   write_all(fd, content, tmp);
   ::fsync(fd);
   ::close(fd);
@@ -37,7 +38,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 void append_line_durably(const std::filesystem::path& path, std::string_view line) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::invalid_argument(path.string() + ": cannot open for append: " + std::strerror(errno));
+  if (fd < 0)
+    throw std::invalid_argument(path.string() +
+                                ": cannot open for append: " + std::strerror(errno));
   std::string text(line);
   text.push_back('\n');
   write_all(fd, text, path);
@@ -58,8 +61,10 @@ std::string csv_field(std::string_view text) {
   if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
   std::string out = "\"";
   for (char c : text) {
-    if (c == '"') out += "\"\"";
-    else out.push_back(c);
+    if (c == '"')
+      out += "\"\"";
+    else
+      out.push_back(c);
   }
   out += "\"";
   return out;

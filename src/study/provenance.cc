@@ -12,12 +12,12 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
-#include <CLI/Version.hpp>
-#include <Eigen/Core>
 #include <LinearMath/btScalar.h>
 #include <assimp/version.h>
 #include <sundials/sundials_config.h>
 #include <toml++/toml.h>
+#include <CLI/Version.hpp>
+#include <Eigen/Core>
 
 #include "study/shell_command.h"
 
@@ -42,10 +42,12 @@ constexpr std::array<std::uint32_t, 64> kRoundConstants = {
 
 // FIPS 180-4 §5.3.3: the first 32 bits of the fractional parts of the square roots of the first
 // 8 primes
-constexpr std::array<std::uint32_t, 8> kInitialHash = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                                       0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+constexpr std::array<std::uint32_t, 8> kInitialHash = {
+    0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
 
-constexpr std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+constexpr std::uint32_t rotr(std::uint32_t x, int n) {
+  return (x >> n) | (x << (32 - n));
+}
 
 // FIPS 180-4 §6.2.2: one 64-byte block into the running hash
 void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
@@ -116,7 +118,8 @@ std::string sha256_hex(std::string_view bytes) {
   tail[rest] = 0x80;
   const std::size_t tail_blocks = rest + 1 + 8 <= 64 ? 1 : 2;
   const std::uint64_t bits = static_cast<std::uint64_t>(bytes.size()) * 8;
-  for (int i = 0; i < 8; ++i) tail[64 * tail_blocks - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
+  for (int i = 0; i < 8; ++i)
+    tail[64 * tail_blocks - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
   for (std::size_t b = 0; b < tail_blocks; ++b) compress(h, tail.data() + 64 * b);
 
   std::ostringstream out;
@@ -127,7 +130,8 @@ std::string sha256_hex(std::string_view bytes) {
 
 std::string sha256_file_hex(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path.string() + ": cannot be read (expected a file to hash)");
+  if (!in)
+    throw std::invalid_argument(path.string() + ": cannot be read (expected a file to hash)");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw std::invalid_argument(path.string() + ": read error while hashing");
@@ -154,7 +158,8 @@ std::string pretty_name_from_os_release(const std::string& os_release_text) {
   while (std::getline(lines, line)) {
     if (line.rfind("PRETTY_NAME=", 0) != 0) continue;
     std::string value = trim(line.substr(12));
-    if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front()) {
+    if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') &&
+        value.back() == value.front()) {
       value = value.substr(1, value.size() - 2);
     }
     return value.empty() ? "unknown" : value;
@@ -168,14 +173,15 @@ GitState git_state(const std::filesystem::path& source_dir) {
   std::string output;
   const int head = run_capture(git + " rev-parse HEAD", output);
   if (head != 0) {
-    state.note = "`git rev-parse HEAD` in " + source_dir.string() + " failed (exit " + std::to_string(head) +
-                 "): git missing or not a repository";
+    state.note = "`git rev-parse HEAD` in " + source_dir.string() + " failed (exit " +
+                 std::to_string(head) + "): git missing or not a repository";
     return state;
   }
   state.commit = trim(output);
   const int status = run_capture(git + " status --porcelain", output);
   if (status != 0) {
-    state.note = "`git status --porcelain` in " + source_dir.string() + " failed (exit " + std::to_string(status) + ")";
+    state.note = "`git status --porcelain` in " + source_dir.string() + " failed (exit " +
+                 std::to_string(status) + ")";
     return state;
   }
   state.dirty = trim(output).empty() ? "false" : "true";
@@ -185,7 +191,7 @@ GitState git_state(const std::filesystem::path& source_dir) {
 nlohmann::json host_info() {
   std::array<char, 256> name{};
   const bool named = ::gethostname(name.data(), name.size() - 1) == 0;
-  struct utsname uts{};
+  struct utsname uts {};
   const bool has_uts = ::uname(&uts) == 0;
   return {{"name", named ? std::string(name.data()) : std::string("unknown")},
           {"cpu_model", cpu_model_from_cpuinfo(slurp_or_empty("/proc/cpuinfo"))},
@@ -210,16 +216,17 @@ nlohmann::json library_versions() {
   const auto dotted = [](auto major, auto minor, auto patch) {
     return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch);
   };
-  return {{"bullet", std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100)},
-          {"sundials", SUNDIALS_VERSION},
-          {"eigen", dotted(EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
-          {"urdfdom", WEARLAB_URDFDOM_VERSION},
-          {"urdfdom_headers", WEARLAB_URDFDOM_HEADERS_VERSION},
-          {"assimp", dotted(aiGetVersionMajor(), aiGetVersionMinor(), aiGetVersionPatch())},
-          {"tomlplusplus", dotted(TOML_LIB_MAJOR, TOML_LIB_MINOR, TOML_LIB_PATCH)},
-          {"nlohmann_json", dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
-                                   NLOHMANN_JSON_VERSION_PATCH)},
-          {"cli11", CLI11_VERSION}};
+  return {
+      {"bullet", std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100)},
+      {"sundials", SUNDIALS_VERSION},
+      {"eigen", dotted(EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
+      {"urdfdom", WEARLAB_URDFDOM_VERSION},
+      {"urdfdom_headers", WEARLAB_URDFDOM_HEADERS_VERSION},
+      {"assimp", dotted(aiGetVersionMajor(), aiGetVersionMinor(), aiGetVersionPatch())},
+      {"tomlplusplus", dotted(TOML_LIB_MAJOR, TOML_LIB_MINOR, TOML_LIB_PATCH)},
+      {"nlohmann_json", dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
+                               NLOHMANN_JSON_VERSION_PATCH)},
+      {"cli11", CLI11_VERSION}};
 }
 
 nlohmann::json file_digest(const std::filesystem::path& path) {
@@ -251,6 +258,8 @@ std::vector<std::pair<std::string, std::filesystem::path>> spec_input_files(cons
   return files;
 }
 
-std::filesystem::path build_source_dir() { return WEARLAB_SOURCE_DIR; }
+std::filesystem::path build_source_dir() {
+  return WEARLAB_SOURCE_DIR;
+}
 
 }  // namespace wearlab::study

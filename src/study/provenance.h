@@ -30,12 +30,13 @@ std::string pretty_name_from_os_release(const std::string& os_release_text);
 /// The git state of a source tree at the time of the call.
 struct GitState {
   std::string commit = "unknown";  ///< `git rev-parse HEAD`, or "unknown"
-  std::string dirty = "unknown";   ///< "true" or "false" from `git status --porcelain`, or "unknown"
-  std::string note;                ///< why a field is "unknown" (empty when both are known)
+  std::string dirty = "unknown";  ///< "true" or "false" from `git status --porcelain`, or "unknown"
+  std::string note;               ///< why a field is "unknown" (empty when both are known)
 };
 
 /// Runs `git -C source_dir rev-parse HEAD` and `git -C source_dir status --porcelain`.
-/// Never throws: when git or the repository is missing the fields are "unknown" and `note` says why.
+/// Never throws: when git or the repository is missing the fields are "unknown" and `note` says
+/// why.
 GitState git_state(const std::filesystem::path& source_dir);
 
 /// {"name", "cpu_model", "cpu_count", "os", "kernel_release"} of the machine running the study.

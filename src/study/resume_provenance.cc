@@ -22,11 +22,13 @@ std::string digest_or_error(const std::filesystem::path& path) {
 std::string shown(const json& v) {
   if (v.is_null()) return "(absent)";
   std::string s = v.is_string() ? v.get<std::string>() : v.dump();
-  if (s.size() == 64 && s.find_first_not_of("0123456789abcdef") == std::string::npos) s = s.substr(0, 12);
+  if (s.size() == 64 && s.find_first_not_of("0123456789abcdef") == std::string::npos)
+    s = s.substr(0, 12);
   return s;
 }
 
-void compare(const json& a, const json& b, const std::string& prefix, std::vector<std::string>& out) {
+void compare(const json& a, const json& b, const std::string& prefix,
+             std::vector<std::string>& out) {
   if (a.is_object() && b.is_object()) {
     std::set<std::string> keys;
     for (const auto& [k, v] : a.items()) keys.insert(k);
@@ -42,7 +44,8 @@ void compare(const json& a, const json& b, const std::string& prefix, std::vecto
 
 }  // namespace
 
-json resume_provenance(const StudySpec& spec, const std::string& version, const std::string& build_git_commit,
+json resume_provenance(const StudySpec& spec, const std::string& version,
+                       const std::string& build_git_commit,
                        const std::filesystem::path& executable) {
   json inputs;
   inputs["spec"] = sha256_hex(spec.source_text);

@@ -24,6 +24,7 @@ nlohmann::json resume_provenance(const StudySpec& spec, const std::string& versi
 /// One line per value that differs between two resume_provenance records, as
 /// "inputs.urdf: sha256 1a2b3c4d5e6f → 9f8e7d6c5b4a" (12 digits shown); empty when they agree.
 /// Keys present in only one record count as changed ("(absent)").
-std::vector<std::string> provenance_changes(const nlohmann::json& recorded, const nlohmann::json& current);
+std::vector<std::string> provenance_changes(const nlohmann::json& recorded,
+                                            const nlohmann::json& current);
 
 }  // namespace wearlab::study

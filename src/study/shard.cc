@@ -23,9 +23,9 @@ void check(const StudySpec& spec, Shard shard) {
   }
   const std::size_t runs = spec.learners.size() * static_cast<std::size_t>(spec.seeds);
   if (static_cast<std::size_t>(shard.count) > runs) {
-    throw std::invalid_argument("shard " + shard_text(shard) + ": study " + spec.name + " has only " +
-                                std::to_string(runs) + " runs, fewer than " + std::to_string(shard.count) +
-                                " shards");
+    throw std::invalid_argument("shard " + shard_text(shard) + ": study " + spec.name +
+                                " has only " + std::to_string(runs) + " runs, fewer than " +
+                                std::to_string(shard.count) + " shards");
   }
 }
 
@@ -45,7 +45,9 @@ Shard parse_shard(std::string_view text) {
   return shard;
 }
 
-std::string shard_text(Shard shard) { return std::to_string(shard.index) + "/" + std::to_string(shard.count); }
+std::string shard_text(Shard shard) {
+  return std::to_string(shard.index) + "/" + std::to_string(shard.count);
+}
 
 std::vector<RunId> runs_longest_first(const StudySpec& spec) {
   std::vector<RunId> runs;

@@ -25,7 +25,8 @@ int run_capture(const std::string& command, std::string& output) {
   if (pipe == nullptr) return -1;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    output.append(buffer.data(), n);
   const int raw = ::pclose(pipe);
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }

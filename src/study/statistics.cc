@@ -24,8 +24,7 @@ std::string format_value(double v) {
   throw std::invalid_argument(function + ": " + what);
 }
 
-void require_sample(const std::string& function, const char* name,
-                    std::span<const double> values) {
+void require_sample(const std::string& function, const char* name, std::span<const double> values) {
   if (values.empty()) fail(function, std::string(name) + " is empty (expected at least one value)");
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (std::isnan(values[i])) {
@@ -117,7 +116,9 @@ double paired_difference(double x, double y) {
 }
 
 // the standard normal survival function 1 - Phi(z)
-double normal_sf(double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); }
+double normal_sf(double z) {
+  return 0.5 * std::erfc(z / std::sqrt(2.0));
+}
 
 }  // namespace
 
@@ -198,7 +199,8 @@ WilcoxonResult wilcoxon_signed_rank(std::span<const double> x, std::span<const d
   require_sample("wilcoxon_signed_rank", "y", y);
   if (x.size() != y.size()) {
     fail("wilcoxon_signed_rank", "x has " + std::to_string(x.size()) + " values and y has " +
-                                     std::to_string(y.size()) + " (expected paired samples of equal size)");
+                                     std::to_string(y.size()) +
+                                     " (expected paired samples of equal size)");
   }
   WilcoxonResult result;
   std::vector<double> d;
@@ -241,9 +243,8 @@ WilcoxonResult wilcoxon_signed_rank(std::span<const double> x, std::span<const d
     tie_term += t * (t * t - 1.0);
     i = end;
   }
-  result.statistic = alternative == Alternative::kTwoSided
-                         ? std::min(result.r_plus, result.r_minus)
-                         : result.r_plus;
+  result.statistic = alternative == Alternative::kTwoSided ? std::min(result.r_plus, result.r_minus)
+                                                           : result.r_plus;
 
   if (method == WilcoxonMethod::kExact) {
     const std::vector<double> pmf = signed_rank_pmf(n);
@@ -332,9 +333,8 @@ double average_runtime(std::span<const RunToTarget> runs) {
   return successes == 0 ? kInf : total / successes;
 }
 
-Interval bootstrap_average_runtime_interval(std::span<const RunToTarget> runs,
-                                            std::mt19937_64& rng, int resamples,
-                                            double confidence) {
+Interval bootstrap_average_runtime_interval(std::span<const RunToTarget> runs, std::mt19937_64& rng,
+                                            int resamples, double confidence) {
   require_runs("bootstrap_average_runtime_interval", runs);
   require_bootstrap_settings("bootstrap_average_runtime_interval", resamples, confidence);
   const double estimate = average_runtime(runs);

@@ -63,8 +63,7 @@ struct Interval {
 /// @param[in] resamples number of bootstrap samples, >= 1
 /// @param[in] confidence coverage in (0, 1), 0.95 for the 2.5–97.5 percentile interval
 Interval bootstrap_interval(std::span<const double> values, const Statistic& statistic,
-                            std::mt19937_64& rng, int resamples = 10000,
-                            double confidence = 0.95);
+                            std::mt19937_64& rng, int resamples = 10000, double confidence = 0.95);
 
 /// Percentile bootstrap interval of the median (`bootstrap_interval` with `median`).
 Interval bootstrap_median_interval(std::span<const double> values, std::mt19937_64& rng,
@@ -162,9 +161,8 @@ double average_runtime(std::span<const RunToTarget> runs);
 
 /// Percentile bootstrap interval of `average_runtime`: runs are resampled with replacement;
 /// a resample without a success has aRT = +infinity, so `high` (and `low`) may be infinite.
-Interval bootstrap_average_runtime_interval(std::span<const RunToTarget> runs,
-                                            std::mt19937_64& rng, int resamples = 10000,
-                                            double confidence = 0.95);
+Interval bootstrap_average_runtime_interval(std::span<const RunToTarget> runs, std::mt19937_64& rng,
+                                            int resamples = 10000, double confidence = 0.95);
 
 /// COCO's simulated restarts (learners-and-reporting.md §3, "simulated run-lengths"): for each
 /// of `count` simulated runs, draw runs uniformly with replacement and add up their costs until

@@ -43,9 +43,12 @@ std::string duration_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
   std::ostringstream out;
-  if (s >= 3600) out << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s % 3600) / 60 << "m";
-  else if (s >= 60) out << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
-  else out << s << "s";
+  if (s >= 3600)
+    out << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s % 3600) / 60 << "m";
+  else if (s >= 60)
+    out << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
+  else
+    out << s << "s";
   return out.str();
 }
 
@@ -54,7 +57,7 @@ struct Progress {
   std::mutex mutex;
   std::condition_variable changed;
   int runs_done = 0;
-  long trials_done = 0;         // new trials this session
+  long trials_done = 0;                     // new trials this session
   std::map<std::string, double> best_true;  // per learner label
   std::vector<std::string> lines;           // finished-run lines for the plain log
 };
@@ -71,13 +74,14 @@ std::vector<std::size_t> run_order(const StudySpec& spec, const std::vector<RunI
   std::vector<bool> taken(count, false);
   for (const RunId& r : runs) {
     if (r.learner >= spec.learners.size() || r.seed < 1 || r.seed > spec.seeds) {
-      throw std::invalid_argument("run (learner " + std::to_string(r.learner) + ", seed " + std::to_string(r.seed) +
-                                  ") is not a run of study " + spec.name);
+      throw std::invalid_argument("run (learner " + std::to_string(r.learner) + ", seed " +
+                                  std::to_string(r.seed) + ") is not a run of study " + spec.name);
     }
-    const std::size_t i = r.learner * static_cast<std::size_t>(spec.seeds) + static_cast<std::size_t>(r.seed - 1);
+    const std::size_t i =
+        r.learner * static_cast<std::size_t>(spec.seeds) + static_cast<std::size_t>(r.seed - 1);
     if (taken[i]) {
-      throw std::invalid_argument("run " + spec.learners[r.learner].label + " seed " + std::to_string(r.seed) +
-                                  " asked for twice");
+      throw std::invalid_argument("run " + spec.learners[r.learner].label + " seed " +
+                                  std::to_string(r.seed) + " asked for twice");
     }
     taken[i] = true;
     order.push_back(i);
@@ -88,22 +92,27 @@ std::vector<std::size_t> run_order(const StudySpec& spec, const std::vector<RunI
 // the provenance this session records in provenance.json: the recorded one when it matches (or
 // when there is nothing to resume), else an error listing the changes, unless forced; a forced
 // resume keeps a note of what changed
-nlohmann::json settle_provenance(const std::filesystem::path& file, bool has_journals, const StudySpec& spec,
-                                 const StudyOptions& options, std::ostream& log) {
-  nlohmann::json current = resume_provenance(spec, options.version, options.git_commit, "/proc/self/exe");
+nlohmann::json settle_provenance(const std::filesystem::path& file, bool has_journals,
+                                 const StudySpec& spec, const StudyOptions& options,
+                                 std::ostream& log) {
+  nlohmann::json current =
+      resume_provenance(spec, options.version, options.git_commit, "/proc/self/exe");
   if (!has_journals) return current;
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    log << "wearlab study: " << file.string() << " is missing (a folder of an older wearlab); only the spec is compared\n";
+    log << "wearlab study: " << file.string()
+        << " is missing (a folder of an older wearlab); only the spec is compared\n";
     return current;
   }
   nlohmann::json recorded;
   try {
     recorded = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(file.string() + ": unreadable (" + e.what() + "); expected the provenance JSON");
+    throw std::invalid_argument(file.string() + ": unreadable (" + e.what() +
+                                "); expected the provenance JSON");
   }
-  if (!recorded.is_object()) throw std::invalid_argument(file.string() + ": expected a JSON object");
+  if (!recorded.is_object())
+    throw std::invalid_argument(file.string() + ": expected a JSON object");
   const nlohmann::json compared = {{"inputs", recorded.value("inputs", nlohmann::json())},
                                    {"wearlab", recorded.value("wearlab", nlohmann::json())}};
   const std::vector<std::string> changes = provenance_changes(compared, current);
@@ -111,9 +120,10 @@ nlohmann::json settle_provenance(const std::filesystem::path& file, bool has_jou
   std::string list;
   for (const std::string& c : changes) list += "\n  " + c;
   if (!options.force_resume) {
-    throw std::invalid_argument(options.out_dir.string() + ": the study was begun with other inputs or another wearlab (" +
-                                file.string() + "):" + list +
-                                "\nresuming would mix them in one study; choose another --out, or pass --force-resume");
+    throw std::invalid_argument(
+        options.out_dir.string() + ": the study was begun with other inputs or another wearlab (" +
+        file.string() + "):" + list +
+        "\nresuming would mix them in one study; choose another --out, or pass --force-resume");
   }
   log << "wearlab study: --force-resume: resuming despite these changes:" << list << "\n";
   nlohmann::json forced = recorded.value("forced_resumes", nlohmann::json::array());
@@ -130,7 +140,8 @@ std::filesystem::path journal_path(const std::filesystem::path& out, const Study
 }
 
 StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::ostream& log) {
-  if (options.jobs < 1) throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(options.jobs));
+  if (options.jobs < 1)
+    throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(options.jobs));
   const StudyContext context(spec, options.external_learners);
   const std::filesystem::path runs_dir = options.out_dir / "runs";
   std::filesystem::create_directories(runs_dir);
@@ -143,17 +154,21 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
     has_journals = has_journals || entry.path().extension() == ".jsonl";
   }
   if (has_journals && !options.resume) {
-    throw std::invalid_argument(options.out_dir.string() +
-                                ": already holds a study (continue it with --resume, or choose another --out)");
+    throw std::invalid_argument(
+        options.out_dir.string() +
+        ": already holds a study (continue it with --resume, or choose another --out)");
   }
   const std::filesystem::path provenance_file = options.out_dir / "provenance.json";
-  const nlohmann::json provenance = settle_provenance(provenance_file, has_journals, spec, options, log);
+  const nlohmann::json provenance =
+      settle_provenance(provenance_file, has_journals, spec, options, log);
   if (std::filesystem::exists(spec_copy) && !std::filesystem::exists(provenance_file)) {
     std::ifstream in(spec_copy, std::ios::binary);
-    const std::string previous((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string previous((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
     if (has_journals && previous != spec.source_text) {
-      throw std::invalid_argument(options.out_dir.string() +
-                                  ": holds a study of a different spec (spec.toml differs); choose another --out");
+      throw std::invalid_argument(
+          options.out_dir.string() +
+          ": holds a study of a different spec (spec.toml differs); choose another --out");
     }
   }
 
@@ -182,7 +197,8 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   // the runs asked for, by index into `tasks`, in the order they start
   const std::vector<std::size_t> order = run_order(spec, options.runs);
   long total_trials = 0;
-  for (const std::size_t i : order) total_trials += budget_of(spec, spec.learners[tasks[i].learner]);
+  for (const std::size_t i : order)
+    total_trials += budget_of(spec, spec.learners[tasks[i].learner]);
 
   const std::string started = utc_now();
   const auto t0 = Clock::now();
@@ -205,7 +221,8 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
       const std::string& label = spec.learners[task.learner].label;
       try {
         long new_trials = 0;
-        const std::filesystem::path journal = journal_path(options.out_dir, spec, task.learner, task.seed);
+        const std::filesystem::path journal =
+            journal_path(options.out_dir, spec, task.learner, task.seed);
         const auto on_trial = [&](const ProposalRecord& p) {
           ++new_trials;
           std::lock_guard lock(progress.mutex);
@@ -214,9 +231,11 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
           best = std::max(best, p.best_true_speed_cm_s);
           progress.changed.notify_all();
         };
-        RunRecord record = options.run_function
-                               ? options.run_function(context, {task.learner, task.seed}, journal, &stop_all, on_trial)
-                               : execute_run(context, task.learner, task.seed, journal, &stop_all, on_trial);
+        RunRecord record =
+            options.run_function
+                ? options.run_function(context, {task.learner, task.seed}, journal, &stop_all,
+                                       on_trial)
+                : execute_run(context, task.learner, task.seed, journal, &stop_all, on_trial);
         int trials = 0;
         double best = 0.0;
         for (const ProposalRecord& p : record.proposals) {
@@ -231,8 +250,9 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
         if (record.finished) {
           ++progress.runs_done;
           std::ostringstream line;
-          line << "run " << label << " seed " << task.seed << ": " << trials << " trials, best true speed "
-               << std::fixed << std::setprecision(2) << best << " cm/s";
+          line << "run " << label << " seed " << task.seed << ": " << trials
+               << " trials, best true speed " << std::fixed << std::setprecision(2) << best
+               << " cm/s";
           progress.lines.push_back(line.str());
         }
         double& shown = progress.best_true[label];
@@ -242,7 +262,8 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
       } catch (const std::exception& e) {
         // the other runs stop after their current trial; the error names the run
         stop_all = true;
-        const std::string what = "run " + label + " seed " + std::to_string(task.seed) + " failed: " + e.what();
+        const std::string what =
+            "run " + label + " seed " + std::to_string(task.seed) + " failed: " + e.what();
         std::lock_guard lock(failure_mutex);
         if (!failure) {
           failure = dynamic_cast<const std::invalid_argument*>(&e) != nullptr
@@ -328,16 +349,20 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   // the source tree's state now, and the commit CMake saw when the binary was configured
   const GitState git = git_state(build_source_dir());
   meta["git_commit"] = git.commit;
-  meta["git_dirty"] = git.dirty == "unknown" ? nlohmann::json("unknown") : nlohmann::json(git.dirty == "true");
+  meta["git_dirty"] =
+      git.dirty == "unknown" ? nlohmann::json("unknown") : nlohmann::json(git.dirty == "true");
   if (!git.note.empty()) meta["git_note"] = git.note;
   meta["build_git_commit"] = options.git_commit;
   meta["seed"] = spec.seed;
   nlohmann::json seeds = nlohmann::json::array();
-  for (int s = 1; s <= spec.seeds; ++s) seeds.push_back({{"seed", s}, {"run_seed", context.run_seed(s)}});
+  for (int s = 1; s <= spec.seeds; ++s)
+    seeds.push_back({{"seed", s}, {"run_seed", context.run_seed(s)}});
   meta["seeds"] = seeds;
   meta["targets_cm_s"] = spec.targets_cm_s;
-  meta["robot"] = {{"urdf", spec.urdf.string()}, {"servos", spec.servos.string()},
-                   {"params", spec.params.string()}, {"mass_kg", context.robot().robot().total_mass_kg()}};
+  meta["robot"] = {{"urdf", spec.urdf.string()},
+                   {"servos", spec.servos.string()},
+                   {"params", spec.params.string()},
+                   {"mass_kg", context.robot().robot().total_mass_kg()}};
   meta["inputs_sha256"] = input_digests(spec);
   meta["resume_provenance"] = provenance;
   meta["host"] = host_info();

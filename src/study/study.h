@@ -24,21 +24,20 @@ struct RunId {
 
 /// How one run is executed: `execute_run`'s signature (the default), or a stand-in that has the
 /// run done elsewhere (an MPI rank) and returns its record, the journal at `journal` complete.
-using RunFunction = std::function<RunRecord(const StudyContext& context, RunId run,
-                                            const std::filesystem::path& journal,
-                                            const std::atomic<bool>* stop,
-                                            const std::function<void(const ProposalRecord&)>& on_trial)>;
+using RunFunction = std::function<RunRecord(
+    const StudyContext& context, RunId run, const std::filesystem::path& journal,
+    const std::atomic<bool>* stop, const std::function<void(const ProposalRecord&)>& on_trial)>;
 
 /// Options of a whole study.
 struct StudyOptions {
-  std::filesystem::path out_dir;   ///< the output folder
-  int jobs = 1;                    ///< worker threads (>= 1)
-  bool resume = false;             ///< continue the journals already in out_dir
-  bool force_resume = false;       ///< resume even when the provenance differs (see run_study)
+  std::filesystem::path out_dir;       ///< the output folder
+  int jobs = 1;                        ///< worker threads (>= 1)
+  bool resume = false;                 ///< continue the journals already in out_dir
+  bool force_resume = false;           ///< resume even when the provenance differs (see run_study)
   std::string version = "unknown";     ///< wearlab's version, compared on resume
   std::string git_commit = "unknown";  ///< recorded in meta.json
   const std::atomic<bool>* stop = nullptr;  ///< set to interrupt (Ctrl-C)
-  ExternalLearners external_learners;      ///< caller-built learners by spec name (Python)
+  ExternalLearners external_learners;       ///< caller-built learners by spec name (Python)
   /// The runs to do, in the order they start; empty: every run, learner-major. When they are
   /// not every run of the spec (a shard), no CSV is written, only meta.json.
   std::vector<RunId> runs;
@@ -50,10 +49,10 @@ struct StudyOptions {
 
 /// Outcome of `run_study`.
 struct StudyOutcome {
-  bool complete = false;           ///< every run asked for reached its budget
-  std::vector<RunRecord> runs;     ///< in spec order: learner-major, then seed (runs not in
-                                   ///< `StudyOptions::runs` are left empty and unfinished)
-  std::string table;               ///< the comparison table (empty when incomplete)
+  bool complete = false;        ///< every run asked for reached its budget
+  std::vector<RunRecord> runs;  ///< in spec order: learner-major, then seed (runs not in
+                                ///< `StudyOptions::runs` are left empty and unfinished)
+  std::string table;            ///< the comparison table (empty when incomplete)
 };
 
 /// The journal of a run in a study folder: out/runs/<label>-seed<seed>.jsonl.

@@ -22,7 +22,8 @@ const std::string& label_of(const StudySpec& spec, const RunRecord& run) {
 }
 
 std::string prefix(const StudySpec& spec, const RunRecord& run) {
-  return csv_field(spec.name) + "," + csv_field(label_of(spec, run)) + "," + std::to_string(run.seed);
+  return csv_field(spec.name) + "," + csv_field(label_of(spec, run)) + "," +
+         std::to_string(run.seed);
 }
 
 std::string gene_header() {
@@ -32,7 +33,9 @@ std::string gene_header() {
 }
 
 // an empty CSV cell for NaN (pandas and R read it as missing)
-std::string cell(double v) { return std::isnan(v) ? "" : format_number(v); }
+std::string cell(double v) {
+  return std::isnan(v) ? "" : format_number(v);
+}
 
 // median of a sample with +inf for failures, and its percentile-bootstrap interval
 Interval median_interval(const std::vector<double>& values, std::uint64_t seed) {
@@ -116,8 +119,8 @@ std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
       for (Eigen::Index g = 0; g < p.genes.size(); ++g) out << "," << format_number(p.genes[g]);
       out << "," << p.phase << "," << csv_field(p.origin) << "," << (p.clamped ? "true" : "false")
           << "," << (evaluated ? format_number(p.true_speed_cm_s) : "") << "," << p.end_reason
-          << "," << format_number(p.life_used_max_low) << ","
-          << format_number(p.life_used_max_high) << "\n";
+          << "," << format_number(p.life_used_max_low) << "," << format_number(p.life_used_max_high)
+          << "\n";
     }
   }
   return out.str();
@@ -154,8 +157,8 @@ std::string runs_csv(const StudySpec& spec, const std::vector<RunMetrics>& metri
       out << csv_field(spec.name) << "," << csv_field(m.learner) << "," << m.seed << ","
           << m.run_seed << "," << m.trials << "," << m.proposals << "," << m.rejected << ","
           << m.falls << "," << (m.finished ? "true" : "false") << ","
-          << format_number(m.best_speed_cm_s) << "," << format_number(m.best_true_speed_cm_s)
-          << "," << format_number(t.target_cm_s) << "," << (t.reached ? "true" : "false") << ","
+          << format_number(m.best_speed_cm_s) << "," << format_number(m.best_true_speed_cm_s) << ","
+          << format_number(t.target_cm_s) << "," << (t.reached ? "true" : "false") << ","
           << (t.reached ? std::to_string(t.trials_to_target) : "") << ","
           << (t.reached ? format_number(t.life_used_to_target) : "") << ","
           << format_number(m.life_used_final) << "," << format_number(m.energy_j) << ","
@@ -178,7 +181,8 @@ struct Samples {
 };
 
 // the values of `x` and `reference` at the seeds both have, in seed order
-std::pair<std::vector<double>, std::vector<double>> paired(const Samples& x, const std::vector<double>& xv,
+std::pair<std::vector<double>, std::vector<double>> paired(const Samples& x,
+                                                           const std::vector<double>& xv,
                                                            const Samples& ref,
                                                            const std::vector<double>& rv) {
   std::pair<std::vector<double>, std::vector<double>> out;
@@ -201,7 +205,8 @@ Comparison compare(const Samples& x, const std::vector<double>& xv, const Sample
 
 }  // namespace
 
-std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<RunMetrics>& metrics) {
+std::vector<LearnerSummary> summarize(const StudySpec& spec,
+                                      const std::vector<RunMetrics>& metrics) {
   const std::size_t targets = spec.targets_cm_s.size();
   std::vector<Samples> samples(spec.learners.size());
   for (Samples& s : samples) {
@@ -222,7 +227,8 @@ std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<R
       const TargetOutcome& t = m.targets.at(k);
       s.to_target[k].push_back(t.reached ? t.trials_to_target : kInf);
       s.life_to_target[k].push_back(t.reached ? t.life_used_to_target : kInf);
-      s.art_trials[k].push_back({t.reached ? double(t.trials_to_target) : double(m.trials), t.reached});
+      s.art_trials[k].push_back(
+          {t.reached ? double(t.trials_to_target) : double(m.trials), t.reached});
       s.art_life[k].push_back({t.reached ? t.life_used_to_target : m.life_used_final, t.reached});
     }
     s.proposals += m.proposals;
@@ -234,7 +240,8 @@ std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<R
     const std::string& label = spec.learners[i].label;
     const Samples& s = samples[i];
     const Interval best = median_interval(s.best, summary_seed(spec, label, "best"));
-    const Interval life_final = median_interval(s.life_final, summary_seed(spec, label, "life_final"));
+    const Interval life_final =
+        median_interval(s.life_final, summary_seed(spec, label, "life_final"));
     const Interval trials = median_interval(s.trials, summary_seed(spec, label, "trials"));
     for (std::size_t k = 0; k < targets; ++k) {
       const std::string at = label + "/" + format_number(spec.targets_cm_s[k]);
@@ -248,18 +255,21 @@ std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<R
       r.life_used_final = life_final;
       r.trials = trials;
       r.trials_to_target = median_interval(s.to_target[k], summary_seed(spec, at, "to_target"));
-      r.life_used_to_target = median_interval(s.life_to_target[k], summary_seed(spec, at, "life_to_target"));
+      r.life_used_to_target =
+          median_interval(s.life_to_target[k], summary_seed(spec, at, "life_to_target"));
       if (!s.art_trials[k].empty()) {
         std::mt19937_64 rng_t(summary_seed(spec, at, "art_trials"));
-        r.trials_to_target_art = bootstrap_average_runtime_interval(s.art_trials[k], rng_t, kBootstrapResamples);
+        r.trials_to_target_art =
+            bootstrap_average_runtime_interval(s.art_trials[k], rng_t, kBootstrapResamples);
         std::mt19937_64 rng_l(summary_seed(spec, at, "art_life"));
-        r.life_used_to_target_art = bootstrap_average_runtime_interval(s.art_life[k], rng_l, kBootstrapResamples);
+        r.life_used_to_target_art =
+            bootstrap_average_runtime_interval(s.art_life[k], rng_l, kBootstrapResamples);
       } else {
         r.trials_to_target_art = r.life_used_to_target_art = {kNaN, kNaN, kNaN};
       }
       r.rejected_fraction = s.proposals > 0 ? double(s.rejected) / s.proposals : 0.0;
-      r.vs_trials_to_target = r.vs_life_used_to_target = r.vs_best_speed = r.vs_life_used_final =
-          {kNaN, kNaN, kNaN};
+      r.vs_trials_to_target = r.vs_life_used_to_target = r.vs_best_speed =
+          r.vs_life_used_final = {kNaN, kNaN, kNaN};
       out.push_back(r);
     }
   }
@@ -282,14 +292,17 @@ std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<R
       best_fields.push_back(&rows[k].vs_best_speed);
       final_fields.push_back(&rows[k].vs_life_used_final);
     }
-    add(compare(samples[i], samples[i].best, samples[ref], samples[ref].best, Better::kHigher), best_fields);
-    add(compare(samples[i], samples[i].life_final, samples[ref], samples[ref].life_final, Better::kLower),
+    add(compare(samples[i], samples[i].best, samples[ref], samples[ref].best, Better::kHigher),
+        best_fields);
+    add(compare(samples[i], samples[i].life_final, samples[ref], samples[ref].life_final,
+                Better::kLower),
         final_fields);
     for (std::size_t k = 0; k < targets; ++k) {
-      add(compare(samples[i], samples[i].to_target[k], samples[ref], samples[ref].to_target[k], Better::kLower),
-          {&rows[k].vs_trials_to_target});
-      add(compare(samples[i], samples[i].life_to_target[k], samples[ref], samples[ref].life_to_target[k],
+      add(compare(samples[i], samples[i].to_target[k], samples[ref], samples[ref].to_target[k],
                   Better::kLower),
+          {&rows[k].vs_trials_to_target});
+      add(compare(samples[i], samples[i].life_to_target[k], samples[ref],
+                  samples[ref].life_to_target[k], Better::kLower),
           {&rows[k].vs_life_used_to_target});
     }
   }
@@ -321,14 +334,15 @@ std::string summary_csv(const StudySpec& spec, const std::vector<LearnerSummary>
     return cell(c.p) + "," + cell(c.p_holm) + "," + cell(c.a12);
   };
   for (const LearnerSummary& s : summaries) {
-    out << csv_field(spec.name) << "," << csv_field(s.learner) << "," << format_number(s.target_cm_s)
-        << "," << s.runs << "," << s.reached << "," << csv_field(spec.reference) << ","
-        << interval(s.best_true_speed_cm_s) << "," << interval(s.trials_to_target) << ","
-        << interval(s.trials_to_target_art) << "," << interval(s.life_used_to_target) << ","
-        << interval(s.life_used_to_target_art) << "," << interval(s.life_used_final) << ","
-        << cell(s.trials.estimate) << "," << format_number(s.rejected_fraction) << ","
-        << comparison(s.vs_trials_to_target) << "," << comparison(s.vs_life_used_to_target) << ","
-        << comparison(s.vs_best_speed) << "," << comparison(s.vs_life_used_final) << "\n";
+    out << csv_field(spec.name) << "," << csv_field(s.learner) << ","
+        << format_number(s.target_cm_s) << "," << s.runs << "," << s.reached << ","
+        << csv_field(spec.reference) << "," << interval(s.best_true_speed_cm_s) << ","
+        << interval(s.trials_to_target) << "," << interval(s.trials_to_target_art) << ","
+        << interval(s.life_used_to_target) << "," << interval(s.life_used_to_target_art) << ","
+        << interval(s.life_used_final) << "," << cell(s.trials.estimate) << ","
+        << format_number(s.rejected_fraction) << "," << comparison(s.vs_trials_to_target) << ","
+        << comparison(s.vs_life_used_to_target) << "," << comparison(s.vs_best_speed) << ","
+        << comparison(s.vs_life_used_final) << "\n";
   }
   return out.str();
 }
@@ -343,15 +357,17 @@ std::string summary_table(const StudySpec& spec, const std::vector<LearnerSummar
     return s.str();
   };
   auto span = [&](const Interval& i, int digits) {
-    return fixed(i.estimate, digits) + " [" + fixed(i.low, digits) + ", " + fixed(i.high, digits) + "]";
+    return fixed(i.estimate, digits) + " [" + fixed(i.low, digits) + ", " + fixed(i.high, digits) +
+           "]";
   };
   out << "targets: best true speed >= the target; medians with 95% bootstrap intervals; p: paired "
          "Wilcoxon against "
       << spec.reference << ", Holm-adjusted; A12 > 0.5: better than " << spec.reference << "\n";
-  out << std::left << std::setw(22) << "learner" << std::setw(8) << "target" << std::setw(9) << "reached"
-      << std::setw(26) << "best true speed [cm/s]" << std::setw(24) << "trials to target"
-      << std::setw(12) << "aRT trials" << std::setw(30) << "life used to target [%]"
-      << std::setw(30) << "life used at end [%]" << "p trials  A12\n";
+  out << std::left << std::setw(22) << "learner" << std::setw(8) << "target" << std::setw(9)
+      << "reached" << std::setw(26) << "best true speed [cm/s]" << std::setw(24)
+      << "trials to target" << std::setw(12) << "aRT trials" << std::setw(30)
+      << "life used to target [%]" << std::setw(30) << "life used at end [%]"
+      << "p trials  A12\n";
   for (const LearnerSummary& s : summaries) {
     Interval life_target = s.life_used_to_target;
     Interval life_final = s.life_used_final;

@@ -1,7 +1,7 @@
 #pragma once
 /// From a study's runs to its tidy tables (DESIGN.md, "A study's output folder"): one CSV row
-/// per proposal, per trial × servo, per run and target, per learner and target; all computed from the run records
-/// alone, so the same runs give the same bytes.
+/// per proposal, per trial × servo, per run and target, per learner and target; all computed from
+/// the run records alone, so the same runs give the same bytes.
 
 #include <string>
 #include <vector>
@@ -64,14 +64,14 @@ struct LearnerSummary {
   double target_cm_s = 0.0;
   int runs = 0;
   int reached = 0;
-  Interval best_true_speed_cm_s;   ///< median and 95% bootstrap interval
-  Interval trials_to_target;       ///< median (unreached runs count as never: +inf)
-  Interval trials_to_target_art;   ///< COCO aRT and its bootstrap interval
-  Interval life_used_to_target;    ///< median (unreached: +inf)
+  Interval best_true_speed_cm_s;     ///< median and 95% bootstrap interval
+  Interval trials_to_target;         ///< median (unreached runs count as never: +inf)
+  Interval trials_to_target_art;     ///< COCO aRT and its bootstrap interval
+  Interval life_used_to_target;      ///< median (unreached: +inf)
   Interval life_used_to_target_art;  ///< aRT with life used as the cost
-  Interval life_used_final;        ///< median life used at the end of the budget
-  Interval trials;                 ///< median physical trials spent
-  double rejected_fraction = 0.0;  ///< rejected proposals / proposals
+  Interval life_used_final;          ///< median life used at the end of the budget
+  Interval trials;                   ///< median physical trials spent
+  double rejected_fraction = 0.0;    ///< rejected proposals / proposals
   /// Against the reference learner (every field NaN for the reference itself).
   Comparison vs_trials_to_target, vs_life_used_to_target, vs_best_speed, vs_life_used_final;
 };
@@ -81,7 +81,8 @@ struct LearnerSummary {
 /// distinct hypothesis of the study: per learner other than the reference, trials to target
 /// and life used to target at each target, best true speed and final life used once (they do
 /// not depend on the target; their rows repeat the same numbers).
-std::vector<LearnerSummary> summarize(const StudySpec& spec, const std::vector<RunMetrics>& metrics);
+std::vector<LearnerSummary> summarize(const StudySpec& spec,
+                                      const std::vector<RunMetrics>& metrics);
 
 /// summary.csv text.
 std::string summary_csv(const StudySpec& spec, const std::vector<LearnerSummary>& summaries);

@@ -60,7 +60,8 @@ class RunExecutor {
                 const std::function<void(const ProposalRecord&)>& on_trial) {
     const bool paid_history = pays_first_phase(spec_, entry_);
     const int total_budget = budget_of(spec_, entry_);
-    const std::vector<JournalEntry> replay = read_journal(journal, context_.robot().servo_table()).entries;
+    const std::vector<JournalEntry> replay =
+        read_journal(journal, context_.robot().servo_table()).entries;
     std::size_t next = 0;
 
     // stages: DEAL's paid first phase (a standard GA), then the learner itself
@@ -75,7 +76,8 @@ class RunExecutor {
       Stage stage = make_stage(phase, budget);
       int stage_trials = 0;
       std::int64_t stage_proposals = 0;
-      const std::int64_t max_proposals = static_cast<std::int64_t>(budget) * spec_.max_proposals_factor;
+      const std::int64_t max_proposals =
+          static_cast<std::int64_t>(budget) * spec_.max_proposals_factor;
       while (stage_trials < budget && stage_proposals < max_proposals) {
         if (next < replay.size()) {
           replay_one(stage, replay[next++]);
@@ -99,31 +101,36 @@ class RunExecutor {
     stage.phase = phase;
     stage.budget = budget;
     if (phase == "history") {
-      stage.learner = deal::make_learner("ga", effective_settings(spec_, "ga", {}), context_.space(), population_,
-                                         deal::derive_seed(run_seed_, "history-learner"));
+      stage.learner =
+          deal::make_learner("ga", effective_settings(spec_, "ga", {}), context_.space(),
+                             population_, deal::derive_seed(run_seed_, "history-learner"));
     } else if (deal::uses_history(entry_.name) && !stage_learners_done_.empty()) {
       // DEAL continues from the first phase's final population with its known speeds (and,
       // for a wear-aware DEAL, the life each of them cost), so none of them is walked again
-      const auto* ga = dynamic_cast<const deal::GeneticLearner*>(stage_learners_done_.back().learner.get());
+      const auto* ga =
+          dynamic_cast<const deal::GeneticLearner*>(stage_learners_done_.back().learner.get());
       if (ga == nullptr) throw std::logic_error("DEAL's first phase is not a GA");
       deal::LearnerExtras extras;
-      extras.initial_values.assign(ga->fitness().data(), ga->fitness().data() + ga->fitness().size());
-      for (const Eigen::VectorXd& genes : ga->population()) extras.initial_costs.push_back(cost_of(genes));
+      extras.initial_values.assign(ga->fitness().data(),
+                                   ga->fitness().data() + ga->fitness().size());
+      for (const Eigen::VectorXd& genes : ga->population())
+        extras.initial_costs.push_back(cost_of(genes));
       extras.history = deal_history(*ga);
-      stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
-                                         context_.space(), ga->population(),
-                                         deal::derive_seed(run_seed_, "learner"), extras);
+      stage.learner = deal::make_learner(
+          entry_.name, effective_settings(spec_, entry_.name, entry_.settings), context_.space(),
+          ga->population(), deal::derive_seed(run_seed_, "learner"), extras);
     } else if (deal::uses_history(entry_.name)) {
-      stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
-                                         context_.space(), population_,
-                                         deal::derive_seed(run_seed_, "learner"), context_.prior_history());
+      stage.learner = deal::make_learner(
+          entry_.name, effective_settings(spec_, entry_.name, entry_.settings), context_.space(),
+          population_, deal::derive_seed(run_seed_, "learner"), context_.prior_history());
     } else if (const auto external = context_.external_learners().find(entry_.name);
                external != context_.external_learners().end()) {
-      stage.learner = external->second(context_.space(), population_, deal::derive_seed(run_seed_, "learner"));
+      stage.learner =
+          external->second(context_.space(), population_, deal::derive_seed(run_seed_, "learner"));
     } else {
-      stage.learner = deal::make_learner(entry_.name, effective_settings(spec_, entry_.name, entry_.settings),
-                                         context_.space(), population_,
-                                         deal::derive_seed(run_seed_, "learner"));
+      stage.learner = deal::make_learner(
+          entry_.name, effective_settings(spec_, entry_.name, entry_.settings), context_.space(),
+          population_, deal::derive_seed(run_seed_, "learner"));
     }
     return stage;
   }
@@ -161,9 +168,9 @@ class RunExecutor {
       if (same_genes(g, genes)) return v;
     }
     wear::ServoBank fresh(context_.robot().servo_table());
-    const aibo::TrialResult r = aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(genes),
-                                                context_.protocol(), aibo::TrialConditions{}, fresh,
-                                                false);
+    const aibo::TrialResult r =
+        aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(genes), context_.protocol(),
+                        aibo::TrialConditions{}, fresh, false);
     true_speed_cache_.emplace_back(genes, r.true_speed_cm_s);
     return r.true_speed_cm_s;
   }
@@ -195,15 +202,16 @@ class RunExecutor {
   void replay_one(Stage& stage, const JournalEntry& e) {
     const deal::Candidate c = stage.learner->ask();
     if (!same_genes(c.genes, e.record.genes) || e.record.phase != stage.phase) {
-      throw std::invalid_argument("journal of run " + entry_.label + " seed " + std::to_string(seed_) +
-                                  ": candidate " + std::to_string(e.record.candidate) +
-                                  " differs from what the learner proposes (was the spec changed?)");
+      throw std::invalid_argument(
+          "journal of run " + entry_.label + " seed " + std::to_string(seed_) + ": candidate " +
+          std::to_string(e.record.candidate) +
+          " differs from what the learner proposes (was the spec changed?)");
     }
     const deal::ScreenResult screen = stage.learner->screen(c);
     if (screen.accepted != e.record.trial.has_value()) {
-      throw std::invalid_argument("journal of run " + entry_.label + " seed " + std::to_string(seed_) +
-                                  ": candidate " + std::to_string(e.record.candidate) +
-                                  " screened differently on replay");
+      throw std::invalid_argument(
+          "journal of run " + entry_.label + " seed " + std::to_string(seed_) + ": candidate " +
+          std::to_string(e.record.candidate) + " screened differently on replay");
     }
     if (screen.accepted) {
       stage.learner->tell(c, e.record.speed_cm_s, trial_cost(e.record));
@@ -239,9 +247,9 @@ class RunExecutor {
       deal::Rng noise(deal::derive_seed(run_seed_, "trial-" + std::to_string(trials_)));
       const aibo::TrialConditions conditions =
           aibo::draw_conditions(spec_.noise, context_.protocol().laps, noise);
-      const aibo::TrialResult t = aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(c.genes),
-                                                  context_.protocol(), conditions, bank_,
-                                                  spec_.wear_feedback);
+      const aibo::TrialResult t =
+          aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(c.genes),
+                          context_.protocol(), conditions, bank_, spec_.wear_feedback);
       r.life_used_max = t.life_used_max;
       stage.learner->tell(c, t.speed_cm_s, trial_cost(r));
       r.speed_cm_s = t.speed_cm_s;
@@ -301,14 +309,19 @@ StudyContext::StudyContext(StudySpec spec, ExternalLearners external)
     const LearnerEntry& e = spec_.learners[i];
     std::string where = spec_.source_path.string();
     if (e.line > 0) where.append(":").append(std::to_string(e.line));
-    where.append(": key 'learner[").append(std::to_string(i)).append("]' ('").append(e.name).append("')");
+    where.append(": key 'learner[")
+        .append(std::to_string(i))
+        .append("]' ('")
+        .append(e.name)
+        .append("')");
     if (external_.count(e.name) > 0) continue;
     try {
       if (deal::uses_history(e.name)) {
-        deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_, population, 1,
-                           prior_history_);
+        deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_,
+                           population, 1, prior_history_);
       } else {
-        deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_, population, 1);
+        deal::make_learner(e.name, effective_settings(spec_, e.name, e.settings), space_,
+                           population, 1);
       }
     } catch (const std::invalid_argument& err) {
       throw std::invalid_argument(where + ": " + err.what());

@@ -28,34 +28,34 @@ namespace wearlab::study {
 /// One candidate a learner proposed: a row of trials.csv (and, when walked, twelve rows of
 /// servos.csv).
 struct ProposalRecord {
-  std::int64_t candidate = 0;        ///< 0-based index among the run's proposals
-  std::optional<int> trial;          ///< 1-based physical trial index; empty when rejected
-  std::string phase = "learning";    ///< "history" (DEAL's paid first phase) or "learning"
-  std::string origin;                ///< how the learner made it ("initial", "offspring", ...)
-  bool clamped = false;              ///< genes were moved into the search space
-  std::string rejected_reason;       ///< empty when evaluated
-  Eigen::VectorXd genes;             ///< g01..g20
-  double speed_cm_s = 0.0;           ///< measured (noisy) speed [cm/s]
-  double true_speed_cm_s = 0.0;      ///< the same trial without timing noise [cm/s]
-  double best_speed_cm_s = 0.0;      ///< learner's best measured speed so far [cm/s]
-  double best_true_speed_cm_s = 0.0; ///< noise-free speed of the learner's current best [cm/s]
+  std::int64_t candidate = 0;         ///< 0-based index among the run's proposals
+  std::optional<int> trial;           ///< 1-based physical trial index; empty when rejected
+  std::string phase = "learning";     ///< "history" (DEAL's paid first phase) or "learning"
+  std::string origin;                 ///< how the learner made it ("initial", "offspring", ...)
+  bool clamped = false;               ///< genes were moved into the search space
+  std::string rejected_reason;        ///< empty when evaluated
+  Eigen::VectorXd genes;              ///< g01..g20
+  double speed_cm_s = 0.0;            ///< measured (noisy) speed [cm/s]
+  double true_speed_cm_s = 0.0;       ///< the same trial without timing noise [cm/s]
+  double best_speed_cm_s = 0.0;       ///< learner's best measured speed so far [cm/s]
+  double best_true_speed_cm_s = 0.0;  ///< noise-free speed of the learner's current best [cm/s]
   bool fell = false;
-  std::string end_reason;            ///< trial end ("completed", "fell", "timeout", "blew-up")
-  double energy_j = 0.0;             ///< electrical energy of this trial [J]
-  double life_used_max = 0.0;        ///< robot's life used after this proposal [-]
-  double life_used_max_low = 0.0;    ///< the same with the band's least-damage parameters [-]
-  double life_used_max_high = 0.0;   ///< the same with the band's most-damage parameters [-]
-  double life_used_sum = 0.0;        ///< sum of the servos' life used after this proposal [-]
-  double winding_peak_c = 0.0;       ///< hottest winding in this trial [°C]
+  std::string end_reason;           ///< trial end ("completed", "fell", "timeout", "blew-up")
+  double energy_j = 0.0;            ///< electrical energy of this trial [J]
+  double life_used_max = 0.0;       ///< robot's life used after this proposal [-]
+  double life_used_max_low = 0.0;   ///< the same with the band's least-damage parameters [-]
+  double life_used_max_high = 0.0;  ///< the same with the band's most-damage parameters [-]
+  double life_used_sum = 0.0;       ///< sum of the servos' life used after this proposal [-]
+  double winding_peak_c = 0.0;      ///< hottest winding in this trial [°C]
   std::vector<aibo::ServoTrialSummary> servos;  ///< per servo (evaluated only)
 };
 
 /// A finished (or interrupted) run.
 struct RunRecord {
-  std::size_t learner = 0;       ///< index into the spec's learners
-  int seed = 1;                  ///< 1-based seed index
-  std::uint64_t run_seed = 0;    ///< the derived seed everything in the run draws from
-  bool finished = false;         ///< false when interrupted before its budget
+  std::size_t learner = 0;     ///< index into the spec's learners
+  int seed = 1;                ///< 1-based seed index
+  std::uint64_t run_seed = 0;  ///< the derived seed everything in the run draws from
+  bool finished = false;       ///< false when interrupted before its budget
   std::vector<ProposalRecord> proposals;
 };
 

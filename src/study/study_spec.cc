@@ -45,7 +45,8 @@ void check_keys(const std::string& source, const toml::table& table, const std::
 double number_of(const std::string& source, const toml::node& node, const std::string& key) {
   if (const auto* f = node.as_floating_point()) return f->get();
   if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
-  fail(source, node, key, node.is_boolean() ? "expected a number, not true or false" : "expected a number");
+  fail(source, node, key,
+       node.is_boolean() ? "expected a number, not true or false" : "expected a number");
 }
 
 double number_in(const std::string& source, const toml::node& node, const std::string& key,
@@ -102,20 +103,22 @@ std::filesystem::path path_of(const std::string& source, const toml::node& node,
 // and '-', not starting with '.' or '-', at most 64 characters
 void check_file_name(const std::string& source, const toml::node& node, const std::string& key,
                      const std::string& value) {
-  const bool safe = !value.empty() && value.size() <= 64 && value.front() != '.' && value.front() != '-' &&
-                    value.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
-                        std::string::npos;
+  const bool safe =
+      !value.empty() && value.size() <= 64 && value.front() != '.' && value.front() != '-' &&
+      value.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
   if (!safe) {
     fail(source, node, key,
-         "'" + value + "' is not safe as a file name (expected 1 to 64 letters, digits, '.', '_' or '-', "
-         "not starting with '.' or '-')");
+         "'" + value +
+             "' is not safe as a file name (expected 1 to 64 letters, digits, '.', '_' or '-', "
+             "not starting with '.' or '-')");
   }
 }
 
 void parse_study_table(const std::string& src, const toml::table& t, StudySpec& spec) {
   check_keys(src, t, "study.",
-             {"name", "seed", "seeds", "budget", "max_proposals_factor", "rest_s",
-              "wear_feedback", "population", "start_spread", "start_gait", "reference"});
+             {"name", "seed", "seeds", "budget", "max_proposals_factor", "rest_s", "wear_feedback",
+              "population", "start_spread", "start_gait", "reference"});
   for (const auto& [k, node] : t) {
     const std::string key = "study." + std::string(k.str());
     const std::string name(k.str());
@@ -123,14 +126,16 @@ void parse_study_table(const std::string& src, const toml::table& t, StudySpec& 
       spec.name = string_of(src, node, key);
       check_file_name(src, node, key, spec.name);
     }
-    if (name == "seed") spec.seed = static_cast<std::uint64_t>(integer_in(src, node, key, 0, (1LL << 62)));
+    if (name == "seed")
+      spec.seed = static_cast<std::uint64_t>(integer_in(src, node, key, 0, (1LL << 62)));
     if (name == "seeds") spec.seeds = static_cast<int>(integer_in(src, node, key, 1, 10000));
     if (name == "budget") spec.budget = static_cast<int>(integer_in(src, node, key, 1, 100000));
     if (name == "max_proposals_factor")
       spec.max_proposals_factor = static_cast<int>(integer_in(src, node, key, 1, 1000));
     if (name == "rest_s") spec.rest_s = number_in(src, node, key, 0.0, 1e6);
     if (name == "wear_feedback") spec.wear_feedback = bool_of(src, node, key);
-    if (name == "population") spec.population = static_cast<int>(integer_in(src, node, key, 2, 10000));
+    if (name == "population")
+      spec.population = static_cast<int>(integer_in(src, node, key, 2, 10000));
     if (name == "start_spread") spec.start_spread = number_in(src, node, key, 0.0, 1.0);
     if (name == "start_gait") {
       spec.start_gait = string_of(src, node, key);
@@ -181,9 +186,11 @@ void parse_noise_table(const std::string& src, const toml::table& t, StudySpec& 
   check_keys(src, t, "noise.",
              {"lap_time_sd_s", "start_yaw_sd_deg", "start_offset_sd_m", "friction_sd_fraction"});
   auto& n = spec.noise;
-  if (const auto* v = t.get("lap_time_sd_s")) n.lap_time_sd_s = number_in(src, *v, "noise.lap_time_sd_s", 0.0, 10.0);
+  if (const auto* v = t.get("lap_time_sd_s"))
+    n.lap_time_sd_s = number_in(src, *v, "noise.lap_time_sd_s", 0.0, 10.0);
   if (const auto* v = t.get("start_yaw_sd_deg"))
-    n.start_yaw_sd_rad = number_in(src, *v, "noise.start_yaw_sd_deg", 0.0, 45.0) * std::numbers::pi / 180.0;
+    n.start_yaw_sd_rad =
+        number_in(src, *v, "noise.start_yaw_sd_deg", 0.0, 45.0) * std::numbers::pi / 180.0;
   if (const auto* v = t.get("start_offset_sd_m"))
     n.start_offset_sd_m = number_in(src, *v, "noise.start_offset_sd_m", 0.0, 0.5);
   if (const auto* v = t.get("friction_sd_fraction"))
@@ -191,11 +198,12 @@ void parse_noise_table(const std::string& src, const toml::table& t, StudySpec& 
 }
 
 void parse_protocol_table(const std::string& src, const toml::table& t, StudySpec& spec) {
-  check_keys(src, t, "protocol.",
-             {"laps", "box_gap_m", "stand_s", "lap_time_limit_s"});
+  check_keys(src, t, "protocol.", {"laps", "box_gap_m", "stand_s", "lap_time_limit_s"});
   auto& p = spec.protocol;
-  if (const auto* v = t.get("laps")) p.laps = static_cast<int>(integer_in(src, *v, "protocol.laps", 1, 100));
-  if (const auto* v = t.get("box_gap_m")) p.course.box_gap_m = number_in(src, *v, "protocol.box_gap_m", 0.6, 100.0);
+  if (const auto* v = t.get("laps"))
+    p.laps = static_cast<int>(integer_in(src, *v, "protocol.laps", 1, 100));
+  if (const auto* v = t.get("box_gap_m"))
+    p.course.box_gap_m = number_in(src, *v, "protocol.box_gap_m", 0.6, 100.0);
   if (const auto* v = t.get("stand_s")) {
     p.stand_s = number_in(src, *v, "protocol.stand_s", p.stand_blend_s, 60.0);
   }
@@ -216,7 +224,8 @@ void parse_robot_table(const std::string& src, const toml::table& t, StudySpec& 
   if (const auto* v = t.get("params")) spec.params = path_of(src, *v, "robot.params", base_dir);
 }
 
-HistoryMode history_mode_of(const std::string& src, const toml::node& node, const std::string& key) {
+HistoryMode history_mode_of(const std::string& src, const toml::node& node,
+                            const std::string& key) {
   const std::string mode = string_of(src, node, key);
   if (mode == "prior") return HistoryMode::kPrior;
   if (mode == "first-phase") return HistoryMode::kFirstPhase;
@@ -225,14 +234,16 @@ HistoryMode history_mode_of(const std::string& src, const toml::node& node, cons
 
 void parse_history_table(const std::string& src, const toml::table& t, StudySpec& spec,
                          const std::filesystem::path& base_dir) {
-  check_keys(src, t, "history.", {"mode", "deviation_reference", "individuals", "first_phase_trials"});
+  check_keys(src, t, "history.",
+             {"mode", "deviation_reference", "individuals", "first_phase_trials"});
   if (const auto* v = t.get("mode")) spec.history = history_mode_of(src, *v, "history.mode");
   if (const auto* v = t.get("deviation_reference"))
     spec.deviation_reference = path_of(src, *v, "history.deviation_reference", base_dir);
   if (const auto* v = t.get("individuals"))
     spec.history_individuals = path_of(src, *v, "history.individuals", base_dir);
   if (const auto* v = t.get("first_phase_trials"))
-    spec.first_phase_trials = static_cast<int>(integer_in(src, *v, "history.first_phase_trials", 1, 100000));
+    spec.first_phase_trials =
+        static_cast<int>(integer_in(src, *v, "history.first_phase_trials", 1, 100000));
 }
 
 LearnerEntry parse_learner(const std::string& src, const toml::table& t, std::size_t index) {
@@ -246,19 +257,22 @@ LearnerEntry parse_learner(const std::string& src, const toml::table& t, std::si
   if (std::find(names.begin(), names.end(), entry.name) == names.end()) {
     std::string expected;
     for (const auto& n : names) expected += (expected.empty() ? "" : ", ") + n;
-    fail(src, *name, prefix + "name", "unknown learner '" + entry.name + "' (expected one of: " + expected + ")");
+    fail(src, *name, prefix + "name",
+         "unknown learner '" + entry.name + "' (expected one of: " + expected + ")");
   }
   entry.line = static_cast<int>(t.source().begin.line);
   entry.label = entry.name;
   const toml::node* label_node = t.get("label");
   if (label_node != nullptr) entry.label = string_of(src, *label_node, prefix + "label");
   check_file_name(src, label_node != nullptr ? *label_node : *name, prefix + "label", entry.label);
-  if (const auto* v = t.get("budget")) entry.budget = static_cast<int>(integer_in(src, *v, prefix + "budget", 1, 100000));
+  if (const auto* v = t.get("budget"))
+    entry.budget = static_cast<int>(integer_in(src, *v, prefix + "budget", 1, 100000));
   if (const auto* v = t.get("history")) {
     entry.history = history_mode_of(src, *v, prefix + "history");
     if (!deal::uses_history(entry.name)) {
       fail(src, *v, prefix + "history",
-           "learner '" + entry.name + "' has no history (expected the key only on deal or deal-wear)");
+           "learner '" + entry.name +
+               "' has no history (expected the key only on deal or deal-wear)");
     }
   }
   if (const auto* v = t.get("settings")) {
@@ -290,26 +304,34 @@ StudySpec parse_study_spec(const std::string& toml_text, const std::string& sour
   spec.deviation_reference = base_dir / "data/thesis/thesis_deviation_reference.csv";
   spec.history_individuals = base_dir / "data/thesis/thesis_laps.csv";
 
-  check_keys(source_name, root, "", {"study", "target", "noise", "protocol", "robot", "history", "learner"});
-  if (const auto* n = root.get("study")) parse_study_table(source_name, table_of(source_name, *n, "study"), spec);
-  if (const auto* n = root.get("target")) parse_target_table(source_name, table_of(source_name, *n, "target"), spec);
-  if (const auto* n = root.get("noise")) parse_noise_table(source_name, table_of(source_name, *n, "noise"), spec);
+  check_keys(source_name, root, "",
+             {"study", "target", "noise", "protocol", "robot", "history", "learner"});
+  if (const auto* n = root.get("study"))
+    parse_study_table(source_name, table_of(source_name, *n, "study"), spec);
+  if (const auto* n = root.get("target"))
+    parse_target_table(source_name, table_of(source_name, *n, "target"), spec);
+  if (const auto* n = root.get("noise"))
+    parse_noise_table(source_name, table_of(source_name, *n, "noise"), spec);
   if (const auto* n = root.get("protocol"))
     parse_protocol_table(source_name, table_of(source_name, *n, "protocol"), spec);
-  if (const auto* n = root.get("robot")) parse_robot_table(source_name, table_of(source_name, *n, "robot"), spec, base_dir);
+  if (const auto* n = root.get("robot"))
+    parse_robot_table(source_name, table_of(source_name, *n, "robot"), spec, base_dir);
   if (const auto* n = root.get("history"))
     parse_history_table(source_name, table_of(source_name, *n, "history"), spec, base_dir);
 
   const auto* learners = root.get("learner");
   if (learners == nullptr) {
-    throw std::invalid_argument(source_name + ": key 'learner': missing (expected at least one [[learner]] table)");
+    throw std::invalid_argument(
+        source_name + ": key 'learner': missing (expected at least one [[learner]] table)");
   }
   const auto* array = learners->as_array();
-  if (array == nullptr || array->empty()) fail(source_name, *learners, "learner", "expected an array of [[learner]] tables");
+  if (array == nullptr || array->empty())
+    fail(source_name, *learners, "learner", "expected an array of [[learner]] tables");
   std::set<std::string> labels;
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::node& node = *array->get(i);
-    LearnerEntry entry = parse_learner(source_name, table_of(source_name, node, "learner[" + std::to_string(i) + "]"), i);
+    LearnerEntry entry = parse_learner(
+        source_name, table_of(source_name, node, "learner[" + std::to_string(i) + "]"), i);
     if (!labels.insert(entry.label).second) {
       fail(source_name, node, "learner[" + std::to_string(i) + "].label",
            "'" + entry.label + "' appears twice (labels must be unique)");
@@ -328,7 +350,8 @@ StudySpec parse_study_spec(const std::string& toml_text, const std::string& sour
   return spec;
 }
 
-StudySpec load_study_spec(const std::filesystem::path& path, const std::filesystem::path& base_dir) {
+StudySpec load_study_spec(const std::filesystem::path& path,
+                          const std::filesystem::path& base_dir) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path.string() + ": cannot open study spec");
   std::ostringstream text;
@@ -352,8 +375,8 @@ std::size_t reference_index(const StudySpec& spec) {
   for (std::size_t i = 0; i < spec.learners.size(); ++i) {
     if (spec.learners[i].label == spec.reference) return i;
   }
-  throw std::invalid_argument(spec.source_path.string() + ": key 'study.reference': '" + spec.reference +
-                              "' is not the label of a learner");
+  throw std::invalid_argument(spec.source_path.string() + ": key 'study.reference': '" +
+                              spec.reference + "' is not the label of a learner");
 }
 
 }  // namespace wearlab::study

@@ -69,10 +69,12 @@ CsvTable read_csv_table(const std::filesystem::path& path) {
     }
   }
   if (quoted) {
-    throw std::invalid_argument(path.string() + ":" + std::to_string(record_line) + ": unterminated quoted field");
+    throw std::invalid_argument(path.string() + ":" + std::to_string(record_line) +
+                                ": unterminated quoted field");
   }
   if (field_started || !record.empty()) end_record();
-  if (records.empty()) throw std::invalid_argument(path.string() + ":1: empty file, expected a header row");
+  if (records.empty())
+    throw std::invalid_argument(path.string() + ":1: empty file, expected a header row");
   table.header = records.front();
   for (std::size_t r = 1; r < records.size(); ++r) {
     if (records[r].size() != table.header.size()) {

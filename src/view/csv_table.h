@@ -10,8 +10,8 @@ namespace wearlab::view {
 
 /// A header and rows of text fields, every row as long as the header.
 struct CsvTable {
-  std::filesystem::path source;             ///< the file read
-  std::vector<std::string> header;          ///< column names
+  std::filesystem::path source;     ///< the file read
+  std::vector<std::string> header;  ///< column names
   std::vector<std::vector<std::string>> rows;
 
   /// Position of column `name`.

@@ -15,7 +15,9 @@ namespace {
 
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path.string() + ": cannot read it (is this a study's output folder?)");
+  if (!in)
+    throw std::invalid_argument(path.string() +
+                                ": cannot read it (is this a study's output folder?)");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -25,7 +27,8 @@ std::string read_text(const std::filesystem::path& path) {
 std::string cell_text(const std::string& field) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-  if (field.empty() || ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v)) {
+  if (field.empty() || ec != std::errc() || end != field.data() + field.size() ||
+      !std::isfinite(v)) {
     return field;
   }
   std::ostringstream s;
@@ -40,7 +43,8 @@ std::string table_html(const CsvTable& table) {
   out += "</tr></thead><tbody>";
   for (const auto& row : table.rows) {
     out += "<tr>";
-    for (const std::string& f : row) out += "<td title=\"" + html_escape(f) + "\">" + html_escape(cell_text(f)) + "</td>";
+    for (const std::string& f : row)
+      out += "<td title=\"" + html_escape(f) + "\">" + html_escape(cell_text(f)) + "</td>";
     out += "</tr>";
   }
   return out + "</tbody></table></div>";
@@ -51,8 +55,9 @@ double parse_number(const CsvTable& table, std::size_t row, std::size_t column) 
   double v = 0.0;
   const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
   if (f.empty() || ec != std::errc() || end != f.data() + f.size()) {
-    throw std::invalid_argument(table.source.string() + ":" + std::to_string(row + 2) + ": column '" +
-                                table.header[column] + "': '" + f + "' is not a number");
+    throw std::invalid_argument(table.source.string() + ":" + std::to_string(row + 2) +
+                                ": column '" + table.header[column] + "': '" + f +
+                                "' is not a number");
   }
   return v;
 }
@@ -95,7 +100,8 @@ StudyFolder read_study_folder(const std::filesystem::path& dir) {
       if (svg) *same = {stem, f.filename().string(), "image/svg+xml", read_text(f)};
       continue;
     }
-    s.figures.push_back({stem, f.filename().string(), svg ? "image/svg+xml" : "image/png", read_text(f)});
+    s.figures.push_back(
+        {stem, f.filename().string(), svg ? "image/svg+xml" : "image/png", read_text(f)});
   }
   return s;
 }
@@ -105,7 +111,8 @@ std::vector<BestTrial> best_trials(const StudyFolder& study) {
   const CsvTable& trials = study.trials;
   const std::size_t r_learner = runs.index("learner"), r_seed = runs.index("seed"),
                     r_run_seed = runs.index("run_seed"), r_best = runs.index("best_speed_cm_s"),
-                    r_true = runs.index("best_true_speed_cm_s"), r_life = runs.index("life_used_final");
+                    r_true = runs.index("best_true_speed_cm_s"),
+                    r_life = runs.index("life_used_final");
   const std::size_t t_learner = trials.index("learner"), t_seed = trials.index("seed"),
                     t_trial = trials.index("trial"), t_evaluated = trials.index("evaluated"),
                     t_speed = trials.index("speed_cm_s");
@@ -142,7 +149,8 @@ std::vector<BestTrial> best_trials(const StudyFolder& study) {
     if (found == trials.rows.size()) {
       throw std::invalid_argument(runs.source.string() + ":" + std::to_string(r + 2) + ": run " +
                                   b.learner + " seed " + b.seed + ": no evaluated trial in " +
-                                  trials.source.string() + " walked its best speed " + row[r_best] + " cm/s");
+                                  trials.source.string() + " walked its best speed " + row[r_best] +
+                                  " cm/s");
     }
     b.trial = static_cast<int>(parse_number(trials, found, t_trial));
     for (int g = 0; g < 20; ++g) b.genes[g] = parse_number(trials, found, t_genes[g]);
@@ -158,40 +166,48 @@ std::string report_page_html(const StudyFolder& study, const std::vector<BestTri
                                 std::to_string(trial_pages.size()) + " trial pages");
   }
   // the study's name as its tables give it, else the folder's
-  std::string study_name = study.dir.filename().string().empty() ? study.dir.parent_path().filename().string()
-                                                                 : study.dir.filename().string();
+  std::string study_name = study.dir.filename().string().empty()
+                               ? study.dir.parent_path().filename().string()
+                               : study.dir.filename().string();
   const auto& h = study.summary.header;
   const auto column = std::find(h.begin(), h.end(), "study");
-  if (column != h.end() && !study.summary.rows.empty()) study_name = study.summary.rows[0][column - h.begin()];
+  if (column != h.end() && !study.summary.rows.empty())
+    study_name = study.summary.rows[0][column - h.begin()];
   const std::string name = html_escape(study_name);
-  std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-                    "<meta name=\"generator\" content=\"wearlab report\"><title>wearlab study " +
-                    name + "</title><style>" + kReportCss + "</style></head><body>\n";
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+      "<meta name=\"generator\" content=\"wearlab report\"><title>wearlab study " +
+      name + "</title><style>" + kReportCss + "</style></head><body>\n";
   out += "<h1>wearlab study " + name + "</h1>\n";
-  out += "<nav><a href=\"#summary\">summary</a> · <a href=\"#figures\">figures</a> · <a href=\"#runs\">runs</a>"
-         " · <a href=\"#spec\">spec</a> · <a href=\"#meta\">meta.json</a></nav>\n";
+  out +=
+      "<nav><a href=\"#summary\">summary</a> · <a href=\"#figures\">figures</a> · <a "
+      "href=\"#runs\">runs</a>"
+      " · <a href=\"#spec\">spec</a> · <a href=\"#meta\">meta.json</a></nav>\n";
   out += "<h2 id=\"summary\">Summary (summary.csv)</h2>\n" + table_html(study.summary) + "\n";
   out += "<h2 id=\"figures\">Figures</h2>\n";
   if (study.figures.empty()) {
-    out += "<p>No figures in the folder: draw them with <code>wearlab plot " + html_escape(study.dir.string()) +
-           "</code> and write the report again.</p>\n";
+    out += "<p>No figures in the folder: draw them with <code>wearlab plot " +
+           html_escape(study.dir.string()) + "</code> and write the report again.</p>\n";
   }
   for (const StudyFigure& f : study.figures) {
-    out += "<figure><img class=\"figure\" alt=\"" + html_escape(f.name) + "\" src=\"data:" + f.mime +
-           ";base64," + base64_encode(f.bytes) + "\"><figcaption>" + html_escape(f.file) +
-           "</figcaption></figure>\n";
+    out += "<figure><img class=\"figure\" alt=\"" + html_escape(f.name) +
+           "\" src=\"data:" + f.mime + ";base64," + base64_encode(f.bytes) + "\"><figcaption>" +
+           html_escape(f.file) + "</figcaption></figure>\n";
   }
-  out += "<h2 id=\"runs\">Runs and their best trials</h2>\n<div class=\"scroll\"><table><thead><tr>"
-         "<th>learner</th><th>seed</th><th>run_seed</th><th>best trial</th><th>best true speed [cm/s]</th>"
-         "<th>life used at the end</th><th>viewer</th></tr></thead><tbody>";
+  out +=
+      "<h2 id=\"runs\">Runs and their best trials</h2>\n<div class=\"scroll\"><table><thead><tr>"
+      "<th>learner</th><th>seed</th><th>run_seed</th><th>best trial</th><th>best true speed "
+      "[cm/s]</th>"
+      "<th>life used at the end</th><th>viewer</th></tr></thead><tbody>";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const BestTrial& b = runs[i];
     out += "<tr><td>" + html_escape(b.learner) + "</td><td>" + html_escape(b.seed) + "</td><td>" +
            std::to_string(b.run_seed) + "</td><td>" + std::to_string(b.trial) + "</td><td>" +
-           html_escape(cell_text(b.true_speed_cm_s)) + "</td><td>" + html_escape(cell_text(b.life_used_final)) +
-           "</td><td>" +
-           (trial_pages[i].empty() ? std::string("(not written; wearlab report --trials)")
-                                   : "<a class=\"trial\" href=\"" + html_escape(trial_pages[i]) + "\">replay</a>") +
+           html_escape(cell_text(b.true_speed_cm_s)) + "</td><td>" +
+           html_escape(cell_text(b.life_used_final)) + "</td><td>" +
+           (trial_pages[i].empty()
+                ? std::string("(not written; wearlab report --trials)")
+                : "<a class=\"trial\" href=\"" + html_escape(trial_pages[i]) + "\">replay</a>") +
            "</td></tr>";
   }
   out += "</tbody></table></div>\n";

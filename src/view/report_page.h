@@ -24,12 +24,12 @@ struct StudyFigure {
 /// What the report shows of a study folder.
 struct StudyFolder {
   std::filesystem::path dir;
-  CsvTable summary;                 ///< summary.csv
-  CsvTable runs;                    ///< runs.csv (one row per run and target)
-  CsvTable trials;                  ///< trials.csv
-  std::string spec_text;            ///< spec.toml
-  std::string meta_text;            ///< meta.json
-  std::vector<StudyFigure> figures; ///< each figure once: the SVG when there is one, else the PNG
+  CsvTable summary;                  ///< summary.csv
+  CsvTable runs;                     ///< runs.csv (one row per run and target)
+  CsvTable trials;                   ///< trials.csv
+  std::string spec_text;             ///< spec.toml
+  std::string meta_text;             ///< meta.json
+  std::vector<StudyFigure> figures;  ///< each figure once: the SVG when there is one, else the PNG
 };
 
 /// Reads summary.csv, runs.csv, trials.csv, spec.toml, meta.json and the *.svg / *.png figures
@@ -41,12 +41,12 @@ StudyFolder read_study_folder(const std::filesystem::path& dir);
 /// final best measured speed.
 struct BestTrial {
   std::string learner;
-  std::string seed;                 ///< the run's seed index (runs.csv `seed`)
-  std::uint64_t run_seed = 0;       ///< the run's derived seed (runs.csv `run_seed`)
-  int trial = 0;                    ///< its trial number (trials.csv `trial`)
-  std::string true_speed_cm_s;      ///< the run's best noise-free speed, as written [cm/s]
-  std::string life_used_final;      ///< life used at the run's end, as written [-]
-  std::array<double, 20> genes{};   ///< g01 .. g20
+  std::string seed;                ///< the run's seed index (runs.csv `seed`)
+  std::uint64_t run_seed = 0;      ///< the run's derived seed (runs.csv `run_seed`)
+  int trial = 0;                   ///< its trial number (trials.csv `trial`)
+  std::string true_speed_cm_s;     ///< the run's best noise-free speed, as written [cm/s]
+  std::string life_used_final;     ///< life used at the run's end, as written [-]
+  std::array<double, 20> genes{};  ///< g01 .. g20
 };
 
 /// One BestTrial per run, in runs.csv order (a run listed once per target counts once).

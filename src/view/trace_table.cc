@@ -13,7 +13,8 @@ std::vector<std::string> split_fields(const std::string& line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    fields.push_back(
+        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -44,7 +45,8 @@ TraceTable read_trace_table(const std::filesystem::path& path) {
   t.source_ = path;
   const std::string where = path.string() + ":";
   std::string line;
-  if (!std::getline(in, line)) throw std::invalid_argument(where + "1: empty file, expected a header row");
+  if (!std::getline(in, line))
+    throw std::invalid_argument(where + "1: empty file, expected a header row");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   t.names_ = split_fields(line);
   for (std::size_t i = 0; i < t.names_.size(); ++i) {
@@ -82,8 +84,8 @@ TraceTable read_trace_table(const std::filesystem::path& path) {
                                     t.names_[i] + "': '" + f + "' is not a finite number");
       }
       if (i == time_column && !t.columns_[i].empty() && v <= t.columns_[i].back()) {
-        throw std::invalid_argument(where + std::to_string(line_number) + ": column 'time_s': " + f +
-                                    " s, expected more than the previous row's time");
+        throw std::invalid_argument(where + std::to_string(line_number) + ": column 'time_s': " +
+                                    f + " s, expected more than the previous row's time");
       }
       t.columns_[i].push_back(v);
     }

@@ -55,8 +55,8 @@ QuantizedColumn quantize(const std::vector<double>& values) {
 nlohmann::json trace_json(const TraceTable& trace) {
   nlohmann::json columns = nlohmann::json::object();
   auto add = [&](const std::string& name) { columns[name] = column_json(trace.column(name)); };
-  for (const char* name : {"time_s", "base_x_m", "base_y_m", "base_z_m", "base_qx", "base_qy",
-                           "base_qz", "base_qw"}) {
+  for (const char* name :
+       {"time_s", "base_x_m", "base_y_m", "base_z_m", "base_qx", "base_qy", "base_qz", "base_qw"}) {
     add(name);
   }
   nlohmann::json servos = nlohmann::json::array();
@@ -74,10 +74,15 @@ nlohmann::json trace_json(const TraceTable& trace) {
   const bool has_contacts = trace.has("paw_LF_contact") || trace.has("paw_RF_contact") ||
                             trace.has("paw_LH_contact") || trace.has("paw_RH_contact");
   if (has_contacts) {
-    for (const char* name : {"paw_LF_contact", "paw_RF_contact", "paw_LH_contact", "paw_RH_contact"}) add(name);
+    for (const char* name :
+         {"paw_LF_contact", "paw_RF_contact", "paw_LH_contact", "paw_RH_contact"})
+      add(name);
   }
-  return {{"frames", trace.frames()}, {"servos", servos}, {"has_life_used", has_life},
-          {"has_contacts", has_contacts}, {"columns", columns}};
+  return {{"frames", trace.frames()},
+          {"servos", servos},
+          {"has_life_used", has_life},
+          {"has_contacts", has_contacts},
+          {"columns", columns}};
 }
 
 std::string html_escape(std::string_view text) {
@@ -85,12 +90,23 @@ std::string html_escape(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -124,7 +140,8 @@ std::string fill_template(std::string_view text,
     const std::string_view name = text.substr(open + 2, close - open - 2);
     std::size_t i = 0;
     while (i < values.size() && values[i].first != name) ++i;
-    if (i == values.size()) throw std::logic_error("template placeholder {{" + std::string(name) + "}} has no value");
+    if (i == values.size())
+      throw std::logic_error("template placeholder {{" + std::string(name) + "}} has no value");
     used[i] = true;
     out += text.substr(at, open - at);
     out += values[i].second;
@@ -139,16 +156,14 @@ std::string fill_template(std::string_view text,
 
 std::string viewer_page_html(const TraceTable& trace, const ViewerPageInputs& inputs) {
   if (!viewer_bundled()) {
-    throw std::logic_error("three.js was not bundled into this build (configure with -DWEARLAB_VIEWER=ON; needs npm)");
+    throw std::logic_error(
+        "three.js was not bundled into this build (configure with -DWEARLAB_VIEWER=ON; needs npm)");
   }
   check_inlinable("three.module.min.js", three_module_js());
   check_inlinable("web/viewer.js", viewer_js());
-  const nlohmann::json data = {{"title", inputs.title},
-                               {"three_version", three_version()},
-                               {"robot", inputs.robot},
-                               {"course", inputs.course},
-                               {"summary", inputs.summary},
-                               {"trace", trace_json(trace)}};
+  const nlohmann::json data = {{"title", inputs.title},     {"three_version", three_version()},
+                               {"robot", inputs.robot},     {"course", inputs.course},
+                               {"summary", inputs.summary}, {"trace", trace_json(trace)}};
   const std::string data_text = script_safe_json(data);
   const std::string title = html_escape(inputs.title);
   return fill_template(viewer_html_template(), {{"TITLE", title},

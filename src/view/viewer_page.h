@@ -17,9 +17,9 @@ namespace wearlab::view {
 /// One trace column quantized to 16 bits: value = `min` + `step` · u for u in 0..65535,
 /// rounding to the nearest level (error at most step / 2).
 struct QuantizedColumn {
-  double min = 0.0;                  ///< smallest value
-  double step = 0.0;                 ///< (largest − smallest) / 65535; 0 for a constant column
-  std::vector<std::uint16_t> levels; ///< one per frame
+  double min = 0.0;                   ///< smallest value
+  double step = 0.0;                  ///< (largest − smallest) / 65535; 0 for a constant column
+  std::vector<std::uint16_t> levels;  ///< one per frame
 };
 
 /// Quantizes `values` (finite) as described at QuantizedColumn.
@@ -35,10 +35,10 @@ nlohmann::json trace_json(const TraceTable& trace);
 
 /// What the page shows besides the trace.
 struct ViewerPageInputs {
-  std::string title;             ///< page title (plain text)
-  nlohmann::json robot;          ///< robot_scene_json
-  nlohmann::json course;         ///< course_scene_json
-  nlohmann::json summary;        ///< the trial's `wearlab trial --json` object, or null
+  std::string title;       ///< page title (plain text)
+  nlohmann::json robot;    ///< robot_scene_json
+  nlohmann::json course;   ///< course_scene_json
+  nlohmann::json summary;  ///< the trial's `wearlab trial --json` object, or null
 };
 
 /// The page's HTML.

@@ -22,10 +22,14 @@ void put_pose(nlohmann::json& j, const Eigen::Isometry3d& pose) {
 
 std::string joint_type_name(physics::JointType type) {
   switch (type) {
-    case physics::JointType::kRevolute: return "revolute";
-    case physics::JointType::kContinuous: return "continuous";
-    case physics::JointType::kPrismatic: return "prismatic";
-    case physics::JointType::kFixed: return "fixed";
+    case physics::JointType::kRevolute:
+      return "revolute";
+    case physics::JointType::kContinuous:
+      return "continuous";
+    case physics::JointType::kPrismatic:
+      return "prismatic";
+    case physics::JointType::kFixed:
+      return "fixed";
   }
   return "fixed";
 }
@@ -54,7 +58,9 @@ nlohmann::json robot_scene_json(const physics::RobotModel& robot) {
       nlohmann::json v;
       put_pose(v, g.origin);
       switch (g.type) {
-        case physics::GeometryType::kSphere: v["r"] = g.radius_m; break;
+        case physics::GeometryType::kSphere:
+          v["r"] = g.radius_m;
+          break;
         case physics::GeometryType::kCylinder:
           v["r"] = g.radius_m;
           v["l"] = g.length_m;
@@ -64,9 +70,9 @@ nlohmann::json robot_scene_json(const physics::RobotModel& robot) {
           break;
         case physics::GeometryType::kMesh: {
           if (g.mesh.vertices_m.empty()) {
-            throw std::invalid_argument(robot.source_file().string() + ":" + std::to_string(link.line) +
-                                        ": link '" + link.name + "': visual mesh " +
-                                        g.mesh_file.string() + " not loaded");
+            throw std::invalid_argument(robot.source_file().string() + ":" +
+                                        std::to_string(link.line) + ": link '" + link.name +
+                                        "': visual mesh " + g.mesh_file.string() + " not loaded");
           }
           std::size_t index = 0;
           while (index < mesh_sources.size() &&
@@ -88,14 +94,19 @@ nlohmann::json robot_scene_json(const physics::RobotModel& robot) {
   }
   nlohmann::json joints = nlohmann::json::array();
   for (const physics::Joint& joint : robot.joints()) {
-    nlohmann::json j = {{"name", joint.name}, {"type", joint_type_name(joint.type)},
-                        {"parent", joint.parent_link}, {"child", joint.child_link},
+    nlohmann::json j = {{"name", joint.name},
+                        {"type", joint_type_name(joint.type)},
+                        {"parent", joint.parent_link},
+                        {"child", joint.child_link},
                         {"axis", {joint.axis.x(), joint.axis.y(), joint.axis.z()}}};
     put_pose(j, joint.origin);
     joints.push_back(j);
   }
-  return {{"name", robot.name()}, {"root", robot.root_link()}, {"links", links},
-          {"joints", joints}, {"meshes", meshes}};
+  return {{"name", robot.name()},
+          {"root", robot.root_link()},
+          {"links", links},
+          {"joints", joints},
+          {"meshes", meshes}};
 }
 
 nlohmann::json course_scene_json(const aibo::Course& course) {
@@ -105,10 +116,12 @@ nlohmann::json course_scene_json(const aibo::Course& course) {
   const double stop_x = course.stop_distance_m + course.chest_ir_forward_m;
   const nlohmann::json size = {course.box_length_m, course.box_width_m, course.box_height_m};
   nlohmann::json boxes = nlohmann::json::array();
-  boxes.push_back({{"centre", {near_face_x - 0.5 * course.box_length_m, 0.0, 0.5 * course.box_height_m}},
-                   {"size", size}});
-  boxes.push_back({{"centre", {far_face_x + 0.5 * course.box_length_m, 0.0, 0.5 * course.box_height_m}},
-                   {"size", size}});
+  boxes.push_back(
+      {{"centre", {near_face_x - 0.5 * course.box_length_m, 0.0, 0.5 * course.box_height_m}},
+       {"size", size}});
+  boxes.push_back(
+      {{"centre", {far_face_x + 0.5 * course.box_length_m, 0.0, 0.5 * course.box_height_m}},
+       {"size", size}});
   nlohmann::json gates = nlohmann::json::array();
   gates.push_back({{"x", near_face_x + stop_x}, {"half_width", kGateHalfWidthM}});
   gates.push_back({{"x", far_face_x - stop_x}, {"half_width", kGateHalfWidthM}});

@@ -11,17 +11,24 @@ namespace {
 constexpr double kBoltzmannEvPerK = 8.617333262e-5;  // [eV/K], CODATA 2018
 
 // x^p, exact and cheap for the ball bearing's p = 3
-double power(double x, double p) { return p == 3.0 ? x * x * x : std::pow(x, p); }
+double power(double x, double p) {
+  return p == 3.0 ? x * x * x : std::pow(x, p);
+}
 
 }  // namespace
 
 double Damage::of(Mechanism mechanism) const {
   switch (mechanism) {
-    case Mechanism::kGearWear: return gear_wear;
-    case Mechanism::kGearFatigue: return gear_fatigue;
-    case Mechanism::kBearing: return bearing;
-    case Mechanism::kBrush: return brush;
-    case Mechanism::kInsulation: return insulation;
+    case Mechanism::kGearWear:
+      return gear_wear;
+    case Mechanism::kGearFatigue:
+      return gear_fatigue;
+    case Mechanism::kBearing:
+      return bearing;
+    case Mechanism::kBrush:
+      return brush;
+    case Mechanism::kInsulation:
+      return insulation;
   }
   return 0.0;
 }
@@ -43,10 +50,10 @@ Damage banded_damage(const ServoParams& params, const Damage& damage, Band band)
   out.gear_fatigue = low ? damage.gear_fatigue_low : damage.gear_fatigue_high;
   out.bearing = scaled(damage.bearing, params.bearing_life_s, params.bearing_life_low_s,
                        params.bearing_life_high_s);
-  out.brush = scaled(damage.brush, params.brush_life_s, params.brush_life_low_s,
-                     params.brush_life_high_s);
-  out.insulation = scaled(damage.insulation, params.insulation_life_s,
-                          params.insulation_life_low_s, params.insulation_life_high_s);
+  out.brush =
+      scaled(damage.brush, params.brush_life_s, params.brush_life_low_s, params.brush_life_high_s);
+  out.insulation = scaled(damage.insulation, params.insulation_life_s, params.insulation_life_low_s,
+                          params.insulation_life_high_s);
   return out;
 }
 

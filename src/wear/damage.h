@@ -38,13 +38,13 @@ inline constexpr std::array<std::string_view, kMechanismCount> kMechanismNames =
 
 /// Life used by each mechanism of one servo [-] (1 = that mechanism's life is spent).
 struct Damage {
-  double gear_wear = 0.0;     ///< Archard tooth wear
-  double gear_fatigue = 0.0;  ///< tooth-root fatigue, nominal curve (Miner sum)
+  double gear_wear = 0.0;          ///< Archard tooth wear
+  double gear_fatigue = 0.0;       ///< tooth-root fatigue, nominal curve (Miner sum)
   double gear_fatigue_low = 0.0;   ///< tooth-root fatigue with the band's strongest teeth
   double gear_fatigue_high = 0.0;  ///< tooth-root fatigue with the band's weakest teeth
-  double bearing = 0.0;       ///< output bearing L10 (Miner sum)
-  double brush = 0.0;         ///< brush and commutator wear
-  double insulation = 0.0;    ///< winding insulation ageing
+  double bearing = 0.0;            ///< output bearing L10 (Miner sum)
+  double brush = 0.0;              ///< brush and commutator wear
+  double insulation = 0.0;         ///< winding insulation ageing
 
   /// Life used by one mechanism.
   double of(Mechanism mechanism) const;

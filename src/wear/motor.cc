@@ -6,7 +6,9 @@
 namespace wearlab::wear {
 namespace {
 
-double sign(double x) { return (x > 0.0) - (x < 0.0); }
+double sign(double x) {
+  return (x > 0.0) - (x < 0.0);
+}
 
 }  // namespace
 

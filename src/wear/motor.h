@@ -48,7 +48,7 @@ struct TorqueLimits {
   /// Largest torque in the direction of motion (or holding, at zero speed) [N·m]; negative
   /// above the no-load speed, where even full forward voltage brakes the joint.
   double drive_nm = 0.0;
-  double brake_nm = 0.0;  ///< torque against the motion [N·m]; equals drive_nm at zero speed
+  double brake_nm = 0.0;        ///< torque against the motion [N·m]; equals drive_nm at zero speed
   double drive_nm_per_k = 0.0;  ///< ∂drive_nm/∂T_w [N·m/K]
   double brake_nm_per_k = 0.0;  ///< ∂brake_nm/∂T_w [N·m/K]
 };

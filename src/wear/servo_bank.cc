@@ -8,9 +8,9 @@
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.hpp>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sundials/sundials_context.hpp>
 
 #include "wear/servo_ode.h"
 #include "wear/thermal.h"
@@ -295,8 +295,8 @@ struct ServoBank::Impl {
     const double n = static_cast<double>(sum.count);
     ServoInputs inputs{sum.torque_nm / n, sum.speed_rad_s / n, ambient_k, true, {}};
     inputs.sampled = true;
-    inputs.load = SampledLoad{sum.load.current_sq_a2 / n, sum.load.housing_loss_w / n,
-                              sum.load.emf_power_w / n,   sum.load.work_w / n,
+    inputs.load = SampledLoad{sum.load.current_sq_a2 / n,   sum.load.housing_loss_w / n,
+                              sum.load.emf_power_w / n,     sum.load.work_w / n,
                               sum.load.gear_wear_per_s / n, sum.load.bearing_per_s / n,
                               sum.load.brush_per_s / n};
     if (std::sqrt(inputs.load.current_sq_a2) >= runaway_current_a(*s.params)) {
@@ -336,8 +336,8 @@ struct ServoBank::Impl {
       const Damage& d = s.damage;
       const bool ok = finite_state(s) && s.winding_k > 0.0 && s.housing_k > 0.0 &&
                       d.gear_wear >= 0.0 && d.gear_fatigue >= 0.0 && d.gear_fatigue_low >= 0.0 &&
-                      d.gear_fatigue_high >= 0.0 && d.bearing >= 0.0 &&
-                      d.brush >= 0.0 && d.insulation >= 0.0;
+                      d.gear_fatigue_high >= 0.0 && d.bearing >= 0.0 && d.brush >= 0.0 &&
+                      d.insulation >= 0.0;
       if (!ok) {
         throw std::invalid_argument("servo bank state: servo " + std::string(kServoNames[i]) +
                                     ": expected finite values, temperatures > 0 K and "
@@ -453,9 +453,15 @@ ServoBank::~ServoBank() = default;
 ServoBank::ServoBank(ServoBank&&) noexcept = default;
 ServoBank& ServoBank::operator=(ServoBank&&) noexcept = default;
 
-const ServoTable& ServoBank::table() const { return impl_->table; }
-double ServoBank::time_s() const { return impl_->time_s; }
-double ServoBank::ambient_k() const { return impl_->ambient_k; }
+const ServoTable& ServoBank::table() const {
+  return impl_->table;
+}
+double ServoBank::time_s() const {
+  return impl_->time_s;
+}
+double ServoBank::ambient_k() const {
+  return impl_->ambient_k;
+}
 
 void ServoBank::set_ambient_k(double ambient_k) {
   if (!std::isfinite(ambient_k) || ambient_k <= 0.0) {
@@ -569,7 +575,9 @@ ServoReading ServoBank::reading(int servo) const {
   return r;
 }
 
-double ServoBank::life_used(int servo) const { return this->servo(servo).damage.life_used(); }
+double ServoBank::life_used(int servo) const {
+  return this->servo(servo).damage.life_used();
+}
 
 double ServoBank::life_used(int servo, Band band) const {
   const Servo& s = impl_->servos.at(static_cast<std::size_t>(servo));
@@ -624,7 +632,9 @@ ServoBankState ServoBank::snapshot() const {
   return state;
 }
 
-void ServoBank::restore(const ServoBankState& state) { impl_->set_state(state); }
+void ServoBank::restore(const ServoBankState& state) {
+  impl_->set_state(state);
+}
 
 IntegratorStats ServoBank::stats() const {
   IntegratorStats stats;

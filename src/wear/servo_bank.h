@@ -53,8 +53,8 @@ struct ServoState {
   /// Miner sums of the closed rainflow cycles, one per Band [-]; `damage.gear_fatigue*` add
   /// the residue counted as half cycles.
   std::array<double, kBandCount> fatigue_closed{};
-  double peak_winding_k = 0.0;       ///< largest winding temperature since the last reset [K]
-  std::optional<double> first_derating_s;          ///< bank time of the first derate crossing [s]
+  double peak_winding_k = 0.0;             ///< largest winding temperature since the last reset [K]
+  std::optional<double> first_derating_s;  ///< bank time of the first derate crossing [s]
   std::optional<double> first_over_temperature_s;  ///< bank time of the first limit crossing [s]
   ServoCounters counters;
 };

@@ -10,9 +10,13 @@
 namespace wearlab::wear {
 namespace {
 
-double sign(double x) { return (x > 0.0) - (x < 0.0); }
+double sign(double x) {
+  return (x > 0.0) - (x < 0.0);
+}
 
-bool drives(const ServoInputs& inputs) { return inputs.torque_nm * inputs.speed_rad_s >= 0.0; }
+bool drives(const ServoInputs& inputs) {
+  return inputs.torque_nm * inputs.speed_rad_s >= 0.0;
+}
 
 }  // namespace
 

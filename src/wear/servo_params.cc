@@ -21,18 +21,24 @@ enum class Unit { kPlain, kCelsius, kHours };
 
 double to_si(Unit unit, double value) {
   switch (unit) {
-    case Unit::kCelsius: return value + kZeroCelsiusK;
-    case Unit::kHours: return value * kSecondsPerHour;
-    case Unit::kPlain: break;
+    case Unit::kCelsius:
+      return value + kZeroCelsiusK;
+    case Unit::kHours:
+      return value * kSecondsPerHour;
+    case Unit::kPlain:
+      break;
   }
   return value;
 }
 
 double from_si(Unit unit, double value) {
   switch (unit) {
-    case Unit::kCelsius: return value - kZeroCelsiusK;
-    case Unit::kHours: return value / kSecondsPerHour;
-    case Unit::kPlain: break;
+    case Unit::kCelsius:
+      return value - kZeroCelsiusK;
+    case Unit::kHours:
+      return value / kSecondsPerHour;
+    case Unit::kPlain:
+      break;
   }
   return value;
 }
@@ -199,9 +205,12 @@ std::optional<JointType> parse_joint_type(std::string_view name) {
 
 std::string_view joint_type_name(JointType type) {
   switch (type) {
-    case JointType::kJ1: return "J1";
-    case JointType::kJ2: return "J2";
-    case JointType::kJ3: return "J3";
+    case JointType::kJ1:
+      return "J1";
+    case JointType::kJ2:
+      return "J2";
+    case JointType::kJ3:
+      return "J3";
   }
   return "J?";
 }
@@ -326,7 +335,8 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
       throw std::invalid_argument(src + line_of(node) + ": " + path + ": expected a number");
     }
     // toml++ gives no double for an integer beyond 2^53, so an integer converts here
-    return node.is_integer() ? static_cast<double>(*node.value<std::int64_t>()) : *node.value<double>();
+    return node.is_integer() ? static_cast<double>(*node.value<std::int64_t>())
+                             : *node.value<double>();
   };
 
   // keys the parameter sections may hold

@@ -71,19 +71,19 @@ struct ServoParams {
   double gear_wear_life_s = 0.0;       ///< median life at rated torque and speed [s]
   double gear_wear_life_low_s = 0.0;   ///< low end of its band [s]
   double gear_wear_life_high_s = 0.0;  ///< high end of its band [s]
-  double backlash_new_rad = 0.0;   ///< joint backlash of a new gear train [rad]
-  double backlash_worn_rad = 0.0;  ///< joint backlash at gear wear life used = 1 [rad]
-  double friction_new_nm = 0.0;    ///< joint Coulomb friction of a new servo [N·m]
-  double friction_worn_nm = 0.0;   ///< joint Coulomb friction at gear wear life used = 1 [N·m]
+  double backlash_new_rad = 0.0;       ///< joint backlash of a new gear train [rad]
+  double backlash_worn_rad = 0.0;      ///< joint backlash at gear wear life used = 1 [rad]
+  double friction_new_nm = 0.0;        ///< joint Coulomb friction of a new servo [N·m]
+  double friction_worn_nm = 0.0;       ///< joint Coulomb friction at gear wear life used = 1 [N·m]
 
   // gear tooth-root fatigue of the output stage (gear_fatigue.h, rainflow and Miner)
   GearMaterial fatigue_material = GearMaterial::kPom;  ///< S–N curve of the output stage
-  double fatigue_design_torque_nm = 0.0;    ///< τ_d, the stage's design torque [N·m]
-  double fatigue_design_cycles = 0.0;       ///< N_L, design life of the stage at τ_d [-]
-  double fatigue_design_root_k = 0.0;       ///< T_d, design root temperature [K]
-  double fatigue_safety_factor = 0.0;       ///< S_F of the design at τ_d [-]
-  double fatigue_safety_factor_low = 0.0;   ///< low end of its band [-]
-  double fatigue_safety_factor_high = 0.0;  ///< high end of its band [-]
+  double fatigue_design_torque_nm = 0.0;               ///< τ_d, the stage's design torque [N·m]
+  double fatigue_design_cycles = 0.0;         ///< N_L, design life of the stage at τ_d [-]
+  double fatigue_design_root_k = 0.0;         ///< T_d, design root temperature [K]
+  double fatigue_safety_factor = 0.0;         ///< S_F of the design at τ_d [-]
+  double fatigue_safety_factor_low = 0.0;     ///< low end of its band [-]
+  double fatigue_safety_factor_high = 0.0;    ///< high end of its band [-]
   double fatigue_strength_factor = 0.0;       ///< f_R, median over standard strength [-]
   double fatigue_strength_factor_low = 0.0;   ///< low end of its band [-]
   double fatigue_strength_factor_high = 0.0;  ///< high end of its band [-]
@@ -105,8 +105,8 @@ struct ServoParams {
   double insulation_life_s = 0.0;       ///< median life at `insulation_ref_k` [s]
   double insulation_life_low_s = 0.0;   ///< low end of its band [s]
   double insulation_life_high_s = 0.0;  ///< high end of its band [s]
-  double insulation_ref_k = 0.0;      ///< reference temperature of that life [K]
-  double insulation_halving_k = 0.0;  ///< rise above the reference that halves the life [K]
+  double insulation_ref_k = 0.0;        ///< reference temperature of that life [K]
+  double insulation_halving_k = 0.0;    ///< rise above the reference that halves the life [K]
 };
 
 /// Which end of the parameter band a life figure is computed with.

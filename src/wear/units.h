@@ -8,9 +8,13 @@ namespace wearlab::wear {
 inline constexpr double kZeroCelsiusK = 273.15;
 
 /// `celsius` [°C] in kelvin [K].
-constexpr double celsius_to_kelvin(double celsius) { return celsius + kZeroCelsiusK; }
+constexpr double celsius_to_kelvin(double celsius) {
+  return celsius + kZeroCelsiusK;
+}
 
 /// `kelvin` [K] in °C.
-constexpr double kelvin_to_celsius(double kelvin) { return kelvin - kZeroCelsiusK; }
+constexpr double kelvin_to_celsius(double kelvin) {
+  return kelvin - kZeroCelsiusK;
+}
 
 }  // namespace wearlab::wear

@@ -133,8 +133,8 @@ TEST(DealHistory, FewerThanTwoIndividualsIsAnError) {
     EXPECT_NE(std::string(e.what()).find("1 static-reference individual"), std::string::npos)
         << e.what();
   }
-  DealHistory direct = DealHistory::of_deviation_reference(Eigen::Vector3d::Ones(),
-                                                           Eigen::Vector3d::Zero(), 1);
+  DealHistory direct =
+      DealHistory::of_deviation_reference(Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero(), 1);
   EXPECT_THROW(history_statistics(direct, 3, {}), std::invalid_argument);
 }
 

@@ -9,10 +9,14 @@
 namespace wearlab::deal {
 namespace {
 
-SearchSpace box(int n) { return uniform_box(n, 0.0, 100.0, 1.0); }
+SearchSpace box(int n) {
+  return uniform_box(n, 0.0, 100.0, 1.0);
+}
 
 // [0, 100]^n with every step 1, so the mutation constants are ±1, ..., ±6
-SearchSpace unit_step_box(int n) { return uniform_box(n, 0.0, 100.0, 0.01); }
+SearchSpace unit_step_box(int n) {
+  return uniform_box(n, 0.0, 100.0, 0.01);
+}
 
 // a population whose member i has every gene equal to 10 (i + 1)
 std::vector<Eigen::VectorXd> striped_population(int size, int n) {
@@ -270,7 +274,8 @@ TEST(GeneticLearner, DealRejectsChildrenThatCannotDiverge) {
   s.diversity_reference = 1;
   const std::vector<Eigen::VectorXd> history = {Eigen::VectorXd::Constant(n, 30.0),
                                                 Eigen::VectorXd::Constant(n, 70.0)};
-  GeneticLearner deal(s, DealHistory::of_individuals(history), unit_step_box(n), pop, speeds(12), 6);
+  GeneticLearner deal(s, DealHistory::of_individuals(history), unit_step_box(n), pop, speeds(12),
+                      6);
   const Eigen::VectorXd sigma_ref = population_deviation(history);
   int rejected = 0;
   for (int k = 0; k < 100; ++k) {
@@ -289,7 +294,8 @@ TEST(GeneticLearner, DealRejectsChildrenThatCannotDiverge) {
   EXPECT_EQ(rejected, 100);
   // with the screen off, the same DEAL walks every child
   s.screening = false;
-  GeneticLearner open(s, DealHistory::of_individuals(history), unit_step_box(n), pop, speeds(12), 6);
+  GeneticLearner open(s, DealHistory::of_individuals(history), unit_step_box(n), pop, speeds(12),
+                      6);
   for (int k = 0; k < 100; ++k) {
     const Candidate c = open.ask();
     ASSERT_TRUE(open.screen(c).accepted);

@@ -24,8 +24,7 @@ TEST(GeneticOperators, RouletteProbabilitiesAreSharesOfTotalSpeed) {
 TEST(GeneticOperators, RouletteWeightsWindowNegativeFitness) {
   const Eigen::Vector3d fitness(-3.0, -1.0, -2.0);
   EXPECT_EQ(roulette_weights(fitness), Eigen::Vector3d(0.0, 2.0, 1.0));
-  EXPECT_EQ(roulette_probabilities(Eigen::Vector3d::Zero()),
-            Eigen::Vector3d::Constant(1.0 / 3.0));
+  EXPECT_EQ(roulette_probabilities(Eigen::Vector3d::Zero()), Eigen::Vector3d::Constant(1.0 / 3.0));
 }
 
 // parent frequencies match the hand-computed wheel: P(first = i) = w_i / W and
@@ -45,8 +44,7 @@ TEST(GeneticOperators, ParentFrequenciesMatchHandComputedWheel) {
   // hand-computed: second parent j = 3 (w = 4): 0.1·4/9 + 0.2·4/8 + 0.3·4/7 = 0.315873
   const double second_expected[4] = {0.1 * 0 + 0.2 * 1 / 8 + 0.3 * 1 / 7 + 0.4 * 1 / 6,
                                      0.1 * 2 / 9 + 0.3 * 2 / 7 + 0.4 * 2 / 6,
-                                     0.1 * 3 / 9 + 0.2 * 3 / 8 + 0.4 * 3 / 6,
-                                     0.315873};
+                                     0.1 * 3 / 9 + 0.2 * 3 / 8 + 0.4 * 3 / 6, 0.315873};
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(first[i] / static_cast<double>(draws), w[i] / 10.0, 0.005);
     EXPECT_NEAR(second[i] / static_cast<double>(draws), second_expected[i], 0.005);

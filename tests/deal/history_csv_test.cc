@@ -11,7 +11,8 @@ namespace wearlab::deal {
 namespace {
 
 // the project's unmodified copies of the thesis data (tests/study/thesis_data_test.cc)
-const std::filesystem::path kThesisData = std::filesystem::path(WEARLAB_DATA_DIR) / "data" / "thesis";
+const std::filesystem::path kThesisData =
+    std::filesystem::path(WEARLAB_DATA_DIR) / "data" / "thesis";
 
 // the thesis's deviation-reference individual (Table 4.3) reads as twenty σ values
 TEST(HistoryCsv, ThesisDeviationReferenceReads) {
@@ -31,8 +32,8 @@ TEST(HistoryCsv, ThesisLapsReadAsHistoryIndividuals) {
   ASSERT_EQ(h.speeds.size(), 4u);
   EXPECT_EQ(h.speeds[0], 36.05);
   EXPECT_EQ(h.individuals[0].size(), 20);
-  EXPECT_EQ(h.individuals[0][8], 2.451);   // g09 of thesis-gen002
-  EXPECT_EQ(h.individuals[3][13], 115.59); // g14 of thesis-gen095
+  EXPECT_EQ(h.individuals[0][8], 2.451);    // g09 of thesis-gen002
+  EXPECT_EQ(h.individuals[3][13], 115.59);  // g14 of thesis-gen095
 }
 
 // a bad value is reported with the file and line

@@ -17,7 +17,9 @@ namespace {
 
 constexpr int kGenes = 6;
 
-SearchSpace contract_space() { return uniform_box(kGenes, -5.0, 5.0, 0.02); }
+SearchSpace contract_space() {
+  return uniform_box(kGenes, -5.0, 5.0, 0.02);
+}
 
 std::vector<Eigen::VectorXd> contract_population(const std::string& name) {
   Rng rng(derive_seed(99, name));
@@ -67,7 +69,8 @@ std::unique_ptr<Learner> build(const std::string& name, std::uint64_t seed) {
 
 // the smallest valid history
 DealHistory two_individual_history() {
-  return DealHistory::of_individuals({Eigen::VectorXd::Zero(kGenes), Eigen::VectorXd::Ones(kGenes)});
+  return DealHistory::of_individuals(
+      {Eigen::VectorXd::Zero(kGenes), Eigen::VectorXd::Ones(kGenes)});
 }
 
 // one recorded step of a run
@@ -79,7 +82,9 @@ struct Step {
 };
 
 // a trial's cost: wear growing with the first gene, so a wear-aware learner's screen acts
-double contract_cost(const Eigen::VectorXd& genes) { return 0.01 * (1.0 + genes[0] + 5.0); }
+double contract_cost(const Eigen::VectorXd& genes) {
+  return 0.01 * (1.0 + genes[0] + 5.0);
+}
 
 // runs `steps` proposals on the noisy sphere, recording them
 std::vector<Step> drive(Learner& learner, int steps, std::uint64_t noise_seed) {
@@ -181,24 +186,22 @@ TEST_P(LearnerContract, RejectsImpossibleSettings) {
   }
   // one impossible value per learner (random search has no settings at all)
   const SettingsList impossible =
-      name == "deal" || name == "ga"     ? SettingsList{{"population_size", 1}}
-      : name == "deal-wear"              ? SettingsList{{"wear_quantile", 1.5}, {"diversity_reference", 4}}
-      : name == "hill-climbing"          ? SettingsList{{"sweep_length", 0}}
-      : name == "cmaes"                  ? SettingsList{{"sigma0", -0.1}}
-      : name == "one-plus-one-es"        ? SettingsList{{"sigma0", 2}}
-      : name == "policy-gradient"        ? SettingsList{{"policies_per_iteration", 1}}
-      : name == "bayesian-optimization"  ? SettingsList{{"xi", -1}}
-                                         : SettingsList{};
+      name == "deal" || name == "ga" ? SettingsList{{"population_size", 1}}
+      : name == "deal-wear"       ? SettingsList{{"wear_quantile", 1.5}, {"diversity_reference", 4}}
+      : name == "hill-climbing"   ? SettingsList{{"sweep_length", 0}}
+      : name == "cmaes"           ? SettingsList{{"sigma0", -0.1}}
+      : name == "one-plus-one-es" ? SettingsList{{"sigma0", 2}}
+      : name == "policy-gradient" ? SettingsList{{"policies_per_iteration", 1}}
+      : name == "bayesian-optimization" ? SettingsList{{"xi", -1}}
+                                        : SettingsList{};
   if (impossible.empty()) {
     return;
   }
   try {
-    make_learner(name, impossible, contract_space(), {}, 1,
-                 two_individual_history());
+    make_learner(name, impossible, contract_space(), {}, 1, two_individual_history());
     FAIL() << "expected an error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(impossible.front().first), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find(impossible.front().first), std::string::npos) << e.what();
   }
 }
 

@@ -9,13 +9,15 @@
 namespace wearlab::deal {
 namespace {
 
-// the factory knows exactly the nine names (the design's eight and deal-wear) and builds each by its name
+// the factory knows exactly the nine names (the design's eight and deal-wear) and builds each by
+// its name
 TEST(LearnerFactory, BuildsEveryNamedLearner) {
   ASSERT_EQ(learner_names().size(), 9u);
   const SearchSpace space = uniform_box(20, 0.0, 1.0, 0.05);
   for (const auto& name : learner_names()) {
-    const auto learner =
-        make_learner(name, {}, space, {}, 1, DealHistory::of_individuals({Eigen::VectorXd::Zero(20), Eigen::VectorXd::Ones(20)}));
+    const auto learner = make_learner(
+        name, {}, space, {}, 1,
+        DealHistory::of_individuals({Eigen::VectorXd::Zero(20), Eigen::VectorXd::Ones(20)}));
     EXPECT_EQ(learner->name(), name);
   }
 }

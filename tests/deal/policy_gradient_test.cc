@@ -40,7 +40,8 @@ TEST(PolicyGradient, IterationMovesEtaAlongTheNormalisedDirection) {
   }
   const Eigen::VectorXd a = policy_gradient_direction(signs, values);
   const Eigen::Vector2d expected =
-      Eigen::Vector2d(1.0, -1.0) + (a.norm() > 0 ? Eigen::Vector2d(2.0 * a / a.norm()) : Eigen::Vector2d::Zero());
+      Eigen::Vector2d(1.0, -1.0) +
+      (a.norm() > 0 ? Eigen::Vector2d(2.0 * a / a.norm()) : Eigen::Vector2d::Zero());
   EXPECT_LT((pg.policy() - expected).norm(), 1e-12);
 }
 

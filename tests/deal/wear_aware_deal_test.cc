@@ -40,8 +40,12 @@ TEST(WearAwareDeal, QuantileMatchesNumpyLinear) {
 constexpr int kGenes = 6;
 
 // the synthetic problem: value = −Σ x², cost = 0.05 + max(0, x₁) (wear grows in one half-space)
-double synthetic_value(const Eigen::VectorXd& x) { return -x.squaredNorm(); }
-double synthetic_cost(const Eigen::VectorXd& x) { return 0.05 + std::max(0.0, x[0]); }
+double synthetic_value(const Eigen::VectorXd& x) {
+  return -x.squaredNorm();
+}
+double synthetic_cost(const Eigen::VectorXd& x) {
+  return 0.05 + std::max(0.0, x[0]);
+}
 
 struct SyntheticRun {
   double cost = 0.0;        // cumulative cost of every trial walked
@@ -209,8 +213,7 @@ TEST(WearAwareDeal, RejectsImpossibleWearSettings) {
                                                {"wear_min_trials", 1},
                                                {"wear_max_rejections", 0}}) {
     try {
-      make_learner("deal-wear", {{"diversity_reference", 4}, {key, value}}, space, {}, 1,
-                   history);
+      make_learner("deal-wear", {{"diversity_reference", 4}, {key, value}}, space, {}, 1, history);
       ADD_FAILURE() << key << " = " << value << " accepted";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();

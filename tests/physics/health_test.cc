@@ -16,9 +16,8 @@ namespace {
 using testing::data_path;
 
 HealthLimits fall_limits() {
-  return HealthLimits{.forbidden_contact_links = {"trunk", "head"},
-                      .max_roll_rad = 0.8,
-                      .max_pitch_rad = 0.8};
+  return HealthLimits{
+      .forbidden_contact_links = {"trunk", "head"}, .max_roll_rad = 0.8, .max_pitch_rad = 0.8};
 }
 
 InitialState standing() {
@@ -67,8 +66,8 @@ TEST(Health, MergedHeadContactIsReportedAsHead) {
   for (int leg = 0; leg < 4; ++leg) legs_back.insert(legs_back.end(), {0.0, 1.45, 0.0});
   World world(model, {},
               InitialState{.base_position_m = {0, 0, 0.25},
-                           .base_orientation = Eigen::Quaterniond(
-                               Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY())),
+                           .base_orientation =
+                               Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY())),
                            .joint_positions = legs_back});
   HealthReport report;
   for (int k = 0; k < 1000 && report.ok(); ++k) {

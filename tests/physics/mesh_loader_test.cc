@@ -39,7 +39,8 @@ TEST(MeshLoader, HullKeepsCornersAndDropsInteriorPoints) {
 
 // points in one plane span no volume, so they have no hull
 TEST(MeshLoader, CoplanarPointsHaveNoHull) {
-  const std::vector<Eigen::Vector3d> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}};
+  const std::vector<Eigen::Vector3d> square{
+      {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}};
   EXPECT_TRUE(convex_hull_vertices(square).empty());
 }
 
@@ -60,7 +61,8 @@ TEST(MeshLoader, MissingOrBadFileNamesTheFile) {
 }
 
 // fuzz_mesh's finding: an OBJ whose second group indexes a vertex it lacks is refused naming the
-// file and assimp's reason (assimp leaks the first group's mesh here: scripts/lsan_suppressions.txt)
+// file and assimp's reason (assimp leaks the first group's mesh here:
+// scripts/lsan_suppressions.txt)
 TEST(MeshLoader, ObjWithBadIndexInLaterGroupIsRefusedNamingFileAndReason) {
   try {
     load_mesh(data_path("meshes/bad_index_in_second_group.obj"), Eigen::Vector3d::Ones());

@@ -49,7 +49,9 @@ inline std::vector<double> quadruped_pose(double swing_rad = 0.0, double lift_ra
 
 /// Height of the test quadruped's trunk origin standing in `quadruped_pose()` [m]: hip 0.045
 /// below the origin, two 0.08 m segments at ±0.5 rad, paw radius 0.012.
-inline double quadruped_stand_height_m() { return 0.045 + 2 * 0.08 * std::cos(0.5) + 0.012; }
+inline double quadruped_stand_height_m() {
+  return 0.045 + 2 * 0.08 * std::cos(0.5) + 0.012;
+}
 
 /// PD servos for every joint of a model with the given gains and the URDF limits.
 inline std::vector<PdServo> make_servos(const RobotModel& model, double kp, double kd) {
@@ -64,9 +66,10 @@ inline std::vector<PdServo> make_servos(const RobotModel& model, double kp, doub
 inline void servo_step(World& world, const std::vector<PdServo>& servos,
                        const std::vector<double>& targets) {
   for (std::size_t j = 0; j < servos.size(); ++j) {
-    world.set_joint_torque(static_cast<int>(j),
-                           servos[j].torque_nm(targets[j], 0.0, world.joint_position(static_cast<int>(j)),
-                                               world.joint_velocity(static_cast<int>(j))));
+    world.set_joint_torque(
+        static_cast<int>(j),
+        servos[j].torque_nm(targets[j], 0.0, world.joint_position(static_cast<int>(j)),
+                            world.joint_velocity(static_cast<int>(j))));
   }
   world.step();
 }

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "physics_test_support.h"
 
@@ -139,7 +139,8 @@ TEST(RobotModel, MeshGeometryResolvesAndBecomesHull) {
 
 // malformed XML names the file and the line
 TEST(RobotModel, BadXmlNamesFileAndLine) {
-  const auto path = write_temp("bad_xml.urdf", "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
+  const auto path =
+      write_temp("bad_xml.urdf", "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
   const std::string error = load_error(path);
   EXPECT_NE(error.find("bad_xml.urdf:"), std::string::npos) << error;
   EXPECT_NE(error.find("XML error"), std::string::npos) << error;
@@ -162,9 +163,10 @@ TEST(RobotModel, MissingMassNamesLink) {
 TEST(RobotModel, NegativeMassNamesLink) {
   const auto path = write_temp(
       "negative_mass.urdf",
-      robot_with("    <inertial><mass value=\"-2\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
-                 "iyz=\"0\" izz=\"1\"/></inertial>\n",
-                 ""));
+      robot_with(
+          "    <inertial><mass value=\"-2\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
+          "iyz=\"0\" izz=\"1\"/></inertial>\n",
+          ""));
   const std::string error = load_error(path);
   EXPECT_NE(error.find("negative_mass.urdf:3"), std::string::npos) << error;
   EXPECT_NE(error.find("link 'body'"), std::string::npos) << error;
@@ -236,7 +238,8 @@ TEST(RobotModel, JointErrorsNameTheJoint) {
   std::string error = load_error(write_temp(
       "inverted_limit.urdf",
       robot_with(kGoodInertial,
-                 joint("revolute", "    <limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>\n"))));
+                 joint("revolute",
+                       "    <limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>\n"))));
   EXPECT_NE(error.find("inverted_limit.urdf:"), std::string::npos) << error;
   EXPECT_NE(error.find("joint 'hip'"), std::string::npos) << error;
   EXPECT_NE(error.find("lower <= upper"), std::string::npos) << error;
@@ -248,12 +251,12 @@ TEST(RobotModel, JointErrorsNameTheJoint) {
   error = load_error(write_temp(
       "zero_velocity.urdf",
       robot_with(kGoodInertial,
-                 joint("revolute", "    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"0\"/>\n"))));
+                 joint("revolute",
+                       "    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"0\"/>\n"))));
   EXPECT_NE(error.find("joint 'hip'"), std::string::npos) << error;
   EXPECT_NE(error.find("velocity"), std::string::npos) << error;
 
-  error = load_error(write_temp(
-      "floating.urdf", robot_with(kGoodInertial, joint("floating", ""))));
+  error = load_error(write_temp("floating.urdf", robot_with(kGoodInertial, joint("floating", ""))));
   EXPECT_NE(error.find("joint 'hip'"), std::string::npos) << error;
   EXPECT_NE(error.find("not supported"), std::string::npos) << error;
 
@@ -270,7 +273,8 @@ TEST(RobotModel, MasslessMovingLinkNamesJoint) {
   const std::string rest =
       "  <link name=\"leg\"/>\n  <joint name=\"hip\" type=\"continuous\">\n    <parent "
       "link=\"body\"/><child link=\"leg\"/>\n  </joint>\n";
-  const std::string error = load_error(write_temp("massless.urdf", robot_with(kGoodInertial, rest)));
+  const std::string error =
+      load_error(write_temp("massless.urdf", robot_with(kGoodInertial, rest)));
   EXPECT_NE(error.find("massless.urdf:7"), std::string::npos) << error;
   EXPECT_NE(error.find("joint 'hip'"), std::string::npos) << error;
   EXPECT_NE(error.find("mass"), std::string::npos) << error;
@@ -282,7 +286,8 @@ TEST(RobotModel, ConflictingFrictionOfMergedLinksIsRejected) {
       "  <link name=\"paw\"><contact><lateral_friction value=\"0.9\"/></contact></link>\n"
       "  <joint name=\"mount\" type=\"fixed\">\n    <parent link=\"body\"/><child link=\"paw\"/>\n"
       "  </joint>\n";
-  const std::string body = kGoodInertial + "    <contact><lateral_friction value=\"0.3\"/></contact>\n";
+  const std::string body =
+      kGoodInertial + "    <contact><lateral_friction value=\"0.3\"/></contact>\n";
   const std::string error = load_error(write_temp("friction.urdf", robot_with(body, rest)));
   EXPECT_NE(error.find("link 'paw'"), std::string::npos) << error;
   EXPECT_NE(error.find("'body'"), std::string::npos) << error;
@@ -311,13 +316,17 @@ TEST(RobotModel, EveryInvalidMergedBodyIsListedInOneError) {
   const std::string bad_link =
       "    <inertial><mass value=\"0.5\"/><inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" "
       "iyy=\"0.001\" iyz=\"0\" izz=\"0.05\"/></inertial>\n";
-  const std::string rest =
-      "  <link name=\"sensor\">\n" + bad_link + "  </link>\n"
-      "  <joint name=\"mount\" type=\"fixed\">\n    <parent link=\"body\"/><child link=\"sensor\"/>\n"
-      "  </joint>\n"
-      "  <link name=\"leg\">\n" + bad_link + "  </link>\n"
-      "  <joint name=\"hip\" type=\"continuous\">\n    <parent link=\"body\"/><child link=\"leg\"/>\n"
-      "  </joint>\n";
+  const std::string rest = "  <link name=\"sensor\">\n" + bad_link +
+                           "  </link>\n"
+                           "  <joint name=\"mount\" type=\"fixed\">\n    <parent "
+                           "link=\"body\"/><child link=\"sensor\"/>\n"
+                           "  </joint>\n"
+                           "  <link name=\"leg\">\n" +
+                           bad_link +
+                           "  </link>\n"
+                           "  <joint name=\"hip\" type=\"continuous\">\n    <parent "
+                           "link=\"body\"/><child link=\"leg\"/>\n"
+                           "  </joint>\n";
   // the body's own inertia is valid but small, so the sensor spoils the merged body
   const std::string body =
       "    <inertial><mass value=\"0.5\"/><inertia ixx=\"0.0001\" ixy=\"0\" ixz=\"0\" "
@@ -341,7 +350,8 @@ TEST(RobotModel, PlaceholderBodiesAreRejectedTogetherOrRepairedAndReported) {
   EXPECT_EQ(count_containing(model.warnings(), "repaired as a placeholder"), 4);
   const double unrepaired_kg = 6.0 + 4 * (0.8 + 0.3 + 0.05);
   const double floor_kg = 1e-4 * unrepaired_kg;
-  const RigidBody& hip = model.bodies()[static_cast<std::size_t>(model.links()[model.link_index("lf_hip")].body)];
+  const RigidBody& hip =
+      model.bodies()[static_cast<std::size_t>(model.links()[model.link_index("lf_hip")].body)];
   EXPECT_NEAR(hip.mass_kg, floor_kg, 1e-15);
   EXPECT_NEAR(hip.inertia_kg_m2(0, 0), 0.4 * floor_kg * 1e-4, 1e-18);
   EXPECT_NEAR(hip.inertia_kg_m2(0, 1), 0.0, 0.0);
@@ -364,21 +374,23 @@ TEST(RobotModel, PackageMeshesResolveThroughTheSearchPath) {
   const std::string error = load_error(robot_path("mesh_quadruped.urdf"));
   EXPECT_NE(error.find("mesh_quadruped.urdf:15: link 'trunk'"), std::string::npos) << error;
   EXPECT_NE(error.find("not found"), std::string::npos) << error;
-  const RobotModel model = load_robot_model(
-      robot_path("mesh_quadruped.urdf"), LoadOptions{.package_paths = {robot_path("packages")}});
+  const RobotModel model = load_robot_model(robot_path("mesh_quadruped.urdf"),
+                                            LoadOptions{.package_paths = {robot_path("packages")}});
   const Link& shank = model.links()[model.link_index("lf_shank")];
   ASSERT_EQ(shank.collisions.size(), 1u);
   EXPECT_EQ(shank.collisions[0].mesh_file.extension(), ".dae");
   // the DAE is written in millimetres: the capsule spans z from 0 to -0.2 m once scaled
   double lowest_m = 0.0;
-  for (const Eigen::Vector3d& v : shank.collisions[0].mesh.vertices_m) lowest_m = std::min(lowest_m, v.z());
+  for (const Eigen::Vector3d& v : shank.collisions[0].mesh.vertices_m)
+    lowest_m = std::min(lowest_m, v.z());
   EXPECT_NEAR(lowest_m, -0.2, 1e-6);
-  EXPECT_EQ(model.links()[model.link_index("lf_thigh")].collisions[0].mesh_file.extension(), ".stl");
+  EXPECT_EQ(model.links()[model.link_index("lf_thigh")].collisions[0].mesh_file.extension(),
+            ".stl");
   EXPECT_EQ(model.links()[model.link_index("trunk")].collisions[0].mesh_file.extension(), ".obj");
   // the package folder itself may be on the path too
-  const RobotModel direct = load_robot_model(
-      robot_path("mesh_quadruped.urdf"),
-      LoadOptions{.package_paths = {robot_path("packages/anyleg_meshes")}});
+  const RobotModel direct =
+      load_robot_model(robot_path("mesh_quadruped.urdf"),
+                       LoadOptions{.package_paths = {robot_path("packages/anyleg_meshes")}});
   EXPECT_EQ(direct.links().size(), model.links().size());
 }
 
@@ -426,7 +438,8 @@ TEST(RobotModel, CollisionHullsAreSimplifiedToTheBudget) {
   exact.hull_vertex_budget = 0;
   const RobotModel full = load_robot_model(robot_path("mesh_quadruped.urdf"), exact);
   const Geometry& full_trunk = full.links()[full.link_index("trunk")].collisions[0];
-  EXPECT_EQ(static_cast<int>(full_trunk.hull_vertices_m.size()), full_trunk.exact_hull_vertex_count);
+  EXPECT_EQ(static_cast<int>(full_trunk.hull_vertices_m.size()),
+            full_trunk.exact_hull_vertex_count);
   LoadOptions bad = packages;
   bad.hull_vertex_budget = 10;
   EXPECT_THROW(load_robot_model(robot_path("mesh_quadruped.urdf"), bad), std::invalid_argument);
@@ -434,13 +447,16 @@ TEST(RobotModel, CollisionHullsAreSimplifiedToTheBudget) {
 
 // a continuous joint and a joint without <limit> are reported
 TEST(RobotModel, JointsWithoutLimitsAreReported) {
-  const std::string rest =
-      "  <link name=\"leg\">\n" + kGoodInertial + "  </link>\n"
-      "  <joint name=\"hip\" type=\"continuous\">\n    <parent link=\"body\"/><child link=\"leg\"/>\n"
-      "  </joint>\n";
-  const RobotModel model = load_robot_model(write_temp("unlimited.urdf", robot_with(kGoodInertial, rest)));
+  const std::string rest = "  <link name=\"leg\">\n" + kGoodInertial +
+                           "  </link>\n"
+                           "  <joint name=\"hip\" type=\"continuous\">\n    <parent "
+                           "link=\"body\"/><child link=\"leg\"/>\n"
+                           "  </joint>\n";
+  const RobotModel model =
+      load_robot_model(write_temp("unlimited.urdf", robot_with(kGoodInertial, rest)));
   ASSERT_EQ(model.warnings().size(), 2u);
-  EXPECT_NE(model.warnings()[0].find("unlimited.urdf:9: joint 'hip' is continuous"), std::string::npos)
+  EXPECT_NE(model.warnings()[0].find("unlimited.urdf:9: joint 'hip' is continuous"),
+            std::string::npos)
       << model.warnings()[0];
   EXPECT_NE(model.warnings()[1].find("no effort or velocity limit"), std::string::npos)
       << model.warnings()[1];

@@ -123,17 +123,20 @@ TEST(World, BoxAtRestStaysPut) {
 TEST(World, SlidingBoxDeceleratesAtMuG) {
   const RobotModel model = load_robot_model(data_path("box.urdf"));
   const double mu = 0.5;
-  for (const Eigen::Vector3d& direction :
-       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(1, 1, 0).normalized()}) {
-    World world(model, WorldSettings{.ground_friction = 1.0},
-                InitialState{.base_position_m = {0, 0, 0.05}, .base_linear_velocity_m_s = 2.0 * direction});
+  for (const Eigen::Vector3d& direction : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0),
+                                           Eigen::Vector3d(1, 1, 0).normalized()}) {
+    World world(
+        model, WorldSettings{.ground_friction = 1.0},
+        InitialState{.base_position_m = {0, 0, 0.05}, .base_linear_velocity_m_s = 2.0 * direction});
     for (int k = 0; k < 200; ++k) world.step();
     const Eigen::Vector3d v = world.base_linear_velocity_m_s();
-    EXPECT_NEAR(v.dot(direction), 2.0 - mu * kG * 0.2, 0.02 * mu * kG * 0.2) << direction.transpose();
+    EXPECT_NEAR(v.dot(direction), 2.0 - mu * kG * 0.2, 0.02 * mu * kG * 0.2)
+        << direction.transpose();
     EXPECT_NEAR(v.cross(direction).norm(), 0.0, 1e-4) << direction.transpose();
     for (int k = 0; k < 800; ++k) world.step();
     const double distance_m = world.base_position_m().head<2>().norm();
-    EXPECT_NEAR(distance_m, 4.0 / (2.0 * mu * kG), 0.02 * 4.0 / (2.0 * mu * kG)) << direction.transpose();
+    EXPECT_NEAR(distance_m, 4.0 / (2.0 * mu * kG), 0.02 * 4.0 / (2.0 * mu * kG))
+        << direction.transpose();
     EXPECT_LT(world.base_linear_velocity_m_s().norm(), 1e-3);
   }
 }
@@ -312,12 +315,13 @@ TEST(World, ExcludedPairDoesNotCollide) {
 // bodies whose shapes overlap at the reference pose (every joint at 0) are excluded and
 // listed, even when the world starts elsewhere; without the filter they are not
 TEST(World, OverlappingPairsAtTheReferencePoseAreFiltered) {
-  const RobotModel model = load_robot_model(
-      testing::robot_path("mesh_quadruped.urdf"),
-      LoadOptions{.package_paths = {testing::robot_path("packages")}});
+  const RobotModel model =
+      load_robot_model(testing::robot_path("mesh_quadruped.urdf"),
+                       LoadOptions{.package_paths = {testing::robot_path("packages")}});
   const World world(model, {}, InitialState{.base_position_m = {0, 0, 1}});
   ASSERT_EQ(world.overlapping_pairs().size(), 4u);
-  EXPECT_EQ(world.overlapping_pairs()[0], std::make_pair(std::string("trunk"), std::string("lf_thigh")));
+  EXPECT_EQ(world.overlapping_pairs()[0],
+            std::make_pair(std::string("trunk"), std::string("lf_thigh")));
   ASSERT_EQ(world.warnings().size(), 4u);
   EXPECT_NE(world.warnings()[0].find("'trunk' and 'lf_thigh' overlap"), std::string::npos)
       << world.warnings()[0];
@@ -361,8 +365,9 @@ std::vector<double> trot_trajectory(const RobotModel& model) {
   std::vector<double> out;
   for (int k = 0; k < 2000; ++k) {
     const double phase = 2.0 * std::numbers::pi * 2.0 * world.time_s();
-    testing::servo_step(world, servos,
-                        testing::quadruped_pose(0.15 * std::sin(phase), 0.3 * std::max(0.0, std::cos(phase))));
+    testing::servo_step(
+        world, servos,
+        testing::quadruped_pose(0.15 * std::sin(phase), 0.3 * std::max(0.0, std::cos(phase))));
     const Eigen::Vector3d p = world.base_position_m();
     const Eigen::Quaterniond r = world.base_orientation();
     out.insert(out.end(), {p.x(), p.y(), p.z(), r.w(), r.x(), r.y(), r.z()});
@@ -379,7 +384,8 @@ TEST(World, FreshWorldsGiveBitwiseIdenticalTrajectories) {
   ASSERT_EQ(first.size(), second.size());
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0);
   // and the robot did move
-  EXPECT_GT(std::abs(first[first.size() - 19] - first[1]) + std::abs(first[first.size() - 20]), 0.0);
+  EXPECT_GT(std::abs(first[first.size() - 19] - first[1]) + std::abs(first[first.size() - 20]),
+            0.0);
 }
 
 // a moved-to world keeps simulating where the moved-from one was
@@ -410,7 +416,8 @@ TEST(World, RejectsBadSettingsAndInitialState) {
   EXPECT_THROW(World(model, WorldSettings{.ground_friction = -1.0}), std::invalid_argument);
   EXPECT_THROW(World(model, WorldSettings{.solver_iterations = 0}), std::invalid_argument);
   EXPECT_THROW(World(model, {}, InitialState{.joint_positions = {0.0}}), std::invalid_argument);
-  EXPECT_THROW(World(model, {}, InitialState{.joint_positions = {1.6, 0.0}}), std::invalid_argument);
+  EXPECT_THROW(World(model, {}, InitialState{.joint_positions = {1.6, 0.0}}),
+               std::invalid_argument);
   EXPECT_THROW(World(model, WorldSettings{.excluded_collision_pairs = {{"stand", "nose"}}}),
                std::invalid_argument);
   World world(model);

@@ -16,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path folder(const std::string& name) {
-  const fs::path p = fs::path(WEARLAB_TEST_TMP) / "folder_lock" / (name + "-" + std::to_string(getpid()));
+  const fs::path p =
+      fs::path(WEARLAB_TEST_TMP) / "folder_lock" / (name + "-" + std::to_string(getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;

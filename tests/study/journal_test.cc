@@ -18,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const wear::ServoTable& table() {
-  static const wear::ServoTable t = wear::load_servo_table(fs::path(WEARLAB_DATA_DIR) / "robots/aibo_ers7/servos.toml");
+  static const wear::ServoTable t =
+      wear::load_servo_table(fs::path(WEARLAB_DATA_DIR) / "robots/aibo_ers7/servos.toml");
   return t;
 }
 

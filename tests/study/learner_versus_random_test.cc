@@ -55,12 +55,13 @@ std::vector<double>* LearnerVersusRandom::random_ = nullptr;
 TEST_P(LearnerVersusRandom, BeatsRandomSearchOnPairedSeeds) {
   const std::vector<double> learner = final_values(GetParam());
   const WilcoxonResult test = wilcoxon_signed_rank(learner, *random_, Alternative::kLess);
-  EXPECT_LT(test.p_value, kAlpha) << GetParam() << ": " << show(learner) << "\nrandom-search: "
-                                  << show(*random_);
+  EXPECT_LT(test.p_value, kAlpha) << GetParam() << ": " << show(learner)
+                                  << "\nrandom-search: " << show(*random_);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryLearner, LearnerVersusRandom,
-                         ::testing::Values("ga", "deal", "hill-climbing", "cmaes", "one-plus-one-es"),
+                         ::testing::Values("ga", "deal", "hill-climbing", "cmaes",
+                                           "one-plus-one-es"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name = info.param;
                            for (char& c : name) {
@@ -84,8 +85,8 @@ TEST(LearnerVersusRandomControl, RandomSearchDoesNotBeatItself) {
     o.step_fraction = 0.05;
     b.push_back(deal::run_on_test_function(o).best_value);
   }
-  EXPECT_GE(wilcoxon_signed_rank(a, b, Alternative::kLess).p_value, kAlpha)
-      << show(a) << "\n" << show(b);
+  EXPECT_GE(wilcoxon_signed_rank(a, b, Alternative::kLess).p_value, kAlpha) << show(a) << "\n"
+                                                                            << show(b);
 }
 
 }  // namespace

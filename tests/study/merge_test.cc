@@ -41,13 +41,18 @@ name = "deal"
 name = "hill-climbing"
 )";
 
-const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv", "summary.csv"};
+const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv",
+                                              "summary.csv"};
 
-StudySpec spec() { return parse_study_spec(kSpec, "merge.toml", WEARLAB_DATA_DIR); }
+StudySpec spec() {
+  return parse_study_spec(kSpec, "merge.toml", WEARLAB_DATA_DIR);
+}
 
 using testing::slurp;
 
-void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+void put(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
 
 // the study's two shards, each in a folder of its own
 class MergeStudy : public ::testing::Test {
@@ -79,7 +84,8 @@ class MergeStudy : public ::testing::Test {
     try {
       merge_shards(spec(), options, log);
     } catch (const std::invalid_argument& e) {
-      EXPECT_FALSE(fs::exists(root_ / "merged" / "runs" / "deal-seed1.jsonl")) << "a refused merge left journals";
+      EXPECT_FALSE(fs::exists(root_ / "merged" / "runs" / "deal-seed1.jsonl"))
+          << "a refused merge left journals";
       EXPECT_FALSE(fs::exists(root_ / "merged" / "trials.csv")) << "a refused merge wrote tables";
       return e.what();
     }
@@ -96,7 +102,8 @@ TEST_F(MergeStudy, ShardsMergeToTheBytesOfOneRun) {
   std::ostringstream log;
   run_study(spec(), whole, log);
   ASSERT_EQ(merge({shard_dir(2), shard_dir(1)}), "");
-  for (const char* f : kCsvFiles) EXPECT_EQ(slurp(root_ / "merged" / f), slurp(root_ / "whole" / f)) << f;
+  for (const char* f : kCsvFiles)
+    EXPECT_EQ(slurp(root_ / "merged" / f), slurp(root_ / "whole" / f)) << f;
   const nlohmann::json meta = nlohmann::json::parse(slurp(root_ / "merged" / "meta.json"));
   ASSERT_EQ(meta.at("merged_from").size(), 2u);
   EXPECT_EQ(meta.at("merged_from")[0].at("shard"), "2/2");
@@ -148,7 +155,8 @@ TEST_F(MergeStudy, RefusesAShardWhoseJournalStopsShort) {
 
 // the same shard twice, or a shard left out, is refused naming the shard
 TEST_F(MergeStudy, RefusesARepeatedOrMissingShard) {
-  EXPECT_NE(merge({shard_dir(1), shard_dir(1)}).find("shard 1/2 is given twice"), std::string::npos);
+  EXPECT_NE(merge({shard_dir(1), shard_dir(1)}).find("shard 1/2 is given twice"),
+            std::string::npos);
   EXPECT_NE(merge({shard_dir(1)}).find("shard 2/2 is missing"), std::string::npos);
 }
 

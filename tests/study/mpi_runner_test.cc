@@ -36,12 +36,22 @@ using testing::kTinySpec;
 using testing::slurp;
 using testing::wait_for_journal_lines;
 
-const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv", "summary.csv"};
+const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv",
+                                              "summary.csv"};
 
 // mpirun's arguments for `ranks` ranks on this machine only, over loopback
 std::vector<std::string> mpirun(int ranks) {
-  return {WEARLAB_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "--mca", "btl_tcp_if_include", "lo",
-          "--mca", "oob_tcp_if_include", "lo", "-n", std::to_string(ranks)};
+  return {WEARLAB_MPIEXEC,
+          "--allow-run-as-root",
+          "--oversubscribe",
+          "--mca",
+          "btl_tcp_if_include",
+          "lo",
+          "--mca",
+          "oob_tcp_if_include",
+          "lo",
+          "-n",
+          std::to_string(ranks)};
 }
 
 std::vector<std::string> study_args(const fs::path& spec, const fs::path& out) {
@@ -82,7 +92,8 @@ std::vector<pid_t> children_of(pid_t parent) {
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (process_state(name).parent == parent) children.push_back(static_cast<pid_t>(std::stol(name)));
+    if (process_state(name).parent == parent)
+      children.push_back(static_cast<pid_t>(std::stol(name)));
   }
   return children;
 }
@@ -114,7 +125,8 @@ TEST(MpiLauncher, NamesTheVariableTheLauncherSet) {
 class MpiStudy : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!built_with_mpi()) GTEST_SKIP() << "wearlab was built without MPI (WEARLAB_MPI): MPI tests skipped";
+    if (!built_with_mpi())
+      GTEST_SKIP() << "wearlab was built without MPI (WEARLAB_MPI): MPI tests skipped";
     if (std::string(WEARLAB_MPIEXEC).empty() || !fs::exists(WEARLAB_MPIEXEC)) {
       GTEST_SKIP() << "no mpirun (install openmpi-bin): MPI tests skipped";
     }
@@ -127,7 +139,8 @@ class MpiStudy : public ::testing::Test {
     StudyOptions options;
     options.out_dir = root_ / "one-thread";
     std::ostringstream log;
-    ASSERT_TRUE(run_study(parse_study_spec(kTinySpec, "tiny.toml", WEARLAB_DATA_DIR), options, log).complete);
+    ASSERT_TRUE(run_study(parse_study_spec(kTinySpec, "tiny.toml", WEARLAB_DATA_DIR), options, log)
+                    .complete);
   }
   void TearDown() override {
     if (!root_.empty()) fs::remove_all(root_);
@@ -197,12 +210,15 @@ TEST_F(MpiStudy, KilledJobResumesToTheSameBytes) {
 TEST_F(MpiStudy, FailingRankStopsTheJobNamingTheRun) {
   const fs::path out = root_ / "failing";
   // rank 1's scratch folder cannot be made: every run it is given fails
-  const std::vector<std::string> other_rank = {":", "-n", "1", "env", "TMPDIR=/dev/null/no-such-folder"};
-  const std::vector<std::string> args = mpirun(1) + study_args(spec_, out) + other_rank + study_args(spec_, out);
+  const std::vector<std::string> other_rank = {":", "-n", "1", "env",
+                                               "TMPDIR=/dev/null/no-such-folder"};
+  const std::vector<std::string> args =
+      mpirun(1) + study_args(spec_, out) + other_rank + study_args(spec_, out);
   const fs::path log = root_ / "failing.log";
   EXPECT_NE(run(args, "> /dev/null 2> '" + log.string() + "'"), 0);
   const std::string text = slurp(log);
-  const std::regex named(R"(rank 1 \([^)]*\): run (deal|hill-climbing) seed [12]: .*no-such-folder)");
+  const std::regex named(
+      R"(rank 1 \([^)]*\): run (deal|hill-climbing) seed [12]: .*no-such-folder)");
   EXPECT_TRUE(std::regex_search(text, named)) << text;
   EXPECT_FALSE(fs::exists(out / "summary.csv"));
 }
@@ -210,14 +226,17 @@ TEST_F(MpiStudy, FailingRankStopsTheJobNamingTheRun) {
 // a spec that fails to load ends the MPI job with its error and exit code 2, rather than
 // leaving rank 0 waiting for ranks that gave up
 TEST(MpiSpec, BadSpecEndsTheJobWithItsError) {
-  if (!built_with_mpi() || std::string(WEARLAB_MPIEXEC).empty()) GTEST_SKIP() << "no MPI: MPI tests skipped";
-  const fs::path dir = fs::path(WEARLAB_TEST_TMP) / "mpi_runner" / ("bad-" + std::to_string(getpid()));
+  if (!built_with_mpi() || std::string(WEARLAB_MPIEXEC).empty())
+    GTEST_SKIP() << "no MPI: MPI tests skipped";
+  const fs::path dir =
+      fs::path(WEARLAB_TEST_TMP) / "mpi_runner" / ("bad-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "bad.toml") << "[study]\nname = \"bad\"\nseeds = 1\nbudget = 3\n[[learner]]\nname = \"nope\"\n";
+  std::ofstream(dir / "bad.toml")
+      << "[study]\nname = \"bad\"\nseeds = 1\nbudget = 3\n[[learner]]\nname = \"nope\"\n";
   const fs::path log = dir / "log";
-  const std::vector<std::string> args =
-      std::vector<std::string>{"timeout", "60"} + mpirun(2) + study_args(dir / "bad.toml", dir / "out");
+  const std::vector<std::string> args = std::vector<std::string>{"timeout", "60"} + mpirun(2) +
+                                        study_args(dir / "bad.toml", dir / "out");
   const int code = run(args, "> /dev/null 2> '" + log.string() + "'");
   EXPECT_NE(code, 124) << "the MPI job hung";
   EXPECT_NE(code, 0);

@@ -43,19 +43,26 @@ TEST(Sha256, OneMillionAMatchesNistVector) {
 TEST(Sha256, PaddingBoundaryLengthsMatchPythonHashlib) {
   // messages of n 'x' around the 55/56 and 64-byte padding edges, digests from
   // /usr/bin/python3 hashlib.sha256(b'x' * n).hexdigest()
-  EXPECT_EQ(sha256_hex(std::string(55, 'x')), "d5e285683cd4efc02d021a5c62014694958901005d6f71e89e0989fac77e4072");
-  EXPECT_EQ(sha256_hex(std::string(56, 'x')), "04c26261370ee7541549d16dee320c723e3fd14671e66a099afe0a377c16888e");
-  EXPECT_EQ(sha256_hex(std::string(63, 'x')), "75220b47218278e656f2013bb8f0c455a25eaf01e86c64924e9d48d89776d6f2");
-  EXPECT_EQ(sha256_hex(std::string(64, 'x')), "7ce100971f64e7001e8fe5a51973ecdfe1ced42befe7ee8d5fd6219506b5393c");
-  EXPECT_EQ(sha256_hex(std::string(119, 'x')), "000b48d4edf0fa7bee3c6236ecd2785baa5db4eeb8bb54341b029e0d9fa5fb0c");
-  EXPECT_EQ(sha256_hex(std::string(120, 'x')), "13f05a0b594787f5ecd315edc96141bd3243203d1b7d4f0836f37308b276ba98");
+  EXPECT_EQ(sha256_hex(std::string(55, 'x')),
+            "d5e285683cd4efc02d021a5c62014694958901005d6f71e89e0989fac77e4072");
+  EXPECT_EQ(sha256_hex(std::string(56, 'x')),
+            "04c26261370ee7541549d16dee320c723e3fd14671e66a099afe0a377c16888e");
+  EXPECT_EQ(sha256_hex(std::string(63, 'x')),
+            "75220b47218278e656f2013bb8f0c455a25eaf01e86c64924e9d48d89776d6f2");
+  EXPECT_EQ(sha256_hex(std::string(64, 'x')),
+            "7ce100971f64e7001e8fe5a51973ecdfe1ced42befe7ee8d5fd6219506b5393c");
+  EXPECT_EQ(sha256_hex(std::string(119, 'x')),
+            "000b48d4edf0fa7bee3c6236ecd2785baa5db4eeb8bb54341b029e0d9fa5fb0c");
+  EXPECT_EQ(sha256_hex(std::string(120, 'x')),
+            "13f05a0b594787f5ecd315edc96141bd3243203d1b7d4f0836f37308b276ba98");
 }
 
 TEST(Sha256, FileDigestMatchesSha256sum) {
   // 100 text lines then the bytes 0..255 (4146 bytes); `sha256sum` of the same bytes gave
   // 1d6e5a43e44446da21595ba3d60cdaa00f40d36ae91017a7c756da3267c9178c
   std::string bytes;
-  for (int i = 0; i < 100; ++i) bytes += "line " + std::to_string(i) + " of the wearlab provenance test\n";
+  for (int i = 0; i < 100; ++i)
+    bytes += "line " + std::to_string(i) + " of the wearlab provenance test\n";
   for (int b = 0; b < 256; ++b) bytes.push_back(static_cast<char>(b));
   ASSERT_EQ(bytes.size(), 4146u);
   const fs::path path = scratch_dir() / "sha256.bin";
@@ -63,8 +70,10 @@ TEST(Sha256, FileDigestMatchesSha256sum) {
     std::ofstream out(path, std::ios::binary);
     out << bytes;
   }
-  EXPECT_EQ(sha256_file_hex(path), "1d6e5a43e44446da21595ba3d60cdaa00f40d36ae91017a7c756da3267c9178c");
-  EXPECT_EQ(file_digest(path).at("sha256"), "1d6e5a43e44446da21595ba3d60cdaa00f40d36ae91017a7c756da3267c9178c");
+  EXPECT_EQ(sha256_file_hex(path),
+            "1d6e5a43e44446da21595ba3d60cdaa00f40d36ae91017a7c756da3267c9178c");
+  EXPECT_EQ(file_digest(path).at("sha256"),
+            "1d6e5a43e44446da21595ba3d60cdaa00f40d36ae91017a7c756da3267c9178c");
 }
 
 TEST(Sha256, MissingFileThrowsNamingIt) {
@@ -93,7 +102,8 @@ TEST(Provenance, CpuModelIsTheFirstModelNameLine) {
 TEST(Provenance, OsPrettyNameLosesItsQuotes) {
   // PRETTY_NAME="..." of /etc/os-release without the quotes; absent gives "unknown"
   const std::string os_release =
-      "NAME=\"Debian GNU/Linux\"\nPRETTY_NAME=\"Debian GNU/Linux 12 (bookworm)\"\nVERSION_ID=\"12\"\n";
+      "NAME=\"Debian GNU/Linux\"\nPRETTY_NAME=\"Debian GNU/Linux 12 "
+      "(bookworm)\"\nVERSION_ID=\"12\"\n";
   EXPECT_EQ(pretty_name_from_os_release(os_release), "Debian GNU/Linux 12 (bookworm)");
   EXPECT_EQ(pretty_name_from_os_release("PRETTY_NAME=Alpine\n"), "Alpine");
   EXPECT_EQ(pretty_name_from_os_release("NAME=x\n"), "unknown");
@@ -143,8 +153,8 @@ TEST(Provenance, InputDigestsCoverTheSpecAndEveryFileItNames) {
 TEST(Provenance, LibraryVersionsNameEveryDependency) {
   // one non-empty version per library the study links, assimp's from its run-time API
   const nlohmann::json versions = library_versions();
-  for (const char* name : {"bullet", "sundials", "eigen", "urdfdom", "urdfdom_headers", "assimp", "tomlplusplus",
-                           "nlohmann_json", "cli11"}) {
+  for (const char* name : {"bullet", "sundials", "eigen", "urdfdom", "urdfdom_headers", "assimp",
+                           "tomlplusplus", "nlohmann_json", "cli11"}) {
     ASSERT_TRUE(versions.contains(name)) << name;
     EXPECT_FALSE(versions.at(name).get<std::string>().empty()) << name;
   }

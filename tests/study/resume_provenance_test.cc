@@ -44,10 +44,12 @@ TEST(ResumeProvenance, ListsEveryChangeByName) {
   std::ofstream(spec.servos, std::ios::app) << "# edited\n";
   const std::string new_digest = sha256_file_hex(spec.servos);
   spec.params = spec.servos.parent_path() / "missing.toml";
-  const auto changes = provenance_changes(before, resume_provenance(spec, "0.2.0", "abc", spec.urdf));
+  const auto changes =
+      provenance_changes(before, resume_provenance(spec, "0.2.0", "abc", spec.urdf));
   ASSERT_EQ(changes.size(), 3u);
   EXPECT_EQ(changes[0].rfind("inputs.params: (absent) → unreadable", 0), 0u) << changes[0];
-  EXPECT_EQ(changes[1], "inputs.servos: " + old_digest.substr(0, 12) + " → " + new_digest.substr(0, 12));
+  EXPECT_EQ(changes[1],
+            "inputs.servos: " + old_digest.substr(0, 12) + " → " + new_digest.substr(0, 12));
   EXPECT_EQ(changes[2], "wearlab.version: 0.1.0 → 0.2.0");
 }
 

@@ -36,7 +36,9 @@ budget = 5
 name = "random-search"
 )";
 
-StudySpec spec() { return parse_study_spec(kSpec, "shards.toml", WEARLAB_DATA_DIR); }
+StudySpec spec() {
+  return parse_study_spec(kSpec, "shards.toml", WEARLAB_DATA_DIR);
+}
 
 std::vector<std::pair<std::size_t, int>> pairs(const std::vector<RunId>& runs) {
   std::vector<std::pair<std::size_t, int>> out;
@@ -65,7 +67,8 @@ TEST(Shard, RefusesMalformedText) {
 
 // longest first: the two 10-trial learners' runs in spec order, then hill-climbing's
 TEST(Shard, OrdersRunsLongestFirstKeepingSpecOrderOnTies) {
-  const std::vector<std::pair<std::size_t, int>> expected = {{0, 1}, {0, 2}, {2, 1}, {2, 2}, {1, 1}, {1, 2}};
+  const std::vector<std::pair<std::size_t, int>> expected = {{0, 1}, {0, 2}, {2, 1},
+                                                             {2, 2}, {1, 1}, {1, 2}};
   EXPECT_EQ(pairs(runs_longest_first(spec())), expected);
 }
 
@@ -73,10 +76,13 @@ TEST(Shard, OrdersRunsLongestFirstKeepingSpecOrderOnTies) {
 TEST(Shard, DealsEachRunToTheLeastLoadedShard) {
   const StudySpec s = spec();
   // two shards: loads 10|0, 10|10, 20|10, 20|20, 25|20, 25|25
-  EXPECT_EQ(pairs(shard_runs(s, {1, 2})), (std::vector<std::pair<std::size_t, int>>{{0, 1}, {2, 1}, {1, 1}}));
-  EXPECT_EQ(pairs(shard_runs(s, {2, 2})), (std::vector<std::pair<std::size_t, int>>{{0, 2}, {2, 2}, {1, 2}}));
+  EXPECT_EQ(pairs(shard_runs(s, {1, 2})),
+            (std::vector<std::pair<std::size_t, int>>{{0, 1}, {2, 1}, {1, 1}}));
+  EXPECT_EQ(pairs(shard_runs(s, {2, 2})),
+            (std::vector<std::pair<std::size_t, int>>{{0, 2}, {2, 2}, {1, 2}}));
   // four shards: 10,10,10,10 then the two 5s to shards 1 and 2
-  EXPECT_EQ(pairs(shard_runs(s, {1, 4})), (std::vector<std::pair<std::size_t, int>>{{0, 1}, {1, 1}}));
+  EXPECT_EQ(pairs(shard_runs(s, {1, 4})),
+            (std::vector<std::pair<std::size_t, int>>{{0, 1}, {1, 1}}));
   EXPECT_EQ(pairs(shard_runs(s, {4, 4})), (std::vector<std::pair<std::size_t, int>>{{2, 2}}));
 }
 
@@ -109,7 +115,9 @@ TEST(Shard, SelectShardSetsRunsAndMeta) {
   const nlohmann::json& meta = options.meta_extra.at("shard");
   EXPECT_EQ(meta.at("index"), 2);
   EXPECT_EQ(meta.at("count"), 4);
-  EXPECT_EQ(meta.at("runs"), nlohmann::json::parse(R"([{"learner":"ga","seed":2},{"learner":"hill-climbing","seed":2}])"));
+  EXPECT_EQ(
+      meta.at("runs"),
+      nlohmann::json::parse(R"([{"learner":"ga","seed":2},{"learner":"hill-climbing","seed":2}])"));
 }
 
 // run_study refuses a run the spec does not have, and a run asked for twice, before any trial

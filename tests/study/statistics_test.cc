@@ -227,10 +227,10 @@ TEST(Wilcoxon, ZerosAreDroppedAndSwitchToNormalAsScipyDoes) {
 // 60 pairs are above scipy's exact limit of 50: normal approximation with tied |d|
 TEST(Wilcoxon, LargeSampleUsesNormalApproximationAsScipyDoes) {
   const std::vector<double> x = {
-      0.8,  5.8,  -0.5, -3.8, 3.3,  4.8,  -2.7, -2.3, 5.1,  2.8,  -4.0, 0.1,  5.8,  0.3,  -4.1,
-      2.6,  5.2,  -2.1, -2.8, 4.7,  3.4,  -3.7, -0.7, 5.7,  1.0,  -4.2, 1.9,  5.5,  -1.5, -3.3,
-      4.2,  4.0,  -3.4, -1.4, 5.5,  1.7,  -4.2, 1.1,  5.7,  -0.8, -3.7, 3.6,  4.6,  -2.9, -2.0,
-      5.3,  2.5,  -4.1, 0.4,  5.8,  -0.1, -4.0, 2.9,  5.0,  -2.4, -2.6, 4.9,  3.2,  -3.9, -0.3};
+      0.8, 5.8, -0.5, -3.8, 3.3, 4.8,  -2.7, -2.3, 5.1, 2.8,  -4.0, 0.1, 5.8, 0.3,  -4.1,
+      2.6, 5.2, -2.1, -2.8, 4.7, 3.4,  -3.7, -0.7, 5.7, 1.0,  -4.2, 1.9, 5.5, -1.5, -3.3,
+      4.2, 4.0, -3.4, -1.4, 5.5, 1.7,  -4.2, 1.1,  5.7, -0.8, -3.7, 3.6, 4.6, -2.9, -2.0,
+      5.3, 2.5, -4.1, 0.4,  5.8, -0.1, -4.0, 2.9,  5.0, -2.4, -2.6, 4.9, 3.2, -3.9, -0.3};
   const std::vector<double> y(60, 0.0);
   const WilcoxonResult two = wilcoxon_signed_rank(x, y);
   EXPECT_EQ(two.method, WilcoxonMethod::kNormal);

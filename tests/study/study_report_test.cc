@@ -49,15 +49,18 @@ ProposalRecord rejected_after(const ProposalRecord& previous) {
 }
 
 std::vector<RunRecord> hand_runs() {
-  RunRecord a{0, 1, 11, true, {walked(1, 30, 30, 0.1), walked(2, 34, 34, 0.2), walked(3, 35, 35, 0.3)}};
+  RunRecord a{
+      0, 1, 11, true, {walked(1, 30, 30, 0.1), walked(2, 34, 34, 0.2), walked(3, 35, 35, 0.3)}};
   RunRecord b{0, 2, 12, true, {walked(1, 20, 20, 0.1)}};
   b.proposals.push_back(rejected_after(b.proposals.back()));
   b.proposals.push_back(walked(2, 40, 40, 0.25));
   b.proposals.back().candidate = 2;
   b.proposals.push_back(walked(3, 30, 40, 0.5));
   b.proposals.back().candidate = 3;
-  RunRecord c{1, 1, 11, true, {walked(1, 20, 20, 0.2), walked(2, 21, 21, 0.4), walked(3, 22, 22, 0.6)}};
-  RunRecord d{1, 2, 12, true, {walked(1, 25, 25, 0.1), walked(2, 36, 36, 0.3), walked(3, 36, 36, 0.5)}};
+  RunRecord c{
+      1, 1, 11, true, {walked(1, 20, 20, 0.2), walked(2, 21, 21, 0.4), walked(3, 22, 22, 0.6)}};
+  RunRecord d{
+      1, 2, 12, true, {walked(1, 25, 25, 0.1), walked(2, 36, 36, 0.3), walked(3, 36, 36, 0.5)}};
   return {a, b, c, d};
 }
 
@@ -102,8 +105,9 @@ TEST(StudyReport, RunsCsvHasOneRowPerRunAndTarget) {
     ASSERT_GT(c.size(), 13u) << line;
     keys.push_back(c[1] + "/" + c[2] + "/" + c[11] + "/" + c[13]);
   }
-  EXPECT_EQ(keys, (std::vector<std::string>{"deal/1/34/2", "deal/1/38/", "deal/2/34/2", "deal/2/38/2",
-                                            "ga/1/34/", "ga/1/38/", "ga/2/34/2", "ga/2/38/"}));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"deal/1/34/2", "deal/1/38/", "deal/2/34/2", "deal/2/38/2",
+                                      "ga/1/34/", "ga/1/38/", "ga/2/34/2", "ga/2/38/"}));
 }
 
 // medians, COCO's aRT, and the paired comparison with DEAL per target, by hand:
@@ -161,10 +165,10 @@ TEST(StudyReport, SummaryCsvHasDocumentedColumns) {
   const StudySpec spec = two_learner_spec();
   const std::string csv = summary_csv(spec, summarize(spec, run_metrics(spec, hand_runs())));
   const std::string header = csv.substr(0, csv.find('\n'));
-  for (const char* column :
-       {"study,learner,target_cm_s,", ",p_wilcoxon_holm,a12_vs_deal,", ",p_wilcoxon_holm_life_to_target,",
-        ",a12_vs_deal_life_to_target,", ",p_wilcoxon_holm_best_speed,", ",a12_vs_deal_best_speed,",
-        ",p_wilcoxon_holm_life_final,", ",a12_vs_deal_life_final"}) {
+  for (const char* column : {"study,learner,target_cm_s,", ",p_wilcoxon_holm,a12_vs_deal,",
+                             ",p_wilcoxon_holm_life_to_target,", ",a12_vs_deal_life_to_target,",
+                             ",p_wilcoxon_holm_best_speed,", ",a12_vs_deal_best_speed,",
+                             ",p_wilcoxon_holm_life_final,", ",a12_vs_deal_life_final"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);

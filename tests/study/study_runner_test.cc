@@ -47,7 +47,8 @@ StudyOutcome run_tiny(const fs::path& out, int jobs) {
   return run_study(spec, options, log);
 }
 
-const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv", "summary.csv"};
+const std::array<const char*, 4> kCsvFiles = {"trials.csv", "servos.csv", "runs.csv",
+                                              "summary.csv"};
 
 // the tiny study run once with two jobs, shared by the tests that only read it
 class TinyStudy : public ::testing::Test {
@@ -88,8 +89,8 @@ TEST_F(TinyStudy, WritesEveryFile) {
 
   // pandas reads the tables with the columns of DESIGN.md (skipped where pandas is missing)
   if (fs::exists("/usr/bin/python3")) {
-    const std::string command = std::string("/usr/bin/python3 ") + WEARLAB_DATA_DIR + "/studies/check_csv.py " +
-                                out.string() + " --runs 4 > /dev/null";
+    const std::string command = std::string("/usr/bin/python3 ") + WEARLAB_DATA_DIR +
+                                "/studies/check_csv.py " + out.string() + " --runs 4 > /dev/null";
     const int raw = std::system(command.c_str());
     const int code = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     EXPECT_TRUE(code == 0 || code == 77) << "check_csv.py exit code " << code;
@@ -134,7 +135,8 @@ TEST_F(TinyStudy, KilledStudyResumesToTheSameBytes) {
   const fs::path spec = dir / "tiny.toml";
   std::ofstream(spec) << kTinySpec;
   const fs::path out = dir / "out";
-  const std::string args = std::string(" study ") + spec.string() + " --out " + out.string() + " --jobs 2 --no-plot";
+  const std::string args =
+      std::string(" study ") + spec.string() + " --out " + out.string() + " --jobs 2 --no-plot";
 
   // start, wait for the first journalled trials, then kill -9
   const pid_t pid = fork();
@@ -142,8 +144,8 @@ TEST_F(TinyStudy, KilledStudyResumesToTheSameBytes) {
   if (pid == 0) {
     std::freopen("/dev/null", "w", stdout);
     std::freopen("/dev/null", "w", stderr);
-    execl(WEARLAB_BINARY, WEARLAB_BINARY, "study", spec.c_str(), "--out", out.c_str(), "--jobs", "2",
-          "--no-plot", static_cast<char*>(nullptr));
+    execl(WEARLAB_BINARY, WEARLAB_BINARY, "study", spec.c_str(), "--out", out.c_str(), "--jobs",
+          "2", "--no-plot", static_cast<char*>(nullptr));
     _exit(127);
   }
   const bool journalled = wait_for_journal_lines(out, 3);
@@ -162,8 +164,9 @@ TEST_F(TinyStudy, KilledStudyResumesToTheSameBytes) {
 // and leaves no journal behind
 TEST(StudyRunner, BadSettingFailsBeforeAnyTrialNamingLine) {
   const fs::path out = tmp("bad");
-  const StudySpec spec = parse_study_spec("[study]\nseeds = 1\n[[learner]]\nname = \"ga\"\nsettings = { warp = 2 }\n",
-                                          "bad.toml", WEARLAB_DATA_DIR);
+  const StudySpec spec =
+      parse_study_spec("[study]\nseeds = 1\n[[learner]]\nname = \"ga\"\nsettings = { warp = 2 }\n",
+                       "bad.toml", WEARLAB_DATA_DIR);
   StudyOptions options;
   options.out_dir = out / "o";
   std::ostringstream log;
@@ -171,7 +174,8 @@ TEST(StudyRunner, BadSettingFailsBeforeAnyTrialNamingLine) {
     run_study(spec, options, log);
     FAIL() << "an unknown setting was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.toml:3: key 'learner[0]'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml:3: key 'learner[0]'"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("warp"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out / "o" / "runs"));
@@ -202,7 +206,8 @@ box_gap_m = 0.9
 [[learner]]
 name = "hill-climbing"
 [robot]
-servos = ")" + (dir / "servos.toml").string() + "\"\n";
+servos = ")" + (dir / "servos.toml").string() +
+                           "\"\n";
   return parse_study_spec(text, "one.toml", WEARLAB_DATA_DIR);
 }
 
@@ -235,7 +240,8 @@ TEST(StudyRunner, ResumeRefusesChangedInputsUnlessForced) {
   run_study(spec, options, log);
   EXPECT_NE(slurp(out / "provenance.json").find("forced_resumes"), std::string::npos);
   options.force_resume = false;
-  EXPECT_NO_THROW(run_study(spec, options, log)) << "the forced session's inputs are the new record";
+  EXPECT_NO_THROW(run_study(spec, options, log))
+      << "the forced session's inputs are the new record";
 }
 
 // a corrupt journal line before the last stops a resume naming file:line, with nothing written
@@ -269,7 +275,8 @@ TEST(StudyRunner, SecondProcessOnAFolderIsRefused) {
     run_tiny(out, 1);
     FAIL() << "a held folder was used";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(getpid())), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(getpid())), std::string::npos)
+        << e.what();
   }
 }
 
@@ -278,7 +285,8 @@ TEST(StudyRunner, SecondProcessOnAFolderIsRefused) {
 TEST(StudyRunner, FailingRunStopsTheOthersWithinOneTrial) {
   const fs::path dir = tmp("failing");
   const StudySpec spec = parse_study_spec(
-      "[study]\nname = \"f\"\nseeds = 1\nbudget = 40\npopulation = 3\n[protocol]\nlaps = 1\nbox_gap_m = 0.9\n"
+      "[study]\nname = \"f\"\nseeds = 1\nbudget = 40\npopulation = 3\n[protocol]\nlaps = "
+      "1\nbox_gap_m = 0.9\n"
       "[[learner]]\nname = \"hill-climbing\"\n[[learner]]\nname = \"random-search\"\n",
       "f.toml", WEARLAB_DATA_DIR);
   const fs::path out = dir / "out";
@@ -287,7 +295,8 @@ TEST(StudyRunner, FailingRunStopsTheOthersWithinOneTrial) {
   wrong.origin = "initial";
   wrong.rejected_reason = "rejected";
   wrong.genes = Eigen::VectorXd::Zero(20);
-  std::ofstream(out / "runs" / "random-search-seed1.jsonl") << journal_line(wrong, wear::ServoBankState{}) << "\n";
+  std::ofstream(out / "runs" / "random-search-seed1.jsonl")
+      << journal_line(wrong, wear::ServoBankState{}) << "\n";
   const std::atomic<bool> interrupt{false};
   StudyOptions options = stopped_options(out, &interrupt);
   options.jobs = 2;
@@ -297,7 +306,8 @@ TEST(StudyRunner, FailingRunStopsTheOthersWithinOneTrial) {
     run_study(spec, options, log);
     FAIL() << "a disagreeing journal was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("run random-search seed 1 failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run random-search seed 1 failed"), std::string::npos)
+        << e.what();
   }
   const std::string other = slurp(out / "runs" / "hill-climbing-seed1.jsonl");
   EXPECT_LE(count_lines(other), 2) << "the other run went on after the failure";

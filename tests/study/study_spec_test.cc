@@ -1,8 +1,8 @@
 #include "study/study_spec.h"
 
+#include <algorithm>
 #include <numbers>
 #include <stdexcept>
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -22,7 +22,9 @@ std::string error_of(F f) {
   return "";
 }
 
-StudySpec parse(const std::string& text) { return parse_study_spec(text, "spec.toml", "/base"); }
+StudySpec parse(const std::string& text) {
+  return parse_study_spec(text, "spec.toml", "/base");
+}
 
 // a full spec reads back field by field, with paths resolved against the base folder
 TEST(StudySpec, ReadsEveryTable) {
@@ -84,8 +86,9 @@ history = "prior"
   EXPECT_EQ(budget_of(spec, spec.learners[0]), 60);
   const auto& settings = spec.learners[0].settings;
   ASSERT_EQ(settings.size(), 2u);
-  const auto population = std::find_if(settings.begin(), settings.end(),
-                                       [](const auto& kv) { return kv.first == "population_size"; });
+  const auto population = std::find_if(settings.begin(), settings.end(), [](const auto& kv) {
+    return kv.first == "population_size";
+  });
   ASSERT_NE(population, settings.end());
   EXPECT_DOUBLE_EQ(population->second, 20.0);
 }
@@ -98,7 +101,8 @@ TEST(StudySpec, DefaultTargetsAreFixedSpeeds) {
 
 // a relative target fails naming the file, line and key and saying targets must be absolute
 TEST(StudySpec, FractionOfBestIsAnErrorNamingLineAndKey) {
-  const std::string e = error_of([] { parse("[target]\nfraction_of_best = 0.95\n[[learner]]\nname = \"ga\"\n"); });
+  const std::string e =
+      error_of([] { parse("[target]\nfraction_of_best = 0.95\n[[learner]]\nname = \"ga\"\n"); });
   EXPECT_NE(e.find("spec.toml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("target.fraction_of_best"), std::string::npos) << e;
   EXPECT_NE(e.find("absolute speeds"), std::string::npos) << e;
@@ -106,23 +110,28 @@ TEST(StudySpec, FractionOfBestIsAnErrorNamingLineAndKey) {
 
 // targets must be an ascending list of positive speeds
 TEST(StudySpec, RejectsBadTargetLists) {
-  EXPECT_NE(error_of([] { parse("[target]\nspeeds_cm_s = [30, 28]\n[[learner]]\nname = \"ga\"\n"); })
-                .find("target.speeds_cm_s[1]"),
+  EXPECT_NE(error_of([] {
+              parse("[target]\nspeeds_cm_s = [30, 28]\n[[learner]]\nname = \"ga\"\n");
+            }).find("target.speeds_cm_s[1]"),
             std::string::npos);
-  EXPECT_NE(error_of([] { parse("[target]\nspeeds_cm_s = []\n[[learner]]\nname = \"ga\"\n"); })
-                .find("non-empty"),
+  EXPECT_NE(error_of([] {
+              parse("[target]\nspeeds_cm_s = []\n[[learner]]\nname = \"ga\"\n");
+            }).find("non-empty"),
             std::string::npos);
-  EXPECT_NE(error_of([] { parse("[target]\nspeeds_cm_s = [0.0]\n[[learner]]\nname = \"ga\"\n"); })
-                .find("out of range"),
+  EXPECT_NE(error_of([] {
+              parse("[target]\nspeeds_cm_s = [0.0]\n[[learner]]\nname = \"ga\"\n");
+            }).find("out of range"),
             std::string::npos);
 }
 
 // the reference is the learner labelled deal, else the first; a label that is not a learner fails
 TEST(StudySpec, ReferenceDefaultsToDealElseTheFirstLearner) {
   EXPECT_EQ(parse("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"deal\"\n").reference, "deal");
-  EXPECT_EQ(parse("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"deal\"\nlabel = \"d2\"\n").reference,
-            "ga");
-  const std::string e = error_of([] { parse("[study]\nreference = \"cmaes\"\n[[learner]]\nname = \"ga\"\n"); });
+  EXPECT_EQ(
+      parse("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"deal\"\nlabel = \"d2\"\n").reference,
+      "ga");
+  const std::string e =
+      error_of([] { parse("[study]\nreference = \"cmaes\"\n[[learner]]\nname = \"ga\"\n"); });
   EXPECT_NE(e.find("spec.toml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("study.reference"), std::string::npos) << e;
 }
@@ -135,16 +144,19 @@ TEST(StudySpec, HistoryIsPerLearner) {
       "history = \"first-phase\"\n");
   EXPECT_FALSE(pays_first_phase(spec, spec.learners[0]));
   EXPECT_TRUE(pays_first_phase(spec, spec.learners[1]));
-  const std::string e = error_of([] { parse("[[learner]]\nname = \"deal\"\nhistory = \"later\"\n"); });
+  const std::string e =
+      error_of([] { parse("[[learner]]\nname = \"deal\"\nhistory = \"later\"\n"); });
   EXPECT_NE(e.find("learner[0].history"), std::string::npos) << e;
-  const std::string ga = error_of([] { parse("[[learner]]\nname = \"ga\"\nhistory = \"prior\"\n"); });
+  const std::string ga =
+      error_of([] { parse("[[learner]]\nname = \"ga\"\nhistory = \"prior\"\n"); });
   EXPECT_NE(ga.find("spec.toml:3"), std::string::npos) << ga;
   EXPECT_NE(ga.find("only on deal or deal-wear"), std::string::npos) << ga;
 }
 
 // an unknown key fails naming the file, its line and the key, and lists the keys expected
 TEST(StudySpec, UnknownKeyNamesLineAndKey) {
-  const std::string e = error_of([] { parse("[study]\nseeds = 2\nbudjet = 3\n[[learner]]\nname = \"ga\"\n"); });
+  const std::string e =
+      error_of([] { parse("[study]\nseeds = 2\nbudjet = 3\n[[learner]]\nname = \"ga\"\n"); });
   EXPECT_NE(e.find("spec.toml:3"), std::string::npos) << e;
   EXPECT_NE(e.find("study.budjet"), std::string::npos) << e;
   EXPECT_NE(e.find("budget"), std::string::npos) << e;
@@ -152,7 +164,8 @@ TEST(StudySpec, UnknownKeyNamesLineAndKey) {
 
 // a negative budget fails naming the key, the value and the range
 TEST(StudySpec, NegativeBudgetNamesTheRange) {
-  const std::string e = error_of([] { parse("[study]\nbudget = -5\n[[learner]]\nname = \"ga\"\n"); });
+  const std::string e =
+      error_of([] { parse("[study]\nbudget = -5\n[[learner]]\nname = \"ga\"\n"); });
   EXPECT_NE(e.find("spec.toml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("study.budget"), std::string::npos) << e;
   EXPECT_NE(e.find("-5"), std::string::npos) << e;
@@ -160,16 +173,23 @@ TEST(StudySpec, NegativeBudgetNamesTheRange) {
 
 // wrong types, bad modes, duplicate labels, missing learners and TOML syntax errors are rejected
 TEST(StudySpec, RejectsMalformedSpecs) {
-  EXPECT_NE(error_of([] { parse("[study]\nseeds = \"two\"\n[[learner]]\nname = \"ga\"\n"); }).find("study.seeds"),
+  EXPECT_NE(error_of([] {
+              parse("[study]\nseeds = \"two\"\n[[learner]]\nname = \"ga\"\n");
+            }).find("study.seeds"),
             std::string::npos);
-  EXPECT_NE(error_of([] { parse("[history]\nmode = \"later\"\n[[learner]]\nname = \"ga\"\n"); }).find("history.mode"),
+  EXPECT_NE(error_of([] {
+              parse("[history]\nmode = \"later\"\n[[learner]]\nname = \"ga\"\n");
+            }).find("history.mode"),
             std::string::npos);
-  EXPECT_NE(error_of([] { parse("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"ga\"\n"); }).find("appears twice"),
+  EXPECT_NE(error_of([] {
+              parse("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"ga\"\n");
+            }).find("appears twice"),
             std::string::npos);
   EXPECT_NE(error_of([] { parse("[study]\nseeds = 2\n"); }).find("learner"), std::string::npos);
   EXPECT_NE(error_of([] { parse("[study\nseeds = 2\n"); }).find("spec.toml:1"), std::string::npos);
-  EXPECT_NE(error_of([] { parse("[target]\nspeed_cm_s = 30\n[[learner]]\nname = \"ga\"\n"); })
-                .find("speeds_cm_s"),
+  EXPECT_NE(error_of([] {
+              parse("[target]\nspeed_cm_s = 30\n[[learner]]\nname = \"ga\"\n");
+            }).find("speeds_cm_s"),
             std::string::npos);
 }
 
@@ -178,36 +198,46 @@ TEST(StudySpec, RejectsMalformedSpecs) {
 TEST(StudySpec, ErrorsNameLineAndKey) {
   const auto expect = [](const std::string& text, const std::string& line_and_key) {
     const std::string e = error_of([&] { parse(text); });
-    EXPECT_NE(e.find(line_and_key), std::string::npos) << "expected '" << line_and_key << "' in: " << e;
+    EXPECT_NE(e.find(line_and_key), std::string::npos)
+        << "expected '" << line_and_key << "' in: " << e;
   };
-  expect("[study]\nseeds = 2\nname = \"a,b\"\n[[learner]]\nname = \"ga\"\n", "spec.toml:3: key 'study.name'");
-  expect("[study]\nstart_gait = \"moonwalk\"\n[[learner]]\nname = \"ga\"\n", "spec.toml:2: key 'study.start_gait'");
-  expect("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"annealing\"\n", "spec.toml:4: key 'learner[1].name'");
+  expect("[study]\nseeds = 2\nname = \"a,b\"\n[[learner]]\nname = \"ga\"\n",
+         "spec.toml:3: key 'study.name'");
+  expect("[study]\nstart_gait = \"moonwalk\"\n[[learner]]\nname = \"ga\"\n",
+         "spec.toml:2: key 'study.start_gait'");
+  expect("[[learner]]\nname = \"ga\"\n[[learner]]\nname = \"annealing\"\n",
+         "spec.toml:4: key 'learner[1].name'");
   expect("[protocol]\nbox_gap_m = 0.7\nlap_time_limit_s = 0.2\n[[learner]]\nname = \"ga\"\n",
          "spec.toml:1: key 'protocol'");
 }
 
 // true and false are not numbers, in settings or anywhere a number is expected
 TEST(StudySpec, BooleansAreNotNumbers) {
-  const std::string e = error_of([] { parse("[[learner]]\nname = \"ga\"\nsettings = { mutation_rate = true }\n"); });
+  const std::string e =
+      error_of([] { parse("[[learner]]\nname = \"ga\"\nsettings = { mutation_rate = true }\n"); });
   EXPECT_NE(e.find("spec.toml:3: key 'learner[0].settings.mutation_rate'"), std::string::npos) << e;
   EXPECT_NE(e.find("not true or false"), std::string::npos) << e;
-  EXPECT_NE(error_of([] { parse("[study]\nrest_s = false\n[[learner]]\nname = \"ga\"\n"); })
-                .find("spec.toml:2: key 'study.rest_s'"),
+  EXPECT_NE(error_of([] {
+              parse("[study]\nrest_s = false\n[[learner]]\nname = \"ga\"\n");
+            }).find("spec.toml:2: key 'study.rest_s'"),
             std::string::npos);
 }
 
 // labels and the study name become file names, so '/', '..', spaces and leading dots are refused
 TEST(StudySpec, LabelsAndNameMustBeSafeFileNames) {
-  for (const std::string& bad : std::vector<std::string>{"a/b", "..", ".hidden", "with space", "-x", "", std::string(65, 'a')}) {
-    const std::string e = error_of([&] { parse("[[learner]]\nname = \"ga\"\nlabel = \"" + bad + "\"\n"); });
+  for (const std::string& bad : std::vector<std::string>{"a/b", "..", ".hidden", "with space", "-x",
+                                                         "", std::string(65, 'a')}) {
+    const std::string e =
+        error_of([&] { parse("[[learner]]\nname = \"ga\"\nlabel = \"" + bad + "\"\n"); });
     EXPECT_NE(e.find("spec.toml:3: key 'learner[0].label'"), std::string::npos) << bad << ": " << e;
     EXPECT_NE(e.find("not safe as a file name"), std::string::npos) << bad << ": " << e;
   }
-  EXPECT_NE(error_of([] { parse("[study]\nname = \"../up\"\n[[learner]]\nname = \"ga\"\n"); })
-                .find("spec.toml:2: key 'study.name'"),
+  EXPECT_NE(error_of([] {
+              parse("[study]\nname = \"../up\"\n[[learner]]\nname = \"ga\"\n");
+            }).find("spec.toml:2: key 'study.name'"),
             std::string::npos);
-  EXPECT_EQ(parse("[[learner]]\nname = \"ga\"\nlabel = \"GA_v2.1-big\"\n").learners[0].label, "GA_v2.1-big");
+  EXPECT_EQ(parse("[[learner]]\nname = \"ga\"\nlabel = \"GA_v2.1-big\"\n").learners[0].label,
+            "GA_v2.1-big");
 }
 
 // the shipped specs: quick is 3 learners x 3 seeds x 30 trials, thesis runs DEAL three ways among

@@ -52,7 +52,8 @@ inline bool wait_for_journal_lines(const std::filesystem::path& out, int lines) 
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (!std::filesystem::exists(out / "runs")) continue;
     int written = 0;
-    for (const auto& e : std::filesystem::directory_iterator(out / "runs")) written += count_lines(slurp(e.path()));
+    for (const auto& e : std::filesystem::directory_iterator(out / "runs"))
+      written += count_lines(slurp(e.path()));
     if (written >= lines) return true;
   }
   return false;

@@ -20,7 +20,8 @@ std::filesystem::path write_file(const std::string& name, const std::string& tex
 
 // Quoted fields keep their commas, line breaks and doubled quotes; empty fields stay empty.
 TEST(CsvTable, ReadsQuotedFieldsAsRfc4180Says) {
-  const CsvTable t = read_csv_table(write_file("q.csv", "a,b,c\r\n1,\"x, \"\"y\"\"\",\n2,\"two\nlines\",z"));
+  const CsvTable t =
+      read_csv_table(write_file("q.csv", "a,b,c\r\n1,\"x, \"\"y\"\"\",\n2,\"two\nlines\",z"));
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0][1], "x, \"y\"");
   EXPECT_EQ(t.rows[0][2], "");
@@ -37,7 +38,9 @@ TEST(CsvTable, ErrorsNameTheFileAndLine) {
     read_csv_table(p);
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(p.string() + ":4: 1 fields, expected 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(p.string() + ":4: 1 fields, expected 2"),
+              std::string::npos)
+        << e.what();
   }
   const CsvTable t = read_csv_table(write_file("ok.csv", "a,b\n1,2\n"));
   EXPECT_THROW(t.index("nope"), std::invalid_argument);

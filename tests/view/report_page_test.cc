@@ -28,23 +28,25 @@ std::filesystem::path make_study() {
   const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP) / "view" / "study";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  write(dir / "summary.csv", "study,learner,target_cm_s,best_true_speed_cm_s_median\ns,deal,28,20.484615384\n");
+  write(dir / "summary.csv",
+        "study,learner,target_cm_s,best_true_speed_cm_s_median\ns,deal,28,20.484615384\n");
   write(dir / "runs.csv",
-        "study,learner,seed,run_seed,best_speed_cm_s,best_true_speed_cm_s,target_cm_s,life_used_final\n"
+        "study,learner,seed,run_seed,best_speed_cm_s,best_true_speed_cm_s,target_cm_s,life_used_"
+        "final\n"
         "s,deal,1,14698850820458586032,21.5,20.4,28,4e-05\n"
         "s,deal,1,14698850820458586032,21.5,20.4,30,4e-05\n"
         "s,ga,2,7,19,18.5,28,3e-05\n");
   std::string header = "study,learner,seed,trial,evaluated,speed_cm_s";
   for (int g = 1; g <= 20; ++g) header += (g < 10 ? ",g0" : ",g") + std::to_string(g);
-  write(dir / "trials.csv", header + "\n" +
-                                "s,deal,1,1,true,21.5" + genes_of(100) + "\n" +
+  write(dir / "trials.csv", header + "\n" + "s,deal,1,1,true,21.5" + genes_of(100) + "\n" +
                                 "s,deal,1,2,false,21.5" + genes_of(200) + "\n" +
                                 "s,deal,1,3,true,21.5" + genes_of(300) + "\n" +
-                                "s,deal,1,4,true,20" + genes_of(400) + "\n" +
-                                "s,ga,2,1,true,19" + genes_of(500) + "\n");
+                                "s,deal,1,4,true,20" + genes_of(400) + "\n" + "s,ga,2,1,true,19" +
+                                genes_of(500) + "\n");
   write(dir / "spec.toml", "[study]\nname = \"s\" # <b>\n");
   write(dir / "meta.json", "{\"git_commit\": \"abc\"}\n");
-  write(dir / "convergence.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"4\" height=\"4\"/>");
+  write(dir / "convergence.svg",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"4\" height=\"4\"/>");
   write(dir / "convergence.png", "png bytes");
   write(dir / "wear_heatmap.png", "png bytes");
   write(dir / "convergence.pdf", "pdf");
@@ -80,27 +82,32 @@ TEST(ReportPage, BestTrialIsTheLastEvaluatedTrialAtTheBestSpeed) {
 TEST(ReportPage, RunWithoutItsBestTrialIsAnError) {
   const std::filesystem::path dir = make_study();
   write(dir / "runs.csv",
-        "study,learner,seed,run_seed,best_speed_cm_s,best_true_speed_cm_s,target_cm_s,life_used_final\n"
+        "study,learner,seed,run_seed,best_speed_cm_s,best_true_speed_cm_s,target_cm_s,life_used_"
+        "final\n"
         "s,ga,2,7,99,18.5,28,3e-05\n");
   try {
     best_trials(read_study_folder(dir));
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("runs.csv:2: run ga seed 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("runs.csv:2: run ga seed 2"), std::string::npos)
+        << e.what();
   }
 }
 
 // The page is titled by the summary's study name, inlines every figure as a data URL, escapes
-// the spec, and links the runs that have a trial page; a folder without summary.csv is an error naming it.
+// the spec, and links the runs that have a trial page; a folder without summary.csv is an error
+// naming it.
 TEST(ReportPage, PageInlinesFiguresAndLinksTrialPages) {
   const StudyFolder s = read_study_folder(make_study());
   const std::vector<BestTrial> runs = best_trials(s);
   const std::string html = report_page_html(s, runs, {"trials/deal-seed1.html", ""});
   std::size_t images = 0;
-  for (std::size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 1)) ++images;
+  for (std::size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 1))
+    ++images;
   EXPECT_EQ(images, 2u);
   EXPECT_NE(html.find("src=\"data:image/svg+xml;base64,"), std::string::npos);
-  EXPECT_NE(html.find("src=\"data:image/png;base64,cG5nIGJ5dGVz\""), std::string::npos);  // "png bytes"
+  EXPECT_NE(html.find("src=\"data:image/png;base64,cG5nIGJ5dGVz\""),
+            std::string::npos);  // "png bytes"
   EXPECT_NE(html.find("href=\"trials/deal-seed1.html\""), std::string::npos);
   EXPECT_NE(html.find("# &lt;b&gt;"), std::string::npos);
   EXPECT_NE(html.find("20.48"), std::string::npos);
@@ -113,7 +120,8 @@ TEST(ReportPage, PageInlinesFiguresAndLinksTrialPages) {
 // A folder without figures gets a page that says how to draw them.
 TEST(ReportPage, FolderWithoutFiguresSaysHowToDrawThem) {
   const std::filesystem::path dir = make_study();
-  for (const char* f : {"convergence.svg", "convergence.png", "wear_heatmap.png"}) std::filesystem::remove(dir / f);
+  for (const char* f : {"convergence.svg", "convergence.png", "wear_heatmap.png"})
+    std::filesystem::remove(dir / f);
   const StudyFolder s = read_study_folder(dir);
   EXPECT_TRUE(s.figures.empty());
   const std::string html = report_page_html(s, best_trials(s), {"", ""});

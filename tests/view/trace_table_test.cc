@@ -30,7 +30,8 @@ std::string error_of(const std::string& name, const std::string& text) {
 
 // Columns come back by name with the values written, CR LF line ends and blank lines aside.
 TEST(TraceTable, ReadsColumnsByName) {
-  const TraceTable t = read_trace_table(write_file("ok.csv", "time_s,a_nm\r\n0.008,1.5\r\n\r\n0.016,-2e-3\r\n"));
+  const TraceTable t =
+      read_trace_table(write_file("ok.csv", "time_s,a_nm\r\n0.008,1.5\r\n\r\n0.016,-2e-3\r\n"));
   ASSERT_EQ(t.frames(), 2u);
   EXPECT_TRUE(t.has("a_nm"));
   EXPECT_FALSE(t.has("b"));
@@ -47,14 +48,17 @@ TEST(TraceTable, MissingColumnNamesFileLineAndColumn) {
     t.column("base_x_m");
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(p.string() + ":1: no column 'base_x_m'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(p.string() + ":1: no column 'base_x_m'"),
+              std::string::npos)
+        << e.what();
   }
 }
 
 // A field that is not a finite number is named by its line and column.
 TEST(TraceTable, BadNumberNamesLineAndColumn) {
   const std::string e = error_of("bad.csv", "time_s,q_rad\n0.1,0.2\n0.2,abc\n");
-  EXPECT_NE(e.find("bad.csv:3: column 'q_rad': 'abc' is not a finite number"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.csv:3: column 'q_rad': 'abc' is not a finite number"), std::string::npos)
+      << e;
   const std::string n = error_of("nan.csv", "time_s,q_rad\n0.1,nan\n");
   EXPECT_NE(n.find("nan.csv:2: column 'q_rad': 'nan'"), std::string::npos) << n;
 }
@@ -62,9 +66,12 @@ TEST(TraceTable, BadNumberNamesLineAndColumn) {
 // Rows of the wrong length, a repeated name, time going backwards and a header without rows are
 // each an error naming the line.
 TEST(TraceTable, RejectsMalformedFilesNamingTheLine) {
-  EXPECT_NE(error_of("short.csv", "time_s,a\n0.1\n").find("short.csv:2: 1 fields, expected 2"), std::string::npos);
-  EXPECT_NE(error_of("twice.csv", "a,a\n1,2\n").find("twice.csv:1: column 'a' appears twice"), std::string::npos);
-  EXPECT_NE(error_of("back.csv", "time_s\n0.2\n0.1\n").find("back.csv:3: column 'time_s': 0.1 s"), std::string::npos);
+  EXPECT_NE(error_of("short.csv", "time_s,a\n0.1\n").find("short.csv:2: 1 fields, expected 2"),
+            std::string::npos);
+  EXPECT_NE(error_of("twice.csv", "a,a\n1,2\n").find("twice.csv:1: column 'a' appears twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("back.csv", "time_s\n0.2\n0.1\n").find("back.csv:3: column 'time_s': 0.1 s"),
+            std::string::npos);
   EXPECT_NE(error_of("empty.csv", "time_s\n").find("empty.csv:2: no frames"), std::string::npos);
   EXPECT_NE(error_of("nothing.csv", "").find("nothing.csv:1: empty file"), std::string::npos);
 }

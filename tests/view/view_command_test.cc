@@ -25,7 +25,8 @@ struct Outcome {
 Outcome run(const std::string& arguments) {
   std::filesystem::create_directories(kDir);
   const std::filesystem::path log = kDir / "output.txt";
-  const std::string command = std::string(WEARLAB_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command =
+      std::string(WEARLAB_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream in(log);
   std::ostringstream text;
@@ -41,12 +42,16 @@ TEST(ViewCommand, BadTraceExitsTwoNamingFileLineAndColumn) {
   const Outcome o = run("view " + bad.string() + " --out " + (kDir / "bad.html").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
   if (viewer_bundled()) {
-    EXPECT_NE(o.output.find(bad.string() + ":2: column 'base_x_m': 'zero' is not a finite number"), std::string::npos) << o.output;
+    EXPECT_NE(o.output.find(bad.string() + ":2: column 'base_x_m': 'zero' is not a finite number"),
+              std::string::npos)
+        << o.output;
   } else {
     EXPECT_NE(o.output.find("-DWEARLAB_VIEWER=AUTO or ON"), std::string::npos) << o.output;
   }
   EXPECT_FALSE(std::filesystem::exists(kDir / "bad.html"));
-  EXPECT_EQ(run("view " + (kDir / "absent.csv").string() + " --out " + (kDir / "x.html").string()).exit_code, 2);
+  EXPECT_EQ(run("view " + (kDir / "absent.csv").string() + " --out " + (kDir / "x.html").string())
+                .exit_code,
+            2);
 }
 
 // A trace lacking a column the page needs exits 2 naming that column.
@@ -54,10 +59,12 @@ TEST(ViewCommand, TraceWithoutJointColumnsExitsTwoNamingTheColumn) {
   if (!viewer_bundled()) GTEST_SKIP() << "three.js not bundled (WEARLAB_VIEWER off)";
   const std::filesystem::path p = kDir / "pose_only.csv";
   std::filesystem::create_directories(kDir);
-  std::ofstream(p) << "time_s,base_x_m,base_y_m,base_z_m,base_qx,base_qy,base_qz,base_qw\n0.008,0,0,0.1,0,0,0,1\n";
+  std::ofstream(p) << "time_s,base_x_m,base_y_m,base_z_m,base_qx,base_qy,base_qz,base_qw\n0.008,0,"
+                      "0,0.1,0,0,0,1\n";
   const Outcome o = run("view " + p.string() + " --out " + (kDir / "pose.html").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find(p.string() + ":1: no column 'legLF1_q_rad'"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find(p.string() + ":1: no column 'legLF1_q_rad'"), std::string::npos)
+      << o.output;
 }
 
 // A folder that is not a study's output exits 2 naming the file it lacks.

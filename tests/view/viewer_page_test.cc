@@ -64,7 +64,8 @@ TEST(ViewerPage, QuantizeOfAConstantColumnIsItsValue) {
 // The trace object holds the frames, the servos and each used column as base64 of 2 bytes per
 // frame (two frames: 4 bytes, 8 base64 characters); the life-used flag follows the file.
 TEST(ViewerPage, TraceJsonEncodesEveryUsedColumn) {
-  const nlohmann::json with = trace_json(read_trace_table(write_file("life.csv", small_trace(true))));
+  const nlohmann::json with =
+      trace_json(read_trace_table(write_file("life.csv", small_trace(true))));
   EXPECT_EQ(with["frames"], 2);
   EXPECT_EQ(with["servos"].size(), 12u);
   EXPECT_TRUE(with["has_life_used"]);
@@ -73,7 +74,8 @@ TEST(ViewerPage, TraceJsonEncodesEveryUsedColumn) {
   EXPECT_EQ(with["columns"]["legRH3_life_used"]["data"].get<std::string>().size(), 8u);
   // levels 65535 then 0 for 0.5, 0.25: bytes ff ff 00 00
   EXPECT_EQ(with["columns"]["legLF1_q_rad"]["data"], "//8AAA==");
-  const nlohmann::json without = trace_json(read_trace_table(write_file("nolife.csv", small_trace(false))));
+  const nlohmann::json without =
+      trace_json(read_trace_table(write_file("nolife.csv", small_trace(false))));
   EXPECT_FALSE(without["has_life_used"]);
   EXPECT_EQ(without["columns"].size(), 8u + 3u * 12u);
 }
@@ -85,7 +87,8 @@ TEST(ViewerPage, TraceJsonNamesAMissingColumn) {
     trace_json(read_trace_table(p));
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(":1: no column 'base_y_m'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(":1: no column 'base_y_m'"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -46,11 +46,13 @@ TEST(ViewerScene, MeshVerticesRoundTripToTheUnit) {
   const nlohmann::json scene = robot_scene_json(robot());
   const physics::Link& body = robot().links()[robot().link_index("body")];
   const physics::Mesh& mesh = body.visuals.at(0).mesh;
-  const nlohmann::json& m = scene["meshes"][scene["links"][robot().link_index("body")]["visuals"][0]["mesh"].get<int>()];
+  const nlohmann::json& m =
+      scene["meshes"][scene["links"][robot().link_index("body")]["visuals"][0]["mesh"].get<int>()];
   ASSERT_EQ(m["v"].size(), 3 * mesh.vertices_m.size());
   for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i) {
     for (int a = 0; a < 3; ++a) {
-      EXPECT_LE(std::abs(m["v"][3 * i + a].get<double>() * kMeshUnitM - mesh.vertices_m[i][a]), 0.5 * kMeshUnitM + 1e-12);
+      EXPECT_LE(std::abs(m["v"][3 * i + a].get<double>() * kMeshUnitM - mesh.vertices_m[i][a]),
+                0.5 * kMeshUnitM + 1e-12);
     }
   }
   EXPECT_EQ(m["t"].size(), 3 * mesh.triangles.size());

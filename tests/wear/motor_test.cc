@@ -51,11 +51,11 @@ TEST(Motor, PowerSplitsIntoLossesAndWork) {
 TEST(Motor, ShippedServosMatchTheirMotorThroughTheGearTrain) {
   const ServoTable table = load_servo_table(kShippedPath);
   const double no_load_motor_rad_s = 11900.0 * 2.0 * std::numbers::pi / 60.0;
-  const double k_nm_a = 7.4 / no_load_motor_rad_s;                        // 5.938e-3
+  const double k_nm_a = 7.4 / no_load_motor_rad_s;                       // 5.938e-3
   const double r_ohm = k_nm_a * k_nm_a * no_load_motor_rad_s / 15.1e-3;  // 2.910
   const double reference_k = 22.0 + kZeroCelsiusK;
   const double stall_nm = 0.6561 * 150.27 * k_nm_a * (7.4 / r_ohm - 0.01314);  // 1.481
-  const double no_load_rad_s = (7.4 - r_ohm * 0.01314) / (k_nm_a * 150.27);     // 8.250
+  const double no_load_rad_s = (7.4 - r_ohm * 0.01314) / (k_nm_a * 150.27);    // 8.250
   for (int s = 0; s < kServoCount; ++s) {
     const ServoParams& p = table.params(s);
     EXPECT_NEAR(torque_limits(p, reference_k, 1e-9).drive_nm, stall_nm, 2e-3) << s;
@@ -94,13 +94,13 @@ TEST(Motor, ShippedFatigueDesignTorqueIsTheBackDrivenLimit) {
   }
 }
 
-// the alternative servos are a 1524 SR 006 at 7.4 V through 257:1 at 0.9^4: stall eta N k (V/R - I0),
-// no-load (V - R I0) / (k N), by hand from the datasheet numbers (22 °C)
+// the alternative servos are a 1524 SR 006 at 7.4 V through 257:1 at 0.9^4: stall eta N k (V/R -
+// I0), no-load (V - R I0) / (k N), by hand from the datasheet numbers (22 °C)
 TEST(Motor, Faulhaber1524ServosMatchTheirMotorThroughTheGearTrain) {
-  const ServoTable table = load_servo_table(std::string(WEARLAB_DATA_DIR) +
-                                            "/robots/aibo_ers7/servos-1524sr.toml");
+  const ServoTable table =
+      load_servo_table(std::string(WEARLAB_DATA_DIR) + "/robots/aibo_ers7/servos-1524sr.toml");
   const double reference_k = 22.0 + kZeroCelsiusK;
-  const double stall_nm = 0.6561 * 257.0 * 6.0e-3 * (1.451 - 0.013);  // 1.4549 N·m
+  const double stall_nm = 0.6561 * 257.0 * 6.0e-3 * (1.451 - 0.013);    // 1.4549 N·m
   const double no_load_rad_s = (7.4 - 5.1 * 0.013) / (6.0e-3 * 257.0);  // 4.756 rad/s
   for (int s : {0, 1, 2}) {
     EXPECT_NEAR(torque_limits(table.params(s), reference_k, 1e-9).drive_nm, stall_nm, 1e-3);

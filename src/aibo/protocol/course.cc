@@ -43,15 +43,16 @@ double lap_distance_m(const Course& c, int lap) {
 
 double lap_distance_m(const Course& c, int lap, double standing_chest_m) {
   if (!(standing_chest_m > 0.0)) {
-    throw std::invalid_argument("course: standing chest reading " + std::to_string(standing_chest_m) +
-                                " m, expected > 0");
+    throw std::invalid_argument("course: standing chest reading " +
+                                std::to_string(standing_chest_m) + " m, expected > 0");
   }
   if (lap == 1) return lap_distance_m(c, 1);
   return lap_distance_m(c, lap) - (standing_chest_m - c.stop_distance_m);
 }
 
 Course course_for_mean_lap_distance(const Course& course, int laps, double mean_lap_distance_m) {
-  if (laps < 1) throw std::invalid_argument("course: laps " + std::to_string(laps) + ", expected >= 1");
+  if (laps < 1)
+    throw std::invalid_argument("course: laps " + std::to_string(laps) + ", expected >= 1");
   // mean = G - [S + (D + c) + (laps - 1) (2 (D + c) - 2 t)] / laps, solved for the gap G
   const double later_m = 2.0 * stop_to_face_m(course) - 2.0 * course.turn_centre_forward_m;
   Course out = course;

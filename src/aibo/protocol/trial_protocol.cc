@@ -127,7 +127,9 @@ class ProtocolRun {
         c.targets = blend(phase_from_, stand_, fraction(p_.stop_blend_s));
         break;
       case TrialPhase::kWalk:
-      case TrialPhase::kTurn: walk_frame(c); break;
+      case TrialPhase::kTurn:
+        walk_frame(c);
+        break;
     }
     return c;
   }
@@ -191,10 +193,15 @@ class ProtocolRun {
   // moves the protocol on after a reading; the end and its reason when a limit was broken
   std::optional<Broken> advance_phase() {
     switch (phase_) {
-      case TrialPhase::kStand: return advance_stand();
-      case TrialPhase::kWalk: return advance_lap();
-      case TrialPhase::kTurn: return advance_turn();
-      case TrialPhase::kSettle: advance_settle(); return std::nullopt;
+      case TrialPhase::kStand:
+        return advance_stand();
+      case TrialPhase::kWalk:
+        return advance_lap();
+      case TrialPhase::kTurn:
+        return advance_turn();
+      case TrialPhase::kSettle:
+        advance_settle();
+        return std::nullopt;
     }
     return std::nullopt;
   }
@@ -220,9 +227,9 @@ class ProtocolRun {
     if (below_count_ >= p_.box_confirm_frames) {
       result_.lap_times_s.push_back(box_seen_s_ - phase_start_s_);
       const int lap = lap_number() - 1;
-      result_.lap_distances_m.push_back(
-          standing_chest_m_ ? lap_distance_m(p_.course, lap, *standing_chest_m_)
-                            : lap_distance_m(p_.course, lap));
+      result_.lap_distances_m.push_back(standing_chest_m_
+                                            ? lap_distance_m(p_.course, lap, *standing_chest_m_)
+                                            : lap_distance_m(p_.course, lap));
       result_.lap_flags.push_back(
           lap_flag(result_.lap_times_s.back(), result_.lap_distances_m.back()));
       note(box_seen_s_, "box");
@@ -337,8 +344,8 @@ class ProtocolRun {
   double heading_rad_ = 0.0;  // commanded heading change of this turn [rad]
   int below_count_ = 0;
   double box_seen_s_ = 0.0;
-  std::vector<double> standing_;             // chest readings standing before a turn [m]
-  std::optional<double> standing_chest_m_;   // their median, for the next lap [m]
+  std::vector<double> standing_;            // chest readings standing before a turn [m]
+  std::optional<double> standing_chest_m_;  // their median, for the next lap [m]
   Eigen::Vector3d gravity_sum_ = Eigen::Vector3d::Zero();
   std::optional<double> tilted_since_s_;
   bool done_ = false;
@@ -379,12 +386,18 @@ void validate_protocol(const TrialProtocol& p) {
 
 const char* protocol_end_name(ProtocolEnd end) {
   switch (end) {
-    case ProtocolEnd::kCompleted: return "completed";
-    case ProtocolEnd::kFell: return "fell";
-    case ProtocolEnd::kTimeout: return "timeout";
-    case ProtocolEnd::kRobotFault: return "robot-fault";
-    case ProtocolEnd::kInterrupted: return "interrupted";
-    case ProtocolEnd::kBadReading: return "bad-reading";
+    case ProtocolEnd::kCompleted:
+      return "completed";
+    case ProtocolEnd::kFell:
+      return "fell";
+    case ProtocolEnd::kTimeout:
+      return "timeout";
+    case ProtocolEnd::kRobotFault:
+      return "robot-fault";
+    case ProtocolEnd::kInterrupted:
+      return "interrupted";
+    case ProtocolEnd::kBadReading:
+      return "bad-reading";
   }
   return "robot-fault";
 }

@@ -57,19 +57,19 @@ struct TrialProtocol {
                                          ///< carpet) [-]
   double turn_aim_tolerance_rad = 0.05;  ///< a seeing robot's turn ends with the box this
                                          ///< close to its heading [rad]
-  bool turn_until_aimed = false;  ///< the turn ends only with the box centred, never by dead
-                                  ///< reckoning alone (robots that see the boxes)
+  bool turn_until_aimed = false;         ///< the turn ends only with the box centred, never by dead
+                                         ///< reckoning alone (robots that see the boxes)
   double steering_trim_rad_per_cycle = 0.0;  ///< steering while walking a lap [rad per cycle]
-  double steering_gain = 1.5;       ///< steering per rad of box bearing (seeing robots) [-]
-  double lap_time_limit_s = 30.0;   ///< a lap without the box for this long ends the trial [s]
-  double turn_time_limit_s = 20.0;  ///< a turn longer than this ends the trial [s]
-  double fall_tilt_rad = 1.0;       ///< accelerometer this far from its standing direction
-                                    ///< counts as tilted [rad]
-  double fall_hold_s = 0.25;        ///< tilted this long (robot time) is a fall [s]
-  double plausible_min_cm_s = 2.0;  ///< a lap slower than this is flagged [cm/s]
-  double plausible_max_cm_s = 60.0; ///< a lap faster than this is flagged (the thesis's best
-                                    ///< gaits walk about 36 cm/s) [cm/s]
-  WalkOptions walk;                 ///< walk-engine settings
+  double steering_gain = 1.5;        ///< steering per rad of box bearing (seeing robots) [-]
+  double lap_time_limit_s = 30.0;    ///< a lap without the box for this long ends the trial [s]
+  double turn_time_limit_s = 20.0;   ///< a turn longer than this ends the trial [s]
+  double fall_tilt_rad = 1.0;        ///< accelerometer this far from its standing direction
+                                     ///< counts as tilted [rad]
+  double fall_hold_s = 0.25;         ///< tilted this long (robot time) is a fall [s]
+  double plausible_min_cm_s = 2.0;   ///< a lap slower than this is flagged [cm/s]
+  double plausible_max_cm_s = 60.0;  ///< a lap faster than this is flagged (the thesis's best
+                                     ///< gaits walk about 36 cm/s) [cm/s]
+  WalkOptions walk;                  ///< walk-engine settings
 };
 
 /// Throws std::invalid_argument naming the setting for settings that cannot make a trial.
@@ -97,22 +97,22 @@ struct ProtocolEvent {
 /// What a run of the protocol reports.
 struct ProtocolResult {
   ProtocolEnd end = ProtocolEnd::kRobotFault;
-  std::string reason;                   ///< why it ended early (empty when completed)
-  RobotFault fault;                     ///< the robot's fault (end == kRobotFault)
-  std::vector<double> lap_times_s;      ///< each completed lap, robot clock [s]
-  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry and
-                                        ///< the standing chest reading before it) [m]
-  std::vector<double> standing_chest_m; ///< chest reading standing before each turn [m]
+  std::string reason;                    ///< why it ended early (empty when completed)
+  RobotFault fault;                      ///< the robot's fault (end == kRobotFault)
+  std::vector<double> lap_times_s;       ///< each completed lap, robot clock [s]
+  std::vector<double> lap_distances_m;   ///< each completed lap's distance (course geometry and
+                                         ///< the standing chest reading before it) [m]
+  std::vector<double> standing_chest_m;  ///< chest reading standing before each turn [m]
   /// Per completed lap: why its timing is doubtful, or empty. A lap that ended within a frame
   /// of min_lap_s (the chest saw something the moment it was allowed to look: a foot, the box
   /// it left) or whose speed lies outside [plausible_min_cm_s, plausible_max_cm_s].
   std::vector<std::string> lap_flags;
-  std::optional<double> speed_cm_s;     ///< Σ lap distances / Σ lap times (when completed) [cm/s]
-  int end_lap = 0;                      ///< lap (1-based) walked when the run ended; 0 outside
-  long frames = 0;                      ///< joint frames sent
-  long unreachable_frames = 0;          ///< walk frames with a paw target out of reach
-  double robot_time_s = 0.0;            ///< robot clock from the first reading to the last [s]
-  std::vector<ProtocolEvent> events;    ///< the protocol's steps, in order
+  std::optional<double> speed_cm_s;   ///< Σ lap distances / Σ lap times (when completed) [cm/s]
+  int end_lap = 0;                    ///< lap (1-based) walked when the run ended; 0 outside
+  long frames = 0;                    ///< joint frames sent
+  long unreachable_frames = 0;        ///< walk frames with a paw target out of reach
+  double robot_time_s = 0.0;          ///< robot clock from the first reading to the last [s]
+  std::vector<ProtocolEvent> events;  ///< the protocol's steps, in order
 };
 
 /// The speed of laps [cm/s]: their total distance [m] over their total time [s] (0 without

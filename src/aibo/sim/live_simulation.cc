@@ -79,8 +79,8 @@ void LiveSimulation::State::step() {
     double joint_nm = 0.0;
     if (motors_on) {
       const wear::TorqueLimits limits = bank.torque_limits(s, qd[j]);
-      const ServoCommand c = servo_command(pd[s], limits, robot->params().torque_scale, friction_added_nm[s],
-                                           target[s], 0.0, q[j], qd[j]);
+      const ServoCommand c = servo_command(pd[s], limits, robot->params().torque_scale,
+                                           friction_added_nm[s], target[s], 0.0, q[j], qd[j]);
       motor_nm = c.motor_nm;
       joint_nm = c.joint_nm;
       const double available_nm = robot->params().torque_scale * limits.drive_nm;
@@ -103,7 +103,8 @@ void LiveSimulation::State::step() {
   previous_velocity_m_s = velocity;
 
   // the servo model every joint frame, with the frame's mean torques and speeds
-  const int steps_per_frame = static_cast<int>(std::lround(kJointFrameS / world.settings().time_step_s));
+  const int steps_per_frame =
+      static_cast<int>(std::lround(kJointFrameS / world.settings().time_step_s));
   if (++frame_steps == steps_per_frame) {
     for (int s = 0; s < 12; ++s) {
       frame_torque[s] /= frame_steps;
@@ -137,14 +138,17 @@ void LiveSimulation::set_joint_target(int joint, double target_rad) {
   state_->target[joint] = std::clamp(target_rad, state_->lower[joint], state_->upper[joint]);
 }
 
-void LiveSimulation::set_motors(bool on) { state_->motors_on = on; }
+void LiveSimulation::set_motors(bool on) {
+  state_->motors_on = on;
+}
 
 void LiveSimulation::advance(double dt_s) {
   const double step_s = state_->world.settings().time_step_s;
   const double steps = std::round(dt_s / step_s);
   if (!std::isfinite(dt_s) || dt_s < 0.0 || std::abs(steps * step_s - dt_s) > 1e-9) {
     throw std::invalid_argument("live simulation: advance by " + std::to_string(dt_s) +
-                                " s: expected a whole number of " + std::to_string(step_s) + " s steps");
+                                " s: expected a whole number of " + std::to_string(step_s) +
+                                " s steps");
   }
   for (long k = 0; k < static_cast<long>(steps); ++k) state_->step();
 }
@@ -165,10 +169,12 @@ SensorReadings LiveSimulation::sensors() const {
 
   // accelerometer: specific force (acceleration less gravity) in the body frame
   const Eigen::Matrix3d body_to_world = s.world.base_rotation();
-  const Eigen::Vector3d specific = body_to_world.transpose() * (s.acceleration_m_s2 - s.world.settings().gravity_m_s2);
+  const Eigen::Vector3d specific =
+      body_to_world.transpose() * (s.acceleration_m_s2 - s.world.settings().gravity_m_s2);
   r.accel_m_s2 = {specific.x(), specific.y(), specific.z()};
 
-  for (int leg = 0; leg < 4; ++leg) r.paw_switch[leg] = s.world.link_in_ground_contact(s.robot->paw_link(leg));
+  for (int leg = 0; leg < 4; ++leg)
+    r.paw_switch[leg] = s.world.link_in_ground_contact(s.robot->paw_link(leg));
 
   // IR sensors: rays along each sensor link's forward axis to the boxes
   const InfraredReadings ir = read_infrared(s.scene, s.world.link_pose(s.robot->body_link()),

@@ -13,10 +13,10 @@ namespace wearlab::aibo {
 
 /// One 8 ms joint frame of a simulated trial, as the plausibility measures need it.
 struct PlausibilityFrame {
-  bool walking = false;                             ///< a walk or turn frame (not standing)
-  bool standing = false;                            ///< a stand or settle frame
-  std::array<bool, 4> intended_stance{};            ///< the walk's stance per paw (LF, RF, LH, RH)
-  std::array<bool, 4> paw_contact{};                ///< paw on the ground at the frame's end
+  bool walking = false;                   ///< a walk or turn frame (not standing)
+  bool standing = false;                  ///< a stand or settle frame
+  std::array<bool, 4> intended_stance{};  ///< the walk's stance per paw (LF, RF, LH, RH)
+  std::array<bool, 4> paw_contact{};      ///< paw on the ground at the frame's end
   /// per paw, the horizontal travel over the frame of the paw ball's material point that was
   /// lowest at the frame's start (`contact_point_travel_m`) [m]: slip, not rolling
   std::array<double, 4> paw_contact_travel_m{};

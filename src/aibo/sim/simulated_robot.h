@@ -21,10 +21,11 @@ namespace wearlab::aibo {
 /// Simulator parameters that are uncertain on the real robot and that `wearlab calibrate`
 /// fits to logged laps (docs/calibration.md). Every field has a neutral default.
 struct SimulatorParams {
-  double paw_friction = 0.8;          ///< paw–carpet Coulomb friction coefficient [-]
-  double servo_stiffness_scale = 1.0; ///< multiplies the servos' kp and kd [-]
-  double torque_scale = 1.0;          ///< multiplies the motors' available torque [-]
-  double gait_timing_factor = 1.0;    ///< multiplies the walk's cycle frequency (real vs. commanded) [-]
+  double paw_friction = 0.8;           ///< paw–carpet Coulomb friction coefficient [-]
+  double servo_stiffness_scale = 1.0;  ///< multiplies the servos' kp and kd [-]
+  double torque_scale = 1.0;           ///< multiplies the motors' available torque [-]
+  double gait_timing_factor =
+      1.0;  ///< multiplies the walk's cycle frequency (real vs. commanded) [-]
   /// Multiplies the motors' no-load joint speed by dividing every gear ratio (stall torque and
   /// reflected rotor inertia follow: N/s, N/s, (N/s)²): the ERS-7's ratio is unknown [-].
   double motor_speed_scale = 1.0;
@@ -59,8 +60,8 @@ struct ServoGains {
 /// Rotor inertia of the assumed leg motor, Faulhaber 1524 SR 006 [kg·m²]: datasheet nominal
 /// 0.58 g·cm², band 0.53 (the series' lowest) to 1.2 g·cm² (docs/simulated-robot.md).
 inline constexpr double kRotorInertiaKgM2 = 0.58e-7;
-inline constexpr double kRotorInertiaLowKgM2 = 0.53e-7;    ///< low end of the band [kg·m²]
-inline constexpr double kRotorInertiaHighKgM2 = 1.2e-7;    ///< high end of the band [kg·m²]
+inline constexpr double kRotorInertiaLowKgM2 = 0.53e-7;  ///< low end of the band [kg·m²]
+inline constexpr double kRotorInertiaHighKgM2 = 1.2e-7;  ///< high end of the band [kg·m²]
 
 /// The simulated robot's description.
 class SimulatedRobotModel {

@@ -165,7 +165,8 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
     p.paw_contact[leg] = world_.link_in_ground_contact(robot_.paw_link(leg));
     const Eigen::Isometry3d paw = world_.link_pose(robot_.paw_link(leg));
     if (!plausibility_.empty())
-      p.paw_contact_travel_m[leg] = contact_point_travel_m(last_paw_pose_[leg], paw, paw_radius_m());
+      p.paw_contact_travel_m[leg] =
+          contact_point_travel_m(last_paw_pose_[leg], paw, paw_radius_m());
     last_paw_pose_[leg] = paw;
   }
   for (int s = 0; s < 12; ++s) {

@@ -36,7 +36,8 @@ void take_outcome(const ProtocolResult& run, const TrialConditions& conditions, 
   r.true_speed_cm_s = speed_cm_s(r.lap_distances_m, r.lap_times_s);
   for (int i = 0; i < r.laps_completed; ++i) {
     const double noise = i < static_cast<int>(conditions.lap_time_noise_s.size())
-                             ? conditions.lap_time_noise_s[i] : 0.0;
+                             ? conditions.lap_time_noise_s[i]
+                             : 0.0;
     r.lap_times_s[i] = std::max(r.lap_times_s[i] + noise, 1e-3);
   }
   r.speed_cm_s = speed_cm_s(r.lap_distances_m, r.lap_times_s);
@@ -87,10 +88,12 @@ physics::InitialState stand_start(const SimulatedRobotModel& robot, const WalkEn
   physics::InitialState initial;
   initial.joint_positions.resize(robot.robot().num_actuated());
   for (int s = 0; s < 12; ++s) initial.joint_positions[robot.joint_of_servo(s)] = stand[s];
-  initial.base_position_m = Eigen::Vector3d(0.0, conditions.start_offset_m, walk.body_height_m + 0.002);
-  initial.base_orientation = Eigen::AngleAxisd(conditions.start_yaw_rad, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(conditions.start_roll_rad, Eigen::Vector3d::UnitX()) *
-                             Eigen::AngleAxisd(walk.body_pitch_rad, Eigen::Vector3d::UnitY());
+  initial.base_position_m =
+      Eigen::Vector3d(0.0, conditions.start_offset_m, walk.body_height_m + 0.002);
+  initial.base_orientation =
+      Eigen::AngleAxisd(conditions.start_yaw_rad, Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(conditions.start_roll_rad, Eigen::Vector3d::UnitX()) *
+      Eigen::AngleAxisd(walk.body_pitch_rad, Eigen::Vector3d::UnitY());
   return initial;
 }
 
@@ -154,11 +157,12 @@ TrialConditions draw_conditions(const TrialNoise& noise, int laps, deal::Rng& rn
 void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceFrame>& trace) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::invalid_argument(path.string() + ": cannot write the trace");
-  static constexpr std::array<const char*, 12> kJoints = {
-      "legLF1", "legLF2", "legLF3", "legRF1", "legRF2", "legRF3",
-      "legLH1", "legLH2", "legLH3", "legRH1", "legRH2", "legRH3"};
+  static constexpr std::array<const char*, 12> kJoints = {"legLF1", "legLF2", "legLF3", "legRF1",
+                                                          "legRF2", "legRF3", "legLH1", "legLH2",
+                                                          "legLH3", "legRH1", "legRH2", "legRH3"};
   out << "time_s,base_x_m,base_y_m,base_z_m,base_qx,base_qy,base_qz,base_qw";
-  for (const char* prefix : {"q_rad", "target_rad", "speed_rad_s", "torque_nm", "winding_c", "life_used"}) {
+  for (const char* prefix :
+       {"q_rad", "target_rad", "speed_rad_s", "torque_nm", "winding_c", "life_used"}) {
     for (const char* j : kJoints) out << "," << j << "_" << prefix;
   }
   out << ",paw_LF_contact,paw_RF_contact,paw_LH_contact,paw_RH_contact\n";
@@ -166,8 +170,8 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
   for (const TraceFrame& f : trace) {
     out << f.time_s;
     for (double v : f.base_pose) out << "," << v;
-    for (const auto* block : {&f.joint_rad, &f.target_rad, &f.joint_speed_rad_s, &f.torque_nm, &f.winding_c,
-                              &f.life_used}) {
+    for (const auto* block : {&f.joint_rad, &f.target_rad, &f.joint_speed_rad_s, &f.torque_nm,
+                              &f.winding_c, &f.life_used}) {
       for (double v : *block) out << "," << v;
     }
     for (bool c : f.paw_contact) out << "," << (c ? 1 : 0);

@@ -15,8 +15,8 @@
 
 #include "aibo/protocol/trial_protocol.h"
 #include "aibo/sim/plausibility.h"
-#include "aibo/walk/gait_genes.h"
 #include "aibo/sim/simulated_robot.h"
+#include "aibo/walk/gait_genes.h"
 #include "aibo/walk/walk_engine.h"
 #include "deal/random.h"
 #include "physics/pd_servo.h"
@@ -26,20 +26,21 @@ namespace wearlab::aibo {
 
 /// How this one trial differs from the nominal one (the study's noise model draws these).
 struct TrialConditions {
-  double start_yaw_rad = 0.0;          ///< initial heading error [rad]
-  double start_roll_rad = 0.0;         ///< initial roll of the body about its heading (a tipped start) [rad]
-  double start_offset_m = 0.0;         ///< initial lateral offset [m]
-  double friction_scale = 1.0;         ///< multiplies paw–ground friction [-]
+  double start_yaw_rad = 0.0;  ///< initial heading error [rad]
+  double start_roll_rad =
+      0.0;  ///< initial roll of the body about its heading (a tipped start) [rad]
+  double start_offset_m = 0.0;           ///< initial lateral offset [m]
+  double friction_scale = 1.0;           ///< multiplies paw–ground friction [-]
   std::vector<double> lap_time_noise_s;  ///< added to each measured lap time [s] (empty: none)
 };
 
 /// How real trials vary (the thesis's robot met noisy lap times, start poses and carpet):
 /// standard deviations of the quantities `draw_conditions` draws.
 struct TrialNoise {
-  double lap_time_sd_s = 0.05;          ///< timing noise per lap [s]
-  double start_yaw_sd_rad = 0.02;       ///< start heading spread [rad]
-  double start_offset_sd_m = 0.005;     ///< lateral start offset spread [m]
-  double friction_sd_fraction = 0.05;   ///< relative spread of paw–ground friction [-]
+  double lap_time_sd_s = 0.05;         ///< timing noise per lap [s]
+  double start_yaw_sd_rad = 0.02;      ///< start heading spread [rad]
+  double start_offset_sd_m = 0.005;    ///< lateral start offset spread [m]
+  double friction_sd_fraction = 0.05;  ///< relative spread of paw–ground friction [-]
 };
 
 /// Draws one trial's conditions: normal deviates with the given spreads (friction scale
@@ -48,72 +49,74 @@ TrialConditions draw_conditions(const TrialNoise& noise, int laps, deal::Rng& rn
 
 /// Per-servo outcome of a trial.
 struct ServoTrialSummary {
-  std::string joint;                 ///< URDF joint name (legLF1 ...)
-  std::string joint_type;            ///< J1, J2 or J3
-  double winding_peak_c = 0.0;       ///< peak winding temperature during the trial [°C]
-  double housing_peak_c = 0.0;       ///< peak housing temperature during the trial [°C]
-  double energy_j = 0.0;             ///< electrical energy drawn during the trial [J]
-  double peak_torque_nm = 0.0;       ///< largest |joint torque| during the trial [N·m]
-  double life_gear_wear = 0.0;       ///< cumulative life used, gear tooth wear [-]
-  double life_gear_fatigue = 0.0;    ///< cumulative life used, tooth fatigue [-]
-  double life_bearing = 0.0;         ///< cumulative life used, bearings [-]
-  double life_brush = 0.0;           ///< cumulative life used, brushes/commutator [-]
-  double life_insulation = 0.0;      ///< cumulative life used, winding insulation [-]
-  double life_used = 0.0;            ///< largest of the above [-]
+  std::string joint;               ///< URDF joint name (legLF1 ...)
+  std::string joint_type;          ///< J1, J2 or J3
+  double winding_peak_c = 0.0;     ///< peak winding temperature during the trial [°C]
+  double housing_peak_c = 0.0;     ///< peak housing temperature during the trial [°C]
+  double energy_j = 0.0;           ///< electrical energy drawn during the trial [J]
+  double peak_torque_nm = 0.0;     ///< largest |joint torque| during the trial [N·m]
+  double life_gear_wear = 0.0;     ///< cumulative life used, gear tooth wear [-]
+  double life_gear_fatigue = 0.0;  ///< cumulative life used, tooth fatigue [-]
+  double life_bearing = 0.0;       ///< cumulative life used, bearings [-]
+  double life_brush = 0.0;         ///< cumulative life used, brushes/commutator [-]
+  double life_insulation = 0.0;    ///< cumulative life used, winding insulation [-]
+  double life_used = 0.0;          ///< largest of the above [-]
 };
 
 /// Everything a trial reports.
 struct TrialResult {
-  double speed_cm_s = 0.0;             ///< measured speed over completed laps (0 if none) [cm/s]
-  double true_speed_cm_s = 0.0;        ///< same, without lap-time noise [cm/s]
-  std::vector<double> lap_times_s;     ///< measured time of each completed lap [s]
-  std::vector<double> lap_distances_m; ///< distance of each completed lap (course geometry) [m]
+  double speed_cm_s = 0.0;              ///< measured speed over completed laps (0 if none) [cm/s]
+  double true_speed_cm_s = 0.0;         ///< same, without lap-time noise [cm/s]
+  std::vector<double> lap_times_s;      ///< measured time of each completed lap [s]
+  std::vector<double> lap_distances_m;  ///< distance of each completed lap (course geometry) [m]
   int laps_completed = 0;
   bool fell = false;
-  int fell_in_lap = 0;                 ///< lap (1-based) the fall happened in; 0 = none/run-up
-  bool timed_out = false;              ///< a lap exceeded the time limit
-  bool blew_up = false;                ///< the physics produced NaN or runaway motion
-  std::string end_reason;              ///< "completed", "fell", "timeout", "blew-up" (or
-                                       ///< another protocol_end_name)
-  double distance_m = 0.0;             ///< horizontal path of the body origin [m]
-  double sim_time_s = 0.0;             ///< simulated time of the trial [s]
-  double lateral_drift_m = 0.0;        ///< |offset from the track's centre line| at the end [m]
-  double energy_j = 0.0;               ///< electrical energy of all servos [J]
-  double mechanical_work_j = 0.0;      ///< ∫ Σ |τ·q̇| dt [J]
-  int unreachable_targets = 0;         ///< walk frames with an unreachable paw target
-  double torque_limited_share = 0.0;   ///< share of servo steps whose command the available torque clipped [-]
-  double available_torque_min_nm = 0.0;  ///< smallest holding torque any servo had during the trial [N·m]
-  int clamped_genes = 0;               ///< genes clamped to their safe range
+  int fell_in_lap = 0;             ///< lap (1-based) the fall happened in; 0 = none/run-up
+  bool timed_out = false;          ///< a lap exceeded the time limit
+  bool blew_up = false;            ///< the physics produced NaN or runaway motion
+  std::string end_reason;          ///< "completed", "fell", "timeout", "blew-up" (or
+                                   ///< another protocol_end_name)
+  double distance_m = 0.0;         ///< horizontal path of the body origin [m]
+  double sim_time_s = 0.0;         ///< simulated time of the trial [s]
+  double lateral_drift_m = 0.0;    ///< |offset from the track's centre line| at the end [m]
+  double energy_j = 0.0;           ///< electrical energy of all servos [J]
+  double mechanical_work_j = 0.0;  ///< ∫ Σ |τ·q̇| dt [J]
+  int unreachable_targets = 0;     ///< walk frames with an unreachable paw target
+  double torque_limited_share =
+      0.0;  ///< share of servo steps whose command the available torque clipped [-]
+  double available_torque_min_nm =
+      0.0;                ///< smallest holding torque any servo had during the trial [N·m]
+  int clamped_genes = 0;  ///< genes clamped to their safe range
   std::vector<ServoTrialSummary> servos;  ///< one per leg servo, URBI order
-  double life_used_max = 0.0;          ///< largest life used over servos and mechanisms [-]
-  double life_used_max_low = 0.0;      ///< the same with the band's least-damage parameters [-]
-  double life_used_max_high = 0.0;     ///< the same with the band's most-damage parameters [-]
-  double life_used_sum = 0.0;          ///< sum over servos of each servo's life used [-]
-  double winding_peak_c = 0.0;         ///< hottest winding during the trial [°C]
-  Plausibility plausibility;           ///< contact, joint-speed, torque, sag and cost measures
-  double realtime_factor = 0.0;        ///< simulated s per wall s of the protocol loop alone [-]
+  double life_used_max = 0.0;             ///< largest life used over servos and mechanisms [-]
+  double life_used_max_low = 0.0;         ///< the same with the band's least-damage parameters [-]
+  double life_used_max_high = 0.0;        ///< the same with the band's most-damage parameters [-]
+  double life_used_sum = 0.0;             ///< sum over servos of each servo's life used [-]
+  double winding_peak_c = 0.0;            ///< hottest winding during the trial [°C]
+  Plausibility plausibility;              ///< contact, joint-speed, torque, sag and cost measures
+  double realtime_factor = 0.0;           ///< simulated s per wall s of the protocol loop alone [-]
 };
 
 /// One row of a trial trace (every 8 ms joint frame).
 struct TraceFrame {
   double time_s = 0.0;
-  std::array<double, 7> base_pose{};          ///< x, y, z [m], qx, qy, qz, qw
+  std::array<double, 7> base_pose{};           ///< x, y, z [m], qx, qy, qz, qw
   std::array<double, 12> joint_rad{};          ///< measured joint angles [rad]
   std::array<double, 12> target_rad{};         ///< commanded joint angles [rad]
   std::array<double, 12> joint_speed_rad_s{};  ///< [rad/s]
   std::array<double, 12> torque_nm{};          ///< applied joint torque [N·m]
   std::array<double, 12> winding_c{};          ///< winding temperature [°C]
-  std::array<double, 12> life_used{};          ///< servo's cumulative life used, largest mechanism [-]
-  std::array<bool, 4> paw_contact{};           ///< paw on the ground (LF, RF, LH, RH)
+  std::array<double, 12> life_used{};  ///< servo's cumulative life used, largest mechanism [-]
+  std::array<bool, 4> paw_contact{};   ///< paw on the ground (LF, RF, LH, RH)
 };
 
 /// The joint servo law of the trial (shared by the trial and the live simulation): the PD
 /// command limited by what the motor can deliver at the joint's speed and temperature, less the
 /// gear train's Coulomb friction (regularised below kFrictionSpeedRadS).
 struct ServoCommand {
-  double motor_nm = 0.0;    ///< torque the motor delivers (into the servo model) [N·m]
-  double joint_nm = 0.0;    ///< torque on the joint: motor torque less gear friction [N·m]
-  bool limited = false;     ///< the available torque clipped the PD command
+  double motor_nm = 0.0;  ///< torque the motor delivers (into the servo model) [N·m]
+  double joint_nm = 0.0;  ///< torque on the joint: motor torque less gear friction [N·m]
+  bool limited = false;   ///< the available torque clipped the PD command
 };
 
 /// Speed below which the gear friction is proportional to speed (a regularised Coulomb

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <thread>
 
-
 #include "aibo/urbi/urbi_client.h"
 
 namespace wearlab::aibo {
@@ -73,8 +72,8 @@ std::optional<Sample> parse_sample(const UrbiReply& reply, const SampleLayout& l
     return std::nullopt;
   };
   if (values->size() != refs.size()) {
-    *error = "reply [" + reply.tag + "]: " + std::to_string(values->size()) +
-             " values, expected " + std::to_string(refs.size());
+    *error = "reply [" + reply.tag + "]: " + std::to_string(values->size()) + " values, expected " +
+             std::to_string(refs.size());
     return std::nullopt;
   }
   Sample s;
@@ -127,8 +126,8 @@ void check_options(const RobotTrialOptions& o) {
                                        "' is not a numeric IPv4/IPv6 address or 'localhost' "
                                        "(name lookup has no timeout: give the robot's IP address)");
   require(o.port >= 1 && o.port <= 65535, "port " + std::to_string(o.port) + " is not in 1..65535");
-  require(o.connect_timeout_s > 0.0 && o.reply_timeout_s > 0.0, "timeouts must be > 0, got " +
-                                                                    std::to_string(o.reply_timeout_s));
+  require(o.connect_timeout_s > 0.0 && o.reply_timeout_s > 0.0,
+          "timeouts must be > 0, got " + std::to_string(o.reply_timeout_s));
   require(o.pace_s >= 0.0 && o.pace_s < 1.0, "pace_s must lie in [0, 1) s");
   require(o.trial_time_limit_s > 0.0, "trial_time_limit_s must be > 0");
   require(o.max_joint_speed_rad_s > 0.0, "max_joint_speed_rad_s must be > 0");
@@ -163,7 +162,8 @@ struct UrbiTrialRobot::Link {
   }
 
   // sends `prefix`, the targets (if any) and a tagged read; waits for the read's reply
-  bool exchange(const std::optional<Joints>& targets, const std::string& prefix, RobotFault& fault) {
+  bool exchange(const std::optional<Joints>& targets, const std::string& prefix,
+                RobotFault& fault) {
     std::string tag = "f";
     tag += std::to_string(next_tag++);
     std::string line = prefix;
@@ -259,8 +259,8 @@ struct UrbiTrialRobot::Link {
     }
     std::string tag = "stop";
     tag += std::to_string(next_tag++);
-    const std::string line = "; " + format_urbi_motors(false) + " " +
-                             format_urbi_read(tag, {{"accelZ", "val"}}) + "\n";
+    const std::string line =
+        "; " + format_urbi_motors(false) + " " + format_urbi_read(tag, {{"accelZ", "val"}}) + "\n";
     if (!client.send(line, o.reply_timeout_s).ok()) return;
     result.stop_sent = true;
     UrbiReply reply;
@@ -285,7 +285,8 @@ struct UrbiTrialRobot::Link {
     }
     auto values = parse_urbi_number_list(reply.text, &error);
     if (!values || values->size() != 1 || (*values)[0] < 0.0 || (*values)[0] > 1.0) {
-      if (error.empty()) error = o.battery_device + ".val = " + reply.text + ", expected a charge in [0, 1]";
+      if (error.empty())
+        error = o.battery_device + ".val = " + reply.text + ", expected a charge in [0, 1]";
       return std::nullopt;
     }
     return (*values)[0];
@@ -327,7 +328,8 @@ std::optional<SensorReadings> UrbiTrialRobot::start(RobotFault& fault) {
   // the watchdog, then the posture before the motors are powered
   const std::string watchdog =
       l.o.watchdog_s > 0.0
-          ? l.heartbeat() + format_urbi_watchdog(kUrbiWatchdogTag, kUrbiHeartbeat, l.o.watchdog_s) + " "
+          ? l.heartbeat() + format_urbi_watchdog(kUrbiWatchdogTag, kUrbiHeartbeat, l.o.watchdog_s) +
+                " "
           : "";
   if (!l.exchange(std::nullopt, watchdog, fault)) {
     stop(fault.connection_lost);
@@ -360,13 +362,14 @@ std::optional<SensorReadings> UrbiTrialRobot::apply_frame(const FrameCommand& co
                                                           RobotFault& fault) {
   Link& l = *link_;
   if (l.wall_elapsed_s() > l.o.trial_time_limit_s) {
-    fault = {"the trial exceeded its wall-clock limit of " +
-                 seconds_text(l.o.trial_time_limit_s) + " s",
-             false, false};
+    fault = {
+        "the trial exceeded its wall-clock limit of " + seconds_text(l.o.trial_time_limit_s) + " s",
+        false, false};
     return std::nullopt;
   }
   l.pace();
-  const std::string prefix = l.heartbeat() + (l.motors_on_sent ? "" : format_urbi_motors(true) + " ");
+  const std::string prefix =
+      l.heartbeat() + (l.motors_on_sent ? "" : format_urbi_motors(true) + " ");
   l.motors_on_sent = true;
   // the joint-speed limit on catching up: after the robot's clock jumped by more than a frame
   // (a stall), and until the targets have caught up, no target moves more than one frame's
@@ -442,8 +445,7 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
 
 LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes,
                           const std::string& trial_id, int generation, double lap_distance_m,
-                          const std::string& telemetry,
-                          const std::vector<double>& floor_marks_m) {
+                          const std::string& telemetry, const std::vector<double>& floor_marks_m) {
   LapLogRow row;
   row.robot = "ERS-7";
   row.trial_id = trial_id;

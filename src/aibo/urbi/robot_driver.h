@@ -32,9 +32,9 @@
 
 #include "aibo/protocol/trial_protocol.h"
 #include "aibo/protocol/trial_robot.h"
-#include "aibo/walk/gait_genes.h"
-#include "aibo/validation/lap_log.h"
 #include "aibo/urbi/urbi_protocol.h"
+#include "aibo/validation/lap_log.h"
+#include "aibo/walk/gait_genes.h"
 #include "aibo/walk/walk_engine.h"
 
 namespace wearlab::aibo {
@@ -46,33 +46,33 @@ inline constexpr const char* kUrbiWatchdogTag = "wearlabDog";
 
 /// The link settings of a trial on a robot, and its protocol.
 struct RobotTrialOptions {
-  std::string host = "127.0.0.1";     ///< the robot's numeric IP address
-  int port = kUrbiPort;               ///< URBI port
-  double connect_timeout_s = 3.0;     ///< [s]
-  double reply_timeout_s = 0.5;       ///< every send and every reply [s]
-  double pace_s = kJointFrameS;       ///< least wall time between two frames; 0 = send as soon
-                                      ///< as the reply is in (lock-step robots) [s]
-  double trial_time_limit_s = 300.0;  ///< wall-clock bound on the whole trial [s]
-  bool motors_off_at_end = true;      ///< send `motors off` after a completed trial
-  bool read_pwm = false;              ///< read each joint's PWM duty (the attribute is not in
-                                      ///< the ERS-7's URBI device list; 0 duties when off)
-  std::string pwm_attribute = "PWM";  ///< URBI attribute read for the PWM duty (UNCONFIRMED name,
-                                      ///< docs/real-robot.md)
-  double max_joint_speed_rad_s = 8.7; ///< after a stall (the robot's clock jumped by more than a
-                                      ///< frame), sent targets move at most this fast until they
-                                      ///< have caught up with the walk: a glide, not a jump
-                                      ///< (rUNSWift's leg cap, 500°/s, ers7-actuator.md) [rad/s]
+  std::string host = "127.0.0.1";      ///< the robot's numeric IP address
+  int port = kUrbiPort;                ///< URBI port
+  double connect_timeout_s = 3.0;      ///< [s]
+  double reply_timeout_s = 0.5;        ///< every send and every reply [s]
+  double pace_s = kJointFrameS;        ///< least wall time between two frames; 0 = send as soon
+                                       ///< as the reply is in (lock-step robots) [s]
+  double trial_time_limit_s = 300.0;   ///< wall-clock bound on the whole trial [s]
+  bool motors_off_at_end = true;       ///< send `motors off` after a completed trial
+  bool read_pwm = false;               ///< read each joint's PWM duty (the attribute is not in
+                                       ///< the ERS-7's URBI device list; 0 duties when off)
+  std::string pwm_attribute = "PWM";   ///< URBI attribute read for the PWM duty (UNCONFIRMED name,
+                                       ///< docs/real-robot.md)
+  double max_joint_speed_rad_s = 8.7;  ///< after a stall (the robot's clock jumped by more than a
+                                       ///< frame), sent targets move at most this fast until they
+                                       ///< have caught up with the walk: a glide, not a jump
+                                       ///< (rUNSWift's leg cap, 500°/s, ers7-actuator.md) [rad/s]
   std::string battery_device = "battery";  ///< URBI device whose .val is the charge left in
                                            ///< [0, 1] (UNCONFIRMED name; empty: not read)
-  double min_battery = 0.2;           ///< a charge below this at connect ends the trial before
-                                      ///< the motors are powered [-]
-  double watchdog_s = 1.0;            ///< the watchdog loaded on the robot at connect turns the
-                                      ///< motors off when no frame arrived for this long
-                                      ///< (0: none) [s]
-  bool vision = true;                 ///< read the colour recognition's bearing of the box
-                                      ///< (kUrbiVisionObject): laps steer toward the box and the
-                                      ///< turn ends with it centred (closed loop)
-  TrialProtocol protocol;             ///< the trial, as the simulated robot walks it
+  double min_battery = 0.2;                ///< a charge below this at connect ends the trial before
+                                           ///< the motors are powered [-]
+  double watchdog_s = 1.0;  ///< the watchdog loaded on the robot at connect turns the
+                            ///< motors off when no frame arrived for this long
+                            ///< (0: none) [s]
+  bool vision = true;       ///< read the colour recognition's bearing of the box
+                            ///< (kUrbiVisionObject): laps steer toward the box and the
+                            ///< turn ends with it centred (closed loop)
+  TrialProtocol protocol;   ///< the trial, as the simulated robot walks it
 };
 
 /// A step of the protocol, on the robot's clock.
@@ -81,30 +81,30 @@ using RobotTrialEvent = ProtocolEvent;
 /// Everything a trial on a robot reports.
 struct RobotTrialResult {
   TrialStatus status = TrialStatus::kAborted;  ///< ok, fell or aborted
-  std::string abort_reason;           ///< why it ended early (empty when ok)
-  std::vector<double> lap_times_s;    ///< each completed lap, robot clock [s]
-  std::vector<double> lap_distances_m;  ///< each completed lap's distance (course geometry and
-                                        ///< the standing chest reading before it) [m]
+  std::string abort_reason;                    ///< why it ended early (empty when ok)
+  std::vector<double> lap_times_s;             ///< each completed lap, robot clock [s]
+  std::vector<double> lap_distances_m;   ///< each completed lap's distance (course geometry and
+                                         ///< the standing chest reading before it) [m]
   std::vector<double> standing_chest_m;  ///< chest reading standing before each turn [m]
   std::vector<std::string> lap_flags;    ///< per lap: why its timing is doubtful, or empty
-  std::optional<double> speed_cm_s;   ///< Σ lap distances / Σ lap times (when ok) [cm/s]
-  long frames = 0;                    ///< joint frames sent
-  long exchanges = 0;                 ///< replies received
-  double robot_time_s = 0.0;          ///< robot clock from the first reply to the last [s]
-  double wall_time_s = 0.0;           ///< wall clock from connect to the end [s]
-  double frame_rate_hz = 0.0;         ///< achieved frames per second of robot time [Hz]
-  double wall_frame_rate_hz = 0.0;    ///< frames per second of wall time [Hz]
-  double mean_reply_latency_s = 0.0;  ///< mean send-to-reply wall time [s]
-  bool stop_sent = false;             ///< `motors off` was written to the robot
-  bool stop_acknowledged = false;     ///< the robot answered the read sent after it
-  long speed_limited_frames = 0;      ///< frames whose targets the joint-speed limit held back
-  std::optional<double> battery_start;  ///< charge at connect [0, 1] (when read)
-  std::optional<double> battery_end;    ///< charge at the stop [0, 1] (when read and answered)
+  std::optional<double> speed_cm_s;      ///< Σ lap distances / Σ lap times (when ok) [cm/s]
+  long frames = 0;                       ///< joint frames sent
+  long exchanges = 0;                    ///< replies received
+  double robot_time_s = 0.0;             ///< robot clock from the first reply to the last [s]
+  double wall_time_s = 0.0;              ///< wall clock from connect to the end [s]
+  double frame_rate_hz = 0.0;            ///< achieved frames per second of robot time [Hz]
+  double wall_frame_rate_hz = 0.0;       ///< frames per second of wall time [Hz]
+  double mean_reply_latency_s = 0.0;     ///< mean send-to-reply wall time [s]
+  bool stop_sent = false;                ///< `motors off` was written to the robot
+  bool stop_acknowledged = false;        ///< the robot answered the read sent after it
+  long speed_limited_frames = 0;         ///< frames whose targets the joint-speed limit held back
+  std::optional<double> battery_start;   ///< charge at connect [0, 1] (when read)
+  std::optional<double> battery_end;     ///< charge at the stop [0, 1] (when read and answered)
   std::vector<std::string> ignored_robot_errors;  ///< `!!!` lines on tags the driver did not
                                                   ///< send (logged, not fatal; at most 64)
-  long unreachable_frames = 0;        ///< walk frames with a paw target out of reach
-  std::vector<RobotTrialEvent> events;  ///< the protocol's steps, in order
-  Telemetry telemetry;                ///< every reply: targets, angles, duties, accel, paws, IR
+  long unreachable_frames = 0;                    ///< walk frames with a paw target out of reach
+  std::vector<RobotTrialEvent> events;            ///< the protocol's steps, in order
+  Telemetry telemetry;  ///< every reply: targets, angles, duties, accel, paws, IR
 };
 
 /// A real or loopback ERS-7 over URBI as the protocol's robot: connects at start(), sends each

@@ -23,19 +23,20 @@ constexpr std::size_t kMaxSkipped = 64;
 
 Clock::time_point deadline_after(double timeout_s) {
   const double bounded_s = std::clamp(std::isfinite(timeout_s) ? timeout_s : 0.0, 0.0, 86400.0);
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(bounded_s));
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(bounded_s));
 }
 
 // milliseconds left until `deadline`, rounded up, never negative
 int remaining_ms(Clock::time_point deadline) {
   const auto left = deadline - Clock::now();
   if (left <= Clock::duration::zero()) return 0;
-  return static_cast<int>(
-      std::chrono::ceil<std::chrono::milliseconds>(left).count());
+  return static_cast<int>(std::chrono::ceil<std::chrono::milliseconds>(left).count());
 }
 
-std::string errno_text(int err) { return std::strerror(err); }
+std::string errno_text(int err) {
+  return std::strerror(err);
+}
 
 // waits for `events` on `fd` until `deadline`; returns the revents, 0 on timeout, -1 on error
 int wait_for(int fd, short events, Clock::time_point deadline) {
@@ -53,12 +54,18 @@ int wait_for(int fd, short events, Clock::time_point deadline) {
 
 std::string_view link_status_name(LinkStatus status) {
   switch (status) {
-    case LinkStatus::kOk: return "ok";
-    case LinkStatus::kTimeout: return "timeout";
-    case LinkStatus::kClosed: return "closed";
-    case LinkStatus::kMalformed: return "malformed";
-    case LinkStatus::kRobotError: return "robot-error";
-    case LinkStatus::kFailed: return "failed";
+    case LinkStatus::kOk:
+      return "ok";
+    case LinkStatus::kTimeout:
+      return "timeout";
+    case LinkStatus::kClosed:
+      return "closed";
+    case LinkStatus::kMalformed:
+      return "malformed";
+    case LinkStatus::kRobotError:
+      return "robot-error";
+    case LinkStatus::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -69,7 +76,9 @@ bool is_numeric_host(const std::string& host) {
          ::inet_pton(AF_INET6, host.c_str(), &address) == 1;
 }
 
-UrbiClient::~UrbiClient() { close(); }
+UrbiClient::~UrbiClient() {
+  close();
+}
 
 UrbiClient::UrbiClient(UrbiClient&& other) noexcept
     : fd_(std::exchange(other.fd_, -1)),
@@ -134,13 +143,12 @@ LinkResult UrbiClient::connect(const std::string& host, int port, double timeout
     const int revents = wait_for(fd, POLLOUT, deadline);
     if (revents == 0) {
       ::close(fd);
-      return {LinkStatus::kTimeout, "connect to " + where + ": no answer within " +
-                                        std::to_string(timeout_s) + " s"};
+      return {LinkStatus::kTimeout,
+              "connect to " + where + ": no answer within " + std::to_string(timeout_s) + " s"};
     }
     int err = 0;
     socklen_t err_length = sizeof err;
-    if (revents < 0 || ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &err_length) != 0 ||
-        err != 0) {
+    if (revents < 0 || ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &err_length) != 0 || err != 0) {
       ::close(fd);
       return {LinkStatus::kClosed,
               "connect to " + where + ": " + errno_text(err != 0 ? err : errno)};
@@ -164,8 +172,8 @@ LinkResult UrbiClient::send(std::string_view text, double timeout_s) {
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
       const int revents = wait_for(fd_, POLLOUT, deadline);
       if (revents == 0) {
-        return {LinkStatus::kTimeout, "send: the robot took no data for " +
-                                          std::to_string(timeout_s) + " s"};
+        return {LinkStatus::kTimeout,
+                "send: the robot took no data for " + std::to_string(timeout_s) + " s"};
       }
       if (revents < 0) return {LinkStatus::kFailed, "send: poll: " + errno_text(errno)};
       continue;
@@ -230,8 +238,8 @@ LinkResult UrbiClient::await_reply(std::string_view tag, UrbiReply& reply, doubl
     if (!parsed) return {LinkStatus::kMalformed, error};
     if (parsed->kind == UrbiReplyKind::kError && parsed->tag == tag) {
       reply = *parsed;
-      return {LinkStatus::kRobotError, "the robot reported an error (tag '" + parsed->tag +
-                                           "'): " + parsed->text};
+      return {LinkStatus::kRobotError,
+              "the robot reported an error (tag '" + parsed->tag + "'): " + parsed->text};
     }
     if (parsed->kind == UrbiReplyKind::kValue && parsed->tag == tag) {
       reply = std::move(*parsed);

@@ -92,7 +92,7 @@ class UrbiClient {
 
  private:
   int fd_ = -1;
-  std::string buffer_;              // received bytes not yet returned as lines
+  std::string buffer_;  // received bytes not yet returned as lines
   std::vector<std::string> skipped_;
 };
 

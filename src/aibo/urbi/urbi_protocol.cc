@@ -16,8 +16,12 @@ constexpr std::size_t kMaxTimestampDigits = 12;
 bool is_ident_start(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
 }
-bool is_ident_char(char c) { return is_ident_start(c) || (c >= '0' && c <= '9'); }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_ident_char(char c) {
+  return is_ident_start(c) || (c >= '0' && c <= '9');
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 bool is_number_char(char c) {
   return is_digit(c) || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
 }
@@ -48,8 +52,8 @@ std::optional<double> scan_number(std::string_view s, std::size_t& i) {
   double value = 0.0;
   const char* first = s.data() + i;
   const char* last = s.data() + end;
-  auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::fixed |
-                                                           std::chars_format::scientific);
+  auto [ptr, ec] =
+      std::from_chars(first, last, value, std::chars_format::fixed | std::chars_format::scientific);
   if (ec != std::errc() || ptr != last || !std::isfinite(value)) return std::nullopt;
   i = end;
   return value;
@@ -81,8 +85,7 @@ bool check_value_payload(std::string_view line, std::size_t offset, std::string*
 // one statement's scanner over a command line
 class CommandScanner {
  public:
-  explicit CommandScanner(std::string_view line, std::string* error)
-      : line_(line), error_(error) {}
+  explicit CommandScanner(std::string_view line, std::string* error) : line_(line), error_(error) {}
 
   void skip_spaces() {
     while (i_ < line_.size() && (line_[i_] == ' ' || line_[i_] == '\t')) ++i_;
@@ -262,7 +265,9 @@ std::string quote_urbi_line(std::string_view line) {
   return out;
 }
 
-std::string format_urbi_motors(bool on) { return on ? "motors on;" : "motors off;"; }
+std::string format_urbi_motors(bool on) {
+  return on ? "motors on;" : "motors off;";
+}
 
 std::string format_urbi_heartbeat(std::string_view name) {
   return std::string(name) + " = time();";
@@ -274,8 +279,7 @@ std::string format_urbi_watchdog(std::string_view tag, std::string_view heartbea
          format_urbi_number(1000.0 * timeout_s) + ") motors off;";
 }
 
-std::string format_urbi_joint_targets(
-    const std::array<double, kUrbiLegJointCount>& targets_rad) {
+std::string format_urbi_joint_targets(const std::array<double, kUrbiLegJointCount>& targets_rad) {
   std::string out;
   for (int j = 0; j < kUrbiLegJointCount; ++j) {
     if (j > 0) out += " & ";
@@ -323,8 +327,8 @@ std::string format_urbi_list(const std::vector<double>& values) {
   return out;
 }
 
-std::string format_urbi_reply(std::int64_t timestamp_ms, std::string_view tag,
-                              UrbiReplyKind kind, std::string_view payload) {
+std::string format_urbi_reply(std::int64_t timestamp_ms, std::string_view tag, UrbiReplyKind kind,
+                              std::string_view payload) {
   char stamp[32];
   std::snprintf(stamp, sizeof stamp, "[%08lld:", static_cast<long long>(timestamp_ms));
   std::string out = stamp;

@@ -75,18 +75,18 @@ enum class UrbiReplyKind {
 
 /// One parsed reply line `[<timestamp>:<tag>] <payload>`.
 struct UrbiReply {
-  std::int64_t timestamp_ms = 0;       ///< the robot's clock [ms]
-  std::string tag;                     ///< the tag of the statement that produced it
+  std::int64_t timestamp_ms = 0;  ///< the robot's clock [ms]
+  std::string tag;                ///< the tag of the statement that produced it
   UrbiReplyKind kind = UrbiReplyKind::kValue;
-  std::string text;                    ///< the payload, without `*** ` / `!!! ` for messages
+  std::string text;  ///< the payload, without `*** ` / `!!! ` for messages
 };
 
 /// What one command statement does.
 enum class UrbiStatementKind {
-  kMotors,   ///< `motors on` / `motors off`
-  kStopAll,  ///< `stopall`
-  kAssign,   ///< `dev.attr = number & dev.attr = number ...`
-  kRead,     ///< `dev.attr` or `[dev.attr, dev.attr, ...]`
+  kMotors,     ///< `motors on` / `motors off`
+  kStopAll,    ///< `stopall`
+  kAssign,     ///< `dev.attr = number & dev.attr = number ...`
+  kRead,       ///< `dev.attr` or `[dev.attr, dev.attr, ...]`
   kHeartbeat,  ///< `name = time()`: the driver's heartbeat (the robot's clock into a variable)
   kWatchdog,   ///< `at (time() - name > ms) motors off`: motors off once the heartbeat is
                ///< older than ms
@@ -145,8 +145,8 @@ std::string format_urbi_list(const std::vector<double>& values);
 
 /// `[<timestamp, 8 digits>:<tag>] <payload>\n`, with `*** ` / `!!! ` before the payload of a
 /// system / error message.
-std::string format_urbi_reply(std::int64_t timestamp_ms, std::string_view tag,
-                              UrbiReplyKind kind, std::string_view payload);
+std::string format_urbi_reply(std::int64_t timestamp_ms, std::string_view tag, UrbiReplyKind kind,
+                              std::string_view payload);
 
 // ---- parsing ---------------------------------------------------------------------------
 

@@ -293,8 +293,8 @@ void UrbiServer::run_watchdogs() {
 void UrbiServer::serve(const std::atomic<bool>& stop) {
   std::vector<std::unique_ptr<Connection>> connections;
   const auto start = Clock::now();
-  const auto frame = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(options_.frame_s));
+  const auto frame =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.frame_s));
 
   while (!stop.load()) {
     // the wall clock: advance the robot in whole frames
@@ -345,8 +345,9 @@ void UrbiServer::serve(const std::atomic<bool>& stop) {
         ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
         auto c = std::make_unique<Connection>();
         c->fd = fd;
-        queue_reply(*c, format_urbi_reply(timestamp_ms(), "notag", UrbiReplyKind::kSystem,
-                                          "wearlab loopback ERS-7 (URBI subset, simulated)"),
+        queue_reply(*c,
+                    format_urbi_reply(timestamp_ms(), "notag", UrbiReplyKind::kSystem,
+                                      "wearlab loopback ERS-7 (URBI subset, simulated)"),
                     0);
         {
           std::lock_guard<std::mutex> lock(stats_mutex_);

@@ -76,9 +76,9 @@ struct UrbiServerOptions {
   std::string bind_address = "127.0.0.1";  ///< numeric IPv4/IPv6 address to listen on
   int port = 0;                            ///< TCP port; 0 picks a free one (see port())
   UrbiClockMode clock = UrbiClockMode::kLockStep;
-  double frame_s = 0.008;                  ///< the ERS-7 joint frame (aibo-ers7.md §2) [s]
-  std::string pwm_attribute = "PWM";       ///< attribute that reads a joint's PWM duty
-  double battery_level = 0.9;              ///< what `battery.val` reads, the charge in [0, 1]
+  double frame_s = 0.008;             ///< the ERS-7 joint frame (aibo-ers7.md §2) [s]
+  std::string pwm_attribute = "PWM";  ///< attribute that reads a joint's PWM duty
+  double battery_level = 0.9;         ///< what `battery.val` reads, the charge in [0, 1]
   UrbiFaults faults;
   /// Called (on the serving thread) at every change of motor power, with what happened and
   /// why: "motors on (command)", "motors off (command)" or "motors off (watchdog)".
@@ -87,17 +87,17 @@ struct UrbiServerOptions {
 
 /// What the server has seen so far.
 struct UrbiServerStats {
-  long connections = 0;         ///< connections accepted
-  long lines = 0;               ///< command lines received
-  long frames = 0;              ///< joint frames applied
-  long error_replies = 0;       ///< `!!!` replies sent
-  long motors_on_commands = 0;  ///< `motors on` statements executed
-  long motors_off_commands = 0; ///< `motors off` statements executed
-  long watchdog_stops = 0;      ///< times a watchdog turned the motors off
-  bool motors_on = false;       ///< motor power now
-  long dropped = 0;             ///< connections closed by the drop fault
-  long garbage_lines = 0;       ///< garbage lines sent by the garbage fault
-  double robot_time_s = 0.0;    ///< the robot's clock [s]
+  long connections = 0;          ///< connections accepted
+  long lines = 0;                ///< command lines received
+  long frames = 0;               ///< joint frames applied
+  long error_replies = 0;        ///< `!!!` replies sent
+  long motors_on_commands = 0;   ///< `motors on` statements executed
+  long motors_off_commands = 0;  ///< `motors off` statements executed
+  long watchdog_stops = 0;       ///< times a watchdog turned the motors off
+  bool motors_on = false;        ///< motor power now
+  long dropped = 0;              ///< connections closed by the drop fault
+  long garbage_lines = 0;        ///< garbage lines sent by the garbage fault
+  double robot_time_s = 0.0;     ///< the robot's clock [s]
 };
 
 /// The loopback robot's server. Binds and listens when built; serve() runs it.

@@ -28,7 +28,8 @@ std::string number(double v) {
 SimulatorParams params_of(const CalibrationSettings& settings, const Eigen::VectorXd& genes) {
   SimulatorParams params = settings.start;
   for (std::size_t k = 0; k < settings.free.size(); ++k) {
-    params = with_parameter(params, settings.free[k].parameter, genes[static_cast<Eigen::Index>(k)]);
+    params =
+        with_parameter(params, settings.free[k].parameter, genes[static_cast<Eigen::Index>(k)]);
   }
   return params;
 }
@@ -43,11 +44,16 @@ double squared_error_sum(const std::vector<double>& real, const std::vector<doub
 
 std::string_view parameter_name(CalibratedParameter parameter) {
   switch (parameter) {
-    case CalibratedParameter::kPawFriction: return "paw_friction";
-    case CalibratedParameter::kServoStiffnessScale: return "servo_stiffness_scale";
-    case CalibratedParameter::kTorqueScale: return "torque_scale";
-    case CalibratedParameter::kMotorSpeedScale: return "motor_speed_scale";
-    case CalibratedParameter::kGaitTimingFactor: return "gait_timing_factor";
+    case CalibratedParameter::kPawFriction:
+      return "paw_friction";
+    case CalibratedParameter::kServoStiffnessScale:
+      return "servo_stiffness_scale";
+    case CalibratedParameter::kTorqueScale:
+      return "torque_scale";
+    case CalibratedParameter::kMotorSpeedScale:
+      return "motor_speed_scale";
+    case CalibratedParameter::kGaitTimingFactor:
+      return "gait_timing_factor";
   }
   return "";
 }
@@ -63,22 +69,38 @@ CalibratedParameter parse_calibrated_parameter(std::string_view name) {
 
 double parameter_value(const SimulatorParams& params, CalibratedParameter parameter) {
   switch (parameter) {
-    case CalibratedParameter::kPawFriction: return params.paw_friction;
-    case CalibratedParameter::kServoStiffnessScale: return params.servo_stiffness_scale;
-    case CalibratedParameter::kTorqueScale: return params.torque_scale;
-    case CalibratedParameter::kGaitTimingFactor: return params.gait_timing_factor;
-    case CalibratedParameter::kMotorSpeedScale: return params.motor_speed_scale;
+    case CalibratedParameter::kPawFriction:
+      return params.paw_friction;
+    case CalibratedParameter::kServoStiffnessScale:
+      return params.servo_stiffness_scale;
+    case CalibratedParameter::kTorqueScale:
+      return params.torque_scale;
+    case CalibratedParameter::kGaitTimingFactor:
+      return params.gait_timing_factor;
+    case CalibratedParameter::kMotorSpeedScale:
+      return params.motor_speed_scale;
   }
   return 0.0;
 }
 
-SimulatorParams with_parameter(SimulatorParams params, CalibratedParameter parameter, double value) {
+SimulatorParams with_parameter(SimulatorParams params, CalibratedParameter parameter,
+                               double value) {
   switch (parameter) {
-    case CalibratedParameter::kPawFriction: params.paw_friction = value; break;
-    case CalibratedParameter::kServoStiffnessScale: params.servo_stiffness_scale = value; break;
-    case CalibratedParameter::kTorqueScale: params.torque_scale = value; break;
-    case CalibratedParameter::kGaitTimingFactor: params.gait_timing_factor = value; break;
-    case CalibratedParameter::kMotorSpeedScale: params.motor_speed_scale = value; break;
+    case CalibratedParameter::kPawFriction:
+      params.paw_friction = value;
+      break;
+    case CalibratedParameter::kServoStiffnessScale:
+      params.servo_stiffness_scale = value;
+      break;
+    case CalibratedParameter::kTorqueScale:
+      params.torque_scale = value;
+      break;
+    case CalibratedParameter::kGaitTimingFactor:
+      params.gait_timing_factor = value;
+      break;
+    case CalibratedParameter::kMotorSpeedScale:
+      params.motor_speed_scale = value;
+      break;
   }
   return params;
 }
@@ -98,19 +120,21 @@ const std::array<ParameterBounds, 5>& default_calibration_bounds() {
 }
 
 void CalibrationSettings::validate() const {
-  if (free.empty()) throw std::invalid_argument("calibration: no free parameter (expected at least one)");
+  if (free.empty())
+    throw std::invalid_argument("calibration: no free parameter (expected at least one)");
   for (std::size_t k = 0; k < free.size(); ++k) {
     const ParameterBounds& b = free[k];
     const std::string name(parameter_name(b.parameter));
     for (std::size_t other = 0; other < k; ++other) {
       if (free[other].parameter == b.parameter) {
-        throw std::invalid_argument("calibration: parameter " + name + " given twice (expected each at most once)");
+        throw std::invalid_argument("calibration: parameter " + name +
+                                    " given twice (expected each at most once)");
       }
     }
     // every fitted value must be one a params file can hold
     const SimulatorParamRange r = simulator_param_range(name);
-    if (!(std::isfinite(b.lower) && std::isfinite(b.upper) && b.lower < b.upper && b.lower >= r.lower &&
-          b.upper <= r.upper)) {
+    if (!(std::isfinite(b.lower) && std::isfinite(b.upper) && b.lower < b.upper &&
+          b.lower >= r.lower && b.upper <= r.upper)) {
       throw std::invalid_argument("calibration: bounds of " + name + " [" + number(b.lower) + ", " +
                                   number(b.upper) + "] (expected lower < upper inside [" +
                                   number(r.lower) + ", " + number(r.upper) + "])");
@@ -120,10 +144,12 @@ void CalibrationSettings::validate() const {
     throw std::invalid_argument("calibration: budget " + std::to_string(budget) +
                                 " (expected at least 1 parameter set)");
   }
-  if (jobs < 1) throw std::invalid_argument("calibration: jobs " + std::to_string(jobs) + " (expected >= 1)");
+  if (jobs < 1)
+    throw std::invalid_argument("calibration: jobs " + std::to_string(jobs) + " (expected >= 1)");
   if (learner == "deal") {
-    throw std::invalid_argument("calibration: learner 'deal' needs a gait history (expected another "
-                                "learner, e.g. cmaes)");
+    throw std::invalid_argument(
+        "calibration: learner 'deal' needs a gait history (expected another "
+        "learner, e.g. cmaes)");
   }
 }
 
@@ -136,18 +162,21 @@ std::vector<int> calibration_rows(const LapLog& log) {
 }
 
 CalibrationResult calibrate_rows(const RobotFiles& files, const LapLog& log,
-                                 const std::vector<int>& rows, const CalibrationSettings& settings) {
+                                 const std::vector<int>& rows,
+                                 const CalibrationSettings& settings) {
   settings.validate();
   if (rows.empty()) {
-    throw std::invalid_argument(log.path.string() + ": no trial to calibrate on (expected at least one "
+    throw std::invalid_argument(log.path.string() +
+                                ": no trial to calibrate on (expected at least one "
                                 "row with status ok)");
   }
   CalibrationResult result;
   result.rows = rows;
   for (int i : rows) {
     if (i < 0 || i >= static_cast<int>(log.rows.size())) {
-      throw std::invalid_argument("calibration: row index " + std::to_string(i) + " outside the log's " +
-                                  std::to_string(log.rows.size()) + " rows");
+      throw std::invalid_argument("calibration: row index " + std::to_string(i) +
+                                  " outside the log's " + std::to_string(log.rows.size()) +
+                                  " rows");
     }
     const LapLogRow& row = log.rows[static_cast<std::size_t>(i)];
     std::string why;
@@ -173,8 +202,8 @@ CalibrationResult calibrate_rows(const RobotFiles& files, const LapLog& log,
     space.step[k] = 0.1 * (b.upper - b.lower);
     start[k] = std::clamp(parameter_value(settings.start, b.parameter), b.lower, b.upper);
   }
-  std::unique_ptr<deal::Learner> learner =
-      deal::make_learner(settings.learner, settings.learner_settings, space, {start}, settings.seed);
+  std::unique_ptr<deal::Learner> learner = deal::make_learner(
+      settings.learner, settings.learner_settings, space, {start}, settings.seed);
 
   // ask → screen → replay every row → tell −loss, until the budget is spent; a learner
   // rejecting its own candidates may not stall the loop
@@ -208,7 +237,8 @@ CalibrationResult calibrate_rows(const RobotFiles& files, const LapLog& log,
   result.loss_cm2_s2 = b.loss_cm2_s2;
   result.fitted_speed_cm_s = b.sim_speed_cm_s;
   result.fit = speed_error_stats(result.real_speed_cm_s, b.sim_speed_cm_s);
-  result.start_fit = speed_error_stats(result.real_speed_cm_s, result.history.front().sim_speed_cm_s);
+  result.start_fit =
+      speed_error_stats(result.real_speed_cm_s, result.history.front().sim_speed_cm_s);
   return result;
 }
 
@@ -222,8 +252,9 @@ LeaveOneOutResult leave_one_out(const RobotFiles& files, const LapLog& log,
   settings.validate();
   const std::vector<int> rows = calibration_rows(log);
   if (rows.size() < 2) {
-    throw std::invalid_argument(log.path.string() + ": " + std::to_string(rows.size()) +
-                                " trial(s) with status ok (expected at least two for leave-one-out)");
+    throw std::invalid_argument(
+        log.path.string() + ": " + std::to_string(rows.size()) +
+        " trial(s) with status ok (expected at least two for leave-one-out)");
   }
   LeaveOneOutResult out;
   std::vector<double> real, predicted;

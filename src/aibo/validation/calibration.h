@@ -24,8 +24,8 @@
 #include <string_view>
 #include <vector>
 
-#include "aibo/validation/lap_log.h"
 #include "aibo/sim/simulated_robot.h"
+#include "aibo/validation/lap_log.h"
 #include "aibo/validation/validation.h"
 #include "deal/settings_reader.h"
 
@@ -75,15 +75,15 @@ struct CalibrationSettings {
   /// range load_simulator_params accepts); the others keep their values from `start`.
   std::vector<ParameterBounds> free{default_calibration_bounds().begin(),
                                     default_calibration_bounds().end()};
-  SimulatorParams start;            ///< the first candidate (free values clamped into bounds)
-                                    ///< and the values of the fixed parameters
-  int budget = 40;                  ///< parameter sets evaluated, the start included (>= 1);
-                                    ///< each costs one trial per replayable row
-  std::uint64_t seed = 1;           ///< the learner's seed
-  std::string learner = "cmaes";    ///< a deal::make_learner name (not "deal", which needs a
-                                    ///< history)
+  SimulatorParams start;                ///< the first candidate (free values clamped into bounds)
+                                        ///< and the values of the fixed parameters
+  int budget = 40;                      ///< parameter sets evaluated, the start included (>= 1);
+                                        ///< each costs one trial per replayable row
+  std::uint64_t seed = 1;               ///< the learner's seed
+  std::string learner = "cmaes";        ///< a deal::make_learner name (not "deal", which needs a
+                                        ///< history)
   deal::SettingsList learner_settings;  ///< the learner's settings (e.g. {"sigma0", 0.3})
-  int jobs = 1;                     ///< threads replaying the trials of one parameter set
+  int jobs = 1;                         ///< threads replaying the trials of one parameter set
   /// What the distance of a log row without per-lap distances is (validation.h).
   LapDistanceReading lap_distance = LapDistanceReading::kNominal;
   /// Called after each evaluation with its index (0-based) and outcome (progress reports);
@@ -97,20 +97,20 @@ struct CalibrationSettings {
 /// One parameter set the search tried.
 struct CalibrationEvaluation {
   SimulatorParams params;
-  double loss_cm2_s2 = 0.0;             ///< Σ squared speed errors [cm²/s²]
-  std::vector<double> sim_speed_cm_s;   ///< per fitted row, in CalibrationResult::rows order
+  double loss_cm2_s2 = 0.0;            ///< Σ squared speed errors [cm²/s²]
+  std::vector<double> sim_speed_cm_s;  ///< per fitted row, in CalibrationResult::rows order
 };
 
 /// The outcome of a calibration.
 struct CalibrationResult {
-  SimulatorParams params;               ///< the best parameter set found
-  double loss_cm2_s2 = 0.0;             ///< its loss [cm²/s²]
-  std::vector<int> rows;                ///< indices into the log's rows that were fitted
-  std::vector<std::string> trial_ids;   ///< their trial ids
-  std::vector<double> real_speed_cm_s;  ///< their logged speeds [cm/s]
-  std::vector<double> fitted_speed_cm_s;  ///< their simulated speeds with `params` [cm/s]
-  SpeedErrorStats fit;                  ///< errors with `params`
-  SpeedErrorStats start_fit;            ///< errors with the starting parameters
+  SimulatorParams params;                      ///< the best parameter set found
+  double loss_cm2_s2 = 0.0;                    ///< its loss [cm²/s²]
+  std::vector<int> rows;                       ///< indices into the log's rows that were fitted
+  std::vector<std::string> trial_ids;          ///< their trial ids
+  std::vector<double> real_speed_cm_s;         ///< their logged speeds [cm/s]
+  std::vector<double> fitted_speed_cm_s;       ///< their simulated speeds with `params` [cm/s]
+  SpeedErrorStats fit;                         ///< errors with `params`
+  SpeedErrorStats start_fit;                   ///< errors with the starting parameters
   std::vector<CalibrationEvaluation> history;  ///< every evaluation, in order (first: the start)
 };
 
@@ -129,13 +129,13 @@ CalibrationResult calibrate(const RobotFiles& files, const LapLog& log,
 
 /// The prediction of one held-out row.
 struct LeaveOneOutPrediction {
-  int row = 0;                           ///< index into the log's rows
+  int row = 0;  ///< index into the log's rows
   std::string trial_id;
-  double real_speed_cm_s = 0.0;          ///< logged [cm/s]
-  double predicted_speed_cm_s = 0.0;     ///< simulated with the parameters fitted without it [cm/s]
-  double error_cm_s = 0.0;               ///< predicted − real [cm/s]
-  SimulatorParams params;                ///< the parameters fitted without it
-  double fit_loss_cm2_s2 = 0.0;          ///< their loss on the other rows [cm²/s²]
+  double real_speed_cm_s = 0.0;       ///< logged [cm/s]
+  double predicted_speed_cm_s = 0.0;  ///< simulated with the parameters fitted without it [cm/s]
+  double error_cm_s = 0.0;            ///< predicted − real [cm/s]
+  SimulatorParams params;             ///< the parameters fitted without it
+  double fit_loss_cm2_s2 = 0.0;       ///< their loss on the other rows [cm²/s²]
 };
 
 /// Leave-one-out errors over a log.

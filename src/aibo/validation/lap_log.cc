@@ -24,8 +24,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // relative tolerance between speed_cm_s and the speed the lap times give (rounding of both)
 constexpr double kSpeedTolerance = 0.005;
 
-const std::array<std::string, 6> kMinimalLeadColumns = {"robot", "trial_id", "generation",
-                                                        "laps", "lap_distance_m", "speed_cm_s"};
+const std::array<std::string, 6> kMinimalLeadColumns = {"robot", "trial_id",       "generation",
+                                                        "laps",  "lap_distance_m", "speed_cm_s"};
 
 std::string gene_column(int i) {
   std::string name = i + 1 < 10 ? "g0" : "g";
@@ -39,8 +39,12 @@ void append_field(std::string& line, const std::string& field) {
   line += field;
 }
 
-std::string lap_column(int k) { return "lap" + std::to_string(k) + "_s"; }
-std::string lap_distance_column(int k) { return "lap" + std::to_string(k) + "_m"; }
+std::string lap_column(int k) {
+  return "lap" + std::to_string(k) + "_s";
+}
+std::string lap_distance_column(int k) {
+  return "lap" + std::to_string(k) + "_m";
+}
 
 std::string format_number(double v) {
   char buffer[64];
@@ -48,7 +52,9 @@ std::string format_number(double v) {
   return std::string(buffer, result.ptr);
 }
 
-std::string quote_for_message(const std::string& text) { return "'" + text + "'"; }
+std::string quote_for_message(const std::string& text) {
+  return "'" + text + "'";
+}
 
 // reports a problem in one field: (field name, message) -> throws
 using FieldError = std::function<void(const std::string&, const std::string&)>;
@@ -339,7 +345,8 @@ void check_row(const LapLogRow& row, int lap_columns, const FieldError& fail) {
     double distance_m = row.laps * row.lap_distance_m;
     if (!row.lap_distances_m.empty()) {
       if (static_cast<int>(row.lap_distances_m.size()) != row.laps) {
-        fail(lap_distance_column(std::min(static_cast<int>(row.lap_distances_m.size()), row.laps) + 1),
+        fail(lap_distance_column(std::min(static_cast<int>(row.lap_distances_m.size()), row.laps) +
+                                 1),
              std::to_string(row.lap_distances_m.size()) + " lap distances for laps = " +
                  std::to_string(row.laps) + " (expected one distance per completed lap)");
       }
@@ -364,14 +371,15 @@ void check_row(const LapLogRow& row, int lap_columns, const FieldError& fail) {
                                     kDistanceFromGeometry + " or " + kDistanceFromFloorMarks + ")");
       }
     } else if (row.laps > 0 && !row.distance_source.empty()) {
-      fail("distance_source", quote_for_message(row.distance_source) +
-                                  " without lap distances (expected empty)");
+      fail("distance_source",
+           quote_for_message(row.distance_source) + " without lap distances (expected empty)");
     }
     // speed_cm_s = 100 * total lap distance / total lap time
     if (row.status == TrialStatus::kOk && row.speed_cm_s && row.laps > 0) {
       const double expected = 100.0 * distance_m / total_s;
       if (std::abs(*row.speed_cm_s - expected) > kSpeedTolerance * expected) {
-        fail("speed_cm_s", format_number(*row.speed_cm_s) + " disagrees with the lap times, which "
+        fail("speed_cm_s", format_number(*row.speed_cm_s) +
+                               " disagrees with the lap times, which "
                                "give 100 * total lap distance / total time = " +
                                format_number(expected) + " cm/s (expected within 0.5%)");
       }
@@ -392,8 +400,8 @@ void check_telemetry_exists(const std::filesystem::path& log_path, const std::st
   const std::filesystem::path file = log_path.parent_path() / telemetry;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    fail("telemetry", "file " + quote_for_message(telemetry) + " not found (looked for " +
-                          file.string() + ")");
+    fail("telemetry",
+         "file " + quote_for_message(telemetry) + " not found (looked for " + file.string() + ")");
   }
 }
 
@@ -402,9 +410,8 @@ std::string format_row(const LapLogRow& row, int lap_columns, const std::string&
     return csv_field(field, where + ": " + column);
   };
   std::string line = std::to_string(kLapLogFormatVersion) + "," + text(row.robot, "robot") + "," +
-                     text(row.trial_id, "trial_id") + "," +
-                     std::to_string(row.generation) + "," + std::to_string(row.laps) + "," +
-                     format_number(row.lap_distance_m) + "," +
+                     text(row.trial_id, "trial_id") + "," + std::to_string(row.generation) + "," +
+                     std::to_string(row.laps) + "," + format_number(row.lap_distance_m) + "," +
                      (row.speed_cm_s ? format_number(*row.speed_cm_s) : std::string());
   for (double g : row.genes) append_field(line, format_number(g));
   append_field(line, to_string(row.status));
@@ -546,7 +553,8 @@ LapLog read_lap_log(const std::filesystem::path& path) {
   std::map<int, std::size_t> lap_distance_index;  // lap number -> distance column
   // lapK_s / lapK_m: the lap number K, or 0 for another name
   const auto lap_number_of = [](const std::string& name, const char* suffix) {
-    if (name.size() <= 5 || name.rfind("lap", 0) != 0 || name.compare(name.size() - 2, 2, suffix) != 0) {
+    if (name.size() <= 5 || name.rfind("lap", 0) != 0 ||
+        name.compare(name.size() - 2, 2, suffix) != 0) {
       return 0;
     }
     const std::string digits = name.substr(3, name.size() - 5);
@@ -572,7 +580,8 @@ LapLog read_lap_log(const std::filesystem::path& path) {
       continue;
     }
     throw std::invalid_argument(path.string() + ":1: column " + std::to_string(c + 1) + " (" +
-                                name + "): unknown column (expected format_version, robot, "
+                                name +
+                                "): unknown column (expected format_version, robot, "
                                 "trial_id, generation, laps, lap_distance_m, speed_cm_s, g01..g20, "
                                 "status, abort_reason, lap1_s..lapK_s, lap1_m..lapK_m, "
                                 "distance_source, battery_start, battery_end, telemetry)");
@@ -589,7 +598,8 @@ LapLog read_lap_log(const std::filesystem::path& path) {
     if (!lap_index.count(k)) {
       throw std::invalid_argument(path.string() + ":1: missing column '" + lap_column(k) +
                                   "' (lap-time columns must be lap1_s..lapK_s without gaps; "
-                                  "the header has " + lap_column(lap_index.rbegin()->first) + ")");
+                                  "the header has " +
+                                  lap_column(lap_index.rbegin()->first) + ")");
     }
   }
   const auto optional_column = [&](const std::string& name) -> std::optional<std::size_t> {
@@ -606,26 +616,29 @@ LapLog read_lap_log(const std::filesystem::path& path) {
   const std::optional<std::size_t> battery_end_column = optional_column("battery_end");
   if (!lap_distance_index.empty() || source_column) {
     if (!version_column) {
-      throw std::invalid_argument(path.string() + ":1: lap distances without a format_version "
+      throw std::invalid_argument(path.string() +
+                                  ":1: lap distances without a format_version "
                                   "column (expected format_version " +
                                   std::to_string(kLapLogFormatVersion) + ")");
     }
     for (int k = 1; k <= lap_columns; ++k) {
       if (!lap_distance_index.count(k)) {
         throw std::invalid_argument(path.string() + ":1: missing column '" +
-                                    lap_distance_column(k) + "' (expected one lap-distance column "
+                                    lap_distance_column(k) +
+                                    "' (expected one lap-distance column "
                                     "per lap-time column, lap1_m..lap" +
                                     std::to_string(lap_columns) + "_m)");
       }
     }
     if (static_cast<int>(lap_distance_index.size()) != lap_columns) {
-      throw std::invalid_argument(path.string() + ":1: " +
-                                  std::to_string(lap_distance_index.size()) +
+      throw std::invalid_argument(path.string() +
+                                  ":1: " + std::to_string(lap_distance_index.size()) +
                                   " lap-distance columns for " + std::to_string(lap_columns) +
                                   " lap-time columns (expected as many)");
     }
     if (!source_column) {
-      throw std::invalid_argument(path.string() + ":1: missing column 'distance_source' (expected "
+      throw std::invalid_argument(path.string() +
+                                  ":1: missing column 'distance_source' (expected "
                                   "with lap1_m..lapK_m)");
     }
   }
@@ -634,10 +647,10 @@ LapLog read_lap_log(const std::filesystem::path& path) {
   log.path = path;
   log.lap_columns = lap_columns;
   log.format_version = version_column ? kLapLogFormatVersion : 1;
-  log.format = (lap_columns > 0 || status_column || reason_column || telemetry_column ||
-                version_column)
-                   ? LapLogFormat::kRich
-                   : LapLogFormat::kMinimal;
+  log.format =
+      (lap_columns > 0 || status_column || reason_column || telemetry_column || version_column)
+          ? LapLogFormat::kRich
+          : LapLogFormat::kMinimal;
 
   std::map<std::string, int> first_line_of_id;
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -694,8 +707,8 @@ LapLog read_lap_log(const std::filesystem::path& path) {
         }
         row.lap_times_s.push_back(r.number(c, "a lap time in s"));
       } else if (!r.text(c).empty()) {
-        r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " +
-                             std::to_string(row.laps) + " (expected empty after the last lap)");
+        r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " + std::to_string(row.laps) +
+                             " (expected empty after the last lap)");
       }
     }
     // lap distances: given (with their source) for every completed lap, or for none
@@ -713,8 +726,8 @@ LapLog read_lap_log(const std::filesystem::path& path) {
         }
         row.lap_distances_m.push_back(r.number(c, "a lap distance in m"));
       } else if (!r.text(c).empty()) {
-        r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " +
-                             std::to_string(row.laps) + " (expected empty after the last lap)");
+        r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " + std::to_string(row.laps) +
+                             " (expected empty after the last lap)");
       }
     }
 
@@ -811,10 +824,10 @@ void LapLogAppender::append(const LapLogRow& row) {
     throw std::invalid_argument(where + ": trial_id: " + quote_for_message(row.trial_id) +
                                 " is already in the log (expected unique trial ids)");
   }
-  check_telemetry_exists(path_, row.telemetry, [&](const std::string& field,
-                                                   const std::string& message) {
-    throw std::invalid_argument(where + ": " + field + ": " + message);
-  });
+  check_telemetry_exists(path_, row.telemetry,
+                         [&](const std::string& field, const std::string& message) {
+                           throw std::invalid_argument(where + ": " + field + ": " + message);
+                         });
   write_all(fd_, format_row(row, lap_columns_, where), path_);
   if (::fsync(fd_) != 0) fail_io(path_, "fsync failed");
   trial_ids_.insert(row.trial_id);
@@ -842,8 +855,8 @@ Telemetry read_telemetry(const std::filesystem::path& path) {
     if (found != 0 && found != group.size()) {
       for (const std::string& c : group) {
         if (!index.count(c)) {
-          throw std::invalid_argument(path.string() + ":1: missing column '" + c +
-                                      "' (its group " + group.front() + ".." + group.back() +
+          throw std::invalid_argument(path.string() + ":1: missing column '" + c + "' (its group " +
+                                      group.front() + ".." + group.back() +
                                       " is all present or all absent)");
         }
       }
@@ -863,7 +876,8 @@ Telemetry read_telemetry(const std::filesystem::path& path) {
   for (std::size_t c = 0; c < header.fields.size(); ++c) {
     if (std::find(expected.begin(), expected.end(), header.fields[c]) == expected.end()) {
       throw std::invalid_argument(path.string() + ":1: column " + std::to_string(c + 1) + " (" +
-                                  header.fields[c] + "): unknown column (expected the telemetry "
+                                  header.fields[c] +
+                                  "): unknown column (expected the telemetry "
                                   "columns of docs/lap-log-format.md)");
     }
   }

@@ -27,7 +27,7 @@ namespace wearlab::aibo {
 inline constexpr int kLapLogFormatVersion = 2;
 
 /// Where a logged lap distance came from (the distance_source column).
-inline constexpr const char* kDistanceFromGeometry = "geometry";      ///< course.h, per lap
+inline constexpr const char* kDistanceFromGeometry = "geometry";       ///< course.h, per lap
 inline constexpr const char* kDistanceFromFloorMarks = "floor-marks";  ///< measured on the floor
 
 /// Genes per gait in a lap log (g01..g20, the thesis's walk; units as in the thesis's table).
@@ -58,39 +58,39 @@ enum class LapLogFormat {
 
 /// One logged trial.
 struct LapLogRow {
-  std::string robot;             ///< robot model, e.g. "ERS-7"
-  std::string trial_id;          ///< unique within a log
-  int generation = 0;            ///< learner generation the gait came from (>= 0)
-  int laps = 0;                  ///< laps completed (>= 1 when status is kOk)
-  double lap_distance_m = 0.0;   ///< length of one lap [m] (> 0)
+  std::string robot;                 ///< robot model, e.g. "ERS-7"
+  std::string trial_id;              ///< unique within a log
+  int generation = 0;                ///< learner generation the gait came from (>= 0)
+  int laps = 0;                      ///< laps completed (>= 1 when status is kOk)
+  double lap_distance_m = 0.0;       ///< length of one lap [m] (> 0)
   std::optional<double> speed_cm_s;  ///< measured speed [cm/s]; always set when status is
                                      ///< kOk, may be absent for a fall or an abort
   std::array<double, kLapLogGeneCount> genes{};  ///< g01..g20
-  TrialStatus status = TrialStatus::kOk;  ///< kOk in the minimal format
-  std::string abort_reason;      ///< why the trial ended early: required when status is
-                                 ///< kAborted, optional for kFell, empty for kOk
-  std::vector<double> lap_times_s;  ///< time of each completed lap [s]: size `laps` in the rich
-                                    ///< format, empty in the minimal one
+  TrialStatus status = TrialStatus::kOk;         ///< kOk in the minimal format
+  std::string abort_reason;             ///< why the trial ended early: required when status is
+                                        ///< kAborted, optional for kFell, empty for kOk
+  std::vector<double> lap_times_s;      ///< time of each completed lap [s]: size `laps` in the rich
+                                        ///< format, empty in the minimal one
   std::vector<double> lap_distances_m;  ///< distance of each completed lap [m]: size `laps` in
                                         ///< format version 2, empty before; their mean is
                                         ///< lap_distance_m
-  std::string distance_source;   ///< kDistanceFromGeometry or kDistanceFromFloorMarks when
-                                 ///< lap_distances_m is given, else empty
+  std::string distance_source;          ///< kDistanceFromGeometry or kDistanceFromFloorMarks when
+                                        ///< lap_distances_m is given, else empty
   std::optional<double> battery_start;  ///< the robot's charge left at connect [0, 1] (format
                                         ///< version 2, optional columns; empty when not read)
   std::optional<double> battery_end;    ///< the charge left at the stop [0, 1]
-  std::string telemetry;         ///< telemetry CSV path relative to the log's folder; empty if none
-  int line = 0;                  ///< line in the file it was read from (0 when built in memory)
+  std::string telemetry;  ///< telemetry CSV path relative to the log's folder; empty if none
+  int line = 0;           ///< line in the file it was read from (0 when built in memory)
 };
 
 /// A whole lap log, immutable once read.
 struct LapLog {
-  std::filesystem::path path;    ///< file it was read from (empty when built in memory)
+  std::filesystem::path path;  ///< file it was read from (empty when built in memory)
   LapLogFormat format = LapLogFormat::kRich;  ///< layout it was read in
-  int lap_columns = 0;           ///< number of lapK_s columns (0 in the minimal format)
+  int lap_columns = 0;  ///< number of lapK_s columns (0 in the minimal format)
   int format_version = kLapLogFormatVersion;  ///< rich format version it was read in (1: no
                                               ///< format_version column)
-  std::vector<LapLogRow> rows;   ///< in file order
+  std::vector<LapLogRow> rows;                ///< in file order
 
   /// The row with this trial id; throws std::invalid_argument naming the log and the id.
   const LapLogRow& find(const std::string& trial_id) const;
@@ -158,7 +158,7 @@ struct TelemetryFrame {
   std::array<double, 3> accel_m_s2{};  ///< accelerometer x, y, z (URBI accelX/Y/Z) [m/s^2]
   std::array<double, kTelemetryJointCount> target_rad{};  ///< commanded angles [rad]; only when
                                                           ///< Telemetry::has_targets
-  std::array<bool, kTelemetryPawCount> paw_contact{};  ///< paw switches; only when has_paws
+  std::array<bool, kTelemetryPawCount> paw_contact{};     ///< paw switches; only when has_paws
   double ir_near_m = 0.0;   ///< head near IR distance [m]; NaN when not sampled this frame
   double ir_far_m = 0.0;    ///< head far IR distance [m]; NaN when not sampled this frame
   double ir_chest_m = 0.0;  ///< chest IR distance [m]; NaN when not sampled this frame
@@ -166,11 +166,11 @@ struct TelemetryFrame {
 
 /// A trial's telemetry: which optional column groups are present, and the frames.
 struct Telemetry {
-  bool has_targets = false;   ///< legXXn_target_rad columns present
-  bool has_paws = false;      ///< pawLF..pawRH columns present
-  bool has_ir_near = false;   ///< ir_near_m column present (else ir_near_m is NaN)
-  bool has_ir_far = false;    ///< ir_far_m column present
-  bool has_ir_chest = false;  ///< ir_chest_m column present
+  bool has_targets = false;            ///< legXXn_target_rad columns present
+  bool has_paws = false;               ///< pawLF..pawRH columns present
+  bool has_ir_near = false;            ///< ir_near_m column present (else ir_near_m is NaN)
+  bool has_ir_far = false;             ///< ir_far_m column present
+  bool has_ir_chest = false;           ///< ir_chest_m column present
   std::vector<TelemetryFrame> frames;  ///< in time order
 };
 

@@ -160,9 +160,8 @@ JointAngleComparison compare_joint_angles(const Telemetry& logged,
       continue;
     }
     // the first simulated frame at or after f, and the weight of the one before it
-    const auto after = std::lower_bound(
-        simulated.begin(), simulated.end(), f.time_s,
-        [](const TraceFrame& s, double t) { return s.time_s < t; });
+    const auto after = std::lower_bound(simulated.begin(), simulated.end(), f.time_s,
+                                        [](const TraceFrame& s, double t) { return s.time_s < t; });
     const TraceFrame& b = *after;
     const TraceFrame& a = after == simulated.begin() ? b : *(after - 1);
     const double w = b.time_s > a.time_s ? (f.time_s - a.time_s) / (b.time_s - a.time_s) : 1.0;
@@ -277,12 +276,12 @@ ValidationReport validate_lap_log(const SimulatedRobotModel& robot, const LapLog
 }
 
 std::vector<double> replay_speeds(const SimulatedRobotModel& robot, const LapLog& log,
-                                  std::span<const int> rows, int jobs,
-                                  LapDistanceReading reading) {
+                                  std::span<const int> rows, int jobs, LapDistanceReading reading) {
   for (int i : rows) {
     if (i < 0 || i >= static_cast<int>(log.rows.size())) {
       throw std::invalid_argument("replay_speeds: row index " + std::to_string(i) +
-                                  " outside the log's " + std::to_string(log.rows.size()) + " rows");
+                                  " outside the log's " + std::to_string(log.rows.size()) +
+                                  " rows");
     }
     std::string why;
     if (!is_replayable(log.rows[static_cast<std::size_t>(i)], &why)) {

@@ -3,9 +3,9 @@
 /// trial of a lap log is walked again in the simulator under the protocol of its row (the row's
 /// laps and lap distances, the rest of TrialProtocol at its defaults) with the row's genes, in
 /// nominal conditions (no noise, no start error) on a new robot (fresh servos, no wear), and
-/// the simulated speed, computed by the row's own rule, is set against the logged one. Where the row links telemetry, the logged
-/// joint angles are set against the simulated ones, aligned by time since the start of the
-/// trial.
+/// the simulated speed, computed by the row's own rule, is set against the logged one. Where the
+/// row links telemetry, the logged joint angles are set against the simulated ones, aligned by time
+/// since the start of the trial.
 ///
 /// Which rows are compared: those logged `ok` (they carry a speed over every lap). A `fell` or
 /// `aborted` row is listed with the reason it was not replayed and counts in no statistic.
@@ -21,9 +21,9 @@
 #include <string_view>
 #include <vector>
 
-#include "aibo/validation/lap_log.h"
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/sim/trial.h"
+#include "aibo/validation/lap_log.h"
 
 namespace wearlab::aibo {
 
@@ -36,12 +36,12 @@ struct RobotFiles {
 
 /// Agreement of simulated with real speeds over n trials (error = simulated − real).
 struct SpeedErrorStats {
-  int count = 0;             ///< trials compared (n)
-  double mae_cm_s = 0.0;     ///< mean |error| [cm/s]; NaN when n = 0
-  double bias_cm_s = 0.0;    ///< mean error (> 0: the simulator is too fast) [cm/s]; NaN when n = 0
-  double rmse_cm_s = 0.0;    ///< sqrt(mean error²) [cm/s]; NaN when n = 0
-  double spearman = 0.0;     ///< Spearman's rank correlation of real and simulated speed [-];
-                             ///< NaN when n < 2 or either side has all values equal
+  int count = 0;           ///< trials compared (n)
+  double mae_cm_s = 0.0;   ///< mean |error| [cm/s]; NaN when n = 0
+  double bias_cm_s = 0.0;  ///< mean error (> 0: the simulator is too fast) [cm/s]; NaN when n = 0
+  double rmse_cm_s = 0.0;  ///< sqrt(mean error²) [cm/s]; NaN when n = 0
+  double spearman = 0.0;   ///< Spearman's rank correlation of real and simulated speed [-];
+                           ///< NaN when n < 2 or either side has all values equal
 };
 
 /// Ranks 1..n of `values` in ascending order, tied values sharing the mean of the ranks they
@@ -113,27 +113,27 @@ bool is_replayable(const LapLogRow& row, std::string* why_not = nullptr);
 /// One logged trial set against its replay.
 struct TrialReplay {
   std::string trial_id;
-  int line = 0;                      ///< line of the row in the log
-  int generation = 0;                ///< logged learner generation
-  std::string status;                ///< logged status ("ok", "fell", "aborted")
-  int laps = 0;                      ///< logged laps
-  double lap_distance_m = 0.0;       ///< logged lap length [m]
-  bool replayed = false;             ///< false: `note` says why the row was not compared
-  std::string note;                  ///< empty when replayed
+  int line = 0;                           ///< line of the row in the log
+  int generation = 0;                     ///< logged learner generation
+  std::string status;                     ///< logged status ("ok", "fell", "aborted")
+  int laps = 0;                           ///< logged laps
+  double lap_distance_m = 0.0;            ///< logged lap length [m]
+  bool replayed = false;                  ///< false: `note` says why the row was not compared
+  std::string note;                       ///< empty when replayed
   std::optional<double> real_speed_cm_s;  ///< logged speed [cm/s]
-  double sim_speed_cm_s = 0.0;       ///< simulated speed [cm/s] (when replayed)
-  double error_cm_s = 0.0;           ///< sim_speed_cm_s − real_speed_cm_s [cm/s] (when replayed)
-  int sim_laps_completed = 0;        ///< laps the simulated robot completed
-  std::string sim_end_reason;        ///< run_trial's end reason ("completed", "fell", ...)
+  double sim_speed_cm_s = 0.0;            ///< simulated speed [cm/s] (when replayed)
+  double error_cm_s = 0.0;     ///< sim_speed_cm_s − real_speed_cm_s [cm/s] (when replayed)
+  int sim_laps_completed = 0;  ///< laps the simulated robot completed
+  std::string sim_end_reason;  ///< run_trial's end reason ("completed", "fell", ...)
   std::optional<JointAngleComparison> joints;  ///< when the row links telemetry
 };
 
 /// A whole log against the simulator.
 struct ValidationReport {
-  SimulatorParams params;            ///< simulator parameters of the replay
+  SimulatorParams params;  ///< simulator parameters of the replay
   LapDistanceReading lap_distance = LapDistanceReading::kNominal;  ///< how version-1 rows were read
-  std::vector<TrialReplay> trials;   ///< one per log row, in file order
-  SpeedErrorStats stats;             ///< over the replayed rows
+  std::vector<TrialReplay> trials;  ///< one per log row, in file order
+  SpeedErrorStats stats;            ///< over the replayed rows
 };
 
 /// Replays one row on `robot` (a row that is not replayable gives replayed = false). Reads
@@ -143,8 +143,7 @@ TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, cons
 
 /// Replays every row of `log` on `robot`, on up to `jobs` threads (the result does not
 /// depend on `jobs`), and computes the statistics.
-ValidationReport validate_lap_log(const SimulatedRobotModel& robot, const LapLog& log,
-                                  int jobs = 1,
+ValidationReport validate_lap_log(const SimulatedRobotModel& robot, const LapLog& log, int jobs = 1,
                                   LapDistanceReading reading = LapDistanceReading::kNominal);
 
 /// Simulated speeds [cm/s] of rows `rows` (indices into log.rows, each replayable) on `robot`,

@@ -13,7 +13,9 @@ double wrap_phase(double phase) {
   return wrapped >= 1.0 ? 0.0 : wrapped;
 }
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finite(const Eigen::Vector3d& v) {
+  return v.allFinite();
+}
 
 // position 0 -> 1 over x in [0, 1] at a trapezoidal speed: constant acceleration for the
 // first `ramp` of the time, constant speed 1 / (1 - ramp), constant deceleration at the end

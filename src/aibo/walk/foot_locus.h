@@ -50,9 +50,9 @@ struct FootLocusParams {
   Eigen::Vector3d stance_centre_m = Eigen::Vector3d::Zero();
   /// nominal stroke, rear end -> front end [m]
   Eigen::Vector3d stroke_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();       ///< world up, unit vector
-  double step_height_m = 0.0;     ///< swing lift at up = 1 [m]
-  double duty_factor = 0.5;       ///< fraction of the cycle in stance, in (0, 1) [-]
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< world up, unit vector
+  double step_height_m = 0.0;                     ///< swing lift at up = 1 [m]
+  double duty_factor = 0.5;  ///< fraction of the cycle in stance, in (0, 1) [-]
   /// swing time carrying forward / time lifting (= time lowering) [-]
   double forward_factor = 2.0;
   LocusCorners corners = rectangle_corners();  ///< P1, P2, P3, P4 (swing order)

@@ -54,21 +54,20 @@ struct Preset {
 // ffo 59, fso 10, bfo -50, bso 5) at 2 Hz and 12 cm per cycle (24 cm/s), with the locus corners
 // and forward factors of thesis-gen002.
 constexpr std::array<Preset, 5> kPresets = {{
-    {"default",
-     {90.0, 110.0, 20.0, 20.0, 10.0, 5.0, 59.0, 50.0, 2.0, 12.0, 0.230, 6.711, 22.065, 105.590,
-      117.120, 106.340, 113.937, 6.670, 1.931, 3.044}},
+    {"default", {90.0,  110.0, 20.0,   20.0,    10.0,    5.0,     59.0,    50.0,  2.0,   12.0,
+                 0.230, 6.711, 22.065, 105.590, 117.120, 106.340, 113.937, 6.670, 1.931, 3.044}},
     {"thesis-gen002",
-     {98.050, 118.087, 32.088, 8.150, 10.000, 0.000, 58.716, 31.660, 2.451, 13.164, 0.230, 6.711,
-      22.065, 105.590, 117.120, 106.340, 113.937, 6.670, 1.931, 3.044}},
+     {98.050, 118.087, 32.088, 8.150,   10.000,  0.000,   58.716,  31.660, 2.451, 13.164,
+      0.230,  6.711,   22.065, 105.590, 117.120, 106.340, 113.937, 6.670,  1.931, 3.044}},
     {"thesis-gen047",
-     {98.050, 118.087, 32.088, 8.150, 11.750, 0.000, 51.760, 29.910, 2.351, 13.164, 0.630, 6.311,
-      22.065, 105.590, 114.820, 106.240, 113.937, 4.370, 1.781, 3.044}},
+     {98.050, 118.087, 32.088, 8.150,   11.750,  0.000,   51.760,  29.910, 2.351, 13.164,
+      0.630,  6.311,   22.065, 105.590, 114.820, 106.240, 113.937, 4.370,  1.781, 3.044}},
     {"thesis-gen050",
-     {98.050, 121.387, 28.388, 9.900, 11.750, 0.000, 65.150, 29.910, 2.201, 13.314, 0.230, 6.711,
-      22.065, 103.290, 117.120, 106.340, 111.637, 6.670, 1.931, 3.044}},
+     {98.050, 121.387, 28.388, 9.900,   11.750,  0.000,   65.150,  29.910, 2.201, 13.314,
+      0.230,  6.711,   22.065, 103.290, 117.120, 106.340, 111.637, 6.670,  1.931, 3.044}},
     {"thesis-gen095",
-     {98.050, 118.087, 32.098, 8.150, 10.000, 0.000, 58.716, 29.910, 2.601, 13.164, 0.630, 6.311,
-      24.365, 115.590, 119.820, 98.540, 116.237, 6.670, 1.931, 3.044}},
+     {98.050, 118.087, 32.098, 8.150,   10.000,  0.000,  58.716,  29.910, 2.601, 13.164,
+      0.630,  6.311,   24.365, 115.590, 119.820, 98.540, 116.237, 6.670,  1.931, 3.044}},
 }};
 
 std::string format_number(double value) {
@@ -91,9 +90,13 @@ std::string where(std::string_view source_name, const toml::source_region& regio
 
 }  // namespace
 
-const std::array<GeneInfo, kGeneCount>& gene_table() { return kGeneTable; }
+const std::array<GeneInfo, kGeneCount>& gene_table() {
+  return kGeneTable;
+}
 
-const GeneInfo& gene_info(Gene gene) { return kGeneTable[gene_index(gene)]; }
+const GeneInfo& gene_info(Gene gene) {
+  return kGeneTable[gene_index(gene)];
+}
 
 int find_gene(std::string_view name) {
   for (int i = 0; i < kGeneCount; ++i) {
@@ -127,17 +130,27 @@ double GaitGenes::front_shoulder_height_m() const {
 double GaitGenes::back_shoulder_height_m() const {
   return (*this)[Gene::kBackShoulderHeight] * 1e-3;
 }
-double GaitGenes::front_step_height_m() const { return (*this)[Gene::kFrontStepHeight] * 1e-3; }
-double GaitGenes::back_step_height_m() const { return (*this)[Gene::kBackStepHeight] * 1e-3; }
-double GaitGenes::front_step_width_m() const { return (*this)[Gene::kFrontStepWidth] * 1e-3; }
-double GaitGenes::back_step_width_m() const { return (*this)[Gene::kBackStepWidth] * 1e-3; }
+double GaitGenes::front_step_height_m() const {
+  return (*this)[Gene::kFrontStepHeight] * 1e-3;
+}
+double GaitGenes::back_step_height_m() const {
+  return (*this)[Gene::kBackStepHeight] * 1e-3;
+}
+double GaitGenes::front_step_width_m() const {
+  return (*this)[Gene::kFrontStepWidth] * 1e-3;
+}
+double GaitGenes::back_step_width_m() const {
+  return (*this)[Gene::kBackStepWidth] * 1e-3;
+}
 double GaitGenes::front_forward_offset_m() const {
   return (*this)[Gene::kFrontStepLength] * 1e-3;
 }
 double GaitGenes::back_rearward_offset_m() const {
   return (*this)[Gene::kBackStepLength] * 1e-3;
 }
-double GaitGenes::cycle_frequency_hz() const { return (*this)[Gene::kStepsPerSecond]; }
+double GaitGenes::cycle_frequency_hz() const {
+  return (*this)[Gene::kStepsPerSecond];
+}
 double GaitGenes::advance_per_cycle_m() const {
   return (*this)[Gene::kMaximumForwardSpeed] * 1e-2;
 }
@@ -150,7 +163,8 @@ ClampResult clamp_to_safe_range(const GaitGenes& genes) {
   std::array<bool, kGeneCount> clamped{};
   int count = 0;
   for (int i = 0; i < kGeneCount; ++i) {
-    const double bounded = std::clamp(values[i], kGeneTable[i].safe_lower, kGeneTable[i].safe_upper);
+    const double bounded =
+        std::clamp(values[i], kGeneTable[i].safe_lower, kGeneTable[i].safe_upper);
     if (bounded != values[i]) {
       values[i] = bounded;
       clamped[i] = true;
@@ -225,13 +239,14 @@ GaitGenes parse_gait_genes_toml(std::string_view text, std::string_view source_n
     const std::string at = where(source_name, node.source()) + ": genes." + key_text;
     const int index = find_gene(key_text);
     if (index < 0) {
-      throw std::invalid_argument(at + ": unknown gene, expected g01..g20 or a Table 3.1 name "
-                                       "such as front_shoulder_height");
+      throw std::invalid_argument(at +
+                                  ": unknown gene, expected g01..g20 or a Table 3.1 name "
+                                  "such as front_shoulder_height");
     }
     const GeneInfo& info = kGeneTable[index];
     if (read[index].has_value()) {
-      throw std::invalid_argument(at + ": gene " + std::string(info.id) +
-                                  " is already given as '" + read_as[index] + "'");
+      throw std::invalid_argument(at + ": gene " + std::string(info.id) + " is already given as '" +
+                                  read_as[index] + "'");
     }
     if (!node.is_number()) {
       throw std::invalid_argument(at + ": expected a number in " + range_text(info));

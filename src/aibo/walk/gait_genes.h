@@ -50,7 +50,9 @@ enum class Gene : int {
 };
 
 /// Index of a gene in a GeneVector.
-constexpr int gene_index(Gene gene) { return static_cast<int>(gene); }
+constexpr int gene_index(Gene gene) {
+  return static_cast<int>(gene);
+}
 
 /// Static description of one gene.
 struct GeneInfo {
@@ -114,9 +116,9 @@ class GaitGenes {
 
 /// The outcome of the tolerant threshold (thesis §3.2.2, Figure 3.30).
 struct ClampResult {
-  GaitGenes genes;                            ///< the genes, each inside its safe range
-  std::array<bool, kGeneCount> clamped{};     ///< true where a gene was moved to a bound
-  int clamped_count = 0;                      ///< number of true entries of `clamped`
+  GaitGenes genes;                         ///< the genes, each inside its safe range
+  std::array<bool, kGeneCount> clamped{};  ///< true where a gene was moved to a bound
+  int clamped_count = 0;                   ///< number of true entries of `clamped`
 };
 
 /// Moves every gene outside its safe range to the nearest bound and reports which ones moved.

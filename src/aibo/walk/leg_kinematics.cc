@@ -53,17 +53,25 @@ constexpr double kLimitToleranceRad = 1e-9;
 // a cosine this far beyond +-1 is rounding, not an unreachable target
 constexpr double kCosineTolerance = 1e-12;
 
-constexpr double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
+constexpr double deg_to_rad(double deg) {
+  return deg * std::numbers::pi / 180.0;
+}
 
-double sign_x(Leg leg) { return is_front(leg) ? 1.0 : -1.0; }
-double sign_y(Leg leg) { return is_left(leg) ? 1.0 : -1.0; }
+double sign_x(Leg leg) {
+  return is_front(leg) ? 1.0 : -1.0;
+}
+double sign_y(Leg leg) {
+  return is_left(leg) ? 1.0 : -1.0;
+}
 
 // body-frame vector <-> canonical-frame vector (the mirror is its own inverse)
 Eigen::Vector3d mirror(Leg leg, const Eigen::Vector3d& v) {
   return {sign_x(leg) * v.x(), sign_y(leg) * v.y(), v.z()};
 }
 
-Eigen::Vector3d knee_offset() { return {kKneeXM, kKneeYM, kKneeZM}; }
+Eigen::Vector3d knee_offset() {
+  return {kKneeXM, kKneeYM, kKneeZM};
+}
 
 Eigen::Vector3d paw_offset(Leg leg) {
   return is_front(leg) ? Eigen::Vector3d(kFrontPawXM, 0.0, kFrontPawZM)
@@ -104,7 +112,9 @@ double wrap_angle(double a_rad) {
   return a_rad <= -std::numbers::pi ? a_rad + two_pi : a_rad;
 }
 
-double paw_radius_m() { return kPawRadiusM; }
+double paw_radius_m() {
+  return kPawRadiusM;
+}
 
 Eigen::Vector3d hip_position_body(Leg leg) {
   return {sign_x(leg) * kHipForwardM, sign_y(leg) * kHipLateralM, 0.0};
@@ -153,7 +163,9 @@ std::string leg_joint_name(Leg leg, int joint_number) {
   return "leg" + leg_code(leg) + std::to_string(joint_number);
 }
 
-std::string paw_link_name(Leg leg) { return "paw" + leg_code(leg); }
+std::string paw_link_name(Leg leg) {
+  return "paw" + leg_code(leg);
+}
 
 Eigen::Vector3d paw_position_body(Leg leg, const LegAngles& q) {
   return hip_position_body(leg) + mirror(leg, canonical_paw(leg, q));

@@ -29,9 +29,13 @@ inline constexpr std::array<Leg, kLegCount> kAllLegs = {Leg::kLeftFront, Leg::kR
                                                         Leg::kLeftHind, Leg::kRightHind};
 
 /// True for the two front legs.
-constexpr bool is_front(Leg leg) { return leg == Leg::kLeftFront || leg == Leg::kRightFront; }
+constexpr bool is_front(Leg leg) {
+  return leg == Leg::kLeftFront || leg == Leg::kRightFront;
+}
 /// True for the two left legs.
-constexpr bool is_left(Leg leg) { return leg == Leg::kLeftFront || leg == Leg::kLeftHind; }
+constexpr bool is_left(Leg leg) {
+  return leg == Leg::kLeftFront || leg == Leg::kLeftHind;
+}
 
 /// Joint angles of one leg [rad], in URDF joint coordinates.
 struct LegAngles {

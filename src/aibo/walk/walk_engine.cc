@@ -194,7 +194,9 @@ WalkFrame WalkEngine::frame_at(const WalkState& state) const {
   return frame;
 }
 
-WalkFrame WalkEngine::stand_frame() const { return frame_at(initial_state()); }
+WalkFrame WalkEngine::stand_frame() const {
+  return frame_at(initial_state());
+}
 
 WalkFrame WalkEngine::advance(WalkState& state, double turn_command_rad_per_cycle) const {
   const double dt_s = options_.frame_s;

@@ -45,15 +45,15 @@ JointTargets interpolate_targets(const JointTargets& from, const JointTargets& t
 
 /// Settings of the walk that are not genes.
 struct WalkOptions {
-  double frame_s = kJointFrameS;             ///< joint frame [s]
-  double duty_factor = 0.5;                  ///< stance fraction of the cycle (a trot) [-]
-  double start_ramp_s = 1.0;                 ///< stand -> full stride, smoothstep ramp [s]
-  double max_turn_rad_per_cycle = 0.2;       ///< bound on the steering turn per cycle [rad]
-  double turn_slew_rad_per_cycle_s = 1.0;    ///< how fast the applied turn may change [rad/cycle/s]
+  double frame_s = kJointFrameS;           ///< joint frame [s]
+  double duty_factor = 0.5;                ///< stance fraction of the cycle (a trot) [-]
+  double start_ramp_s = 1.0;               ///< stand -> full stride, smoothstep ramp [s]
+  double max_turn_rad_per_cycle = 0.2;     ///< bound on the steering turn per cycle [rad]
+  double turn_slew_rad_per_cycle_s = 1.0;  ///< how fast the applied turn may change [rad/cycle/s]
   /// swing paws stay this far beyond the leg's shortest reach [m]
   double reach_margin_m = 0.002;
-  double carry_overlap = 1.0;                ///< FootLocusParams::carry_overlap [-]
-  double carry_ramp = 0.25;                  ///< FootLocusParams::carry_ramp [-]
+  double carry_overlap = 1.0;  ///< FootLocusParams::carry_overlap [-]
+  double carry_ramp = 0.25;    ///< FootLocusParams::carry_ramp [-]
 };
 
 /// Parameters derived from the genes and options, in SI (body frame: x forward, y left, z up,
@@ -65,10 +65,10 @@ struct WalkParameters {
   /// Speed of every stance paw backwards along the ground relative to the body:
   /// commanded_speed_m_s * (x4 - x1) / 100 (the stance runs from P4 back to P1) [m/s].
   double stance_speed_m_s = 0.0;
-  double duty_factor = 0.5;          ///< [-]
-  double body_pitch_rad = 0.0;       ///< nose-down pitch asin((hB - hF) / 0.130 m) [rad]
-  double body_height_m = 0.0;        ///< height of the body-frame origin above ground [m]
-  Eigen::Vector3d up_body = Eigen::Vector3d::UnitZ();       ///< world up in the body frame
+  double duty_factor = 0.5;     ///< [-]
+  double body_pitch_rad = 0.0;  ///< nose-down pitch asin((hB - hF) / 0.130 m) [rad]
+  double body_height_m = 0.0;   ///< height of the body-frame origin above ground [m]
+  Eigen::Vector3d up_body = Eigen::Vector3d::UnitZ();  ///< world up in the body frame
   /// heading (horizontal) in the body frame
   Eigen::Vector3d forward_body = Eigen::Vector3d::UnitX();
   std::array<Eigen::Vector3d, kLegCount> shoulder_body_m{};  ///< J1/J2 axis point of each leg [m]
@@ -76,10 +76,10 @@ struct WalkParameters {
   std::array<Eigen::Vector3d, kLegCount> stance_centre_body_m{};
   /// mid-stance paw, horizontal, from the body centre [m]
   std::array<Eigen::Vector2d, kLegCount> paw_ground_m{};
-  std::array<double, kLegCount> step_height_m{};     ///< g03 / g04 [m]
-  std::array<double, kLegCount> forward_factor{};    ///< g19 / g20 [-]
-  std::array<double, kLegCount> phase_offset{};      ///< LF, RH 0; RF, LH 0.5 [cycles]
-  LocusCorners locus_corners{};                      ///< P1, P2, P3, P4 from g11..g18
+  std::array<double, kLegCount> step_height_m{};   ///< g03 / g04 [m]
+  std::array<double, kLegCount> forward_factor{};  ///< g19 / g20 [-]
+  std::array<double, kLegCount> phase_offset{};    ///< LF, RH 0; RF, LH 0.5 [cycles]
+  LocusCorners locus_corners{};                    ///< P1, P2, P3, P4 from g11..g18
   /// hip-paw distance at the knee's upper limit [m]
   std::array<double, kLegCount> min_reach_m{};
 };
@@ -98,10 +98,10 @@ struct WalkState {
 
 /// One joint frame.
 struct WalkFrame {
-  double time_s = 0.0;       ///< [s]
-  double cycle_phase = 0.0;  ///< [cycles]
-  double amplitude = 0.0;    ///< [-]
-  JointTargets targets;      ///< joint targets [rad]
+  double time_s = 0.0;                                         ///< [s]
+  double cycle_phase = 0.0;                                    ///< [cycles]
+  double amplitude = 0.0;                                      ///< [-]
+  JointTargets targets;                                        ///< joint targets [rad]
   std::array<Eigen::Vector3d, kLegCount> paw_target_body_m{};  ///< IK targets [m]
   std::array<bool, kLegCount> in_stance{};
   std::array<bool, kLegCount> reachable{};

@@ -33,8 +33,8 @@ TEST(Course, TurnCentreAheadLengthensLaterLapsByTwiceItsOffset) {
 TEST(Course, CourseForMeanLapDistanceRecoversTheGap) {
   const Course thesis = course_for_mean_lap_distance(Course{}, 2, 1.8);
   EXPECT_NEAR(0.5 * (lap_distance_m(thesis, 1) + lap_distance_m(thesis, 2)), 1.8, 1e-12);
-  EXPECT_NEAR(course_for_mean_lap_distance(Course{}, 2, 0.5 * (1.640864 + 1.481728)).box_gap_m,
-              2.2, 1e-12);
+  EXPECT_NEAR(course_for_mean_lap_distance(Course{}, 2, 0.5 * (1.640864 + 1.481728)).box_gap_m, 2.2,
+              1e-12);
   EXPECT_NEAR(lap_distance_m(course_for_mean_lap_distance(Course{}, 1, 0.6), 1), 0.6, 1e-12);
   EXPECT_THROW(course_for_mean_lap_distance(Course{}, 0, 1.0), std::invalid_argument);
 }

@@ -10,7 +10,8 @@
 namespace wearlab::aibo {
 namespace {
 
-const std::filesystem::path kRobotDir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+const std::filesystem::path kRobotDir =
+    std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
 
 const SimulatedRobotModel& robot() {
   static const auto model = std::make_unique<SimulatedRobotModel>(kRobotDir / "aibo_ers7.urdf",
@@ -41,8 +42,8 @@ TEST(LiveSimulation, StartSensorsMatchTheStandingRobot) {
 }
 
 // On a short course whose far box face lies 0.65 m ahead of the start (box gap 0.75 m, the
-// start 0.1 m from the first box), the chest IR reads the distance from the sensor, 0.109 m ahead of the
-// body origin, to that face: about 0.54 m; the head IR, further forward, reads less.
+// start 0.1 m from the first box), the chest IR reads the distance from the sensor, 0.109 m ahead
+// of the body origin, to that face: about 0.54 m; the head IR, further forward, reads less.
 TEST(LiveSimulation, ChestIrReadsTheDistanceToTheFarBox) {
   Course course;
   course.box_gap_m = 0.75;

@@ -31,15 +31,15 @@ void set(ServoLifeSpan& span, int band, int mechanism, double before, double aft
 // a life already spent gives 0 h, zero and negative rates never end a life.
 TEST(ServiceLife, ExtrapolationMatchesHandComputedHours) {
   std::vector<ServoLifeSpan> spans(2);
-  set(spans[0], kNominal, kGearWear, 0.25, 0.5);      // 0.5·0.5/0.25 = 1 h
-  set(spans[0], kNominal, kBearing, 0.5, 0.75);       // 0.25·0.5/0.25 = 0.5 h
-  set(spans[0], kNominal, kInsulation, 0.0, 0.125);   // 0.875·0.5/0.125 = 3.5 h
-  set(spans[0], kNominal, kBrush, 0.25, 0.25);        // no rate: never
+  set(spans[0], kNominal, kGearWear, 0.25, 0.5);        // 0.5·0.5/0.25 = 1 h
+  set(spans[0], kNominal, kBearing, 0.5, 0.75);         // 0.25·0.5/0.25 = 0.5 h
+  set(spans[0], kNominal, kInsulation, 0.0, 0.125);     // 0.875·0.5/0.125 = 3.5 h
+  set(spans[0], kNominal, kBrush, 0.25, 0.25);          // no rate: never
   set(spans[1], kNominal, kGearFatigue, 0.625, 0.875);  // 0.125·0.5/0.25 = 0.25 h
-  set(spans[0], kHigh, kBrush, 0.875, 1.125);         // already past its life: 0 h
-  set(spans[0], kHigh, kGearWear, 0.5, 0.75);         // 0.25·0.5/0.25 = 0.5 h
-  set(spans[1], kHigh, kInsulation, 0.5, 0.25);       // negative rate: never
-  set(spans[0], kLow, kGearWear, 0.125, 0.25);        // 0.75·0.5/0.125 = 3 h
+  set(spans[0], kHigh, kBrush, 0.875, 1.125);           // already past its life: 0 h
+  set(spans[0], kHigh, kGearWear, 0.5, 0.75);           // 0.25·0.5/0.25 = 0.5 h
+  set(spans[1], kHigh, kInsulation, 0.5, 0.25);         // negative rate: never
+  set(spans[0], kLow, kGearWear, 0.125, 0.25);          // 0.75·0.5/0.125 = 3 h
 
   const ServiceLife life = extrapolate_service_life(spans, 1800.0);
   ASSERT_EQ(life.hours.size(), 2u);

@@ -18,11 +18,12 @@
 namespace wearlab::aibo {
 namespace {
 
-const std::filesystem::path kRobotDir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+const std::filesystem::path kRobotDir =
+    std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
 
 std::unique_ptr<SimulatedRobotModel> load(const SimulatorParams& params = {}) {
-  return std::make_unique<SimulatedRobotModel>(kRobotDir / "aibo_ers7.urdf", kRobotDir / "servos.toml",
-                                               params);
+  return std::make_unique<SimulatedRobotModel>(kRobotDir / "aibo_ers7.urdf",
+                                               kRobotDir / "servos.toml", params);
 }
 
 std::filesystem::path write_tmp(const std::string& name, const std::string& text) {
@@ -70,7 +71,8 @@ TEST(SimulatedRobot, StandsFiveSecondsAtTheKinematicHeight) {
       if (step % 100 == 99) {
         ASSERT_TRUE(health.check(world).ok()) << preset << " t = " << world.time_s();
         if (step >= 999) {
-          EXPECT_NEAR(world.base_position_m().z(), predicted_m, 0.003) << preset << " t = " << world.time_s();
+          EXPECT_NEAR(world.base_position_m().z(), predicted_m, 0.003)
+              << preset << " t = " << world.time_s();
         }
       }
     }
@@ -154,7 +156,8 @@ TEST(SimulatedRobot, SimulatorParamsRoundTripThroughToml) {
   params.torque_scale = 0.9;
   params.gait_timing_factor = 1.1;
   params.motor_speed_scale = 1.3579;
-  const auto path = write_tmp("params_roundtrip.toml", simulator_params_toml(params, "fitted\nby hand"));
+  const auto path =
+      write_tmp("params_roundtrip.toml", simulator_params_toml(params, "fitted\nby hand"));
   const SimulatorParams back = load_simulator_params(path);
   EXPECT_EQ(back.paw_friction, params.paw_friction);
   EXPECT_EQ(back.servo_stiffness_scale, params.servo_stiffness_scale);
@@ -166,7 +169,8 @@ TEST(SimulatedRobot, SimulatorParamsRoundTripThroughToml) {
 // Malformed simulator parameters are rejected with messages naming the file, the line and the
 // key: an unknown key, a value out of range, a non-number, a syntax error, an unknown table.
 TEST(SimulatedRobot, MalformedParamsNameFileLineAndKey) {
-  auto path = write_tmp("params_unknown.toml", "[simulator]\npaw_friction = 0.8\nspeed_scale = 2.0\n");
+  auto path =
+      write_tmp("params_unknown.toml", "[simulator]\npaw_friction = 0.8\nspeed_scale = 2.0\n");
   std::string msg = error_of([&] { load_simulator_params(path); });
   EXPECT_NE(msg.find(path.string() + ":3"), std::string::npos) << msg;
   EXPECT_NE(msg.find("simulator.speed_scale"), std::string::npos) << msg;
@@ -192,7 +196,9 @@ TEST(SimulatedRobot, MalformedParamsNameFileLineAndKey) {
   EXPECT_NE(msg.find(":3"), std::string::npos) << msg;
   EXPECT_NE(msg.find("servo"), std::string::npos) << msg;
 
-  EXPECT_NE(error_of([&] { load_simulator_params(write_tmp("params_empty.toml", "")); }).find("[simulator]"),
+  EXPECT_NE(error_of([&] {
+              load_simulator_params(write_tmp("params_empty.toml", ""));
+            }).find("[simulator]"),
             std::string::npos);
 }
 
@@ -200,14 +206,16 @@ TEST(SimulatedRobot, MalformedParamsNameFileLineAndKey) {
 TEST(SimulatedRobot, UrdfWithoutPawLinksIsRejected) {
   std::ifstream in(kRobotDir / "aibo_ers7.urdf");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (std::size_t at = text.find("\"pawRH\""); at != std::string::npos; at = text.find("\"pawRH\"")) {
+  for (std::size_t at = text.find("\"pawRH\""); at != std::string::npos;
+       at = text.find("\"pawRH\"")) {
     text.replace(at, 7, "\"footRH\"");
   }
   // the meshes are found relative to the URDF, so the copy lives beside the original
   const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP) / "renamed_paw";
   std::filesystem::create_directories(dir);
   std::filesystem::remove_all(dir / "meshes");
-  std::filesystem::copy(kRobotDir / "meshes", dir / "meshes", std::filesystem::copy_options::recursive);
+  std::filesystem::copy(kRobotDir / "meshes", dir / "meshes",
+                        std::filesystem::copy_options::recursive);
   const std::filesystem::path urdf = dir / "aibo_ers7.urdf";
   std::ofstream(urdf) << text;
   const std::string msg = error_of([&] { SimulatedRobotModel(urdf, kRobotDir / "servos.toml"); });

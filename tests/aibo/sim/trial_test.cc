@@ -16,7 +16,8 @@
 namespace wearlab::aibo {
 namespace {
 
-const std::filesystem::path kRobotDir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+const std::filesystem::path kRobotDir =
+    std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
 
 // one robot for the whole suite: loading the URDF and its meshes is the slow part
 const SimulatedRobotModel& robot() {
@@ -49,11 +50,13 @@ TrialProtocol short_protocol() {
 // in the 20-50 cm/s sanity band, forward: the lateral drift stays under 5 % of the distance
 // walked, and the body walks at least the laps' distances.
 TEST(Trial, ThesisLogGaitsWalkBothLapsForwardWithinTheSanityBand) {
-  const LapLog log = read_lap_log(std::filesystem::path(WEARLAB_DATA_DIR) / "data" / "thesis" / "thesis_laps.csv");
+  const LapLog log =
+      read_lap_log(std::filesystem::path(WEARLAB_DATA_DIR) / "data" / "thesis" / "thesis_laps.csv");
   ASSERT_EQ(log.rows.size(), 4u);
   for (const LapLogRow& row : log.rows) {
     wear::ServoBank bank(robot().servo_table());
-    const TrialResult r = run_trial(robot(), genes_of(row), TrialProtocol{}, TrialConditions{}, bank);
+    const TrialResult r =
+        run_trial(robot(), genes_of(row), TrialProtocol{}, TrialConditions{}, bank);
     EXPECT_EQ(r.end_reason, "completed") << row.trial_id;
     EXPECT_FALSE(r.fell) << row.trial_id;
     EXPECT_EQ(r.laps_completed, 2) << row.trial_id;
@@ -78,7 +81,8 @@ TEST(Trial, SameTrialTwiceGivesIdenticalTraceBytes) {
   for (int run = 0; run < 2; ++run) {
     wear::ServoBank bank(robot().servo_table());
     std::vector<TraceFrame> trace;
-    run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), conditions, bank, true, &trace);
+    run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), conditions, bank, true,
+              &trace);
     ASSERT_GT(trace.size(), 100u);
     const std::filesystem::path path = dir / ("trial_determinism_" + std::to_string(run) + ".csv");
     write_trace_csv(path, trace);
@@ -99,7 +103,8 @@ TEST(Trial, TraceLifeUsedGrowsToTheServosLifeUsed) {
   ASSERT_EQ(r.servos.size(), 12u);
   for (int s = 0; s < 12; ++s) {
     for (std::size_t k = 1; k < trace.size(); ++k) {
-      ASSERT_GE(trace[k].life_used[s], trace[k - 1].life_used[s]) << "servo " << s << " frame " << k;
+      ASSERT_GE(trace[k].life_used[s], trace[k - 1].life_used[s])
+          << "servo " << s << " frame " << k;
     }
     EXPECT_GT(trace.back().life_used[s], 0.0) << "servo " << s;
     EXPECT_DOUBLE_EQ(trace.back().life_used[s], r.servos[s].life_used) << "servo " << s;
@@ -128,8 +133,8 @@ TEST(Trial, ChestRayEndsTheLapAtTheCourseDistance) {
 // commands, and the realtime factor is measured.
 TEST(Trial, PlausibilityAgreesWithTheTrialsAccount) {
   wear::ServoBank bank(robot().servo_table());
-  const TrialResult r = run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(),
-                                  TrialConditions{}, bank);
+  const TrialResult r =
+      run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), TrialConditions{}, bank);
   EXPECT_DOUBLE_EQ(r.plausibility.torque_limited_fraction, r.torque_limited_share);
   EXPECT_GT(r.plausibility.joint_speed_max_rad_s, 0.0);
   EXPECT_GT(r.plausibility.cost_of_transport, 0.0);
@@ -186,7 +191,8 @@ TEST(Trial, TippedStartIsReportedAsAFall) {
   conditions.start_roll_rad = 80.0 * std::numbers::pi / 180.0;
   wear::ServoBank bank(robot().servo_table());
   TrialResult r;
-  ASSERT_NO_THROW(r = run_trial(robot(), gait_preset("thesis-gen002"), TrialProtocol{}, conditions, bank));
+  ASSERT_NO_THROW(
+      r = run_trial(robot(), gait_preset("thesis-gen002"), TrialProtocol{}, conditions, bank));
   EXPECT_TRUE(r.fell);
   EXPECT_FALSE(r.blew_up);
   EXPECT_EQ(r.end_reason, "fell");

@@ -56,9 +56,9 @@ class TrackRobot final : public UrbiRobotBackend {
   double time_s() const { return static_cast<double>(frames_) * kFrameS; }
 
   std::vector<std::pair<double, double>> box_windows;  // chest IR sees a box [s]
-  double fall_at_s = 1e9;                             // tips onto its side [s]
+  double fall_at_s = 1e9;                              // tips onto its side [s]
   double pwm_duty = 0.1;
-  std::atomic<bool>* stop_flag = nullptr;             // pressed at stop_at_s
+  std::atomic<bool>* stop_flag = nullptr;  // pressed at stop_at_s
   double stop_at_s = 1e9;
   std::vector<bool> motors;
 
@@ -111,8 +111,8 @@ TEST(RobotDriver, TimesLapsOnRobotClockAndTurnsHalfCircle) {
   robot.box_windows = {{5.0, 5.5}, {20.0, 1e9}};
   Running running(robot, {});
   RobotTrialOptions o = loopback_options(running.server.port());
-  o.protocol.walk.start_ramp_s = 0.0;                // full stride and turn from the first frame
-  o.protocol.walk.turn_slew_rad_per_cycle_s = 1e4;   // the turn command applies at once
+  o.protocol.walk.start_ramp_s = 0.0;               // full stride and turn from the first frame
+  o.protocol.walk.turn_slew_rad_per_cycle_s = 1e4;  // the turn command applies at once
   std::atomic<bool> stop{false};
   const RobotTrialResult r = run_robot_trial(genes(), o, stop);
 
@@ -132,7 +132,8 @@ TEST(RobotDriver, TimesLapsOnRobotClockAndTurnsHalfCircle) {
                   (r.lap_times_s[0] + r.lap_times_s[1]),
               1e-9);
   // yaw per frame = turn × frame / period; the turn ends on the frame reaching π
-  const double yaw_per_frame = TrialProtocol{}.turn_rad_per_cycle * kFrameS * genes().cycle_frequency_hz();
+  const double yaw_per_frame =
+      TrialProtocol{}.turn_rad_per_cycle * kFrameS * genes().cycle_frequency_hz();
   const double turn_frames = std::ceil(std::numbers::pi / yaw_per_frame);
   EXPECT_NEAR(event_time(r, "settle", 2) - event_time(r, "turn"), turn_frames * kFrameS, 1e-9);
   // lock-step: one exchange per 8 ms of robot time, every reply in the telemetry
@@ -177,7 +178,8 @@ TEST(RobotDriver, FallEndsTrialAndPowersDown) {
   robot.fall_at_s = 3.0;
   Running running(robot, {});
   std::atomic<bool> stop{false};
-  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  const RobotTrialResult r =
+      run_robot_trial(genes(), loopback_options(running.server.port()), stop);
   EXPECT_EQ(r.status, TrialStatus::kFell);
   EXPECT_NE(r.abort_reason.find("fell in lap 1"), std::string::npos) << r.abort_reason;
   EXPECT_TRUE(r.lap_times_s.empty());
@@ -195,7 +197,8 @@ TEST(RobotDriver, OperatorStopAborts) {
   robot.stop_flag = &stop;
   robot.stop_at_s = 2.0;
   Running running(robot, {});
-  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  const RobotTrialResult r =
+      run_robot_trial(genes(), loopback_options(running.server.port()), stop);
   EXPECT_EQ(r.status, TrialStatus::kAborted);
   EXPECT_EQ(r.abort_reason, "interrupted by the operator");
   EXPECT_NEAR(r.telemetry.frames.back().time_s, 2.0, 1e-9);
@@ -210,7 +213,8 @@ TEST(RobotDriver, DroppedConnectionAbortsAndReconnectsToStop) {
   server_options.faults.drop_after_frames = 300;  // lap 1 starts at frame 188
   Running running(robot, server_options);
   std::atomic<bool> stop{false};
-  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  const RobotTrialResult r =
+      run_robot_trial(genes(), loopback_options(running.server.port()), stop);
   EXPECT_EQ(r.status, TrialStatus::kAborted);
   EXPECT_EQ(r.abort_reason.rfind("closed:", 0), 0u) << r.abort_reason;
   EXPECT_EQ(r.telemetry.frames.size(), 301u);  // the first read and 300 frames
@@ -246,7 +250,8 @@ TEST(RobotDriver, GarbageReplyAbortsAndStops) {
   server_options.faults.garbage_after_frames = 300;
   Running running(robot, server_options);
   std::atomic<bool> stop{false};
-  const RobotTrialResult r = run_robot_trial(genes(), loopback_options(running.server.port()), stop);
+  const RobotTrialResult r =
+      run_robot_trial(genes(), loopback_options(running.server.port()), stop);
   EXPECT_EQ(r.status, TrialStatus::kAborted);
   EXPECT_EQ(r.abort_reason.rfind("malformed: URBI reply \"", 0), 0u) << r.abort_reason;
   EXPECT_NE(r.abort_reason.find("line noise"), std::string::npos) << r.abort_reason;
@@ -591,9 +596,7 @@ TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
 // The simulator as the loopback robot.
 class SimulationBackend final : public UrbiRobotBackend {
  public:
-  explicit SimulationBackend(LiveSimulation& simulation) : simulation_(simulation) {
-    record();
-  }
+  explicit SimulationBackend(LiveSimulation& simulation) : simulation_(simulation) { record(); }
   void set_joint_target(int joint, double target_rad) override {
     simulation_.set_joint_target(joint, target_rad);
   }
@@ -622,7 +625,8 @@ class SimulationBackend final : public UrbiRobotBackend {
 // dead-reckoned turn on the spot between laps does not yet bring the geared robot back onto
 // the course, so a second lap over URBI needs a closed-loop turn.)
 TEST(RobotDriver, WalksTrialOnSimulatedRobotAndLogsIt) {
-  const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  const std::filesystem::path robot_dir =
+      std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
   const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
   LiveSimulation simulation(model, Course{}, TrialConditions{});
   SimulationBackend backend(simulation);
@@ -660,7 +664,8 @@ TEST(RobotDriver, WalksTrialOnSimulatedRobotAndLogsIt) {
 // logged distance is what the simulated robot's body origin really walked, from its position
 // at the lap's first frame to its position at the first confirming box reading, within 1 cm.
 TEST(RobotDriver, LoopbackLapDistancesMatchCourseGeometry) {
-  const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  const std::filesystem::path robot_dir =
+      std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
   const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
   LiveSimulation simulation(model, Course{}, TrialConditions{});
   SimulationBackend backend(simulation);
@@ -689,7 +694,8 @@ TEST(RobotDriver, LoopbackLapDistancesMatchCourseGeometry) {
 // distance, and their lap times differ only by their servo loops (interpolated targets in the
 // simulated trial, step targets over URBI).
 TEST(RobotDriver, SameProtocolDrivesSimulatedTrialAndLoopbackRobot) {
-  const std::filesystem::path robot_dir = std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  const std::filesystem::path robot_dir =
+      std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
   const SimulatedRobotModel model(robot_dir / "aibo_ers7.urdf", robot_dir / "servos.toml");
   TrialProtocol protocol;
   protocol.laps = 1;

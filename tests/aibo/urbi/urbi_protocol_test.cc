@@ -54,16 +54,18 @@ TEST(UrbiProtocol, RejectsMalformedRepliesNamingLineAndColumn) {
     const char* column;
   };
   const std::array<Case, 10> cases = {{
-      {"00012345:f1] 1.0", "column 1"},          // no '['
-      {"[:f1] 1.0", "column 2"},                 // no timestamp
-      {"[0001x345:f1] 1.0", "column 6"},         // text in the timestamp
-      {"[00012345:] 1.0", "column 11"},          // no tag
-      {"[00012345:f1]1.0", "column 14"},         // no space after ']'
-      {"[00012345:f1] ", "column 15"},           // no payload
-      {"[00012345:f1] hello", "column 15"},      // payload is not a value
+      {"00012345:f1] 1.0", "column 1"},           // no '['
+      {"[:f1] 1.0", "column 2"},                  // no timestamp
+      {"[0001x345:f1] 1.0", "column 6"},          // text in the timestamp
+      {"[00012345:] 1.0", "column 11"},           // no tag
+      {"[00012345:f1]1.0", "column 14"},          // no space after ']'
+      {"[00012345:f1] ", "column 15"},            // no payload
+      {"[00012345:f1] hello", "column 15"},       // payload is not a value
       {"[00012345:f1] [1.0,,2.0]", "column 15"},  // broken list
-      {"[00012345:f1] nan", "column 15"},        // not finite
-      {"[0001\x01" "2345:f1] 1.0", "column 6"},  // control byte
+      {"[00012345:f1] nan", "column 15"},         // not finite
+      {"[0001\x01"
+       "2345:f1] 1.0",
+       "column 6"},  // control byte
   }};
   for (const auto& c : cases) {
     std::string error;
@@ -97,7 +99,7 @@ TEST(UrbiProtocol, NumberPayloadIsStrict) {
 // Joint targets go out in degrees, in URBI joint order, as one parallel assignment.
 TEST(UrbiProtocol, FormatsJointTargetsInDegrees) {
   std::array<double, kUrbiLegJointCount> targets{};
-  targets[0] = std::numbers::pi / 6.0;  // 30 deg
+  targets[0] = std::numbers::pi / 6.0;    // 30 deg
   targets[11] = -std::numbers::pi / 4.0;  // -45 deg
   const std::string text = format_urbi_joint_targets(targets);
   EXPECT_EQ(text.rfind("legLF1.val = 30.000000 & legLF2.val = 0.000000 & ", 0), 0u) << text;
@@ -155,17 +157,16 @@ TEST(UrbiProtocol, RejectsMalformedCommands) {
     const char* column;
   };
   const std::array<Case, 5> cases = {{
-      {"motors on", "column 10"},               // no ';'
-      {"motors maybe;", "column 13"},           // neither on nor off
-      {"legLF1.val = ;", "column 14"},          // no number
+      {"motors on", "column 10"},                     // no ';'
+      {"motors maybe;", "column 13"},                 // neither on nor off
+      {"legLF1.val = ;", "column 14"},                // no number
       {"legLF1.val = 1 & legLF2 = 2;", "column 25"},  // no attribute
       {"f1: [legLF1.val legLF2.val];", "column 17"},  // no ',' in the list
   }};
   for (const auto& c : cases) {
     std::string error;
     EXPECT_FALSE(parse_urbi_commands(c.line, &error)) << c.line;
-    EXPECT_NE(error.find(std::string("URBI command ") + quote_urbi_line(c.line)),
-              std::string::npos)
+    EXPECT_NE(error.find(std::string("URBI command ") + quote_urbi_line(c.line)), std::string::npos)
         << error;
     EXPECT_NE(error.find(c.column), std::string::npos) << c.line << " -> " << error;
   }

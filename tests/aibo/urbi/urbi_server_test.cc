@@ -77,10 +77,11 @@ TEST(UrbiServer, LockStepAppliesOneFramePerAssignment) {
     UrbiReply reply;
     for (int k = 1; k <= 3; ++k) {
       const std::string tag = "t" + std::to_string(k);
-      ASSERT_TRUE(ask(client, format_urbi_joint_targets(targets) + " " +
-                                  format_urbi_read(tag, {{"accelZ", "val"}}),
-                      tag, reply)
-                      .ok());
+      ASSERT_TRUE(
+          ask(client,
+              format_urbi_joint_targets(targets) + " " + format_urbi_read(tag, {{"accelZ", "val"}}),
+              tag, reply)
+              .ok());
       EXPECT_EQ(reply.timestamp_ms, 8 * k);
     }
     EXPECT_EQ(running.server.stats().frames, 3);
@@ -152,8 +153,7 @@ TEST(UrbiServer, BadCommandsGetErrorReplies) {
   EXPECT_NE(reply.text.find("neck.val"), std::string::npos) << reply.text;
   r = ask(client, "this is not urbi", "notag", reply);
   EXPECT_EQ(r.status, LinkStatus::kRobotError);
-  EXPECT_NE(reply.text.find("URBI command \"this is not urbi\""), std::string::npos)
-      << reply.text;
+  EXPECT_NE(reply.text.find("URBI command \"this is not urbi\""), std::string::npos) << reply.text;
   EXPECT_EQ(running.server.stats().error_replies, 3);
   EXPECT_EQ(running.server.stats().frames, 0);
 }
@@ -172,8 +172,11 @@ TEST(UrbiServer, WatchdogTurnsMotorsOffWhenHeartbeatStops) {
   Running running(robot, options);
   UrbiClient client = connect_to(running);
   UrbiReply reply;
-  ASSERT_TRUE(ask(client, "b = time(); dog: at (time() - b > 200) motors off; motors on; "
-                          "r: accelZ.val;", "r", reply).ok());
+  ASSERT_TRUE(ask(client,
+                  "b = time(); dog: at (time() - b > 200) motors off; motors on; "
+                  "r: accelZ.val;",
+                  "r", reply)
+                  .ok());
   for (int k = 0; k < 8; ++k) {  // 0.4 s of heartbeats every 50 ms
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     ASSERT_TRUE(ask(client, "b = time(); r: accelZ.val;", "r", reply).ok());
@@ -233,8 +236,7 @@ TEST(UrbiServer, DelayFaultHoldsRepliesAfterFrames) {
   const std::string frame = format_urbi_joint_targets({});
   UrbiReply reply;
   EXPECT_TRUE(ask(client, frame + " a: accelX.val;", "a", reply, 0.1).ok());
-  EXPECT_EQ(ask(client, frame + " b: accelX.val;", "b", reply, 0.02).status,
-            LinkStatus::kTimeout);
+  EXPECT_EQ(ask(client, frame + " b: accelX.val;", "b", reply, 0.02).status, LinkStatus::kTimeout);
   EXPECT_TRUE(client.await_reply("b", reply, 2.0).ok());
   EXPECT_EQ(reply.timestamp_ms, 16);
 }

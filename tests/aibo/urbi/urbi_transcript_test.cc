@@ -93,7 +93,8 @@ class TranscriptServer {
   static std::string read_tag(const std::string& line) {
     static const std::regex kRead(R"(([A-Za-z_][A-Za-z0-9_]*): \[)");
     std::string tag = "notag";
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), kRead); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), kRead);
+         it != std::sregex_iterator(); ++it) {
       tag = (*it)[1];
     }
     return tag;

@@ -100,7 +100,8 @@ TEST(Calibration, SettingsRefuseWhatTheParamsFileCouldNotHold) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("gait_timing_factor"), std::string::npos) << e.what();
   }
-  s.free = {{CalibratedParameter::kTorqueScale, 0.8, 1.2}, {CalibratedParameter::kTorqueScale, 0.9, 1.1}};
+  s.free = {{CalibratedParameter::kTorqueScale, 0.8, 1.2},
+            {CalibratedParameter::kTorqueScale, 0.9, 1.1}};
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s.free = {{CalibratedParameter::kTorqueScale, 0.8, 1.2}};
   s.budget = 0;
@@ -122,8 +123,8 @@ TEST(Calibration, RecoversTorqueScaleOfSimulatedLog) {
   SimulatorParams truth;
   truth.paw_friction = 0.9;
   truth.torque_scale = 0.85;
-  const LapLog log = simulated_log({"thesis-gen002", "thesis-gen047", "thesis-gen050", "thesis-gen095"},
-                                   truth, dir / "log.csv");
+  const LapLog log = simulated_log(
+      {"thesis-gen002", "thesis-gen047", "thesis-gen050", "thesis-gen095"}, truth, dir / "log.csv");
 
   CalibrationSettings s;
   s.free = {{CalibratedParameter::kTorqueScale, 0.6, 1.4}};
@@ -133,7 +134,8 @@ TEST(Calibration, RecoversTorqueScaleOfSimulatedLog) {
   s.jobs = 2;
   const CalibrationResult r = calibrate(kFiles, log, s);
   std::ostringstream history;
-  for (const CalibrationEvaluation& e : r.history) history << e.params.torque_scale << ": " << e.loss_cm2_s2 << "\n";
+  for (const CalibrationEvaluation& e : r.history)
+    history << e.params.torque_scale << ": " << e.loss_cm2_s2 << "\n";
   EXPECT_NEAR(r.params.torque_scale, 0.85, 0.08) << history.str();
   EXPECT_EQ(r.params.paw_friction, 0.9);
   EXPECT_EQ(r.params.gait_timing_factor, 1.0);
@@ -146,9 +148,11 @@ TEST(Calibration, RecoversTorqueScaleOfSimulatedLog) {
 // seed gives the same history whether one thread or two replay the trials.
 TEST(Calibration, StartsAtStartAndIsReproducibleWhateverTheThreadCount) {
   const fs::path dir = test_dir("reproducible");
-  const LapLog log = simulated_log({"thesis-gen002", "thesis-gen047"}, SimulatorParams{}, dir / "log.csv");
+  const LapLog log =
+      simulated_log({"thesis-gen002", "thesis-gen047"}, SimulatorParams{}, dir / "log.csv");
   CalibrationSettings s;
-  s.free = {{CalibratedParameter::kTorqueScale, 0.6, 1.4}, {CalibratedParameter::kPawFriction, 0.4, 1.4}};
+  s.free = {{CalibratedParameter::kTorqueScale, 0.6, 1.4},
+            {CalibratedParameter::kPawFriction, 0.4, 1.4}};
   s.start.torque_scale = 1.7;  // outside the box: clamped to 1.4
   s.budget = 3;
   s.seed = 7;
@@ -216,10 +220,11 @@ TEST(Calibration, LeaveOneOutPredictsEachRowWithParamsFittedWithoutIt) {
 TEST(CalibrateCommand, WritesParamsFileThatLoadsBackAndRefusesMalformedLog) {
   const fs::path dir = test_dir("command");
   simulated_log({"thesis-gen002"}, SimulatorParams{}, dir / "log.csv");
-  const std::string command = std::string(WEARLAB_BINARY) + " calibrate --log '" +
-                              (dir / "log.csv").string() + "' --out '" + (dir / "cal.toml").string() +
-                              "' --free torque_scale=0.7:1.3 --budget 2 --seed 3 --jobs 1 --json > '" +
-                              (dir / "out.json").string() + "' 2> '" + (dir / "err.txt").string() + "'";
+  const std::string command =
+      std::string(WEARLAB_BINARY) + " calibrate --log '" + (dir / "log.csv").string() +
+      "' --out '" + (dir / "cal.toml").string() +
+      "' --free torque_scale=0.7:1.3 --budget 2 --seed 3 --jobs 1 --json > '" +
+      (dir / "out.json").string() + "' 2> '" + (dir / "err.txt").string() + "'";
   int raw = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   ASSERT_EQ(WEXITSTATUS(raw), 0) << read_text(dir / "err.txt");
@@ -233,8 +238,9 @@ TEST(CalibrateCommand, WritesParamsFileThatLoadsBackAndRefusesMalformedLog) {
   std::string text = read_text(dir / "log.csv");
   text.replace(text.find("ERS-7,thesis-gen002,0,1,"), 24, "ERS-7,thesis-gen002,0,one,");
   std::ofstream(dir / "bad.csv") << text;
-  raw = std::system((std::string(WEARLAB_BINARY) + " calibrate --log '" + (dir / "bad.csv").string() +
-                     "' --out '" + (dir / "bad.toml").string() + "' 2> '" + (dir / "bad_err.txt").string() + "'")
+  raw = std::system((std::string(WEARLAB_BINARY) + " calibrate --log '" +
+                     (dir / "bad.csv").string() + "' --out '" + (dir / "bad.toml").string() +
+                     "' 2> '" + (dir / "bad_err.txt").string() + "'")
                         .c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 2);

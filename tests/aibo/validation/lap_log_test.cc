@@ -77,7 +77,8 @@ LapLogRow make_row(const std::string& id, TrialStatus status, std::vector<double
   double total_s = 0.0;
   for (double t : laps_s) total_s += t;
   if (status == TrialStatus::kOk) row.speed_cm_s = 100.0 * row.laps * 1.8 / total_s;
-  for (int g = 0; g < kLapLogGeneCount; ++g) row.genes[static_cast<std::size_t>(g)] = 0.1 * g + 1.0 / 3.0;
+  for (int g = 0; g < kLapLogGeneCount; ++g)
+    row.genes[static_cast<std::size_t>(g)] = 0.1 * g + 1.0 / 3.0;
   return row;
 }
 
@@ -403,16 +404,17 @@ TEST(LapLog, VersionOneRichLogStillReads) {
     header += g < 10 ? ",g0" + std::to_string(g) : ",g" + std::to_string(g);
     values += ",1";
   }
-  write_lines(dir / "old.csv", {header + ",status,abort_reason,lap1_s,lap2_s,telemetry",
-                                values + ",ok,,6,6,"});
+  write_lines(dir / "old.csv",
+              {header + ",status,abort_reason,lap1_s,lap2_s,telemetry", values + ",ok,,6,6,"});
   const LapLog log = read_lap_log(dir / "old.csv");
   EXPECT_EQ(log.format_version, 1);
   ASSERT_EQ(log.rows.size(), 1u);
   EXPECT_TRUE(log.rows[0].lap_distances_m.empty());
   EXPECT_EQ(log.rows[0].lap_distance_m, 1.8);
   // a version this wearlab does not know is named
-  write_lines(dir / "future.csv", {"format_version," + header + ",status,abort_reason,lap1_s,"
-                                   "lap2_s,lap1_m,lap2_m,distance_source,telemetry",
+  write_lines(dir / "future.csv", {"format_version," + header +
+                                       ",status,abort_reason,lap1_s,"
+                                       "lap2_s,lap1_m,lap2_m,distance_source,telemetry",
                                    "3," + values + ",ok,,6,6,1.8,1.8,geometry,"});
   EXPECT_TRUE(contains(read_error(dir / "future.csv"), "(format_version): '3' (expected 2"));
 }

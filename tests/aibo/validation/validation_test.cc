@@ -48,7 +48,8 @@ int run_wearlab(const std::string& args, const fs::path& out, const fs::path& er
 }
 
 // a row of a rich log for the gait `preset`, walked over `laps` laps of `lap_distance_m`
-LapLogRow row_for(const std::string& preset, const std::string& trial_id, int laps, double lap_distance_m) {
+LapLogRow row_for(const std::string& preset, const std::string& trial_id, int laps,
+                  double lap_distance_m) {
   LapLogRow row;
   row.robot = "ERS-7";
   row.trial_id = trial_id;
@@ -125,7 +126,8 @@ TEST(Validation, JointAngleErrorOfConstantOffsetIsThatOffset) {
   for (int k = 1; k <= 30; ++k) {
     TelemetryFrame f;
     f.time_s = 0.013 * k;  // between trace frames; the last ones after 0.4 s are outside
-    for (int j = 0; j < 12; ++j) f.joint_rad[j] = (0.1 + 0.05 * j) * f.time_s - 0.2 - 0.01 * (j + 1);
+    for (int j = 0; j < 12; ++j)
+      f.joint_rad[j] = (0.1 + 0.05 * j) * f.time_s - 0.2 - 0.01 * (j + 1);
     logged.frames.push_back(f);
   }
   const JointAngleComparison c = compare_joint_angles(logged, trace);
@@ -146,7 +148,8 @@ TEST(Validation, ThesisLapsReplayAsFourTrialsWithLoggedSpeeds) {
   const SimulatedRobotModel robot(kRobotDir / "aibo_ers7.urdf", kRobotDir / "servos.toml");
   const ValidationReport report = validate_lap_log(robot, log, 2);
   ASSERT_EQ(report.trials.size(), 4u);
-  const std::vector<std::string> ids = {"thesis-gen002", "thesis-gen047", "thesis-gen050", "thesis-gen095"};
+  const std::vector<std::string> ids = {"thesis-gen002", "thesis-gen047", "thesis-gen050",
+                                        "thesis-gen095"};
   const std::vector<double> logged = {36.05, 32.65, 35.45, 33.35};  // thesis Table 4.3
   std::vector<double> sim;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -175,9 +178,9 @@ TEST(Validation, SimulatorAgreesWithItsOwnLogAndTelemetry) {
   LapLogRow row = row_for("thesis-gen002", "self-1", kShortLaps, kShortLapM);
   wear::ServoBank bank(robot.servo_table());
   std::vector<TraceFrame> trace;
-  const TrialResult result =
-      run_trial(robot, gait_preset("thesis-gen002"), replay_protocol(row, LapDistanceReading::kWalked),
-                TrialConditions{}, bank, true, &trace);
+  const TrialResult result = run_trial(robot, gait_preset("thesis-gen002"),
+                                       replay_protocol(row, LapDistanceReading::kWalked),
+                                       TrialConditions{}, bank, true, &trace);
   ASSERT_EQ(result.end_reason, "completed");
   Telemetry telemetry;
   for (const TraceFrame& f : trace) {
@@ -247,7 +250,8 @@ TEST(ValidateCommand, WritesCsvAndJsonWithStatistics) {
   log.rows = {a, b};
   write_lap_log(dir / "log.csv", log);
   const int code = run_wearlab("validate --log '" + (dir / "log.csv").string() + "' --out '" +
-                                   (dir / "out").string() + "' --no-figure --jobs 2 --json "
+                                   (dir / "out").string() +
+                                   "' --no-figure --jobs 2 --json "
                                    "--lap-distance walked",
                                dir / "stdout.json", dir / "stderr.txt");
   ASSERT_EQ(code, 0) << read_text(dir / "stderr.txt");
@@ -271,7 +275,10 @@ TEST(ValidateCommand, WritesCsvAndJsonWithStatistics) {
   for (std::string line; std::getline(csv, line);) lines.push_back(line);
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0].rfind("trial_id,line,generation,status,laps,lap_distance_m,replayed,note,"
-                           "real_speed_cm_s,sim_speed_cm_s,error_cm_s,", 0), 0u) << lines[0];
+                           "real_speed_cm_s,sim_speed_cm_s,error_cm_s,",
+                           0),
+            0u)
+      << lines[0];
   EXPECT_EQ(lines[1].rfind("a,2,0,ok,1,0.6,1,,30,", 0), 0u) << lines[1];
   const std::string summary = read_text(dir / "out" / "validation_summary.csv");
   EXPECT_NE(summary.find(",motor_speed_scale,lap_distance\n"), std::string::npos) << summary;

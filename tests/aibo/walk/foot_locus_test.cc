@@ -37,7 +37,9 @@ void expect_point(const Eigen::Vector3d& got, double x, double y, double z) {
   EXPECT_NEAR(got.z(), z, 1e-12);
 }
 
-double swing_phase(double swing_fraction) { return 0.5 + 0.5 * swing_fraction; }
+double swing_phase(double swing_fraction) {
+  return 0.5 + 0.5 * swing_fraction;
+}
 
 // Without overlap the plain rectangle passes through its four corners at the hand-computed
 // phases (the top corners at the ends of the rise and of the carry).

@@ -123,8 +123,8 @@ TEST(GaitGenes, ClampMovesOutOfRangeGenesToNearestBound) {
   const ClampResult result = clamp_to_safe_range(GaitGenes(values));
   EXPECT_EQ(result.clamped_count, 2);
   for (int i = 0; i < kGeneCount; ++i) {
-    const bool expected = i == gene_index(Gene::kFrontShoulderHeight) ||
-                          i == gene_index(Gene::kBackStepWidth);
+    const bool expected =
+        i == gene_index(Gene::kFrontShoulderHeight) || i == gene_index(Gene::kBackStepWidth);
     EXPECT_EQ(result.clamped[i], expected) << gene_table()[i].id;
   }
   EXPECT_DOUBLE_EQ(result.genes[Gene::kFrontShoulderHeight], 105.0);
@@ -221,11 +221,13 @@ TEST(GaitGenesToml, MalformedFilesAreRejectedWithReasons) {
   const std::string good = genes_toml(gait_preset("default"), false);
 
   std::string missing = good;
-  missing.erase(missing.find("g13 ="), missing.find('\n', missing.find("g13 =")) - missing.find("g13 =") + 1);
+  missing.erase(missing.find("g13 ="),
+                missing.find('\n', missing.find("g13 =")) - missing.find("g13 =") + 1);
   EXPECT_NE(error_of(missing).find("lacks g13"), std::string::npos) << error_of(missing);
 
   const std::string unknown = good + "g21 = 1.0\n";
-  EXPECT_NE(error_of(unknown).find("genes.g21: unknown gene"), std::string::npos) << error_of(unknown);
+  EXPECT_NE(error_of(unknown).find("genes.g21: unknown gene"), std::string::npos)
+      << error_of(unknown);
 
   const std::string repeated = good + "front_shoulder_height = 90\n";
   EXPECT_NE(error_of(repeated).find("gene g01 is already given as"), std::string::npos)

@@ -12,10 +12,14 @@ namespace wearlab::aibo {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double deg(double d) { return d * kPi / 180.0; }
+constexpr double deg(double d) {
+  return d * kPi / 180.0;
+}
 
 // grid points lo, ..., hi (n >= 2)
-double grid(double lo, double hi, int i, int n) { return lo + (hi - lo) * i / (n - 1); }
+double grid(double lo, double hi, int i, int n) {
+  return lo + (hi - lo) * i / (n - 1);
+}
 
 void expect_near_vec(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol_m) {
   EXPECT_NEAR(actual.x(), expected.x(), tol_m);

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "aibo/walk/leg_kinematics.h"
 
@@ -27,7 +27,9 @@ namespace wearlab::aibo {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double deg(double d) { return d * kPi / 180.0; }
+constexpr double deg(double d) {
+  return d * kPi / 180.0;
+}
 
 const std::filesystem::path kUrdfFile =
     std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7" / "aibo_ers7.urdf";

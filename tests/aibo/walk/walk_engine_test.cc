@@ -14,7 +14,9 @@ namespace {
 const std::vector<std::string> kThesisGaits = {"thesis-gen002", "thesis-gen047", "thesis-gen050",
                                                "thesis-gen095"};
 
-int index_of(Leg leg) { return static_cast<int>(leg); }
+int index_of(Leg leg) {
+  return static_cast<int>(leg);
+}
 
 // body frame -> world (ground-aligned) frame: a nose-down pitch about body y
 Eigen::Vector3d to_world(const WalkParameters& p, const Eigen::Vector3d& body_m) {

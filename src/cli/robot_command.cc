@@ -25,20 +25,6 @@ struct RobotCheckOptions {
   bool json = false;
 };
 
-const char* type_name(physics::JointType type) {
-  switch (type) {
-    case physics::JointType::kRevolute:
-      return "revolute";
-    case physics::JointType::kContinuous:
-      return "continuous";
-    case physics::JointType::kPrismatic:
-      return "prismatic";
-    case physics::JointType::kFixed:
-      return "fixed";
-  }
-  return "unknown";
-}
-
 // a limit as JSON: null when there is none (infinite)
 nlohmann::json limit_json(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
@@ -60,7 +46,7 @@ nlohmann::json to_json(const physics::RobotModel& model, const std::vector<std::
   nlohmann::json joints = nlohmann::json::array();
   for (const physics::Joint& joint : model.joints()) {
     joints.push_back({{"name", joint.name},
-                      {"type", type_name(joint.type)},
+                      {"type", physics::joint_type_name(joint.type)},
                       {"parent", model.links()[joint.parent_link].name},
                       {"child", model.links()[joint.child_link].name},
                       {"lower", limit_json(joint.lower)},
@@ -98,7 +84,7 @@ void print_text(const physics::RobotModel& model, const std::vector<std::string>
   }
   std::cout << "joints: name type [lower, upper] effort velocity\n";
   for (const physics::Joint& joint : model.joints()) {
-    std::cout << "  " << joint.name << " " << type_name(joint.type);
+    std::cout << "  " << joint.name << " " << physics::joint_type_name(joint.type);
     if (joint.type != physics::JointType::kFixed) {
       std::cout << " [" << joint.lower << ", " << joint.upper << "] " << joint.effort_limit << " "
                 << joint.velocity_limit;

@@ -789,4 +789,18 @@ RobotModel load_robot_model(const std::filesystem::path& urdf, const LoadOptions
   return model;
 }
 
+const char* joint_type_name(JointType type) {
+  switch (type) {
+    case JointType::kRevolute:
+      return "revolute";
+    case JointType::kContinuous:
+      return "continuous";
+    case JointType::kPrismatic:
+      return "prismatic";
+    case JointType::kFixed:
+      return "fixed";
+  }
+  return "fixed";
+}
+
 }  // namespace wearlab::physics

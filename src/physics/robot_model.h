@@ -21,6 +21,9 @@ namespace wearlab::physics {
 /// URDF joint types the loader accepts (`floating` and `planar` are rejected).
 enum class JointType { kRevolute, kContinuous, kPrismatic, kFixed };
 
+/// The URDF name of a joint type: "revolute", "continuous", "prismatic" or "fixed".
+const char* joint_type_name(JointType type);
+
 /// URDF geometry types.
 enum class GeometryType { kSphere, kBox, kCylinder, kMesh };
 

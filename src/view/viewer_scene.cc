@@ -20,20 +20,6 @@ void put_pose(nlohmann::json& j, const Eigen::Isometry3d& pose) {
   j["quat"] = {q.x(), q.y(), q.z(), q.w()};
 }
 
-std::string joint_type_name(physics::JointType type) {
-  switch (type) {
-    case physics::JointType::kRevolute:
-      return "revolute";
-    case physics::JointType::kContinuous:
-      return "continuous";
-    case physics::JointType::kPrismatic:
-      return "prismatic";
-    case physics::JointType::kFixed:
-      return "fixed";
-  }
-  return "fixed";
-}
-
 nlohmann::json mesh_json(const physics::Mesh& mesh) {
   std::vector<long> v;
   v.reserve(3 * mesh.vertices_m.size());
@@ -95,7 +81,7 @@ nlohmann::json robot_scene_json(const physics::RobotModel& robot) {
   nlohmann::json joints = nlohmann::json::array();
   for (const physics::Joint& joint : robot.joints()) {
     nlohmann::json j = {{"name", joint.name},
-                        {"type", joint_type_name(joint.type)},
+                        {"type", physics::joint_type_name(joint.type)},
                         {"parent", joint.parent_link},
                         {"child", joint.child_link},
                         {"axis", {joint.axis.x(), joint.axis.y(), joint.axis.z()}}};

@@ -46,6 +46,14 @@ const std::string kGoodInertial =
     "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>\n";
 
 // the arm loads with its two joints in URDF order, their limits, and its masses
+// Joint types are named as URDF writes them.
+TEST(RobotModel, JointTypeNamesAreTheUrdfNames) {
+  EXPECT_STREQ(joint_type_name(JointType::kRevolute), "revolute");
+  EXPECT_STREQ(joint_type_name(JointType::kContinuous), "continuous");
+  EXPECT_STREQ(joint_type_name(JointType::kPrismatic), "prismatic");
+  EXPECT_STREQ(joint_type_name(JointType::kFixed), "fixed");
+}
+
 TEST(RobotModel, LoadsJointsLimitsAndMasses) {
   const RobotModel model = load_robot_model(data_path("two_link_arm.urdf"));
   EXPECT_EQ(model.name(), "two_link_arm");

@@ -7,16 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "view_test_support.h"
+
 namespace wearlab::view {
 namespace {
 
-std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP) / "view";
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path path = dir / name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
+using testing::write_file;
 
 // the message of the std::invalid_argument `read_trace_table` throws for `text`
 std::string error_of(const std::string& name, const std::string& text) {

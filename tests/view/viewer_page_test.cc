@@ -8,19 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "view_test_support.h"
+
 #include "view/viewer_assets.h"
 #include "wear/servo_params.h"
 
 namespace wearlab::view {
 namespace {
 
-std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::path(WEARLAB_TEST_TMP) / "view";
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path path = dir / name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
+using testing::write_file;
 
 // a two-frame trace with every column the page needs (and life used when asked)
 std::string small_trace(bool life_used) {

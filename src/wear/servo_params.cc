@@ -189,13 +189,6 @@ ToothFatigueCurve tooth_fatigue_curve(const ServoParams& params, Band band) {
   return curve;
 }
 
-std::optional<int> servo_index(std::string_view name) {
-  for (int i = 0; i < kServoCount; ++i) {
-    if (kServoNames[i] == name) return i;
-  }
-  return std::nullopt;
-}
-
 std::optional<JointType> parse_joint_type(std::string_view name) {
   if (name == "J1") return JointType::kJ1;
   if (name == "J2") return JointType::kJ2;

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "wear/gear_fatigue.h"
+#include "wear/servo_layout.h"
 
 namespace wearlab::wear {
 
@@ -22,18 +23,6 @@ enum class JointType : int { kJ1 = 0, kJ2 = 1, kJ3 = 2 };
 
 /// Number of joint types.
 inline constexpr int kJointTypeCount = 3;
-
-/// Number of leg servos in a bank.
-inline constexpr int kServoCount = 12;
-
-/// Leg servo names in URBI order (../shared/references/aibo-ers7.md §1.1); the index of a
-/// name is the servo's index in every per-servo array of this library.
-inline constexpr std::array<std::string_view, kServoCount> kServoNames = {
-    "legLF1", "legLF2", "legLF3", "legRF1", "legRF2", "legRF3",
-    "legLH1", "legLH2", "legLH3", "legRH1", "legRH2", "legRH3"};
-
-/// Index of a servo name in `kServoNames`, or nullopt when the name is not one of them.
-std::optional<int> servo_index(std::string_view name);
 
 /// Joint type named "J1", "J2" or "J3", or nullopt for anything else.
 std::optional<JointType> parse_joint_type(std::string_view name);

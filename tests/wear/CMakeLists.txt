@@ -1,5 +1,6 @@
 # wear_tests: the servo model (one file per unit of src/wear) and the `wearlab servo` command
 set(wear_test_sources
+  servo_layout_test.cc
   servo_params_test.cc
   motor_test.cc
   thermal_test.cc

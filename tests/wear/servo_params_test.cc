@@ -135,10 +135,8 @@ TEST(ServoParams, TableConstructorValidates) {
   EXPECT_NE(message.find("gear_efficiency = 0.6"), std::string::npos) << message;
 }
 
-// names and indices of servos and joint types translate both ways
-TEST(ServoParams, ServoAndTypeNamesRoundTrip) {
-  for (int i = 0; i < kServoCount; ++i) EXPECT_EQ(servo_index(kServoNames[i]), i);
-  EXPECT_FALSE(servo_index("legLF4"));
+// names of joint types translate both ways
+TEST(ServoParams, JointTypeNamesRoundTrip) {
   EXPECT_EQ(parse_joint_type("J3"), JointType::kJ3);
   EXPECT_EQ(joint_type_name(JointType::kJ2), "J2");
   EXPECT_FALSE(parse_joint_type("j1"));

@@ -4,12 +4,19 @@
 #   scripts/sanitize.sh                   # everything (docs/hardening.md gives the time)
 #   scripts/sanitize.sh study_tests -R 'StudySpec|Journal'   # one test binary, a ctest subset
 #   scripts/sanitize.sh study_tests,physics_tests -R 'Journal|MeshLoader'   # several binaries
+#   scripts/sanitize.sh --no-cli wear_tests,deal_tests,physics_tests -L '^(wear|deal|physics)_tests$'
 # The first argument, when given, is the build target (or a comma-separated list of them; the
-# wearlab command is always built, as tests start it); the rest go to ctest. Without ctest options
-# the MPI tests (MpiStudy.*) run last, without leak checking (Open MPI's own leaks; see below).
+# wearlab command is built too, as tests start it, unless --no-cli comes first: for suites that
+# never start it); the rest go to ctest. Without ctest options the MPI tests (MpiStudy.*) run
+# last, without leak checking (Open MPI's own leaks; see below).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${WEARLAB_SANITIZE_BUILD:-$root/build-sanitize}
+cli_target=wearlab
+if [[ ${1:-} == --no-cli ]]; then
+  cli_target=
+  shift
+fi
 targets=${1:-all}
 [[ $# -gt 0 ]] && shift
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEARLAB_SANITIZE=ON -DWEARLAB_BUILD_BENCH=OFF \
@@ -18,7 +25,7 @@ if [[ $targets == all ]]; then
   cmake --build "$build" -j"${JOBS:-2}"
 else
   IFS=, read -r -a target_list <<< "$targets"
-  cmake --build "$build" -j"${JOBS:-2}" --target wearlab "${target_list[@]}"
+  cmake --build "$build" -j"${JOBS:-2}" --target $cli_target "${target_list[@]}"
 fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

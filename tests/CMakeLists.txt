@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # wearlab_add_test_suite(NAME SOURCES... LIBS ...): one test executable per library,
-# one source file per unit; every TEST becomes one ctest test.
+# one source file per unit; every TEST becomes one ctest test, labelled with the suite's name
+# (`ctest -L '^wear_tests$'` runs one suite).
 function(wearlab_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -13,7 +14,7 @@ function(wearlab_add_test_suite name)
     WEARLAB_BINARY="$<TARGET_FILE:wearlab>"
     WEARLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "WEARLAB_TEST=1")
+    PROPERTIES ENVIRONMENT "WEARLAB_TEST=1" LABELS ${name})
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)

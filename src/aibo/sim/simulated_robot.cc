@@ -9,15 +9,16 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include <toml++/toml.h>
 
+#include "aibo/walk/leg_kinematics.h"
 #include "wear/motor.h"
 
 namespace wearlab::aibo {
 namespace {
-
-constexpr std::array<const char*, 4> kPawLinks = {"pawLF", "pawRF", "pawLH", "pawRH"};
 
 // the parameters a params file may set, and the values it accepts
 struct SimulatorParamField {
@@ -38,10 +39,10 @@ constexpr std::array<SimulatorParamField, 5> kSimulatorParamFields = {{
 constexpr const char* kSimulatorParamNames =
     "paw_friction, servo_stiffness_scale, torque_scale, gait_timing_factor or motor_speed_scale";
 
-int require_link(const physics::RobotModel& robot, const char* name) {
+int require_link(const physics::RobotModel& robot, std::string_view name) {
   const int index = robot.find_link(name);
   if (index < 0) {
-    throw std::invalid_argument(robot.source_file().string() + ": link '" + name +
+    throw std::invalid_argument(robot.source_file().string() + ": link '" + std::string(name) +
                                 "' missing (the ERS-7 model needs body, head and pawLF..pawRH)");
   }
   return index;
@@ -157,7 +158,7 @@ SimulatedRobotModel::SimulatedRobotModel(const std::filesystem::path& urdf,
   for (int servo = 0; servo < wear::kServoCount; ++servo) {
     joint_of_servo_[servo] = robot_.actuated_index(wear::kServoNames[servo]);
   }
-  for (int leg = 0; leg < 4; ++leg) paw_links_[leg] = require_link(robot_, kPawLinks[leg]);
+  for (int leg = 0; leg < kLegCount; ++leg) paw_links_[leg] = require_link(robot_, kPawNames[leg]);
   body_link_ = require_link(robot_, "body");
   require_link(robot_, "head");
 

@@ -10,10 +10,12 @@
 #include <string_view>
 #include <vector>
 
+#include "aibo/walk/leg_kinematics.h"
 #include "physics/health.h"
 #include "physics/pd_servo.h"
 #include "physics/robot_model.h"
 #include "physics/world.h"
+#include "wear/servo_layout.h"
 #include "wear/servo_params.h"
 
 namespace wearlab::aibo {
@@ -108,8 +110,8 @@ class SimulatedRobotModel {
   wear::ServoTable servo_table_;
   SimulatorParams params_;
   ServoGains gains_;
-  std::array<int, 12> joint_of_servo_{};
-  std::array<int, 4> paw_links_{};
+  wear::PerServo<int> joint_of_servo_{};
+  std::array<int, kLegCount> paw_links_{};
   int body_link_ = -1;
   physics::HealthLimits health_limits_;
 };

@@ -14,7 +14,7 @@ namespace wearlab::aibo {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Joints = std::array<double, kUrbiLegJointCount>;
+using Joints = wear::PerServo<double>;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kMPerCm = 0.01;
@@ -46,12 +46,12 @@ SampleLayout sample_layout(const RobotTrialOptions& o) {
   layout.pwm = o.read_pwm;
   layout.vision = o.vision;
   auto& refs = layout.refs;
-  for (auto j : kUrbiLegJoints) refs.push_back({std::string(j), "val"});
+  for (auto j : wear::kServoNames) refs.push_back({std::string(j), "val"});
   if (layout.pwm) {
-    for (auto j : kUrbiLegJoints) refs.push_back({std::string(j), o.pwm_attribute});
+    for (auto j : wear::kServoNames) refs.push_back({std::string(j), o.pwm_attribute});
   }
   for (auto a : kUrbiAccelerometers) refs.push_back({std::string(a), "val"});
-  for (auto p : kUrbiPawSwitches) refs.push_back({std::string(p), "val"});
+  for (auto p : kPawNames) refs.push_back({std::string(p), "val"});
   for (auto d : kUrbiDistanceSensors) refs.push_back({std::string(d), "val"});
   if (layout.vision) {
     refs.push_back({std::string(kUrbiVisionObject), "visible"});
@@ -79,12 +79,12 @@ std::optional<Sample> parse_sample(const UrbiReply& reply, const SampleLayout& l
   Sample s;
   s.time_s = 1e-3 * static_cast<double>(reply.timestamp_ms);
   std::size_t k = 0;
-  for (int j = 0; j < kUrbiLegJointCount; ++j, ++k) {
+  for (int j = 0; j < wear::kServoCount; ++j, ++k) {
     if (std::abs((*values)[k]) > 360.0) return bad(k, "an angle within ±360 deg");
     s.joint_rad[j] = (*values)[k] * kRadPerDeg;
   }
   if (layout.pwm) {
-    for (int j = 0; j < kUrbiLegJointCount; ++j, ++k) {
+    for (int j = 0; j < wear::kServoCount; ++j, ++k) {
       if (std::abs((*values)[k]) > 1.0) return bad(k, "a duty in [-1, 1]");
       s.duty[j] = (*values)[k];
     }
@@ -380,7 +380,7 @@ std::optional<SensorReadings> UrbiTrialRobot::apply_frame(const FrameCommand& co
   if (stalled || l.gliding) {
     const double step_rad = l.o.max_joint_speed_rad_s * kJointFrameS;
     l.gliding = false;
-    for (int j = 0; j < kUrbiLegJointCount; ++j) {
+    for (int j = 0; j < wear::kServoCount; ++j) {
       const double delta = targets[j] - l.last_sent[j];
       if (std::abs(delta) > step_rad) {
         targets[j] = l.last_sent[j] + std::copysign(step_rad, delta);

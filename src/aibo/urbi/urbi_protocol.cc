@@ -279,11 +279,11 @@ std::string format_urbi_watchdog(std::string_view tag, std::string_view heartbea
          format_urbi_number(1000.0 * timeout_s) + ") motors off;";
 }
 
-std::string format_urbi_joint_targets(const std::array<double, kUrbiLegJointCount>& targets_rad) {
+std::string format_urbi_joint_targets(const wear::PerServo<double>& targets_rad) {
   std::string out;
-  for (int j = 0; j < kUrbiLegJointCount; ++j) {
+  for (int j = 0; j < wear::kServoCount; ++j) {
     if (j > 0) out += " & ";
-    out += kUrbiLegJoints[j];
+    out += wear::kServoNames[j];
     out += ".val = ";
     out += format_urbi_number(targets_rad[j] * kDegPerRad);
   }

@@ -28,24 +28,16 @@
 #include <string_view>
 #include <vector>
 
+#include "aibo/walk/leg_kinematics.h"
+#include "wear/servo_layout.h"
+
 namespace wearlab::aibo {
 
 /// The standard port of the URBI server (liburbi `URBI_PORT`, aibo-ers7.md §4.1).
 inline constexpr int kUrbiPort = 54000;
 
-/// Number of leg joints streamed over URBI.
-inline constexpr int kUrbiLegJointCount = 12;
-
-/// URBI device names of the leg joints, in the URBI / Tekkotsu leg order of
-/// aibo/leg_kinematics.h (legLF, legRF, legLH, legRH), J1..J3 within each leg
-/// (aibo-ers7.md §1.1).
-inline constexpr std::array<std::string_view, kUrbiLegJointCount> kUrbiLegJoints = {
-    "legLF1", "legLF2", "legLF3", "legRF1", "legRF2", "legRF3",
-    "legLH1", "legLH2", "legLH3", "legRH1", "legRH2", "legRH3"};
-
-/// URBI device names of the paw switches, in leg order LF, RF, LH, RH (aibo-ers7.md §4.1).
-inline constexpr std::array<std::string_view, 4> kUrbiPawSwitches = {"pawLF", "pawRF", "pawLH",
-                                                                     "pawRH"};
+// The leg joints' URBI device names are the servo names, wear::kServoNames (URBI order); the
+// paw switches' are the paw names, kPawNames (aibo/walk/leg_kinematics.h, leg order).
 
 /// URBI device names of the accelerometer axes x, y, z (a1, a2, a3; [m/s²]).
 inline constexpr std::array<std::string_view, 3> kUrbiAccelerometers = {"accelX", "accelY",
@@ -129,7 +121,7 @@ std::string format_urbi_watchdog(std::string_view tag, std::string_view heartbea
 
 /// `legLF1.val = <deg> & ... & legRH3.val = <deg>;` for the 12 leg targets, given in URBI
 /// joint order [rad] and sent in degrees (URBI's joint unit, aibo-ers7.md §4.1).
-std::string format_urbi_joint_targets(const std::array<double, kUrbiLegJointCount>& targets_rad);
+std::string format_urbi_joint_targets(const wear::PerServo<double>& targets_rad);
 
 /// `<tag>: [<ref>, <ref>, ...];`; `tag` must be an identifier and `refs` non-empty
 /// (std::invalid_argument otherwise: a programming error, not link data).

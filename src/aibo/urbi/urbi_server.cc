@@ -23,8 +23,6 @@
 namespace wearlab::aibo {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kCmPerM = 100.0;
 constexpr int kPollSliceMs = 20;
@@ -130,7 +128,7 @@ std::string UrbiServer::evaluate_read(const UrbiStatement& st, std::string* erro
   std::vector<double> values;
   for (const UrbiRef& ref : st.reads) {
     const bool val = ref.attribute == "val";
-    if (const int j = index_of(ref.device, kUrbiLegJoints); j >= 0) {
+    if (const int j = index_of(ref.device, wear::kServoNames); j >= 0) {
       if (val) {
         values.push_back(s.joint_rad[j] * kDegPerRad);
         continue;
@@ -142,7 +140,7 @@ std::string UrbiServer::evaluate_read(const UrbiStatement& st, std::string* erro
     } else if (const int a = index_of(ref.device, kUrbiAccelerometers); a >= 0 && val) {
       values.push_back(s.accel_m_s2[a]);
       continue;
-    } else if (const int p = index_of(ref.device, kUrbiPawSwitches); p >= 0 && val) {
+    } else if (const int p = index_of(ref.device, kPawNames); p >= 0 && val) {
       values.push_back(s.paw_switch[p] ? 1.0 : 0.0);
       continue;
     } else if (const int d = index_of(ref.device, kUrbiDistanceSensors); d >= 0 && val) {
@@ -196,72 +194,77 @@ void UrbiServer::handle_line(Connection& c, const std::string& line) {
   const bool garbage =
       faults.garbage_after_frames >= 0 && frames_before >= faults.garbage_after_frames;
 
-  // run the statements in order
   std::string replies;
-  for (const UrbiStatement& st : *statements) {
-    const std::string tag = st.tag.empty() ? "notag" : st.tag;
-    switch (st.kind) {
-      case UrbiStatementKind::kMotors:
-        set_motors(st.motors_on, "command");
-        ++(st.motors_on ? stats_.motors_on_commands : stats_.motors_off_commands);
-        break;
-      case UrbiStatementKind::kStopAll:
-        break;
-      case UrbiStatementKind::kHeartbeat:
-        heartbeats_[st.heartbeat] = Clock::now();
-        break;
-      case UrbiStatementKind::kWatchdog:
-        std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == tag; });
-        if (!heartbeats_.count(st.heartbeat)) heartbeats_[st.heartbeat] = Clock::now();
-        watchdogs_.push_back({tag, st.heartbeat, st.watchdog_ms, false});
-        break;
-      case UrbiStatementKind::kStopTag:
-        std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == st.stop_tag; });
-        break;
-      case UrbiStatementKind::kAssign: {
-        std::vector<std::pair<int, double>> targets;
-        for (const auto& [ref, value] : st.assigns) {
-          const int j = index_of(ref.device, kUrbiLegJoints);
-          if (j < 0 || ref.attribute != "val") {
-            error = "cannot assign " + ref.device + "." + ref.attribute +
-                    " (only leg joints legLF1..legRH3 .val)";
-            break;
-          }
-          targets.emplace_back(j, value / kDegPerRad);
-        }
-        if (targets.size() != st.assigns.size()) {
-          ++stats_.error_replies;
-          replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kError, error);
-          break;
-        }
-        for (const auto& [j, target_rad] : targets) robot_.set_joint_target(j, target_rad);
-        ++c.frames;
-        ++stats_.frames;
-        if (options_.clock == UrbiClockMode::kLockStep) {
-          robot_.advance(options_.frame_s);
-          ++robot_frames_;
-        }
-        break;
-      }
-      case UrbiStatementKind::kRead: {
-        error.clear();
-        const std::string payload = evaluate_read(st, &error);
-        if (!error.empty()) {
-          ++stats_.error_replies;
-          replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kError, error);
-        } else {
-          replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kValue, payload);
-        }
-        break;
-      }
-    }
-  }
+  for (const UrbiStatement& st : *statements) run_statement(c, st, replies);
   stats_.robot_time_s = static_cast<double>(robot_frames_) * options_.frame_s;
   if (garbage) {
     ++stats_.garbage_lines;
     queue_reply(c, std::string(kGarbageLine) + "\n", frames_before);
   } else if (!replies.empty()) {
     queue_reply(c, replies, frames_before);
+  }
+}
+
+// (the stats mutex held)
+void UrbiServer::run_statement(Connection& c, const UrbiStatement& st, std::string& replies) {
+  const std::string tag = st.tag.empty() ? "notag" : st.tag;
+  switch (st.kind) {
+    case UrbiStatementKind::kMotors:
+      set_motors(st.motors_on, "command");
+      ++(st.motors_on ? stats_.motors_on_commands : stats_.motors_off_commands);
+      break;
+    case UrbiStatementKind::kStopAll:
+      break;
+    case UrbiStatementKind::kHeartbeat:
+      heartbeats_[st.heartbeat] = Clock::now();
+      break;
+    case UrbiStatementKind::kWatchdog:
+      std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == tag; });
+      if (!heartbeats_.count(st.heartbeat)) heartbeats_[st.heartbeat] = Clock::now();
+      watchdogs_.push_back({tag, st.heartbeat, st.watchdog_ms, false});
+      break;
+    case UrbiStatementKind::kStopTag:
+      std::erase_if(watchdogs_, [&](const Watchdog& w) { return w.tag == st.stop_tag; });
+      break;
+    case UrbiStatementKind::kAssign:
+      assign_joints(c, st, tag, replies);
+      break;
+    case UrbiStatementKind::kRead: {
+      std::string error;
+      const std::string payload = evaluate_read(st, &error);
+      if (!error.empty()) {
+        ++stats_.error_replies;
+        replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kError, error);
+      } else {
+        replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kValue, payload);
+      }
+      break;
+    }
+  }
+}
+
+// a joint frame: every target applied, or none with an error reply; in lock-step the robot
+// advances one frame (the stats mutex held)
+void UrbiServer::assign_joints(Connection& c, const UrbiStatement& st, const std::string& tag,
+                               std::string& replies) {
+  std::vector<std::pair<int, double>> targets;
+  for (const auto& [ref, value] : st.assigns) {
+    const int j = index_of(ref.device, wear::kServoNames);
+    if (j < 0 || ref.attribute != "val") {
+      ++stats_.error_replies;
+      replies += format_urbi_reply(timestamp_ms(), tag, UrbiReplyKind::kError,
+                                   "cannot assign " + ref.device + "." + ref.attribute +
+                                       " (only leg joints legLF1..legRH3 .val)");
+      return;
+    }
+    targets.emplace_back(j, value / kDegPerRad);
+  }
+  for (const auto& [j, target_rad] : targets) robot_.set_joint_target(j, target_rad);
+  ++c.frames;
+  ++stats_.frames;
+  if (options_.clock == UrbiClockMode::kLockStep) {
+    robot_.advance(options_.frame_s);
+    ++robot_frames_;
   }
 }
 
@@ -290,40 +293,103 @@ void UrbiServer::run_watchdogs() {
   }
 }
 
+// the wall clock: advance the robot in whole frames (at most kMaxCatchUpFrames per pass)
+void UrbiServer::advance_wall_clock(Clock::time_point start, Clock::duration frame) {
+  const long due = static_cast<long>((Clock::now() - start) / frame);
+  for (long k = 0; k < kMaxCatchUpFrames && robot_frames_ < due; ++k) {
+    robot_.advance(options_.frame_s);
+    ++robot_frames_;
+  }
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  stats_.robot_time_s = static_cast<double>(robot_frames_) * options_.frame_s;
+}
+
+// releases held replies that are due; returns when the loop must next wake
+UrbiServer::Clock::time_point UrbiServer::release_due_replies(Connections& connections,
+                                                              Clock::time_point start,
+                                                              Clock::duration frame) {
+  const auto now = Clock::now();
+  auto wake = now + std::chrono::milliseconds(kPollSliceMs);
+  if (options_.clock == UrbiClockMode::kWallClock) {
+    wake = std::min(wake, start + (robot_frames_ + 1) * frame);
+  }
+  for (auto& c : connections) {
+    while (!c->pending.empty() && c->pending.front().due <= now) {
+      c->output += c->pending.front().text;
+      c->pending.pop_front();
+    }
+    if (!c->pending.empty()) wake = std::min(wake, c->pending.front().due);
+  }
+  return wake;
+}
+
+// new connections, each greeted with a system message
+void UrbiServer::accept_connections(Connections& connections) {
+  while (true) {
+    const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    if (fd < 0) break;
+    const int one = 1;
+    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    auto c = std::make_unique<Connection>();
+    c->fd = fd;
+    queue_reply(*c,
+                format_urbi_reply(timestamp_ms(), "notag", UrbiReplyKind::kSystem,
+                                  "wearlab loopback ERS-7 (URBI subset, simulated)"),
+                0);
+    {
+      std::lock_guard<std::mutex> lock(stats_mutex_);
+      ++stats_.connections;
+    }
+    connections.push_back(std::move(c));
+  }
+}
+
+// reads what has arrived and runs every whole line
+void UrbiServer::receive_lines(Connection& c) {
+  char chunk[4096];
+  while (!c.closing) {
+    const ssize_t n = ::recv(c.fd, chunk, sizeof chunk, 0);
+    if (n > 0) {
+      c.input.append(chunk, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) c.closing = true;
+    break;
+  }
+  std::size_t nl;
+  while (!c.closing && (nl = c.input.find('\n')) != std::string::npos) {
+    const std::string line = c.input.substr(0, nl);
+    c.input.erase(0, nl + 1);
+    handle_line(c, line);
+  }
+  if (c.input.size() > kMaxUrbiLineBytes) c.closing = true;
+}
+
+// writes what is released, as far as the socket takes it
+void UrbiServer::send_output(Connection& c) {
+  while (!c.closing && !c.output.empty()) {
+    const ssize_t n = ::send(c.fd, c.output.data(), c.output.size(), MSG_NOSIGNAL);
+    if (n > 0) {
+      c.output.erase(0, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) break;
+    c.closing = true;
+  }
+  if (c.output.size() > kMaxQueuedBytes) c.closing = true;
+}
+
 void UrbiServer::serve(const std::atomic<bool>& stop) {
-  std::vector<std::unique_ptr<Connection>> connections;
+  Connections connections;
   const auto start = Clock::now();
   const auto frame =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.frame_s));
 
   while (!stop.load()) {
-    // the wall clock: advance the robot in whole frames
-    auto now = Clock::now();
-    if (options_.clock == UrbiClockMode::kWallClock) {
-      const long due = static_cast<long>((now - start) / frame);
-      for (long k = 0; k < kMaxCatchUpFrames && robot_frames_ < due; ++k) {
-        robot_.advance(options_.frame_s);
-        ++robot_frames_;
-      }
-      std::lock_guard<std::mutex> lock(stats_mutex_);
-      stats_.robot_time_s = static_cast<double>(robot_frames_) * options_.frame_s;
-    }
-
+    if (options_.clock == UrbiClockMode::kWallClock) advance_wall_clock(start, frame);
     run_watchdogs();
-
-    // release held replies that are due; note when the next one is
-    now = Clock::now();
-    auto wake = now + std::chrono::milliseconds(kPollSliceMs);
-    if (options_.clock == UrbiClockMode::kWallClock) {
-      wake = std::min(wake, start + (robot_frames_ + 1) * frame);
-    }
-    for (auto& c : connections) {
-      while (!c->pending.empty() && c->pending.front().due <= now) {
-        c->output += c->pending.front().text;
-        c->pending.pop_front();
-      }
-      if (!c->pending.empty()) wake = std::min(wake, c->pending.front().due);
-    }
+    const Clock::time_point wake = release_due_replies(connections, start, frame);
 
     // wait for the sockets
     std::vector<pollfd> fds;
@@ -336,61 +402,12 @@ void UrbiServer::serve(const std::atomic<bool>& stop) {
         static_cast<int>(std::clamp<long long>(wait_ms.count(), 0, kPollSliceMs));
     if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) break;
 
-    // new connections, each greeted with a system message
-    if (fds[0].revents & POLLIN) {
-      while (true) {
-        const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
-        if (fd < 0) break;
-        const int one = 1;
-        ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-        auto c = std::make_unique<Connection>();
-        c->fd = fd;
-        queue_reply(*c,
-                    format_urbi_reply(timestamp_ms(), "notag", UrbiReplyKind::kSystem,
-                                      "wearlab loopback ERS-7 (URBI subset, simulated)"),
-                    0);
-        {
-          std::lock_guard<std::mutex> lock(stats_mutex_);
-          ++stats_.connections;
-        }
-        connections.push_back(std::move(c));
-      }
-    }
-
-    // read and run whole lines; write what is released
+    if (fds[0].revents & POLLIN) accept_connections(connections);
     for (std::size_t k = 0; k < connections.size(); ++k) {
       Connection& c = *connections[k];
       const short revents = fds.size() > k + 1 ? fds[k + 1].revents : 0;
-      if (revents & (POLLIN | POLLHUP | POLLERR)) {
-        char chunk[4096];
-        while (!c.closing) {
-          const ssize_t n = ::recv(c.fd, chunk, sizeof chunk, 0);
-          if (n > 0) {
-            c.input.append(chunk, static_cast<std::size_t>(n));
-            continue;
-          }
-          if (n < 0 && errno == EINTR) continue;
-          if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) c.closing = true;
-          break;
-        }
-        std::size_t nl;
-        while (!c.closing && (nl = c.input.find('\n')) != std::string::npos) {
-          const std::string line = c.input.substr(0, nl);
-          c.input.erase(0, nl + 1);
-          handle_line(c, line);
-        }
-        if (c.input.size() > kMaxUrbiLineBytes) c.closing = true;
-      }
-      while (!c.closing && !c.output.empty()) {
-        const ssize_t n = ::send(c.fd, c.output.data(), c.output.size(), MSG_NOSIGNAL);
-        if (n > 0) {
-          c.output.erase(0, static_cast<std::size_t>(n));
-          continue;
-        }
-        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) break;
-        c.closing = true;
-      }
-      if (c.output.size() > kMaxQueuedBytes) c.closing = true;
+      if (revents & (POLLIN | POLLHUP | POLLERR)) receive_lines(c);
+      send_output(c);
     }
 
     // forget closed connections

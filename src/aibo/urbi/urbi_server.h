@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -123,8 +124,23 @@ class UrbiServer {
   UrbiServerStats stats() const;
 
  private:
+  using Clock = std::chrono::steady_clock;
   struct Connection;
+  using Connections = std::vector<std::unique_ptr<Connection>>;
+
+  // the stages of one pass of serve()
+  void advance_wall_clock(Clock::time_point start, Clock::duration frame);
+  Clock::time_point release_due_replies(Connections& connections, Clock::time_point start,
+                                        Clock::duration frame);
+  void accept_connections(Connections& connections);
+  void receive_lines(Connection& c);
+  static void send_output(Connection& c);
+
+  // one received line: its statements run in order, their replies queued
   void handle_line(Connection& c, const std::string& line);
+  void run_statement(Connection& c, const UrbiStatement& st, std::string& replies);
+  void assign_joints(Connection& c, const UrbiStatement& st, const std::string& tag,
+                     std::string& replies);
   std::string evaluate_read(const UrbiStatement& st, std::string* error) const;
   void queue_reply(Connection& c, const std::string& text, long frames_before);
   void set_motors(bool on, const char* reason);

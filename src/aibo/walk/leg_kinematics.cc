@@ -164,7 +164,7 @@ std::string leg_joint_name(Leg leg, int joint_number) {
 }
 
 std::string paw_link_name(Leg leg) {
-  return "paw" + leg_code(leg);
+  return std::string(kPawNames[static_cast<int>(leg)]);
 }
 
 Eigen::Vector3d paw_position_body(Leg leg, const LegAngles& q) {

@@ -17,6 +17,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -27,6 +28,11 @@ enum class Leg : int { kLeftFront = 0, kRightFront = 1, kLeftHind = 2, kRightHin
 inline constexpr int kLegCount = 4;
 inline constexpr std::array<Leg, kLegCount> kAllLegs = {Leg::kLeftFront, Leg::kRightFront,
                                                         Leg::kLeftHind, Leg::kRightHind};
+
+/// Paw names in leg order: the URDF's paw links (origin at the paw-ball centre) and the URBI
+/// devices of the paw switches (aibo-ers7.md §4.1).
+inline constexpr std::array<std::string_view, kLegCount> kPawNames = {"pawLF", "pawRF", "pawLH",
+                                                                      "pawRH"};
 
 /// True for the two front legs.
 constexpr bool is_front(Leg leg) {
@@ -92,7 +98,8 @@ std::string leg_code(Leg leg);
 /// @throws std::invalid_argument when `joint_number` is not 1, 2 or 3.
 std::string leg_joint_name(Leg leg, int joint_number);
 
-/// URDF name of the paw link of `leg` (its origin is the paw-ball centre), e.g. "pawLF".
+/// URDF name of the paw link of `leg` (its origin is the paw-ball centre), e.g. "pawLF"
+/// (`kPawNames`).
 std::string paw_link_name(Leg leg);
 
 /// Centre of the paw ball in the body frame [m] for the given joint angles.

@@ -98,7 +98,7 @@ TEST(UrbiProtocol, NumberPayloadIsStrict) {
 
 // Joint targets go out in degrees, in URBI joint order, as one parallel assignment.
 TEST(UrbiProtocol, FormatsJointTargetsInDegrees) {
-  std::array<double, kUrbiLegJointCount> targets{};
+  wear::PerServo<double> targets{};
   targets[0] = std::numbers::pi / 6.0;    // 30 deg
   targets[11] = -std::numbers::pi / 4.0;  // -45 deg
   const std::string text = format_urbi_joint_targets(targets);
@@ -109,8 +109,8 @@ TEST(UrbiProtocol, FormatsJointTargetsInDegrees) {
 
 // What the driver formats, the robot side parses back to the same statements and values.
 TEST(UrbiProtocol, CommandsRoundTrip) {
-  std::array<double, kUrbiLegJointCount> targets{};
-  for (int j = 0; j < kUrbiLegJointCount; ++j) targets[j] = 0.01 * (j + 1);
+  wear::PerServo<double> targets{};
+  for (int j = 0; j < wear::kServoCount; ++j) targets[j] = 0.01 * (j + 1);
   const std::string line = format_urbi_motors(true) + " " + format_urbi_joint_targets(targets) +
                            " " + format_urbi_read("f9", {{"legLF1", "val"}, {"accelZ", "val"}});
   std::string error;
@@ -122,8 +122,8 @@ TEST(UrbiProtocol, CommandsRoundTrip) {
   const auto& assign = (*statements)[1];
   ASSERT_EQ(assign.kind, UrbiStatementKind::kAssign);
   ASSERT_EQ(assign.assigns.size(), 12u);
-  for (int j = 0; j < kUrbiLegJointCount; ++j) {
-    EXPECT_EQ(assign.assigns[j].first.device, kUrbiLegJoints[j]);
+  for (int j = 0; j < wear::kServoCount; ++j) {
+    EXPECT_EQ(assign.assigns[j].first.device, wear::kServoNames[j]);
     EXPECT_EQ(assign.assigns[j].first.attribute, "val");
     EXPECT_NEAR(assign.assigns[j].second, 0.01 * (j + 1) * 180.0 / std::numbers::pi, 1e-6);
   }

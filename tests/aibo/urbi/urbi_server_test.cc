@@ -27,7 +27,7 @@ class RecordingRobot final : public UrbiRobotBackend {
   }
   SensorReadings sensors() const override { return readings; }
 
-  std::array<double, 12> targets{};
+  wear::PerServo<double> targets{};
   std::vector<bool> motors;
   double advanced_s = 0.0;
   long advances = 0;
@@ -72,7 +72,7 @@ TEST(UrbiServer, LockStepAppliesOneFramePerAssignment) {
   {
     Running running(robot, {});
     UrbiClient client = connect_to(running);
-    std::array<double, 12> targets{};
+    wear::PerServo<double> targets{};
     targets[4] = std::numbers::pi / 3.0;
     UrbiReply reply;
     for (int k = 1; k <= 3; ++k) {

@@ -1,37 +1,23 @@
-// `wearlab view` and `wearlab report` as a user runs them: exit codes and messages.
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <cstdlib>
+// `wearlab view` as a user runs it: exit codes and messages.
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "cli_test_support.h"
 #include "view/viewer_assets.h"
 
-namespace wearlab::view {
+namespace wearlab::cli {
 namespace {
+
+using testing::Outcome;
+using view::viewer_bundled;
 
 const std::filesystem::path kDir = std::filesystem::path(WEARLAB_TEST_TMP) / "view_command";
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
 Outcome run(const std::string& arguments) {
-  std::filesystem::create_directories(kDir);
-  const std::filesystem::path log = kDir / "output.txt";
-  const std::string command =
-      std::string(WEARLAB_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+  return testing::run_wearlab(arguments, kDir);
 }
 
 // A trace with a bad number exits 2 naming the file, line and column; a missing file exits 2.
@@ -67,14 +53,5 @@ TEST(ViewCommand, TraceWithoutJointColumnsExitsTwoNamingTheColumn) {
       << o.output;
 }
 
-// A folder that is not a study's output exits 2 naming the file it lacks.
-TEST(ReportCommand, FolderWithoutStudyFilesExitsTwo) {
-  const std::filesystem::path empty = kDir / "not_a_study";
-  std::filesystem::create_directories(empty);
-  const Outcome o = run("report " + empty.string());
-  EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find((empty / "summary.csv").string()), std::string::npos) << o.output;
-}
-
 }  // namespace
-}  // namespace wearlab::view
+}  // namespace wearlab::cli

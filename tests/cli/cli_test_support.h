@@ -1,0 +1,31 @@
+#pragma once
+// Helpers shared by the command tests: run the wearlab binary as a user does.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace wearlab::cli::testing {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+// runs `wearlab <arguments>` with stdout and stderr captured in a file of the folder `scratch`
+inline Outcome run_wearlab(const std::string& arguments, const std::filesystem::path& scratch) {
+  std::filesystem::create_directories(scratch);
+  const std::filesystem::path log = scratch / "output.txt";
+  const std::string command =
+      std::string(WEARLAB_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+}  // namespace wearlab::cli::testing

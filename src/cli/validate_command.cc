@@ -51,7 +51,7 @@ std::string validation_csv(const aibo::ValidationReport& report) {
   out << "trial_id,line,generation,status,laps,lap_distance_m,replayed,note,real_speed_cm_s,"
          "sim_speed_cm_s,error_cm_s,abs_error_cm_s,sim_laps_completed,sim_end_reason,"
          "telemetry_frames";
-  for (const std::string& j : aibo::telemetry_joint_names()) out << "," << j << "_rms_error_rad";
+  for (std::string_view j : wear::kServoNames) out << "," << j << "_rms_error_rad";
   out << "\n";
   for (const aibo::TrialReplay& t : report.trials) {
     out << study::csv_field(t.trial_id) << "," << t.line << "," << t.generation << "," << t.status
@@ -66,7 +66,7 @@ std::string validation_csv(const aibo::ValidationReport& report) {
       out << ",,,,";
     }
     out << "," << (t.joints ? std::to_string(t.joints->frames) : "");
-    for (int j = 0; j < aibo::kTelemetryJointCount; ++j) {
+    for (int j = 0; j < wear::kServoCount; ++j) {
       out << "," << (t.joints ? cell(t.joints->rms_error_rad[j]) : "");
     }
     out << "\n";
@@ -120,8 +120,8 @@ nlohmann::json report_json(const aibo::ValidationReport& report, const std::stri
     }
     if (t.joints) {
       nlohmann::json joints = nlohmann::json::object();
-      for (int j = 0; j < aibo::kTelemetryJointCount; ++j) {
-        joints[aibo::telemetry_joint_names()[j]] = json_number(t.joints->rms_error_rad[j]);
+      for (int j = 0; j < wear::kServoCount; ++j) {
+        joints[std::string(wear::kServoNames[j])] = json_number(t.joints->rms_error_rad[j]);
       }
       row["telemetry_frames"] = t.joints->frames;
       row["telemetry_frames_outside"] = t.joints->frames_outside;
@@ -164,8 +164,8 @@ void print_table(const aibo::ValidationReport& report) {
     if (t.joints && t.joints->frames > 0) {
       double sum = 0.0;
       for (double e : t.joints->rms_error_rad) sum += e;
-      std::cout << std::setprecision(4) << sum / aibo::kTelemetryJointCount << " over "
-                << t.joints->frames << " frames" << std::setprecision(2);
+      std::cout << std::setprecision(4) << sum / wear::kServoCount << " over " << t.joints->frames
+                << " frames" << std::setprecision(2);
     } else if (t.joints) {
       std::cout << "no telemetry frame inside the simulated trial";
     } else {

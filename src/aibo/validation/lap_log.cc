@@ -15,6 +15,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <system_error>
 
 namespace wearlab::aibo {
@@ -287,7 +289,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // ---------------------------------------------------------------------------------------------
 // lap-log rules shared by the reader and the writers
 
-void check_row(const LapLogRow& row, int lap_columns, const FieldError& fail) {
+// the row's own fields: names, counts, distance, speed, genes, status and abort reason
+void check_row_fields(const LapLogRow& row, const FieldError& fail) {
   if (row.robot.empty()) fail("robot", "empty (expected the robot model, e.g. ERS-7)");
   if (row.trial_id.empty()) fail("trial_id", "empty (expected an id unique within the log)");
   if (row.generation < 0) {
@@ -318,76 +321,94 @@ void check_row(const LapLogRow& row, int lap_columns, const FieldError& fail) {
   if (row.status == TrialStatus::kOk && !row.abort_reason.empty()) {
     fail("abort_reason", quote_for_message(row.abort_reason) + " with status ok (expected empty)");
   }
+}
 
-  // lap times: one per completed lap, when the log has lap-time columns
-  if (lap_columns > 0) {
-    if (row.laps > lap_columns) {
-      fail("laps", std::to_string(row.laps) + " but the log has " + std::to_string(lap_columns) +
-                       " lap-time columns lap1_s..lap" + std::to_string(lap_columns) +
-                       "_s (expected at most " + std::to_string(lap_columns) + ")");
+// lap times: one per completed lap, at most one per lap-time column; returns their sum [s]
+double check_lap_times(const LapLogRow& row, int lap_columns, const FieldError& fail) {
+  if (row.laps > lap_columns) {
+    fail("laps", std::to_string(row.laps) + " but the log has " + std::to_string(lap_columns) +
+                     " lap-time columns lap1_s..lap" + std::to_string(lap_columns) +
+                     "_s (expected at most " + std::to_string(lap_columns) + ")");
+  }
+  if (static_cast<int>(row.lap_times_s.size()) != row.laps) {
+    const int k = static_cast<int>(row.lap_times_s.size()) < row.laps
+                      ? static_cast<int>(row.lap_times_s.size()) + 1
+                      : row.laps + 1;
+    fail(lap_column(k), std::to_string(row.lap_times_s.size()) + " lap times for laps = " +
+                            std::to_string(row.laps) + " (expected one time per completed lap)");
+  }
+  double total_s = 0.0;
+  for (std::size_t k = 0; k < row.lap_times_s.size(); ++k) {
+    const double t = row.lap_times_s[k];
+    if (!(std::isfinite(t) && t > 0.0)) {
+      fail(lap_column(static_cast<int>(k) + 1), format_number(t) + " (expected a time > 0 s)");
     }
-    if (static_cast<int>(row.lap_times_s.size()) != row.laps) {
-      const int k = static_cast<int>(row.lap_times_s.size()) < row.laps
-                        ? static_cast<int>(row.lap_times_s.size()) + 1
-                        : row.laps + 1;
-      fail(lap_column(k), std::to_string(row.lap_times_s.size()) + " lap times for laps = " +
-                              std::to_string(row.laps) + " (expected one time per completed lap)");
-    }
-    double total_s = 0.0;
-    for (std::size_t k = 0; k < row.lap_times_s.size(); ++k) {
-      const double t = row.lap_times_s[k];
-      if (!(std::isfinite(t) && t > 0.0)) {
-        fail(lap_column(static_cast<int>(k) + 1), format_number(t) + " (expected a time > 0 s)");
-      }
-      total_s += t;
-    }
-    // per-lap distances (format version 2): one per completed lap, averaging lap_distance_m
-    double distance_m = row.laps * row.lap_distance_m;
-    if (!row.lap_distances_m.empty()) {
-      if (static_cast<int>(row.lap_distances_m.size()) != row.laps) {
-        fail(lap_distance_column(std::min(static_cast<int>(row.lap_distances_m.size()), row.laps) +
-                                 1),
-             std::to_string(row.lap_distances_m.size()) + " lap distances for laps = " +
-                 std::to_string(row.laps) + " (expected one distance per completed lap)");
-      }
-      distance_m = 0.0;
-      for (std::size_t k = 0; k < row.lap_distances_m.size(); ++k) {
-        const double d = row.lap_distances_m[k];
-        if (!(std::isfinite(d) && d > 0.0)) {
-          fail(lap_distance_column(static_cast<int>(k) + 1),
-               format_number(d) + " (expected a distance > 0 m)");
-        }
-        distance_m += d;
-      }
-      const double mean_m = distance_m / static_cast<double>(row.lap_distances_m.size());
-      if (std::abs(row.lap_distance_m - mean_m) > kSpeedTolerance * mean_m) {
-        fail("lap_distance_m", format_number(row.lap_distance_m) +
-                                   " is not the mean of lap1_m..lapK_m = " + format_number(mean_m) +
-                                   " m (expected within 0.5%)");
-      }
-      if (row.distance_source != kDistanceFromGeometry &&
-          row.distance_source != kDistanceFromFloorMarks) {
-        fail("distance_source", quote_for_message(row.distance_source) + " (expected " +
-                                    kDistanceFromGeometry + " or " + kDistanceFromFloorMarks + ")");
-      }
-    } else if (row.laps > 0 && !row.distance_source.empty()) {
+    total_s += t;
+  }
+  return total_s;
+}
+
+// per-lap distances (format version 2): one per completed lap, averaging lap_distance_m, with
+// their source; returns the laps' total distance [m] (laps times lap_distance_m without them)
+double check_lap_distances(const LapLogRow& row, const FieldError& fail) {
+  double distance_m = row.laps * row.lap_distance_m;
+  if (row.lap_distances_m.empty()) {
+    if (row.laps > 0 && !row.distance_source.empty()) {
       fail("distance_source",
            quote_for_message(row.distance_source) + " without lap distances (expected empty)");
     }
-    // speed_cm_s = 100 * total lap distance / total lap time
-    if (row.status == TrialStatus::kOk && row.speed_cm_s && row.laps > 0) {
-      const double expected = 100.0 * distance_m / total_s;
-      if (std::abs(*row.speed_cm_s - expected) > kSpeedTolerance * expected) {
-        fail("speed_cm_s", format_number(*row.speed_cm_s) +
-                               " disagrees with the lap times, which "
-                               "give 100 * total lap distance / total time = " +
-                               format_number(expected) + " cm/s (expected within 0.5%)");
-      }
+    return distance_m;
+  }
+  if (static_cast<int>(row.lap_distances_m.size()) != row.laps) {
+    fail(lap_distance_column(std::min(static_cast<int>(row.lap_distances_m.size()), row.laps) + 1),
+         std::to_string(row.lap_distances_m.size()) + " lap distances for laps = " +
+             std::to_string(row.laps) + " (expected one distance per completed lap)");
+  }
+  distance_m = 0.0;
+  for (std::size_t k = 0; k < row.lap_distances_m.size(); ++k) {
+    const double d = row.lap_distances_m[k];
+    if (!(std::isfinite(d) && d > 0.0)) {
+      fail(lap_distance_column(static_cast<int>(k) + 1),
+           format_number(d) + " (expected a distance > 0 m)");
     }
+    distance_m += d;
+  }
+  const double mean_m = distance_m / static_cast<double>(row.lap_distances_m.size());
+  if (std::abs(row.lap_distance_m - mean_m) > kSpeedTolerance * mean_m) {
+    fail("lap_distance_m", format_number(row.lap_distance_m) +
+                               " is not the mean of lap1_m..lapK_m = " + format_number(mean_m) +
+                               " m (expected within 0.5%)");
+  }
+  if (row.distance_source != kDistanceFromGeometry &&
+      row.distance_source != kDistanceFromFloorMarks) {
+    fail("distance_source", quote_for_message(row.distance_source) + " (expected " +
+                                kDistanceFromGeometry + " or " + kDistanceFromFloorMarks + ")");
+  }
+  return distance_m;
+}
+
+// speed_cm_s = 100 * total lap distance / total lap time, for a completed trial
+void check_speed_agrees(const LapLogRow& row, double distance_m, double total_s,
+                        const FieldError& fail) {
+  if (!(row.status == TrialStatus::kOk && row.speed_cm_s && row.laps > 0)) return;
+  const double expected = 100.0 * distance_m / total_s;
+  if (std::abs(*row.speed_cm_s - expected) > kSpeedTolerance * expected) {
+    fail("speed_cm_s", format_number(*row.speed_cm_s) +
+                           " disagrees with the lap times, which "
+                           "give 100 * total lap distance / total time = " +
+                           format_number(expected) + " cm/s (expected within 0.5%)");
+  }
+}
+
+void check_row(const LapLogRow& row, int lap_columns, const FieldError& fail) {
+  check_row_fields(row, fail);
+  if (lap_columns > 0) {
+    const double total_s = check_lap_times(row, lap_columns, fail);
+    const double distance_m = check_lap_distances(row, fail);
+    check_speed_agrees(row, distance_m, total_s, fail);
   } else if (!row.lap_times_s.empty() || !row.lap_distances_m.empty()) {
     fail("laps", "lap times or distances given but the log has no lap columns");
   }
-
   if (!row.telemetry.empty() && std::filesystem::path(row.telemetry).is_absolute()) {
     fail("telemetry", quote_for_message(row.telemetry) +
                           " is absolute (expected a path relative to the log's folder)");
@@ -440,14 +461,14 @@ std::string format_row(const LapLogRow& row, int lap_columns, const std::string&
 
 std::vector<std::string> telemetry_columns(const Telemetry& t) {
   std::vector<std::string> columns = {"time_s"};
-  for (const std::string& j : telemetry_joint_names()) columns.push_back(j + "_rad");
-  for (const std::string& j : telemetry_joint_names()) columns.push_back(j + "_duty");
+  for (std::string_view j : wear::kServoNames) columns.push_back(std::string(j) + "_rad");
+  for (std::string_view j : wear::kServoNames) columns.push_back(std::string(j) + "_duty");
   for (const char* a : {"accel_x_m_s2", "accel_y_m_s2", "accel_z_m_s2"}) columns.push_back(a);
   if (t.has_targets) {
-    for (const std::string& j : telemetry_joint_names()) columns.push_back(j + "_target_rad");
+    for (std::string_view j : wear::kServoNames) columns.push_back(std::string(j) + "_target_rad");
   }
   if (t.has_paws) {
-    for (const char* p : {"pawLF", "pawRF", "pawLH", "pawRH"}) columns.push_back(p);
+    for (std::string_view p : kPawNames) columns.emplace_back(p);
   }
   if (t.has_ir_near) columns.push_back("ir_near_m");
   if (t.has_ir_far) columns.push_back("ir_far_m");
@@ -464,14 +485,14 @@ void check_frame(const TelemetryFrame& f, const Telemetry& t, double previous_ti
     fail("time_s", format_number(f.time_s) + " is not after the previous frame's " +
                        format_number(previous_time_s) + " s (expected increasing times)");
   }
-  const auto& names = telemetry_joint_names();
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    if (!std::isfinite(f.joint_rad[j])) fail(names[j] + "_rad", "not finite (expected an angle)");
+  for (int j = 0; j < wear::kServoCount; ++j) {
+    const std::string name(wear::kServoNames[j]);
+    if (!std::isfinite(f.joint_rad[j])) fail(name + "_rad", "not finite (expected an angle)");
     if (!(f.duty[j] >= -1.0 && f.duty[j] <= 1.0)) {
-      fail(names[j] + "_duty", format_number(f.duty[j]) + " (expected a duty in [-1, 1])");
+      fail(name + "_duty", format_number(f.duty[j]) + " (expected a duty in [-1, 1])");
     }
     if (t.has_targets && !std::isfinite(f.target_rad[j])) {
-      fail(names[j] + "_target_rad", "not finite (expected an angle)");
+      fail(name + "_target_rad", "not finite (expected an angle)");
     }
   }
   const char* axes[] = {"accel_x_m_s2", "accel_y_m_s2", "accel_z_m_s2"};
@@ -486,6 +507,320 @@ void check_frame(const TelemetryFrame& f, const Telemetry& t, double previous_ti
   check_ir(t.has_ir_near, f.ir_near_m, "ir_near_m");
   check_ir(t.has_ir_far, f.ir_far_m, "ir_far_m");
   check_ir(t.has_ir_chest, f.ir_chest_m, "ir_chest_m");
+}
+
+// ---------------------------------------------------------------------------------------------
+// reading a lap log
+
+// where a lap log's columns are
+struct LapLogColumns {
+  std::map<std::string, std::size_t> index;  // column name -> 0-based index
+  std::map<int, std::size_t> lap_time;       // lap number -> time column
+  std::map<int, std::size_t> lap_distance;   // lap number -> distance column
+  std::optional<std::size_t> status, abort_reason, telemetry, format_version, distance_source,
+      battery_start, battery_end;
+
+  int lap_columns() const { return static_cast<int>(lap_time.size()); }
+};
+
+// lapK_s / lapK_m: the lap number K, or 0 for another name
+int lap_number_of(const std::string& name, const char* suffix) {
+  if (name.size() <= 5 || name.rfind("lap", 0) != 0 ||
+      name.compare(name.size() - 2, 2, suffix) != 0) {
+    return 0;
+  }
+  const std::string digits = name.substr(3, name.size() - 5);
+  int k = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+  const bool whole = error == std::errc() && end == digits.data() + digits.size();
+  return whole && k >= 1 && digits.front() != '0' ? k : 0;
+}
+
+// the thesis's columns, which every lap log has
+std::vector<std::string> required_lap_log_columns() {
+  std::vector<std::string> required(kMinimalLeadColumns.begin(), kMinimalLeadColumns.end());
+  for (int g = 0; g < kLapLogGeneCount; ++g) required.push_back(gene_column(g));
+  return required;
+}
+
+// sorts the header's lap columns by lap number; every column must be known
+void classify_columns(const std::filesystem::path& path, const CsvLine& header,
+                      const std::vector<std::string>& required, LapLogColumns& columns) {
+  for (std::size_t c = 0; c < header.fields.size(); ++c) {
+    const std::string& name = header.fields[c];
+    if (std::find(required.begin(), required.end(), name) != required.end()) continue;
+    if (name == "status" || name == "abort_reason" || name == "telemetry" ||
+        name == "format_version" || name == "distance_source" || name == "battery_start" ||
+        name == "battery_end") {
+      continue;
+    }
+    if (const int k = lap_number_of(name, "_s"); k > 0) {
+      columns.lap_time[k] = c;
+      continue;
+    }
+    if (const int k = lap_number_of(name, "_m"); k > 0) {
+      columns.lap_distance[k] = c;
+      continue;
+    }
+    throw std::invalid_argument(path.string() + ":1: column " + std::to_string(c + 1) + " (" +
+                                name +
+                                "): unknown column (expected format_version, robot, "
+                                "trial_id, generation, laps, lap_distance_m, speed_cm_s, g01..g20, "
+                                "status, abort_reason, lap1_s..lapK_s, lap1_m..lapK_m, "
+                                "distance_source, battery_start, battery_end, telemetry)");
+  }
+}
+
+// the required columns present, and the lap-time columns lap1_s..lapK_s without gaps
+void check_required_columns(const std::filesystem::path& path,
+                            const std::vector<std::string>& required,
+                            const LapLogColumns& columns) {
+  for (const std::string& name : required) {
+    if (!columns.index.count(name)) {
+      throw std::invalid_argument(path.string() + ":1: missing column '" + name +
+                                  "' (every lap log has robot, trial_id, generation, laps, "
+                                  "lap_distance_m, speed_cm_s and g01..g20)");
+    }
+  }
+  for (int k = 1; k <= columns.lap_columns(); ++k) {
+    if (!columns.lap_time.count(k)) {
+      throw std::invalid_argument(path.string() + ":1: missing column '" + lap_column(k) +
+                                  "' (lap-time columns must be lap1_s..lapK_s without gaps; "
+                                  "the header has " +
+                                  lap_column(columns.lap_time.rbegin()->first) + ")");
+    }
+  }
+}
+
+// lap distances come with a format version, one per lap-time column, and their source
+void check_distance_columns(const std::filesystem::path& path, const LapLogColumns& columns) {
+  if (columns.lap_distance.empty() && !columns.distance_source) return;
+  const int lap_columns = columns.lap_columns();
+  if (!columns.format_version) {
+    throw std::invalid_argument(path.string() +
+                                ":1: lap distances without a format_version "
+                                "column (expected format_version " +
+                                std::to_string(kLapLogFormatVersion) + ")");
+  }
+  for (int k = 1; k <= lap_columns; ++k) {
+    if (!columns.lap_distance.count(k)) {
+      throw std::invalid_argument(path.string() + ":1: missing column '" + lap_distance_column(k) +
+                                  "' (expected one lap-distance column "
+                                  "per lap-time column, lap1_m..lap" +
+                                  std::to_string(lap_columns) + "_m)");
+    }
+  }
+  if (static_cast<int>(columns.lap_distance.size()) != lap_columns) {
+    throw std::invalid_argument(path.string() +
+                                ":1: " + std::to_string(columns.lap_distance.size()) +
+                                " lap-distance columns for " + std::to_string(lap_columns) +
+                                " lap-time columns (expected as many)");
+  }
+  if (!columns.distance_source) {
+    throw std::invalid_argument(path.string() +
+                                ":1: missing column 'distance_source' (expected "
+                                "with lap1_m..lapK_m)");
+  }
+}
+
+// a lap log's header: every column known, the required ones present, the lap columns complete
+LapLogColumns read_lap_log_header(const std::filesystem::path& path, const CsvLine& header) {
+  LapLogColumns columns;
+  columns.index = index_header(path, header);
+  const std::vector<std::string> required = required_lap_log_columns();
+  classify_columns(path, header, required, columns);
+  check_required_columns(path, required, columns);
+  const auto optional_column = [&](const std::string& name) -> std::optional<std::size_t> {
+    const auto it = columns.index.find(name);
+    if (it == columns.index.end()) return std::nullopt;
+    return it->second;
+  };
+  columns.status = optional_column("status");
+  columns.abort_reason = optional_column("abort_reason");
+  columns.telemetry = optional_column("telemetry");
+  columns.format_version = optional_column("format_version");
+  columns.distance_source = optional_column("distance_source");
+  columns.battery_start = optional_column("battery_start");
+  columns.battery_end = optional_column("battery_end");
+  check_distance_columns(path, columns);
+  return columns;
+}
+
+// the charge left, a fraction of full, from an optional column
+std::optional<double> read_battery(const RowReader& r, const std::optional<std::size_t>& column) {
+  if (!column) return std::nullopt;
+  const std::optional<double> level = r.optional_number(*column, "a charge from 0 to 1");
+  if (level && (*level < 0.0 || *level > 1.0)) {
+    r.fail_column(*column, format_number(*level) + " (expected a charge from 0 to 1)");
+  }
+  return level;
+}
+
+// lap times: filled for completed laps, empty after them
+void read_lap_times(const RowReader& r, const LapLogColumns& columns, LapLogRow& row) {
+  for (int k = 1; k <= columns.lap_columns(); ++k) {
+    const std::size_t c = columns.lap_time.at(k);
+    if (k <= row.laps) {
+      if (r.text(c).empty()) {
+        r.fail_column(c, "empty but laps is " + std::to_string(row.laps) +
+                             " (expected the time of every completed lap, in s)");
+      }
+      row.lap_times_s.push_back(r.number(c, "a lap time in s"));
+    } else if (!r.text(c).empty()) {
+      r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " + std::to_string(row.laps) +
+                           " (expected empty after the last lap)");
+    }
+  }
+}
+
+// lap distances: given (with their source) for every completed lap, or for none
+void read_lap_distances(const RowReader& r, const LapLogColumns& columns, LapLogRow& row) {
+  for (const auto& [k, c] : columns.lap_distance) {
+    if (row.distance_source.empty()) {
+      if (!r.text(c).empty()) {
+        r.fail_column(c, quote_for_message(r.text(c)) +
+                             " with an empty distance_source (expected geometry or "
+                             "floor-marks for a logged distance)");
+      }
+    } else if (k <= row.laps) {
+      if (r.text(c).empty()) {
+        r.fail_column(c, "empty but laps is " + std::to_string(row.laps) +
+                             " (expected the distance of every completed lap, in m)");
+      }
+      row.lap_distances_m.push_back(r.number(c, "a lap distance in m"));
+    } else if (!r.text(c).empty()) {
+      r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " + std::to_string(row.laps) +
+                           " (expected empty after the last lap)");
+    }
+  }
+}
+
+// one row's fields, each parsed as its column expects (the row's rules are checked after)
+LapLogRow read_lap_log_row(const RowReader& r, const LapLogColumns& columns) {
+  const auto col = [&](const std::string& name) { return columns.index.at(name); };
+  LapLogRow row;
+  row.line = r.line_number();
+  row.robot = r.text(col("robot"));
+  row.trial_id = r.text(col("trial_id"));
+  row.generation = r.integer(col("generation"), "a generation number >= 0");
+  row.laps = r.integer(col("laps"), "the number of laps completed");
+  row.lap_distance_m = r.number(col("lap_distance_m"), "a lap length in m");
+  row.speed_cm_s = r.optional_number(col("speed_cm_s"), "a speed in cm/s");
+  for (int g = 0; g < kLapLogGeneCount; ++g) {
+    row.genes[static_cast<std::size_t>(g)] = r.number(col(gene_column(g)), "a gene value");
+  }
+  if (columns.status) {
+    try {
+      row.status = parse_trial_status(r.text(*columns.status));
+    } catch (const std::invalid_argument& e) {
+      r.fail_column(*columns.status, e.what());
+    }
+  }
+  if (columns.format_version) {
+    const std::string version = r.text(*columns.format_version);
+    if (version != std::to_string(kLapLogFormatVersion)) {
+      r.fail_column(*columns.format_version, quote_for_message(version) + " (expected " +
+                                                 std::to_string(kLapLogFormatVersion) +
+                                                 ", the version this wearlab reads)");
+    }
+  }
+  if (columns.distance_source) row.distance_source = r.text(*columns.distance_source);
+  row.battery_start = read_battery(r, columns.battery_start);
+  row.battery_end = read_battery(r, columns.battery_end);
+  if (columns.abort_reason) row.abort_reason = r.text(*columns.abort_reason);
+  if (columns.telemetry) row.telemetry = r.text(*columns.telemetry);
+  read_lap_times(r, columns, row);
+  read_lap_distances(r, columns, row);
+  return row;
+}
+
+// ---------------------------------------------------------------------------------------------
+// reading telemetry
+
+// which optional column groups a telemetry header has; a group is all or nothing
+Telemetry telemetry_groups(const std::filesystem::path& path,
+                           const std::map<std::string, std::size_t>& index) {
+  auto group_present = [&](const std::vector<std::string>& group) {
+    std::size_t found = 0;
+    for (const std::string& c : group) found += index.count(c);
+    if (found != 0 && found != group.size()) {
+      for (const std::string& c : group) {
+        if (!index.count(c)) {
+          throw std::invalid_argument(path.string() + ":1: missing column '" + c + "' (its group " +
+                                      group.front() + ".." + group.back() +
+                                      " is all present or all absent)");
+        }
+      }
+    }
+    return found == group.size();
+  };
+  Telemetry t;
+  std::vector<std::string> targets;
+  for (std::string_view j : wear::kServoNames) targets.push_back(std::string(j) + "_target_rad");
+  t.has_targets = group_present(targets);
+  t.has_paws = group_present(std::vector<std::string>(kPawNames.begin(), kPawNames.end()));
+  t.has_ir_near = index.count("ir_near_m") > 0;
+  t.has_ir_far = index.count("ir_far_m") > 0;
+  t.has_ir_chest = index.count("ir_chest_m") > 0;
+  return t;
+}
+
+// every column of the header known, and every column `t`'s groups need present
+void check_telemetry_header(const std::filesystem::path& path, const CsvLine& header,
+                            const std::map<std::string, std::size_t>& index, const Telemetry& t) {
+  const std::vector<std::string> expected = telemetry_columns(t);
+  for (std::size_t c = 0; c < header.fields.size(); ++c) {
+    if (std::find(expected.begin(), expected.end(), header.fields[c]) == expected.end()) {
+      throw std::invalid_argument(path.string() + ":1: column " + std::to_string(c + 1) + " (" +
+                                  header.fields[c] +
+                                  "): unknown column (expected the telemetry "
+                                  "columns of docs/lap-log-format.md)");
+    }
+  }
+  for (const std::string& c : expected) {
+    if (!index.count(c)) {
+      throw std::invalid_argument(path.string() + ":1: missing column '" + c +
+                                  "' (telemetry needs time_s, legLF1_rad..legRH3_rad, "
+                                  "legLF1_duty..legRH3_duty and accel_x/y/z_m_s2)");
+    }
+  }
+}
+
+// one telemetry row's fields, each parsed as its column expects (the frame is checked after)
+TelemetryFrame read_telemetry_frame(const RowReader& r,
+                                    const std::map<std::string, std::size_t>& index,
+                                    const Telemetry& t) {
+  const auto col = [&](const std::string& name) { return index.at(name); };
+  TelemetryFrame f;
+  f.time_s = r.number(col("time_s"), "a time in s");
+  for (int j = 0; j < wear::kServoCount; ++j) {
+    const std::string name(wear::kServoNames[j]);
+    f.joint_rad[j] = r.number(col(name + "_rad"), "a joint angle in rad");
+    f.duty[j] = r.number(col(name + "_duty"), "a PWM duty in [-1, 1]");
+    if (t.has_targets) {
+      f.target_rad[j] = r.number(col(name + "_target_rad"), "a joint angle in rad");
+    }
+  }
+  f.accel_m_s2 = {r.number(col("accel_x_m_s2"), "an acceleration in m/s^2"),
+                  r.number(col("accel_y_m_s2"), "an acceleration in m/s^2"),
+                  r.number(col("accel_z_m_s2"), "an acceleration in m/s^2")};
+  if (t.has_paws) {
+    for (int p = 0; p < kLegCount; ++p) {
+      const std::size_t c = col(std::string(kPawNames[p]));
+      if (r.text(c) != "0" && r.text(c) != "1") {
+        r.fail_column(c, quote_for_message(r.text(c)) + " (expected 0 or 1)");
+      }
+      f.paw_contact[p] = r.text(c) == "1";
+    }
+  }
+  auto ir = [&](bool present, const char* name) {
+    if (!present) return kNaN;
+    return r.optional_number(col(name), "a distance in m, or empty").value_or(kNaN);
+  };
+  f.ir_near_m = ir(t.has_ir_near, "ir_near_m");
+  f.ir_far_m = ir(t.has_ir_far, "ir_far_m");
+  f.ir_chest_m = ir(t.has_ir_chest, "ir_chest_m");
+  return f;
 }
 
 }  // namespace
@@ -544,199 +879,29 @@ std::string rich_lap_log_header(int lap_columns) {
 LapLog read_lap_log(const std::filesystem::path& path) {
   const std::vector<CsvLine> lines = read_csv_lines(path);
   const CsvLine& header = lines.front();
-  const std::map<std::string, std::size_t> index = index_header(path, header);
-
-  // classify the header's columns; every column must be known
-  std::vector<std::string> required(kMinimalLeadColumns.begin(), kMinimalLeadColumns.end());
-  for (int g = 0; g < kLapLogGeneCount; ++g) required.push_back(gene_column(g));
-  std::map<int, std::size_t> lap_index;           // lap number -> time column
-  std::map<int, std::size_t> lap_distance_index;  // lap number -> distance column
-  // lapK_s / lapK_m: the lap number K, or 0 for another name
-  const auto lap_number_of = [](const std::string& name, const char* suffix) {
-    if (name.size() <= 5 || name.rfind("lap", 0) != 0 ||
-        name.compare(name.size() - 2, 2, suffix) != 0) {
-      return 0;
-    }
-    const std::string digits = name.substr(3, name.size() - 5);
-    int k = 0;
-    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
-    const bool whole = error == std::errc() && end == digits.data() + digits.size();
-    return whole && k >= 1 && digits.front() != '0' ? k : 0;
-  };
-  for (std::size_t c = 0; c < header.fields.size(); ++c) {
-    const std::string& name = header.fields[c];
-    if (std::find(required.begin(), required.end(), name) != required.end()) continue;
-    if (name == "status" || name == "abort_reason" || name == "telemetry" ||
-        name == "format_version" || name == "distance_source" || name == "battery_start" ||
-        name == "battery_end") {
-      continue;
-    }
-    if (const int k = lap_number_of(name, "_s"); k > 0) {
-      lap_index[k] = c;
-      continue;
-    }
-    if (const int k = lap_number_of(name, "_m"); k > 0) {
-      lap_distance_index[k] = c;
-      continue;
-    }
-    throw std::invalid_argument(path.string() + ":1: column " + std::to_string(c + 1) + " (" +
-                                name +
-                                "): unknown column (expected format_version, robot, "
-                                "trial_id, generation, laps, lap_distance_m, speed_cm_s, g01..g20, "
-                                "status, abort_reason, lap1_s..lapK_s, lap1_m..lapK_m, "
-                                "distance_source, battery_start, battery_end, telemetry)");
-  }
-  for (const std::string& name : required) {
-    if (!index.count(name)) {
-      throw std::invalid_argument(path.string() + ":1: missing column '" + name +
-                                  "' (every lap log has robot, trial_id, generation, laps, "
-                                  "lap_distance_m, speed_cm_s and g01..g20)");
-    }
-  }
-  const int lap_columns = static_cast<int>(lap_index.size());
-  for (int k = 1; k <= lap_columns; ++k) {
-    if (!lap_index.count(k)) {
-      throw std::invalid_argument(path.string() + ":1: missing column '" + lap_column(k) +
-                                  "' (lap-time columns must be lap1_s..lapK_s without gaps; "
-                                  "the header has " +
-                                  lap_column(lap_index.rbegin()->first) + ")");
-    }
-  }
-  const auto optional_column = [&](const std::string& name) -> std::optional<std::size_t> {
-    const auto it = index.find(name);
-    if (it == index.end()) return std::nullopt;
-    return it->second;
-  };
-  const std::optional<std::size_t> status_column = optional_column("status");
-  const std::optional<std::size_t> reason_column = optional_column("abort_reason");
-  const std::optional<std::size_t> telemetry_column = optional_column("telemetry");
-  const std::optional<std::size_t> version_column = optional_column("format_version");
-  const std::optional<std::size_t> source_column = optional_column("distance_source");
-  const std::optional<std::size_t> battery_start_column = optional_column("battery_start");
-  const std::optional<std::size_t> battery_end_column = optional_column("battery_end");
-  if (!lap_distance_index.empty() || source_column) {
-    if (!version_column) {
-      throw std::invalid_argument(path.string() +
-                                  ":1: lap distances without a format_version "
-                                  "column (expected format_version " +
-                                  std::to_string(kLapLogFormatVersion) + ")");
-    }
-    for (int k = 1; k <= lap_columns; ++k) {
-      if (!lap_distance_index.count(k)) {
-        throw std::invalid_argument(path.string() + ":1: missing column '" +
-                                    lap_distance_column(k) +
-                                    "' (expected one lap-distance column "
-                                    "per lap-time column, lap1_m..lap" +
-                                    std::to_string(lap_columns) + "_m)");
-      }
-    }
-    if (static_cast<int>(lap_distance_index.size()) != lap_columns) {
-      throw std::invalid_argument(path.string() +
-                                  ":1: " + std::to_string(lap_distance_index.size()) +
-                                  " lap-distance columns for " + std::to_string(lap_columns) +
-                                  " lap-time columns (expected as many)");
-    }
-    if (!source_column) {
-      throw std::invalid_argument(path.string() +
-                                  ":1: missing column 'distance_source' (expected "
-                                  "with lap1_m..lapK_m)");
-    }
-  }
+  const LapLogColumns columns = read_lap_log_header(path, header);
 
   LapLog log;
   log.path = path;
-  log.lap_columns = lap_columns;
-  log.format_version = version_column ? kLapLogFormatVersion : 1;
-  log.format =
-      (lap_columns > 0 || status_column || reason_column || telemetry_column || version_column)
-          ? LapLogFormat::kRich
-          : LapLogFormat::kMinimal;
+  log.lap_columns = columns.lap_columns();
+  log.format_version = columns.format_version ? kLapLogFormatVersion : 1;
+  log.format = (log.lap_columns > 0 || columns.status || columns.abort_reason ||
+                columns.telemetry || columns.format_version)
+                   ? LapLogFormat::kRich
+                   : LapLogFormat::kMinimal;
 
   std::map<std::string, int> first_line_of_id;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const RowReader r(path, header, lines[i]);
-    const auto col = [&](const std::string& name) { return index.at(name); };
-    LapLogRow row;
-    row.line = r.line_number();
-    row.robot = r.text(col("robot"));
-    row.trial_id = r.text(col("trial_id"));
-    row.generation = r.integer(col("generation"), "a generation number >= 0");
-    row.laps = r.integer(col("laps"), "the number of laps completed");
-    row.lap_distance_m = r.number(col("lap_distance_m"), "a lap length in m");
-    row.speed_cm_s = r.optional_number(col("speed_cm_s"), "a speed in cm/s");
-    for (int g = 0; g < kLapLogGeneCount; ++g) {
-      row.genes[static_cast<std::size_t>(g)] = r.number(col(gene_column(g)), "a gene value");
-    }
-    if (status_column) {
-      try {
-        row.status = parse_trial_status(r.text(*status_column));
-      } catch (const std::invalid_argument& e) {
-        r.fail_column(*status_column, e.what());
-      }
-    }
-    if (version_column) {
-      const std::string version = r.text(*version_column);
-      if (version != std::to_string(kLapLogFormatVersion)) {
-        r.fail_column(*version_column, quote_for_message(version) + " (expected " +
-                                           std::to_string(kLapLogFormatVersion) +
-                                           ", the version this wearlab reads)");
-      }
-    }
-    if (source_column) row.distance_source = r.text(*source_column);
-    // the charge left, a fraction of full, at connect and at the stop
-    const auto battery = [&](const std::optional<std::size_t>& column) -> std::optional<double> {
-      if (!column) return std::nullopt;
-      const std::optional<double> level = r.optional_number(*column, "a charge from 0 to 1");
-      if (level && (*level < 0.0 || *level > 1.0)) {
-        r.fail_column(*column, format_number(*level) + " (expected a charge from 0 to 1)");
-      }
-      return level;
-    };
-    row.battery_start = battery(battery_start_column);
-    row.battery_end = battery(battery_end_column);
-    if (reason_column) row.abort_reason = r.text(*reason_column);
-    if (telemetry_column) row.telemetry = r.text(*telemetry_column);
-
-    // lap times: filled for completed laps, empty after them
-    for (int k = 1; k <= lap_columns; ++k) {
-      const std::size_t c = lap_index.at(k);
-      if (k <= row.laps) {
-        if (r.text(c).empty()) {
-          r.fail_column(c, "empty but laps is " + std::to_string(row.laps) +
-                               " (expected the time of every completed lap, in s)");
-        }
-        row.lap_times_s.push_back(r.number(c, "a lap time in s"));
-      } else if (!r.text(c).empty()) {
-        r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " + std::to_string(row.laps) +
-                             " (expected empty after the last lap)");
-      }
-    }
-    // lap distances: given (with their source) for every completed lap, or for none
-    for (const auto& [k, c] : lap_distance_index) {
-      if (row.distance_source.empty()) {
-        if (!r.text(c).empty()) {
-          r.fail_column(c, quote_for_message(r.text(c)) +
-                               " with an empty distance_source (expected geometry or "
-                               "floor-marks for a logged distance)");
-        }
-      } else if (k <= row.laps) {
-        if (r.text(c).empty()) {
-          r.fail_column(c, "empty but laps is " + std::to_string(row.laps) +
-                               " (expected the distance of every completed lap, in m)");
-        }
-        row.lap_distances_m.push_back(r.number(c, "a lap distance in m"));
-      } else if (!r.text(c).empty()) {
-        r.fail_column(c, quote_for_message(r.text(c)) + " but laps is " + std::to_string(row.laps) +
-                             " (expected empty after the last lap)");
-      }
-    }
-
+    LapLogRow row = read_lap_log_row(r, columns);
     const FieldError fail = [&](const std::string& field, const std::string& message) {
-      const auto it = index.find(field);
-      if (it == index.end()) throw std::invalid_argument(r.prefix() + field + ": " + message);
+      const auto it = columns.index.find(field);
+      if (it == columns.index.end()) {
+        throw std::invalid_argument(r.prefix() + field + ": " + message);
+      }
       r.fail_column(it->second, message);
     };
-    check_row(row, lap_columns, fail);
+    check_row(row, log.lap_columns, fail);
     const auto [it, inserted] = first_line_of_id.emplace(row.trial_id, row.line);
     if (!inserted) {
       fail("trial_id", quote_for_message(row.trial_id) + " already used on line " +
@@ -834,94 +999,17 @@ void LapLogAppender::append(const LapLogRow& row) {
   ++next_line_;
 }
 
-const std::array<std::string, kTelemetryJointCount>& telemetry_joint_names() {
-  static const std::array<std::string, kTelemetryJointCount> kNames = {
-      "legLF1", "legLF2", "legLF3", "legRF1", "legRF2", "legRF3",
-      "legLH1", "legLH2", "legLH3", "legRH1", "legRH2", "legRH3"};
-  return kNames;
-}
-
 Telemetry read_telemetry(const std::filesystem::path& path) {
   const std::vector<CsvLine> lines = read_csv_lines(path);
   const CsvLine& header = lines.front();
   const std::map<std::string, std::size_t> index = index_header(path, header);
-
-  // which optional groups are present; a group is all or nothing
-  Telemetry t;
-  const auto& names = telemetry_joint_names();
-  auto group_present = [&](const std::vector<std::string>& group) {
-    std::size_t found = 0;
-    for (const std::string& c : group) found += index.count(c);
-    if (found != 0 && found != group.size()) {
-      for (const std::string& c : group) {
-        if (!index.count(c)) {
-          throw std::invalid_argument(path.string() + ":1: missing column '" + c + "' (its group " +
-                                      group.front() + ".." + group.back() +
-                                      " is all present or all absent)");
-        }
-      }
-    }
-    return found == group.size();
-  };
-  std::vector<std::string> targets;
-  for (const std::string& j : names) targets.push_back(j + "_target_rad");
-  t.has_targets = group_present(targets);
-  t.has_paws = group_present({"pawLF", "pawRF", "pawLH", "pawRH"});
-  t.has_ir_near = index.count("ir_near_m") > 0;
-  t.has_ir_far = index.count("ir_far_m") > 0;
-  t.has_ir_chest = index.count("ir_chest_m") > 0;
-
-  // every required column present, every column known
-  const std::vector<std::string> expected = telemetry_columns(t);
-  for (std::size_t c = 0; c < header.fields.size(); ++c) {
-    if (std::find(expected.begin(), expected.end(), header.fields[c]) == expected.end()) {
-      throw std::invalid_argument(path.string() + ":1: column " + std::to_string(c + 1) + " (" +
-                                  header.fields[c] +
-                                  "): unknown column (expected the telemetry "
-                                  "columns of docs/lap-log-format.md)");
-    }
-  }
-  for (const std::string& c : expected) {
-    if (!index.count(c)) {
-      throw std::invalid_argument(path.string() + ":1: missing column '" + c +
-                                  "' (telemetry needs time_s, legLF1_rad..legRH3_rad, "
-                                  "legLF1_duty..legRH3_duty and accel_x/y/z_m_s2)");
-    }
-  }
+  Telemetry t = telemetry_groups(path, index);
+  check_telemetry_header(path, header, index, t);
 
   double previous_time_s = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const RowReader r(path, header, lines[i]);
-    const auto col = [&](const std::string& name) { return index.at(name); };
-    TelemetryFrame f;
-    f.time_s = r.number(col("time_s"), "a time in s");
-    for (std::size_t j = 0; j < names.size(); ++j) {
-      f.joint_rad[j] = r.number(col(names[j] + "_rad"), "a joint angle in rad");
-      f.duty[j] = r.number(col(names[j] + "_duty"), "a PWM duty in [-1, 1]");
-      if (t.has_targets) {
-        f.target_rad[j] = r.number(col(names[j] + "_target_rad"), "a joint angle in rad");
-      }
-    }
-    f.accel_m_s2 = {r.number(col("accel_x_m_s2"), "an acceleration in m/s^2"),
-                    r.number(col("accel_y_m_s2"), "an acceleration in m/s^2"),
-                    r.number(col("accel_z_m_s2"), "an acceleration in m/s^2")};
-    if (t.has_paws) {
-      const char* paws[] = {"pawLF", "pawRF", "pawLH", "pawRH"};
-      for (std::size_t p = 0; p < 4; ++p) {
-        const std::size_t c = col(paws[p]);
-        if (r.text(c) != "0" && r.text(c) != "1") {
-          r.fail_column(c, quote_for_message(r.text(c)) + " (expected 0 or 1)");
-        }
-        f.paw_contact[p] = r.text(c) == "1";
-      }
-    }
-    auto ir = [&](bool present, const char* name) {
-      if (!present) return kNaN;
-      return r.optional_number(col(name), "a distance in m, or empty").value_or(kNaN);
-    };
-    f.ir_near_m = ir(t.has_ir_near, "ir_near_m");
-    f.ir_far_m = ir(t.has_ir_far, "ir_far_m");
-    f.ir_chest_m = ir(t.has_ir_chest, "ir_chest_m");
+    const TelemetryFrame f = read_telemetry_frame(r, index, t);
     check_frame(f, t, previous_time_s, [&](const std::string& field, const std::string& message) {
       r.fail_column(index.at(field), message);
     });

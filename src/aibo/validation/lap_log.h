@@ -20,6 +20,9 @@
 #include <string>
 #include <vector>
 
+#include "aibo/walk/leg_kinematics.h"
+#include "wear/servo_layout.h"
+
 namespace wearlab::aibo {
 
 /// The rich format's version, written in every row's format_version column (version 1, the
@@ -32,10 +35,6 @@ inline constexpr const char* kDistanceFromFloorMarks = "floor-marks";  ///< meas
 
 /// Genes per gait in a lap log (g01..g20, the thesis's walk; units as in the thesis's table).
 inline constexpr int kLapLogGeneCount = 20;
-/// Leg joints in a telemetry frame, in URBI order legLF1..3, legRF1..3, legLH1..3, legRH1..3.
-inline constexpr int kTelemetryJointCount = 12;
-/// Paw switches in a telemetry frame, in the order pawLF, pawRF, pawLH, pawRH.
-inline constexpr int kTelemetryPawCount = 4;
 
 /// How a logged trial ended.
 enum class TrialStatus {
@@ -149,16 +148,17 @@ class LapLogAppender {
   int next_line_ = 0;
 };
 
-/// One telemetry frame (one 8 ms joint frame of the ERS-7, or as often as the link allowed).
+/// One telemetry frame (one 8 ms joint frame of the ERS-7, or as often as the link allowed). The
+/// joint arrays are in URBI order (wear::kServoNames: legLF1..3, legRF1..3, legLH1..3,
+/// legRH1..3), the paw switches in leg order (kPawNames: pawLF, pawRF, pawLH, pawRH).
 struct TelemetryFrame {
-  double time_s = 0.0;  ///< since the start of the trial [s], strictly increasing
-  std::array<double, kTelemetryJointCount> joint_rad{};  ///< measured joint angles [rad]
-  std::array<double, kTelemetryJointCount> duty{};       ///< PWM duty in [-1, 1] (OPEN-R
-                                                         ///< pwmDuty / 512)
-  std::array<double, 3> accel_m_s2{};  ///< accelerometer x, y, z (URBI accelX/Y/Z) [m/s^2]
-  std::array<double, kTelemetryJointCount> target_rad{};  ///< commanded angles [rad]; only when
-                                                          ///< Telemetry::has_targets
-  std::array<bool, kTelemetryPawCount> paw_contact{};     ///< paw switches; only when has_paws
+  double time_s = 0.0;                  ///< since the start of the trial [s], strictly increasing
+  wear::PerServo<double> joint_rad{};   ///< measured joint angles [rad]
+  wear::PerServo<double> duty{};        ///< PWM duty in [-1, 1] (OPEN-R pwmDuty / 512)
+  std::array<double, 3> accel_m_s2{};   ///< accelerometer x, y, z (URBI accelX/Y/Z) [m/s^2]
+  wear::PerServo<double> target_rad{};  ///< commanded angles [rad]; only when
+                                        ///< Telemetry::has_targets
+  std::array<bool, kLegCount> paw_contact{};  ///< paw switches; only when has_paws
   double ir_near_m = 0.0;   ///< head near IR distance [m]; NaN when not sampled this frame
   double ir_far_m = 0.0;    ///< head far IR distance [m]; NaN when not sampled this frame
   double ir_chest_m = 0.0;  ///< chest IR distance [m]; NaN when not sampled this frame
@@ -173,9 +173,6 @@ struct Telemetry {
   bool has_ir_chest = false;           ///< ir_chest_m column present
   std::vector<TelemetryFrame> frames;  ///< in time order
 };
-
-/// Telemetry joint names legLF1..legRH3, index = position in the frame arrays.
-const std::array<std::string, kTelemetryJointCount>& telemetry_joint_names();
 
 /// Reads a telemetry CSV (docs/lap-log-format.md, "Telemetry"); throws std::invalid_argument
 /// naming the file, line and column of the first problem.

@@ -60,9 +60,9 @@ SpeedErrorStats speed_error_stats(std::span<const double> real_cm_s,
 
 /// Per-joint agreement of logged with simulated joint angles.
 struct JointAngleComparison {
-  std::array<double, kTelemetryJointCount> rms_error_rad{};  ///< RMS of (simulated − logged)
-                                                             ///< per joint, URBI order [rad];
-                                                             ///< NaN when `frames` is 0
+  wear::PerServo<double> rms_error_rad{};  ///< RMS of (simulated − logged)
+                                           ///< per joint, URBI order [rad];
+                                           ///< NaN when `frames` is 0
   int frames = 0;          ///< telemetry frames inside the simulated trace's time span
   int frames_outside = 0;  ///< telemetry frames before the first or after the last simulated
                            ///< frame (the simulated trial ended earlier), not compared

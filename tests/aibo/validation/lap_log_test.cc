@@ -470,7 +470,7 @@ TEST(Telemetry, RoundTripsWithOptionalColumns) {
   for (int i = 0; i < 5; ++i) {
     TelemetryFrame f;
     f.time_s = 0.008 * i;
-    for (int j = 0; j < kTelemetryJointCount; ++j) {
+    for (int j = 0; j < wear::kServoCount; ++j) {
       f.joint_rad[static_cast<std::size_t>(j)] = 0.01 * i - 0.1 * j;
       f.duty[static_cast<std::size_t>(j)] = std::sin(0.3 * (i + j));
       f.target_rad[static_cast<std::size_t>(j)] = 0.011 * i - 0.1 * j;
@@ -506,7 +506,7 @@ TEST(Telemetry, RoundTripsWithOptionalColumns) {
     EXPECT_EQ(std::isnan(a.ir_far_m), std::isnan(b.ir_far_m));
     EXPECT_TRUE(std::isnan(b.ir_chest_m));
   }
-  EXPECT_EQ(telemetry_joint_names()[4], "legRF2");
+  EXPECT_EQ(wear::kServoNames[4], "legRF2");
 }
 
 // a duty outside [-1, 1] and a time that goes backwards fail naming line and column

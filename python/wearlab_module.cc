@@ -150,7 +150,7 @@ py::object trial(const std::optional<std::string>& preset, const py::object& gen
   inputs.urdf = path_or_empty(urdf);
   inputs.servos = path_or_empty(servos);
   inputs.seed = seed;
-  inputs.wear_feedback = wear_feedback;
+  inputs.wear_feedback = wear_feedback ? aibo::WearFeedback::kOn : aibo::WearFeedback::kOff;
   std::vector<aibo::TraceFrame> frames;
   std::optional<cli::TrialRun> run;
   {
@@ -509,18 +509,23 @@ class PyLearner {
   deal::Candidate pending_;
 };
 
-}  // namespace
-}  // namespace wearlab::python
+std::vector<std::string> gene_ids() {
+  std::vector<std::string> ids;
+  for (const auto& info : aibo::gene_table()) ids.emplace_back(info.id);
+  return ids;
+}
 
-PYBIND11_MODULE(wearlab, m) {
-  using namespace wearlab::python;
-  namespace aibo = wearlab::aibo;
-  m.doc() =
-      "wearlab: the simulated AIBO ERS-7's trials, servo wear, studies and learners "
-      "(docs/python.md)";
-  m.attr("__version__") = WEARLAB_VERSION;
-  m.attr("git_commit") = WEARLAB_GIT_COMMIT;
+py::dict preset_genes(const std::string& name) {
+  const aibo::GaitGenes genes = aibo::gait_preset(name);
+  py::dict d;
+  for (int g = 0; g < aibo::kGeneCount; ++g) {
+    d[py::str(std::string(aibo::gene_table()[static_cast<std::size_t>(g)].id))] = genes.value(g);
+  }
+  return d;
+}
 
+// the module's commands: what `wearlab trial`, `servo`, `life` and `study` do
+void def_commands(py::module_& m) {
   m.def("trial", &trial, py::kw_only(), py::arg("preset") = py::none(),
         py::arg("genes") = py::none(), py::arg("seed") = py::none(), py::arg("params") = py::none(),
         py::arg("trace") = false, py::arg("urdf") = py::none(), py::arg("servos") = py::none(),
@@ -546,27 +551,18 @@ PYBIND11_MODULE(wearlab, m) {
         "Runs the study `spec` with a Python ask/tell optimiser added as learner `name`: an object "
         "with ask() and tell(genes, speed_cm_s) (deep-copied for each run), or a callable "
         "learner(lower, upper, seed) returning one.");
+}
+
+// the gaits: the named presets and the gene ids
+void def_gaits(py::module_& m) {
   m.def("preset_names", &aibo::gait_preset_names, "The named gaits.");
-  m.def(
-      "gene_ids",
-      [] {
-        std::vector<std::string> ids;
-        for (const auto& info : aibo::gene_table()) ids.emplace_back(info.id);
-        return ids;
-      },
-      "g01 .. g20.");
-  m.def(
-      "preset_genes",
-      [](const std::string& name) {
-        const aibo::GaitGenes genes = aibo::gait_preset(name);
-        py::dict d;
-        for (int g = 0; g < aibo::kGeneCount; ++g) {
-          d[py::str(std::string(aibo::gene_table()[static_cast<std::size_t>(g)].id))] =
-              genes.value(g);
-        }
-        return d;
-      },
-      py::arg("name"), "A named gait's genes as a dict keyed g01 .. g20.");
+  m.def("gene_ids", &gene_ids, "g01 .. g20.");
+  m.def("preset_genes", &preset_genes, py::arg("name"),
+        "A named gait's genes as a dict keyed g01 .. g20.");
+}
+
+// wearlab's learners, asked and told from Python
+void def_learners(py::module_& m) {
   m.def("learner_names", &wearlab::deal::learner_names, "Every learner name of wearlab.Learner.");
 
   py::class_<PyLearner>(m, "Learner",
@@ -594,4 +590,19 @@ PYBIND11_MODULE(wearlab, m) {
                                return d;
                              })
       .def("state", [](const PyLearner& l) { return l.learner().state(); });
+}
+
+}  // namespace
+}  // namespace wearlab::python
+
+PYBIND11_MODULE(wearlab, m) {
+  using namespace wearlab::python;
+  m.doc() =
+      "wearlab: the simulated AIBO ERS-7's trials, servo wear, studies and learners "
+      "(docs/python.md)";
+  m.attr("__version__") = WEARLAB_VERSION;
+  m.attr("git_commit") = WEARLAB_GIT_COMMIT;
+  def_commands(m);
+  def_gaits(m);
+  def_learners(m);
 }

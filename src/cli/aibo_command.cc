@@ -194,6 +194,128 @@ void print_text(const aibo::RobotTrialResult& r, const std::string& trial_id) {
   }
 }
 
+// warns of each gene clamped to its safe range
+void report_clamped_genes(const aibo::GaitGenes& genes, const aibo::ClampResult& clamp) {
+  for (int g = 0; g < aibo::kGeneCount; ++g) {
+    if (clamp.clamped[g]) {
+      std::cerr << "wearlab aibo trial: gene " << aibo::gene_table()[g].id << " = "
+                << genes.value(g) << " clamped to its safe range: " << clamp.genes.value(g) << "\n";
+    }
+  }
+}
+
+// the new row's trial id: --name, or <gait>-r<k> with the first k not in the log
+std::string new_trial_id(const TrialCommandOptions& o, const GaitSource& source,
+                         const std::filesystem::path& out) {
+  const std::set<std::string> ids = logged_ids(out);
+  std::string trial_id = o.name;
+  if (trial_id.empty()) {
+    for (int k = 1; trial_id.empty() || ids.count(trial_id) != 0; ++k) {
+      trial_id = source.name + "-r" + std::to_string(k);
+    }
+  } else if (ids.count(trial_id) != 0) {
+    throw std::invalid_argument(out.string() + ": trial id '" + trial_id + "' is already logged");
+  }
+  return trial_id;
+}
+
+// the driver's settings from the command line
+aibo::RobotTrialOptions robot_trial_options(const TrialCommandOptions& o) {
+  aibo::RobotTrialOptions options;
+  options.host = o.host;
+  options.port = o.port;
+  options.protocol.laps = o.laps;
+  options.protocol.course.box_gap_m = o.box_gap_m;
+  options.protocol.course.start_gap_m = o.start_gap_m;
+  options.protocol.lap_time_limit_s = o.lap_time_limit_s;
+  options.protocol.turn_rad_per_cycle = o.turn_rad_per_cycle;
+  options.protocol.turn_efficiency = o.turn_efficiency;
+  options.protocol.steering_trim_rad_per_cycle = o.steering_trim;
+  options.reply_timeout_s = o.timeout_s;
+  options.pace_s = o.pace_s;
+  options.read_pwm = !o.pwm_attribute.empty();
+  if (options.read_pwm) options.pwm_attribute = o.pwm_attribute;
+  options.vision = !o.no_vision;
+  options.watchdog_s = o.no_watchdog ? 0.0 : 1.0;
+  if (o.no_battery) options.battery_device.clear();
+  options.min_battery = o.min_battery;
+  options.protocol.turn_until_aimed = options.vision;
+  options.motors_off_at_end = !o.keep_motors_on;
+  return options;
+}
+
+// warns of doubtful laps and of robot errors the driver ignored
+void report_trial_warnings(const aibo::RobotTrialResult& result) {
+  for (std::size_t k = 0; k < result.lap_flags.size(); ++k) {
+    if (!result.lap_flags[k].empty()) {
+      std::cerr << "wearlab aibo trial: warning: lap " << k + 1 << " " << result.lap_flags[k]
+                << "\n";
+    }
+  }
+  for (const std::string& line : result.ignored_robot_errors) {
+    std::cerr << "wearlab aibo trial: ignored a robot error on a tag this driver did not send: "
+              << line << "\n";
+  }
+}
+
+// writes the trial's telemetry into `telemetry_dir`; returns its path relative to the log's
+// folder (empty when none is written)
+std::string write_trial_telemetry(const TrialCommandOptions& o,
+                                  const aibo::RobotTrialResult& result,
+                                  const std::filesystem::path& telemetry_dir,
+                                  const std::string& trial_id, const std::filesystem::path& out) {
+  if (o.no_telemetry || result.telemetry.frames.empty()) return {};
+  std::filesystem::create_directories(telemetry_dir);
+  const std::filesystem::path file = telemetry_dir / (trial_id + ".csv");
+  aibo::write_telemetry(file, result.telemetry);
+  return file.lexically_relative(out.parent_path()).generic_string();
+}
+
+// `wearlab aibo trial`: checks the row's id and files before the robot moves, walks the trial,
+// then logs its telemetry and the row that links it
+void run_trial_command(const TrialCommandOptions& o, CommandStatus& status) {
+  const GaitSource source = gait_source(o);
+  const aibo::ClampResult clamp = aibo::clamp_to_safe_range(source.genes);
+  report_clamped_genes(source.genes, clamp);
+
+  const std::filesystem::path out = std::filesystem::absolute(o.out);
+  const std::string trial_id = new_trial_id(o, source, out);
+  if (!o.floor_marks_m.empty() && static_cast<int>(o.floor_marks_m.size()) != o.laps) {
+    throw std::invalid_argument("--floor-marks-m: " + std::to_string(o.floor_marks_m.size()) +
+                                " distances for --laps " + std::to_string(o.laps) +
+                                " (expected one per lap)");
+  }
+  aibo::LapLogAppender log(out, o.laps);
+  const std::filesystem::path telemetry_dir = o.telemetry_dir.empty()
+                                                  ? out.parent_path() / "telemetry"
+                                                  : std::filesystem::absolute(o.telemetry_dir);
+  const aibo::RobotTrialOptions options = robot_trial_options(o);
+
+  std::cerr << "wearlab aibo trial: " << trial_id << " on " << o.host << ":" << o.port
+            << " (Ctrl-C stops the robot)\n";
+  aibo::RobotTrialResult result;
+  {
+    InterruptGuard guard;
+    result = aibo::run_robot_trial(clamp.genes, options, interrupted);
+  }
+  report_trial_warnings(result);
+
+  const std::string telemetry = write_trial_telemetry(o, result, telemetry_dir, trial_id, out);
+  log.append(aibo::robot_trial_row(result, clamp.genes, trial_id, source.generation,
+                                   aibo::lap_distance_m(options.protocol.course, 1), telemetry,
+                                   o.floor_marks_m));
+
+  if (o.json) {
+    std::cout << to_json(result, trial_id, telemetry).dump(2) << "\n";
+  } else {
+    print_text(result, trial_id);
+  }
+  if (result.status == aibo::TrialStatus::kAborted) {
+    std::cerr << "wearlab aibo trial: aborted: " << result.abort_reason << "\n";
+    status.exit_code = 1;
+  }
+}
+
 void add_trial(CLI::App& aibo, CommandStatus& status) {
   auto o = std::make_shared<TrialCommandOptions>();
   CLI::App* cmd = aibo.add_subcommand(
@@ -247,100 +369,7 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_flag("--keep-motors-on", o->keep_motors_on,
                 "leave the motors powered after a completed trial");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
-  cmd->callback([o, &status] {
-    const GaitSource source = gait_source(*o);
-    const aibo::ClampResult clamp = aibo::clamp_to_safe_range(source.genes);
-    for (int g = 0; g < aibo::kGeneCount; ++g) {
-      if (clamp.clamped[g]) {
-        std::cerr << "wearlab aibo trial: gene " << aibo::gene_table()[g].id << " = "
-                  << source.genes.value(g) << " clamped to its safe range: " << clamp.genes.value(g)
-                  << "\n";
-      }
-    }
-
-    // the row's id and files, checked before the robot moves
-    const std::filesystem::path out = std::filesystem::absolute(o->out);
-    const std::set<std::string> ids = logged_ids(out);
-    std::string trial_id = o->name;
-    if (trial_id.empty()) {
-      for (int k = 1; trial_id.empty() || ids.count(trial_id) != 0; ++k) {
-        trial_id = source.name + "-r" + std::to_string(k);
-      }
-    } else if (ids.count(trial_id) != 0) {
-      throw std::invalid_argument(out.string() + ": trial id '" + trial_id + "' is already logged");
-    }
-    if (!o->floor_marks_m.empty() && static_cast<int>(o->floor_marks_m.size()) != o->laps) {
-      throw std::invalid_argument("--floor-marks-m: " + std::to_string(o->floor_marks_m.size()) +
-                                  " distances for --laps " + std::to_string(o->laps) +
-                                  " (expected one per lap)");
-    }
-    aibo::LapLogAppender log(out, o->laps);
-    const std::filesystem::path telemetry_dir = o->telemetry_dir.empty()
-                                                    ? out.parent_path() / "telemetry"
-                                                    : std::filesystem::absolute(o->telemetry_dir);
-
-    aibo::RobotTrialOptions options;
-    options.host = o->host;
-    options.port = o->port;
-    options.protocol.laps = o->laps;
-    options.protocol.course.box_gap_m = o->box_gap_m;
-    options.protocol.course.start_gap_m = o->start_gap_m;
-    options.protocol.lap_time_limit_s = o->lap_time_limit_s;
-    options.protocol.turn_rad_per_cycle = o->turn_rad_per_cycle;
-    options.protocol.turn_efficiency = o->turn_efficiency;
-    options.protocol.steering_trim_rad_per_cycle = o->steering_trim;
-    options.reply_timeout_s = o->timeout_s;
-    options.pace_s = o->pace_s;
-    options.read_pwm = !o->pwm_attribute.empty();
-    if (options.read_pwm) options.pwm_attribute = o->pwm_attribute;
-    options.vision = !o->no_vision;
-    options.watchdog_s = o->no_watchdog ? 0.0 : 1.0;
-    if (o->no_battery) options.battery_device.clear();
-    options.min_battery = o->min_battery;
-    options.protocol.turn_until_aimed = options.vision;
-    options.motors_off_at_end = !o->keep_motors_on;
-
-    std::cerr << "wearlab aibo trial: " << trial_id << " on " << o->host << ":" << o->port
-              << " (Ctrl-C stops the robot)\n";
-    aibo::RobotTrialResult result;
-    {
-      InterruptGuard guard;
-      result = aibo::run_robot_trial(clamp.genes, options, interrupted);
-    }
-
-    for (std::size_t k = 0; k < result.lap_flags.size(); ++k) {
-      if (!result.lap_flags[k].empty()) {
-        std::cerr << "wearlab aibo trial: warning: lap " << k + 1 << " " << result.lap_flags[k]
-                  << "\n";
-      }
-    }
-    for (const std::string& line : result.ignored_robot_errors) {
-      std::cerr << "wearlab aibo trial: ignored a robot error on a tag this driver did not send: "
-                << line << "\n";
-    }
-
-    // telemetry first, then the row that links it
-    std::string telemetry;
-    if (!o->no_telemetry && !result.telemetry.frames.empty()) {
-      std::filesystem::create_directories(telemetry_dir);
-      const std::filesystem::path file = telemetry_dir / (trial_id + ".csv");
-      aibo::write_telemetry(file, result.telemetry);
-      telemetry = file.lexically_relative(out.parent_path()).generic_string();
-    }
-    log.append(aibo::robot_trial_row(result, clamp.genes, trial_id, source.generation,
-                                     aibo::lap_distance_m(options.protocol.course, 1), telemetry,
-                                     o->floor_marks_m));
-
-    if (o->json) {
-      std::cout << to_json(result, trial_id, telemetry).dump(2) << "\n";
-    } else {
-      print_text(result, trial_id);
-    }
-    if (result.status == aibo::TrialStatus::kAborted) {
-      std::cerr << "wearlab aibo trial: aborted: " << result.abort_reason << "\n";
-      status.exit_code = 1;
-    }
-  });
+  cmd->callback([o, &status] { run_trial_command(*o, status); });
 }
 
 struct ServeOptions {
@@ -388,6 +417,85 @@ void apply_fault(const std::string& text, aibo::UrbiFaults& faults) {
   }
 }
 
+// the server's settings from the command line: clock, faults and battery
+aibo::UrbiServerOptions server_options(const ServeOptions& o) {
+  aibo::UrbiServerOptions options;
+  options.bind_address = o.bind;
+  options.port = o.port;
+  if (o.clock == "lock-step") {
+    options.clock = aibo::UrbiClockMode::kLockStep;
+  } else if (o.clock == "wall-clock") {
+    options.clock = aibo::UrbiClockMode::kWallClock;
+  } else {
+    throw std::invalid_argument("--clock '" + o.clock + "': expected lock-step or wall-clock");
+  }
+  for (const auto& f : o.faults) apply_fault(f, options.faults);
+  if (!(o.battery >= 0.0 && o.battery <= 1.0)) {
+    throw std::invalid_argument("--battery " + std::to_string(o.battery) +
+                                ": expected a charge in [0, 1]");
+  }
+  options.battery_level = o.battery;
+  return options;
+}
+
+// the robot model from --params, --urdf and --servos (the shipped robot by default)
+aibo::SimulatedRobotModel serve_robot_model(const ServeOptions& o) {
+  aibo::SimulatorParams params;
+  if (!o.params_file.empty()) params = aibo::load_simulator_params(o.params_file);
+  const std::filesystem::path urdf =
+      o.urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : std::filesystem::path(o.urdf);
+  const std::filesystem::path servos =
+      o.servos.empty() ? default_robot_dir() / "servos.toml" : std::filesystem::path(o.servos);
+  return aibo::SimulatedRobotModel(urdf, servos, params);
+}
+
+// the start's conditions: nominal, or drawn from --seed (and reported)
+aibo::TrialConditions serve_conditions(const ServeOptions& o) {
+  aibo::TrialConditions conditions;
+  if (!o.seed) return conditions;
+  deal::Rng rng(*o.seed);
+  conditions = aibo::draw_conditions(aibo::TrialNoise{}, 2, rng);
+  std::cerr << "wearlab aibo serve-sim: seed " << *o.seed << ": start heading "
+            << conditions.start_yaw_rad << " rad, lateral offset " << conditions.start_offset_m
+            << " m, friction x" << conditions.friction_scale << "\n";
+  return conditions;
+}
+
+// `wearlab aibo serve-sim`: a live simulation behind a URBI server until Ctrl-C
+void run_serve_sim(const ServeOptions& o, CommandStatus& status) {
+  aibo::UrbiServerOptions options = server_options(o);
+  if (!(o.box_gap_m > 0.0) || !(o.box_width_m > 0.0)) {
+    throw std::invalid_argument("--box-gap-m and --box-width-m must be > 0");
+  }
+  const aibo::SimulatedRobotModel robot = serve_robot_model(o);
+  aibo::Course course;
+  course.box_gap_m = o.box_gap_m;
+  course.box_width_m = o.box_width_m;
+  course.start_gap_m = o.start_gap_m;
+  aibo::LiveSimulation simulation(robot, course, serve_conditions(o));
+  SimulationBackend backend(simulation);
+
+  options.on_motor_event = [](const std::string& event) {
+    std::cerr << "wearlab aibo serve-sim: " << event << std::endl;
+  };
+  aibo::UrbiServer server(backend, options);
+  if (o.bind != "127.0.0.1" && o.bind != "::1") {
+    std::cerr << "wearlab aibo serve-sim: warning: listening on " << o.bind
+              << ", reachable from other machines\n";
+  }
+  std::cerr << "wearlab aibo serve-sim: listening on " << o.bind << ":" << server.port() << " ("
+            << o.clock << "; Ctrl-C ends)\n";
+  {
+    InterruptGuard guard;
+    server.serve(interrupted);
+  }
+  const aibo::UrbiServerStats s = server.stats();
+  std::cerr << "wearlab aibo serve-sim: served " << s.connections << " connections, " << s.frames
+            << " frames, " << std::fixed << std::setprecision(3) << s.robot_time_s
+            << " s of robot time\n";
+  status.exit_code = 0;
+}
+
 void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
   auto o = std::make_shared<ServeOptions>();
   CLI::App* cmd =
@@ -411,69 +519,7 @@ void add_serve_sim(CLI::App& aibo, CommandStatus& status) {
   cmd->add_option("--seed", o->seed,
                   "draw the start pose (heading, lateral offset) and the paw friction from this "
                   "seed (default: the nominal start)");
-  cmd->callback([o, &status] {
-    aibo::UrbiServerOptions options;
-    options.bind_address = o->bind;
-    options.port = o->port;
-    if (o->clock == "lock-step") {
-      options.clock = aibo::UrbiClockMode::kLockStep;
-    } else if (o->clock == "wall-clock") {
-      options.clock = aibo::UrbiClockMode::kWallClock;
-    } else {
-      throw std::invalid_argument("--clock '" + o->clock + "': expected lock-step or wall-clock");
-    }
-    for (const auto& f : o->faults) apply_fault(f, options.faults);
-    if (!(o->battery >= 0.0 && o->battery <= 1.0)) {
-      throw std::invalid_argument("--battery " + std::to_string(o->battery) +
-                                  ": expected a charge in [0, 1]");
-    }
-    options.battery_level = o->battery;
-    if (!(o->box_gap_m > 0.0) || !(o->box_width_m > 0.0)) {
-      throw std::invalid_argument("--box-gap-m and --box-width-m must be > 0");
-    }
-
-    aibo::SimulatorParams params;
-    if (!o->params_file.empty()) params = aibo::load_simulator_params(o->params_file);
-    const std::filesystem::path urdf =
-        o->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : std::filesystem::path(o->urdf);
-    const std::filesystem::path servos =
-        o->servos.empty() ? default_robot_dir() / "servos.toml" : std::filesystem::path(o->servos);
-    const aibo::SimulatedRobotModel robot(urdf, servos, params);
-    aibo::Course course;
-    course.box_gap_m = o->box_gap_m;
-    course.box_width_m = o->box_width_m;
-    course.start_gap_m = o->start_gap_m;
-    aibo::TrialConditions conditions;
-    if (o->seed) {
-      deal::Rng rng(*o->seed);
-      conditions = aibo::draw_conditions(aibo::TrialNoise{}, 2, rng);
-      std::cerr << "wearlab aibo serve-sim: seed " << *o->seed << ": start heading "
-                << conditions.start_yaw_rad << " rad, lateral offset " << conditions.start_offset_m
-                << " m, friction x" << conditions.friction_scale << "\n";
-    }
-    aibo::LiveSimulation simulation(robot, course, conditions);
-    SimulationBackend backend(simulation);
-
-    options.on_motor_event = [](const std::string& event) {
-      std::cerr << "wearlab aibo serve-sim: " << event << std::endl;
-    };
-    aibo::UrbiServer server(backend, options);
-    if (o->bind != "127.0.0.1" && o->bind != "::1") {
-      std::cerr << "wearlab aibo serve-sim: warning: listening on " << o->bind
-                << ", reachable from other machines\n";
-    }
-    std::cerr << "wearlab aibo serve-sim: listening on " << o->bind << ":" << server.port() << " ("
-              << o->clock << "; Ctrl-C ends)\n";
-    {
-      InterruptGuard guard;
-      server.serve(interrupted);
-    }
-    const aibo::UrbiServerStats s = server.stats();
-    std::cerr << "wearlab aibo serve-sim: served " << s.connections << " connections, " << s.frames
-              << " frames, " << std::fixed << std::setprecision(3) << s.robot_time_s
-              << " s of robot time\n";
-    status.exit_code = 0;
-  });
+  cmd->callback([o, &status] { run_serve_sim(*o, status); });
 }
 
 }  // namespace

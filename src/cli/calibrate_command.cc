@@ -132,6 +132,154 @@ std::string file_comment(const CalibrateOptions& o, const aibo::CalibrationSetti
   return c.str();
 }
 
+// the calibration's settings from the command line (validated)
+aibo::CalibrationSettings calibration_settings(const CalibrateOptions& o) {
+  aibo::CalibrationSettings settings;
+  settings.free = free_parameters(o.free);
+  if (!o.params_file.empty()) settings.start = aibo::load_simulator_params(o.params_file);
+  settings.budget = o.budget;
+  settings.seed = o.seed;
+  settings.learner = o.learner;
+  settings.lap_distance = aibo::parse_lap_distance_reading(o.lap_distance);
+  settings.jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.validate();
+  return settings;
+}
+
+// rows that are not fitted are named, never dropped silently
+void report_unfitted_rows(const CalibrateOptions& o, const aibo::LapLog& log) {
+  for (const aibo::LapLogRow& row : log.rows) {
+    std::string why;
+    if (!aibo::is_replayable(row, &why)) {
+      std::cerr << "wearlab calibrate: " << o.log_file << ":" << row.line << ": trial '"
+                << row.trial_id << "' not fitted (" << why << ")\n";
+    }
+  }
+}
+
+nlohmann::json leave_one_out_json(const aibo::LeaveOneOutResult& loo) {
+  nlohmann::json predictions = nlohmann::json::array();
+  for (const aibo::LeaveOneOutPrediction& p : loo.predictions) {
+    predictions.push_back({{"trial_id", p.trial_id},
+                           {"real_speed_cm_s", p.real_speed_cm_s},
+                           {"predicted_speed_cm_s", p.predicted_speed_cm_s},
+                           {"error_cm_s", p.error_cm_s},
+                           {"params", params_json(p.params)},
+                           {"fit_loss_cm2_s2", p.fit_loss_cm2_s2}});
+  }
+  nlohmann::json l = stats_json(loo.stats);
+  l["predictions"] = predictions;
+  return l;
+}
+
+// the --json result
+nlohmann::json calibration_json(const CalibrateOptions& o,
+                                const aibo::CalibrationSettings& settings,
+                                const aibo::CalibrationResult& fit,
+                                const std::optional<aibo::LeaveOneOutResult>& loo) {
+  nlohmann::json trials = nlohmann::json::array();
+  for (std::size_t k = 0; k < fit.rows.size(); ++k) {
+    trials.push_back({{"trial_id", fit.trial_ids[k]},
+                      {"real_speed_cm_s", fit.real_speed_cm_s[k]},
+                      {"start_speed_cm_s", fit.history.front().sim_speed_cm_s[k]},
+                      {"fitted_speed_cm_s", fit.fitted_speed_cm_s[k]},
+                      {"error_cm_s", fit.fitted_speed_cm_s[k] - fit.real_speed_cm_s[k]}});
+  }
+  nlohmann::json free = nlohmann::json::array();
+  for (const aibo::ParameterBounds& b : settings.free) {
+    free.push_back({{"name", std::string(aibo::parameter_name(b.parameter))},
+                    {"lower", b.lower},
+                    {"upper", b.upper}});
+  }
+  nlohmann::json out = {{"log", o.log_file},
+                        {"out", o.out_file},
+                        {"learner", settings.learner},
+                        {"budget", settings.budget},
+                        {"seed", settings.seed},
+                        {"free", free},
+                        {"params", params_json(fit.params)},
+                        {"loss_cm2_s2", fit.loss_cm2_s2},
+                        {"mae_cm_s", json_number(fit.fit.mae_cm_s)},
+                        {"fit", stats_json(fit.fit)},
+                        {"start_fit", stats_json(fit.start_fit)},
+                        {"trials", trials}};
+  if (loo) out["leave_one_out"] = leave_one_out_json(*loo);
+  return out;
+}
+
+// the text result: a table of the trials, the fit and the leave-one-out predictions
+void print_calibration(const CalibrateOptions& o, const aibo::CalibrationResult& fit,
+                       const std::optional<aibo::LeaveOneOutResult>& loo) {
+  std::cout << std::fixed << std::setprecision(2);
+  std::cout << std::left << std::setw(18) << "trial_id" << std::right << std::setw(16)
+            << "real_speed_cm_s" << std::setw(17) << "start_speed_cm_s" << std::setw(18)
+            << "fitted_speed_cm_s" << std::setw(12) << "error_cm_s"
+            << "\n";
+  for (std::size_t k = 0; k < fit.rows.size(); ++k) {
+    std::cout << std::left << std::setw(18) << fit.trial_ids[k] << std::right << std::setw(16)
+              << fit.real_speed_cm_s[k] << std::setw(17) << fit.history.front().sim_speed_cm_s[k]
+              << std::setw(18) << fit.fitted_speed_cm_s[k] << std::setw(12) << std::showpos
+              << fit.fitted_speed_cm_s[k] - fit.real_speed_cm_s[k] << std::noshowpos << "\n";
+  }
+  std::cout << "start: " << stats_text(fit.start_fit) << "\n"
+            << "fit:   " << stats_text(fit.fit) << "\n"
+            << "fitted parameters: " << params_text(fit.params) << "\n";
+  if (loo) {
+    std::cout << "leave-one-out (calibrated without the trial, then predicted):\n";
+    for (const aibo::LeaveOneOutPrediction& p : loo->predictions) {
+      std::cout << "  " << std::left << std::setw(18) << p.trial_id << std::right << "real "
+                << std::setw(7) << p.real_speed_cm_s << "  predicted " << std::setw(7)
+                << p.predicted_speed_cm_s << "  error " << std::showpos << std::setw(7)
+                << p.error_cm_s << std::noshowpos << "  (" << params_text(p.params) << ")\n";
+    }
+    std::cout << "leave-one-out: " << stats_text(loo->stats) << "\n";
+  }
+  std::cout << "wrote " << o.out_file << "\n";
+}
+
+// `wearlab calibrate`: fits (and with --loo cross-validates) the parameters, reporting each
+// evaluation on stderr, and writes the params file
+void run_calibrate(const CalibrateOptions& o, CommandStatus& status) {
+  if (o.jobs < 0)
+    throw std::invalid_argument("--jobs " + std::to_string(o.jobs) + ": expected >= 1");
+  const aibo::LapLog log = aibo::read_lap_log(o.log_file);
+  aibo::CalibrationSettings settings = calibration_settings(o);
+  const aibo::RobotFiles files{
+      o.urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : fs::path(o.urdf),
+      o.servos.empty() ? default_robot_dir() / "servos.toml" : fs::path(o.servos)};
+  report_unfitted_rows(o, log);
+
+  // progress on stderr; a leave-one-out fold is a whole calibration of `budget` evaluations
+  std::string stage = "fit";
+  int folds_done = 0;
+  const int folds = static_cast<int>(aibo::calibration_rows(log).size());
+  settings.on_evaluation = [&, budget = settings.budget](int i,
+                                                         const aibo::CalibrationEvaluation& e) {
+    std::cerr << "wearlab calibrate: " << stage;
+    if (stage != "fit") std::cerr << " fold " << folds_done + 1 << "/" << folds;
+    std::cerr << ": evaluation " << i + 1 << "/" << budget << ": loss " << std::fixed
+              << std::setprecision(3) << e.loss_cm2_s2 << " cm^2/s^2 (" << params_text(e.params)
+              << ")\n";
+    if (stage != "fit" && i + 1 == budget) ++folds_done;
+  };
+  const aibo::CalibrationResult fit = aibo::calibrate(files, log, settings);
+  std::optional<aibo::LeaveOneOutResult> loo;
+  if (o.loo) {
+    stage = "leave-one-out";
+    loo = aibo::leave_one_out(files, log, settings);
+  }
+  study::write_file_atomically(
+      o.out_file, aibo::simulator_params_toml(fit.params, file_comment(o, settings, fit, loo)));
+
+  if (o.json) {
+    std::cout << calibration_json(o, settings, fit, loo).dump(2) << "\n";
+  } else {
+    print_calibration(o, fit, loo);
+  }
+  status.exit_code = 0;
+}
+
 }  // namespace
 
 void add_calibrate_command(CLI::App& root, CommandStatus& status) {
@@ -162,126 +310,7 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
   cmd->add_option("--jobs", o->jobs,
                   "threads replaying the trials of one parameter set (default: all cores)");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");
-  cmd->callback([o, &status] {
-    if (o->jobs < 0)
-      throw std::invalid_argument("--jobs " + std::to_string(o->jobs) + ": expected >= 1");
-    const aibo::LapLog log = aibo::read_lap_log(o->log_file);
-    aibo::CalibrationSettings settings;
-    settings.free = free_parameters(o->free);
-    if (!o->params_file.empty()) settings.start = aibo::load_simulator_params(o->params_file);
-    settings.budget = o->budget;
-    settings.seed = o->seed;
-    settings.learner = o->learner;
-    settings.lap_distance = aibo::parse_lap_distance_reading(o->lap_distance);
-    settings.jobs =
-        o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    settings.validate();
-    const aibo::RobotFiles files{
-        o->urdf.empty() ? default_robot_dir() / "aibo_ers7.urdf" : fs::path(o->urdf),
-        o->servos.empty() ? default_robot_dir() / "servos.toml" : fs::path(o->servos)};
-
-    // rows that are not fitted are named, never dropped silently
-    for (const aibo::LapLogRow& row : log.rows) {
-      std::string why;
-      if (!aibo::is_replayable(row, &why)) {
-        std::cerr << "wearlab calibrate: " << o->log_file << ":" << row.line << ": trial '"
-                  << row.trial_id << "' not fitted (" << why << ")\n";
-      }
-    }
-    // progress on stderr; a leave-one-out fold is a whole calibration of `budget` evaluations
-    std::string stage = "fit";
-    int folds_done = 0;
-    const int folds = static_cast<int>(aibo::calibration_rows(log).size());
-    settings.on_evaluation = [&, budget = settings.budget](int i,
-                                                           const aibo::CalibrationEvaluation& e) {
-      std::cerr << "wearlab calibrate: " << stage;
-      if (stage != "fit") std::cerr << " fold " << folds_done + 1 << "/" << folds;
-      std::cerr << ": evaluation " << i + 1 << "/" << budget << ": loss " << std::fixed
-                << std::setprecision(3) << e.loss_cm2_s2 << " cm^2/s^2 (" << params_text(e.params)
-                << ")\n";
-      if (stage != "fit" && i + 1 == budget) ++folds_done;
-    };
-    const aibo::CalibrationResult fit = aibo::calibrate(files, log, settings);
-    std::optional<aibo::LeaveOneOutResult> loo;
-    if (o->loo) {
-      stage = "leave-one-out";
-      loo = aibo::leave_one_out(files, log, settings);
-    }
-    study::write_file_atomically(
-        o->out_file, aibo::simulator_params_toml(fit.params, file_comment(*o, settings, fit, loo)));
-
-    if (o->json) {
-      nlohmann::json trials = nlohmann::json::array();
-      for (std::size_t k = 0; k < fit.rows.size(); ++k) {
-        trials.push_back({{"trial_id", fit.trial_ids[k]},
-                          {"real_speed_cm_s", fit.real_speed_cm_s[k]},
-                          {"start_speed_cm_s", fit.history.front().sim_speed_cm_s[k]},
-                          {"fitted_speed_cm_s", fit.fitted_speed_cm_s[k]},
-                          {"error_cm_s", fit.fitted_speed_cm_s[k] - fit.real_speed_cm_s[k]}});
-      }
-      nlohmann::json free = nlohmann::json::array();
-      for (const aibo::ParameterBounds& b : settings.free) {
-        free.push_back({{"name", std::string(aibo::parameter_name(b.parameter))},
-                        {"lower", b.lower},
-                        {"upper", b.upper}});
-      }
-      nlohmann::json out = {{"log", o->log_file},
-                            {"out", o->out_file},
-                            {"learner", settings.learner},
-                            {"budget", settings.budget},
-                            {"seed", settings.seed},
-                            {"free", free},
-                            {"params", params_json(fit.params)},
-                            {"loss_cm2_s2", fit.loss_cm2_s2},
-                            {"mae_cm_s", json_number(fit.fit.mae_cm_s)},
-                            {"fit", stats_json(fit.fit)},
-                            {"start_fit", stats_json(fit.start_fit)},
-                            {"trials", trials}};
-      if (loo) {
-        nlohmann::json predictions = nlohmann::json::array();
-        for (const aibo::LeaveOneOutPrediction& p : loo->predictions) {
-          predictions.push_back({{"trial_id", p.trial_id},
-                                 {"real_speed_cm_s", p.real_speed_cm_s},
-                                 {"predicted_speed_cm_s", p.predicted_speed_cm_s},
-                                 {"error_cm_s", p.error_cm_s},
-                                 {"params", params_json(p.params)},
-                                 {"fit_loss_cm2_s2", p.fit_loss_cm2_s2}});
-        }
-        nlohmann::json l = stats_json(loo->stats);
-        l["predictions"] = predictions;
-        out["leave_one_out"] = l;
-      }
-      std::cout << out.dump(2) << "\n";
-    } else {
-      std::cout << std::fixed << std::setprecision(2);
-      std::cout << std::left << std::setw(18) << "trial_id" << std::right << std::setw(16)
-                << "real_speed_cm_s" << std::setw(17) << "start_speed_cm_s" << std::setw(18)
-                << "fitted_speed_cm_s" << std::setw(12) << "error_cm_s"
-                << "\n";
-      for (std::size_t k = 0; k < fit.rows.size(); ++k) {
-        std::cout << std::left << std::setw(18) << fit.trial_ids[k] << std::right << std::setw(16)
-                  << fit.real_speed_cm_s[k] << std::setw(17)
-                  << fit.history.front().sim_speed_cm_s[k] << std::setw(18)
-                  << fit.fitted_speed_cm_s[k] << std::setw(12) << std::showpos
-                  << fit.fitted_speed_cm_s[k] - fit.real_speed_cm_s[k] << std::noshowpos << "\n";
-      }
-      std::cout << "start: " << stats_text(fit.start_fit) << "\n"
-                << "fit:   " << stats_text(fit.fit) << "\n"
-                << "fitted parameters: " << params_text(fit.params) << "\n";
-      if (loo) {
-        std::cout << "leave-one-out (calibrated without the trial, then predicted):\n";
-        for (const aibo::LeaveOneOutPrediction& p : loo->predictions) {
-          std::cout << "  " << std::left << std::setw(18) << p.trial_id << std::right << "real "
-                    << std::setw(7) << p.real_speed_cm_s << "  predicted " << std::setw(7)
-                    << p.predicted_speed_cm_s << "  error " << std::showpos << std::setw(7)
-                    << p.error_cm_s << std::noshowpos << "  (" << params_text(p.params) << ")\n";
-        }
-        std::cout << "leave-one-out: " << stats_text(loo->stats) << "\n";
-      }
-      std::cout << "wrote " << o->out_file << "\n";
-    }
-    status.exit_code = 0;
-  });
+  cmd->callback([o, &status] { run_calibrate(*o, status); });
 }
 
 }  // namespace wearlab::cli

@@ -25,4 +25,3 @@ add_library(wearlab_aibo STATIC
 target_include_directories(wearlab_aibo PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wearlab_aibo PUBLIC wearlab_physics wearlab_wear wearlab_deal Eigen3::Eigen
   PRIVATE wearlab_warnings tomlplusplus::tomlplusplus)
-target_compile_definitions(wearlab_aibo PRIVATE WEARLAB_DATA_DIR="${WEARLAB_DATA_DIR}")

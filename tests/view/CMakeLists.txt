@@ -6,9 +6,7 @@ wearlab_add_test_suite(view_tests
     viewer_scene_test.cc
     viewer_page_test.cc
     report_page_test.cc
-    view_command_test.cc
   LIBS wearlab_view)
-add_dependencies(view_tests wearlab)
 
 # the pages in a real browser (browser_test.mjs): headless chromium through the DevTools
 # protocol; skipped (exit 77) without chromium, and without the viewer

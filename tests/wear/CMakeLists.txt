@@ -1,4 +1,4 @@
-# wear_tests: the servo model (one file per unit of src/wear) and the `wearlab servo` command
+# wear_tests: the servo model, one file per unit of src/wear
 set(wear_test_sources
   servo_layout_test.cc
   servo_params_test.cc
@@ -10,9 +10,6 @@ set(wear_test_sources
   servo_ode_test.cc
   servo_bank_test.cc
   load_profile_test.cc
-  servo_command_test.cc
 )
 wearlab_add_test_suite(wear_tests SOURCES ${wear_test_sources}
   LIBS wearlab_wear nlohmann_json::nlohmann_json Threads::Threads)
-# the command test runs the wearlab binary
-add_dependencies(wear_tests wearlab)

@@ -106,9 +106,9 @@ int main(int argc, char** argv) {
         wear::ServoBank bank(robot.servo_table());
         r = aibo::run_trial(robot, aibo::GaitGenes::from_vector(genes), aibo::TrialProtocol{},
                             aibo::TrialConditions{}, bank);
-        end = r.end_reason;
+        end = aibo::trial_end_reason_name(r.end_reason);
         finite = all_finite(r);
-        const bool flagged = r.fell || r.timed_out || r.blew_up;
+        const bool flagged = r.fell() || r.timed_out() || r.blew_up();
         if (!finite) ++(flagged ? flagged_nonfinite : unflagged_nonfinite);
         if (finite) best_speed_cm_s = std::max(best_speed_cm_s, r.speed_cm_s);
       } catch (const std::exception& e) {

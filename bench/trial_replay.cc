@@ -107,8 +107,8 @@ RecordedTrial record_trial(const aibo::SimulatedRobotModel& robot, const aibo::G
       static_cast<int>(std::lround(engine.options().frame_s / trial.time_step_s));
 
   wear::ServoBank bank(robot.servo_table());
-  aibo::SimulatedTrialRobot sim(robot, engine, conditions, trial.protocol.course, bank, true,
-                                &trial.trace);
+  aibo::SimulatedTrialRobot sim(robot, engine, conditions, trial.protocol.course, bank,
+                                aibo::WearFeedback::kOn, &trial.trace);
   RecordingRobot recording(sim, trial.readings);
   const double begin = thread_cpu_s();
   const aibo::ProtocolResult run = aibo::run_protocol(trial.protocol, walk, recording);
@@ -203,7 +203,7 @@ double servo_pass_cpu_s(const aibo::SimulatedRobotModel& robot, const RecordedTr
     }
     for (int k = 1; k <= trial.steps_per_frame; ++k) {
       for (int s = 0; s < 12; ++s) {
-        const aibo::ServoCommand command = aibo::servo_command(
+        const aibo::ServoCommand command = aibo::command_servo(
             pd[s], bank.torque_limits(s, qd[s]), torque_scale, friction_nm[s],
             trial.target_rad(frame, k, s), trial.target_rad_s(frame, s), q[s], qd[s]);
         if (feed_bank) bank.sample(s, command.motor_nm, qd[s]);

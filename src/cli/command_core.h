@@ -25,7 +25,8 @@ struct TrialInputs {
   std::string urdf;                   ///< robot URDF; empty: robots/aibo_ers7/aibo_ers7.urdf
   std::string servos;                 ///< servo table; empty: robots/aibo_ers7/servos.toml
   std::optional<std::uint64_t> seed;  ///< draws noisy trial conditions; empty: noise-free
-  bool wear_feedback = true;          ///< grown backlash and friction change the physics
+  aibo::WearFeedback wear_feedback = aibo::WearFeedback::kOn;  ///< grown backlash and friction
+                                                               ///< change the physics
 };
 
 /// A walked trial and which genes were moved into their safe range before it.

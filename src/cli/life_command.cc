@@ -69,7 +69,8 @@ void add_life_command(CLI::App& root, CommandStatus& status) {
                 << " h (band " << hours_low << " - " << hours_high << " h), "
                 << out["first_servo"].dump() << " by " << out["first_mechanism"].dump() << "\n"
                 << std::setprecision(1) << "(last of " << run.trials << " trials: " << walk_s
-                << " s walked, " << last.speed_cm_s << " cm/s, " << last.end_reason << ")\n";
+                << " s walked, " << last.speed_cm_s << " cm/s, "
+                << aibo::trial_end_reason_name(last.end_reason) << ")\n";
     }
     status.exit_code = 0;
   });

@@ -56,9 +56,9 @@ std::vector<std::string> write_best_trial_pages(const std::filesystem::path& stu
         aibo::draw_conditions(spec.noise, spec.protocol.laps, rng);
     wear::ServoBank bank(robot.servo_table());
     std::vector<aibo::TraceFrame> trace;
-    const aibo::TrialResult result =
-        aibo::run_trial(robot, aibo::GaitGenes::from_vector(genes), spec.protocol, conditions, bank,
-                        spec.wear_feedback, &trace);
+    const aibo::TrialResult result = aibo::run_trial(
+        robot, aibo::GaitGenes::from_vector(genes), spec.protocol, conditions, bank,
+        spec.wear_feedback ? aibo::WearFeedback::kOn : aibo::WearFeedback::kOff, &trace);
     const std::string stem = run_file_stem(b);
     const std::filesystem::path csv = trials_dir / (stem + ".trace.csv");
     aibo::write_trace_csv(csv, trace);

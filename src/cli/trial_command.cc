@@ -29,14 +29,15 @@ struct TrialOptions {
 void print_text(const aibo::TrialResult& r) {
   std::cout << std::fixed << std::setprecision(2);
   std::cout << "speed: " << r.speed_cm_s << " cm/s (noise-free " << r.true_speed_cm_s << " cm/s), "
-            << r.laps_completed << " laps, ended: " << r.end_reason << "\n";
+            << r.laps_completed << " laps, ended: " << aibo::trial_end_reason_name(r.end_reason)
+            << "\n";
   std::cout << "laps:";
   for (std::size_t i = 0; i < r.lap_times_s.size(); ++i) {
     std::cout << " " << std::setprecision(3) << r.lap_distances_m[i] << " m in " << r.lap_times_s[i]
               << " s;";
   }
   std::cout << "\n" << std::setprecision(2);
-  std::cout << "fell: " << (r.fell ? "yes (lap " + std::to_string(r.fell_in_lap) + ")" : "no")
+  std::cout << "fell: " << (r.fell() ? "yes (lap " + std::to_string(r.fell_in_lap) + ")" : "no")
             << ", distance " << r.distance_m << " m, lateral drift " << std::setprecision(3)
             << r.lateral_drift_m << " m, simulated " << std::setprecision(2) << r.sim_time_s
             << " s\n";
@@ -107,7 +108,8 @@ void add_trial_command(CLI::App& root, CommandStatus& status) {
     inputs.urdf = options->urdf;
     inputs.servos = options->servos;
     inputs.seed = options->seed;
-    inputs.wear_feedback = !options->no_wear_feedback;
+    inputs.wear_feedback =
+        options->no_wear_feedback ? aibo::WearFeedback::kOff : aibo::WearFeedback::kOn;
     std::vector<aibo::TraceFrame> trace;
     const bool want_trace = !options->trace_file.empty() || !options->html_file.empty();
     const TrialRun run = walk_trial(genes, inputs, want_trace ? &trace : nullptr);

@@ -170,7 +170,7 @@ class RunExecutor {
     wear::ServoBank fresh(context_.robot().servo_table());
     const aibo::TrialResult r =
         aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(genes), context_.protocol(),
-                        aibo::TrialConditions{}, fresh, false);
+                        aibo::TrialConditions{}, fresh, aibo::WearFeedback::kOff);
     true_speed_cache_.emplace_back(genes, r.true_speed_cm_s);
     return r.true_speed_cm_s;
   }
@@ -247,15 +247,15 @@ class RunExecutor {
       deal::Rng noise(deal::derive_seed(run_seed_, "trial-" + std::to_string(trials_)));
       const aibo::TrialConditions conditions =
           aibo::draw_conditions(spec_.noise, context_.protocol().laps, noise);
-      const aibo::TrialResult t =
-          aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(c.genes),
-                          context_.protocol(), conditions, bank_, spec_.wear_feedback);
+      const aibo::TrialResult t = aibo::run_trial(
+          context_.robot(), aibo::GaitGenes::from_vector(c.genes), context_.protocol(), conditions,
+          bank_, spec_.wear_feedback ? aibo::WearFeedback::kOn : aibo::WearFeedback::kOff);
       r.life_used_max = t.life_used_max;
       stage.learner->tell(c, t.speed_cm_s, trial_cost(r));
       r.speed_cm_s = t.speed_cm_s;
       r.true_speed_cm_s = t.true_speed_cm_s;
-      r.fell = t.fell;
-      r.end_reason = t.end_reason;
+      r.fell = t.fell();
+      r.end_reason = aibo::trial_end_reason_name(t.end_reason);
       r.energy_j = t.energy_j;
       r.life_used_max = t.life_used_max;
       r.life_used_max_low = t.life_used_max_low;

@@ -10,16 +10,18 @@
 #include <optional>
 #include <string>
 
+#include "wear/servo_layout.h"
+
 namespace wearlab::aibo {
 
 /// Leg joint angles in URBI order legLF1..3, legRF1..3, legLH1..3, legRH1..3 [rad].
-using LegJoints = std::array<double, 12>;
+using LegJoints = wear::PerServo<double>;
 
 /// What the ERS-7's sensors report at one instant (aibo-ers7.md §2).
 struct SensorReadings {
   double time_s = 0.0;                 ///< the robot's clock [s]
   LegJoints joint_rad{};               ///< measured leg joint angles, URBI order [rad]
-  std::array<double, 12> pwm_duty{};   ///< servo duty in [-1, 1] (torque / available torque)
+  wear::PerServo<double> pwm_duty{};   ///< servo duty in [-1, 1] (torque / available torque)
   std::array<double, 3> accel_m_s2{};  ///< body accelerometer, body frame, specific force [m/s²]
   std::array<bool, 4> paw_switch{};    ///< paw contact switches LF, RF, LH, RH
   double ir_chest_m = 0.9;             ///< chest IR distance ahead, clipped 0.1–0.9 [m]

@@ -25,9 +25,11 @@ struct LiveSimulation::State {
               stand_start(model, engine, conditions)),
         health(model.robot(), model.health_limits()),
         bank(model.servo_table()),
-        pd(model.make_servos()) {
+        pd(model.make_servos()),
+        steps_per_frame(physics_steps_per_frame(kJointFrameS, world.settings().time_step_s,
+                                                "live simulation")) {
     target = engine.stand_frame().targets.as_array();
-    for (int s = 0; s < 12; ++s) {
+    for (int s = 0; s < wear::kServoCount; ++s) {
       joint[s] = model.joint_of_servo(s);
       const physics::Joint& j = model.robot().actuated_joint(joint[s]);
       lower[s] = j.lower;
@@ -49,15 +51,16 @@ struct LiveSimulation::State {
   physics::HealthMonitor health;
   wear::ServoBank bank;
   std::vector<physics::PdServo> pd;
-  std::array<int, 12> joint{};
-  std::array<double, 12> target{};
-  std::array<double, 12> lower{};
-  std::array<double, 12> upper{};
-  std::array<double, 12> friction_nm{};        // whole gear and motor friction [N·m]
-  std::array<double, 12> friction_added_nm{};  // what wear added to it [N·m]
-  std::array<double, 12> duty{};
+  wear::PerServo<int> joint{};
+  wear::PerServo<double> target{};
+  wear::PerServo<double> lower{};
+  wear::PerServo<double> upper{};
+  wear::PerServo<double> friction_nm{};        // whole gear and motor friction [N·m]
+  wear::PerServo<double> friction_added_nm{};  // what wear added to it [N·m]
+  wear::PerServo<double> duty{};
   bool motors_on = true;
   int head_link = -1;
+  int steps_per_frame = 0;  // physics steps per joint frame (the servo model's step)
 
   // the accelerometer: base velocity before the last step, and the acceleration over it
   Eigen::Vector3d previous_velocity_m_s = Eigen::Vector3d::Zero();
@@ -65,29 +68,28 @@ struct LiveSimulation::State {
 
   // the servo model's inputs over the running joint frame
   int frame_steps = 0;
-  std::array<double, 12> frame_torque{};
-  std::array<double, 12> frame_speed{};
-  std::array<double, 12> frame_peak{};
+  wear::PerServo<double> frame_torque{};
+  wear::PerServo<double> frame_speed{};
+  wear::PerServo<double> frame_peak{};
 };
 
 void LiveSimulation::State::step() {
   const std::span<const double> q = world.joint_positions();
   const std::span<const double> qd = world.joint_velocities();
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     const int j = joint[s];
     double motor_nm = 0.0;
     double joint_nm = 0.0;
     if (motors_on) {
       const wear::TorqueLimits limits = bank.torque_limits(s, qd[j]);
-      const ServoCommand c = servo_command(pd[s], limits, robot->params().torque_scale,
+      const ServoCommand c = command_servo(pd[s], limits, robot->params().torque_scale,
                                            friction_added_nm[s], target[s], 0.0, q[j], qd[j]);
       motor_nm = c.motor_nm;
       joint_nm = c.joint_nm;
-      const double available_nm = robot->params().torque_scale * limits.drive_nm;
-      duty[s] = available_nm > 0.0 ? std::clamp(motor_nm / available_nm, -1.0, 1.0) : 0.0;
+      duty[s] = servo_duty(motor_nm, robot->params().torque_scale * limits.drive_nm);
     } else {
       // an unpowered servo: only its gear friction acts
-      joint_nm = -friction_nm[s] * std::clamp(qd[j] / kFrictionSpeedRadS, -1.0, 1.0);
+      joint_nm = -gear_friction_nm(friction_nm[s], qd[j]);
       duty[s] = 0.0;
     }
     world.set_joint_torque(j, joint_nm);
@@ -95,7 +97,7 @@ void LiveSimulation::State::step() {
     frame_peak[s] = std::max(frame_peak[s], std::abs(motor_nm));
   }
   world.step();
-  for (int s = 0; s < 12; ++s) frame_speed[s] += qd[joint[s]];
+  for (int s = 0; s < wear::kServoCount; ++s) frame_speed[s] += qd[joint[s]];
 
   // accelerometer: the base's acceleration over the step
   const Eigen::Vector3d velocity = world.base_linear_velocity_m_s();
@@ -103,10 +105,8 @@ void LiveSimulation::State::step() {
   previous_velocity_m_s = velocity;
 
   // the servo model every joint frame, with the frame's mean torques and speeds
-  const int steps_per_frame =
-      static_cast<int>(std::lround(kJointFrameS / world.settings().time_step_s));
   if (++frame_steps == steps_per_frame) {
-    for (int s = 0; s < 12; ++s) {
+    for (int s = 0; s < wear::kServoCount; ++s) {
       frame_torque[s] /= frame_steps;
       frame_speed[s] /= frame_steps;
     }
@@ -127,7 +127,7 @@ LiveSimulation::LiveSimulation(LiveSimulation&&) noexcept = default;
 LiveSimulation& LiveSimulation::operator=(LiveSimulation&&) noexcept = default;
 
 void LiveSimulation::set_joint_target(int joint, double target_rad) {
-  if (joint < 0 || joint >= 12) {
+  if (joint < 0 || joint >= wear::kServoCount) {
     throw std::invalid_argument("live simulation: joint " + std::to_string(joint) +
                                 " out of range (expected 0..11, URBI order legLF1 .. legRH3)");
   }
@@ -162,7 +162,7 @@ SensorReadings LiveSimulation::sensors() const {
   SensorReadings r;
   r.time_s = s.world.time_s();
   const std::span<const double> q = s.world.joint_positions();
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < wear::kServoCount; ++i) {
     r.joint_rad[i] = q[s.joint[i]];
     r.pwm_duty[i] = s.duty[i];
   }

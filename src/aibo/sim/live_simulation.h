@@ -21,7 +21,7 @@ namespace wearlab::aibo {
 
 /// A live simulation: owns its physics world and servo state. The robot starts in the stand pose
 /// of the `default` gait preset with its motors on, holding that pose; the servo law is the
-/// trial's (`servo_command`) with a step target (target speed 0), and the servo bank advances
+/// trial's (`command_servo`) with a step target (target speed 0), and the servo bank advances
 /// every 8 ms joint frame.
 class LiveSimulation {
  public:

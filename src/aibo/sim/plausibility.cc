@@ -64,7 +64,7 @@ void account_joints(const std::vector<PlausibilityFrame>& frames, Plausibility& 
   long servo_steps = 0;
   long limited = 0;
   for (const PlausibilityFrame& f : frames) {
-    for (int j = 0; j < 12; ++j) {
+    for (int j = 0; j < wear::kServoCount; ++j) {
       const double speed = std::abs(f.joint_speed_peak_rad_s[j]);
       out.joint_speed_max_rad_s = std::max(out.joint_speed_max_rad_s, speed);
       over += speed > f.no_load_speed_rad_s[j] ? 1 : 0;

@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 
+#include "wear/servo_layout.h"
+
 namespace wearlab::aibo {
 
 /// One 8 ms joint frame of a simulated trial, as the plausibility measures need it.
@@ -20,8 +22,8 @@ struct PlausibilityFrame {
   /// per paw, the horizontal travel over the frame of the paw ball's material point that was
   /// lowest at the frame's start (`contact_point_travel_m`) [m]: slip, not rolling
   std::array<double, 4> paw_contact_travel_m{};
-  std::array<double, 12> joint_speed_peak_rad_s{};  ///< largest |q̇| within the frame [rad/s]
-  std::array<double, 12> no_load_speed_rad_s{};     ///< each motor's no-load speed now [rad/s]
+  wear::PerServo<double> joint_speed_peak_rad_s{};  ///< largest |q̇| within the frame [rad/s]
+  wear::PerServo<double> no_load_speed_rad_s{};     ///< each motor's no-load speed now [rad/s]
   int servo_steps = 0;                              ///< servo commands in the frame (12 per step)
   int torque_limited_steps = 0;                     ///< of those, clipped by the available torque
   double body_height_m = 0.0;                       ///< body-frame origin above the ground [m]

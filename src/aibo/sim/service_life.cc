@@ -70,7 +70,7 @@ ServiceLifeRun walk_service_life(const SimulatedRobotModel& robot, const GaitGen
   run.trials = trials;
   for (int k = 0; k < trials; ++k) {
     before = bank.snapshot();
-    run.last = run_trial(robot, genes, protocol, conditions, bank, true, nullptr);
+    run.last = run_trial(robot, genes, protocol, conditions, bank, WearFeedback::kOn, nullptr);
   }
   const wear::ServoBankState after = bank.snapshot();
   std::vector<ServoLifeSpan> spans;

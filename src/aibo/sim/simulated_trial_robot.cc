@@ -20,7 +20,7 @@ constexpr double kFallSettleS = 1.0;
 
 SimulatedTrialRobot::SimulatedTrialRobot(const SimulatedRobotModel& robot, const WalkEngine& engine,
                                          const TrialConditions& conditions, const Course& course,
-                                         wear::ServoBank& servos, bool wear_feedback,
+                                         wear::ServoBank& servos, WearFeedback wear_feedback,
                                          std::vector<TraceFrame>* trace)
     : robot_(robot),
       servos_(servos),
@@ -32,18 +32,15 @@ SimulatedTrialRobot::SimulatedTrialRobot(const SimulatedRobotModel& robot, const
       commanded_height_m_(engine.parameters().body_height_m),
       pd_(robot.make_servos()),
       head_link_(robot.robot().find_link("head")) {
-  const double dt = world_.settings().time_step_s;
-  const double frame_s = engine.options().frame_s;
-  steps_per_frame_ = static_cast<int>(std::lround(frame_s / dt));
-  if (steps_per_frame_ < 1 || std::abs(steps_per_frame_ * dt - frame_s) > 1e-12) {
-    throw std::invalid_argument("trial: the joint frame must be a whole number of physics steps");
-  }
+  steps_per_frame_ =
+      physics_steps_per_frame(engine.options().frame_s, world_.settings().time_step_s, "trial");
   // joint servos; wear grows backlash and friction
-  for (int s = 0; s < 12; ++s) {
+  const bool worn = wear_feedback == WearFeedback::kOn;
+  for (int s = 0; s < wear::kServoCount; ++s) {
     joint_[s] = robot.joint_of_servo(s);
     const wear::ServoParams& params = servos.table().params(s);
-    friction_nm_[s] = wear_feedback ? servos.friction_nm(s) - params.friction_new_nm : 0.0;
-    pd_[s].set_backlash_rad(wear_feedback ? servos.backlash_rad(s) : params.backlash_new_rad);
+    friction_nm_[s] = worn ? servos.friction_nm(s) - params.friction_new_nm : 0.0;
+    pd_[s].set_backlash_rad(worn ? servos.backlash_rad(s) : params.backlash_new_rad);
     account_.energy_before_j[s] = servos.servo(s).electrical_energy_j;
     account_.winding_peak_k[s] = servos.servo(s).winding_k;
     account_.housing_peak_k[s] = servos.servo(s).housing_k;
@@ -58,7 +55,8 @@ std::optional<SensorReadings> SimulatedTrialRobot::start(RobotFault&) {
 std::optional<SensorReadings> SimulatedTrialRobot::apply_frame(const FrameCommand& command,
                                                                RobotFault& fault) {
   double energy_before_j = 0.0;
-  for (int s = 0; s < 12; ++s) energy_before_j += servos_.servo(s).electrical_energy_j;
+  for (int s = 0; s < wear::kServoCount; ++s)
+    energy_before_j += servos_.servo(s).electrical_energy_j;
   const Eigen::Vector3d velocity_before = world_.base_linear_velocity_m_s();
 
   step_frame_with_servos(last_targets_, command.targets);
@@ -67,7 +65,8 @@ std::optional<SensorReadings> SimulatedTrialRobot::apply_frame(const FrameComman
                              (steps_per_frame_ * world_.settings().time_step_s);
 
   double energy_after_j = 0.0;
-  for (int s = 0; s < 12; ++s) energy_after_j += servos_.servo(s).electrical_energy_j;
+  for (int s = 0; s < wear::kServoCount; ++s)
+    energy_after_j += servos_.servo(s).electrical_energy_j;
   account_frame();
   record_frame(command, energy_after_j - energy_before_j);
 
@@ -111,10 +110,10 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
   for (int k = 1; k <= steps_per_frame_; ++k) {
     // joint servos limited by what each motor can deliver at its speed and temperature
     const double fraction = k * inverse_steps;
-    for (int s = 0; s < 12; ++s) {
+    for (int s = 0; s < wear::kServoCount; ++s) {
       const int j = joint_[s];
       const wear::TorqueLimits limits = servos_.torque_limits(s, qd[j]);
-      const ServoCommand command = servo_command(pd_[s], limits, torque_scale, friction_nm_[s],
+      const ServoCommand command = command_servo(pd_[s], limits, torque_scale, friction_nm_[s],
                                                  from[s] + fraction * (to[s] - from[s]),
                                                  (to[s] - from[s]) / frame_s, q[j], qd[j]);
       frame_limited_steps_ += command.limited ? 1 : 0;
@@ -124,11 +123,10 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
       interval_torque_[s] += command.motor_nm * inverse_steps;
       interval_peak_[s] = std::max(interval_peak_[s], std::abs(command.motor_nm));
       account_.mechanical_work_j += std::abs(command.motor_nm * qd[j]) * dt;
-      const double available_nm = torque_scale * limits.drive_nm;
-      duty_[s] = available_nm > 0.0 ? std::clamp(command.motor_nm / available_nm, -1.0, 1.0) : 0.0;
+      duty_[s] = servo_duty(command.motor_nm, torque_scale * limits.drive_nm);
     }
     world_.step();
-    for (int s = 0; s < 12; ++s) {
+    for (int s = 0; s < wear::kServoCount; ++s) {
       // the servo model at the physics rate: the motor's torque heats the winding, the torque
       // the gear train passed to the link (rotor inertia taken off) loads the teeth
       servos_.sample(s, step_motor_nm_[s], world_.joint_drive_torque(joint_[s]), qd[joint_[s]]);
@@ -141,9 +139,9 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
 
 // the servos' peaks and the smallest holding torque after a frame
 void SimulatedTrialRobot::account_frame() {
-  account_.servo_steps += 12L * steps_per_frame_;
+  account_.servo_steps += long{wear::kServoCount} * steps_per_frame_;
   account_.limited_steps += frame_limited_steps_;
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     account_.winding_peak_k[s] = std::max(account_.winding_peak_k[s], servos_.servo(s).winding_k);
     account_.housing_peak_k[s] = std::max(account_.housing_peak_k[s], servos_.servo(s).housing_k);
     account_.peak_torque_nm[s] = std::max(account_.peak_torque_nm[s], interval_peak_[s]);
@@ -169,12 +167,12 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
           contact_point_travel_m(last_paw_pose_[leg], paw, paw_radius_m());
     last_paw_pose_[leg] = paw;
   }
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     p.joint_speed_peak_rad_s[s] = speed_peak_[s];
     p.no_load_speed_rad_s[s] =
         wear::no_load_speed_rad_s(servos_.table().params(s), servos_.servo(s).winding_k);
   }
-  p.servo_steps = 12 * steps_per_frame_;
+  p.servo_steps = wear::kServoCount * steps_per_frame_;
   p.torque_limited_steps = frame_limited_steps_;
   p.body_height_m = pos.z();
   p.commanded_height_m = commanded_height_m_;
@@ -192,7 +190,7 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
   f.time_s = world_.time_s();
   const Eigen::Quaterniond o = world_.base_orientation();
   f.base_pose = {pos.x(), pos.y(), pos.z(), o.x(), o.y(), o.z(), o.w()};
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     f.joint_rad[s] = q[joint_[s]];
     f.target_rad[s] = command.targets[s];
     f.joint_speed_rad_s[s] = world_.joint_velocities()[joint_[s]];
@@ -208,7 +206,7 @@ SensorReadings SimulatedTrialRobot::readings() const {
   SensorReadings r;
   r.time_s = world_.time_s();
   const std::span<const double> q = world_.joint_positions();
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     r.joint_rad[s] = q[joint_[s]];
     r.pwm_duty[s] = duty_[s];
   }

@@ -21,15 +21,16 @@
 #include "physics/health.h"
 #include "physics/world.h"
 #include "wear/servo_bank.h"
+#include "wear/servo_layout.h"
 
 namespace wearlab::aibo {
 
 /// What the simulated robot accounted over its trial, servo by servo (URBI order).
 struct SimulatedTrialAccount {
-  std::array<double, 12> energy_before_j{};  ///< each servo's electrical energy at the start [J]
-  std::array<double, 12> winding_peak_k{};   ///< [K]
-  std::array<double, 12> housing_peak_k{};   ///< [K]
-  std::array<double, 12> peak_torque_nm{};   ///< largest |motor torque| [N·m]
+  wear::PerServo<double> energy_before_j{};  ///< each servo's electrical energy at the start [J]
+  wear::PerServo<double> winding_peak_k{};   ///< [K]
+  wear::PerServo<double> housing_peak_k{};   ///< [K]
+  wear::PerServo<double> peak_torque_nm{};   ///< largest |motor torque| [N·m]
   double mechanical_work_j = 0.0;            ///< ∫ Σ |τ·q̇| dt [J]
   double available_torque_min_nm = std::numeric_limits<double>::infinity();  ///< [N·m]
   long servo_steps = 0;                                                      ///< servo commands
@@ -41,12 +42,12 @@ struct SimulatedTrialAccount {
 class SimulatedTrialRobot final : public TrialRobot {
  public:
   /// Builds the world with the robot in `engine`'s stand pose at the start of `course`
-  /// (stand_start with `conditions`). With `wear_feedback`, gear wear's backlash and friction
+  /// (stand_start with `conditions`). With WearFeedback::kOn, gear wear's backlash and friction
   /// act on the joints. `trace` (may be null) receives every joint frame. Throws
   /// std::invalid_argument when the joint frame is not a whole number of physics steps.
   SimulatedTrialRobot(const SimulatedRobotModel& robot, const WalkEngine& engine,
                       const TrialConditions& conditions, const Course& course,
-                      wear::ServoBank& servos, bool wear_feedback,
+                      wear::ServoBank& servos, WearFeedback wear_feedback,
                       std::vector<TraceFrame>* trace = nullptr);
 
   std::optional<SensorReadings> start(RobotFault& fault) override;
@@ -76,16 +77,16 @@ class SimulatedTrialRobot final : public TrialRobot {
   double commanded_height_m_ = 0.0;
   int steps_per_frame_ = 0;
   std::vector<physics::PdServo> pd_;
-  std::array<int, 12> joint_{};
-  std::array<double, 12> friction_nm_{};
+  wear::PerServo<int> joint_{};
+  wear::PerServo<double> friction_nm_{};
   int head_link_ = -1;
 
   LegJoints last_targets_{};
-  std::array<double, 12> interval_torque_{};
-  std::array<double, 12> interval_peak_{};
-  std::array<double, 12> step_motor_nm_{};  // each servo's motor torque in this step [N·m]
-  std::array<double, 12> speed_peak_{};
-  std::array<double, 12> duty_{};
+  wear::PerServo<double> interval_torque_{};
+  wear::PerServo<double> interval_peak_{};
+  wear::PerServo<double> step_motor_nm_{};  // each servo's motor torque in this step [N·m]
+  wear::PerServo<double> speed_peak_{};
+  wear::PerServo<double> duty_{};
   int frame_limited_steps_ = 0;
   bool fallen_ = false;  // the last health check found the robot on the ground
   Eigen::Vector3d frame_acceleration_m_s2_ = Eigen::Vector3d::Zero();

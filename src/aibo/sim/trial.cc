@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "aibo/sim/simulated_trial_robot.h"
 #include "wear/units.h"
@@ -21,13 +22,35 @@ GaitGenes walk_genes(const GaitGenes& clamped, double gait_timing_factor) {
   return GaitGenes(values);
 }
 
+constexpr std::array kEndReasons = {
+    TrialEndReason::kCompleted,  TrialEndReason::kFell,       TrialEndReason::kTimeout,
+    TrialEndReason::kBlewUp,     TrialEndReason::kRobotFault, TrialEndReason::kInterrupted,
+    TrialEndReason::kBadReading,
+};
+
+// the trial's end: the protocol's, with a numerical fault told apart as a blow-up
+TrialEndReason end_reason_of(const ProtocolResult& run) {
+  switch (run.end) {
+    case ProtocolEnd::kCompleted:
+      return TrialEndReason::kCompleted;
+    case ProtocolEnd::kFell:
+      return TrialEndReason::kFell;
+    case ProtocolEnd::kTimeout:
+      return TrialEndReason::kTimeout;
+    case ProtocolEnd::kRobotFault:
+      return run.fault.numerical ? TrialEndReason::kBlewUp : TrialEndReason::kRobotFault;
+    case ProtocolEnd::kInterrupted:
+      return TrialEndReason::kInterrupted;
+    case ProtocolEnd::kBadReading:
+      return TrialEndReason::kBadReading;
+  }
+  return TrialEndReason::kRobotFault;
+}
+
 // how the protocol ended, its laps and speeds (lap-time noise on the measured ones)
 void take_outcome(const ProtocolResult& run, const TrialConditions& conditions, TrialResult& r) {
-  r.timed_out = run.end == ProtocolEnd::kTimeout;
-  r.blew_up = run.end == ProtocolEnd::kRobotFault && run.fault.numerical;
-  r.fell = run.end == ProtocolEnd::kFell;
-  r.fell_in_lap = r.fell ? run.end_lap : 0;
-  r.end_reason = r.blew_up ? "blew-up" : protocol_end_name(run.end);
+  r.end_reason = end_reason_of(run);
+  r.fell_in_lap = r.fell() ? run.end_lap : 0;
   r.lap_times_s = run.lap_times_s;
   r.lap_distances_m = run.lap_distances_m;
   r.laps_completed = static_cast<int>(run.lap_times_s.size());
@@ -56,8 +79,8 @@ void take_account(const SimulatedRobotModel& robot, const SimulatedTrialRobot& s
       a.servo_steps > 0 ? double(a.limited_steps) / double(a.servo_steps) : 0.0;
   r.life_used_max_low = servos.life_used_max(wear::Band::kLow);
   r.life_used_max_high = servos.life_used_max(wear::Band::kHigh);
-  r.servos.resize(12);
-  for (int s = 0; s < 12; ++s) {
+  r.servos.resize(wear::kServoCount);
+  for (int s = 0; s < wear::kServoCount; ++s) {
     ServoTrialSummary& out = r.servos[s];
     out.joint = std::string(wear::kServoNames[s]);
     out.joint_type = std::string(wear::joint_type_name(robot.servo_table().joint_type(s)));
@@ -81,13 +104,55 @@ void take_account(const SimulatedRobotModel& robot, const SimulatedTrialRobot& s
 
 }  // namespace
 
+std::string_view trial_end_reason_name(TrialEndReason reason) {
+  switch (reason) {
+    case TrialEndReason::kCompleted:
+      return "completed";
+    case TrialEndReason::kFell:
+      return "fell";
+    case TrialEndReason::kTimeout:
+      return "timeout";
+    case TrialEndReason::kBlewUp:
+      return "blew-up";
+    case TrialEndReason::kRobotFault:
+      return "robot-fault";
+    case TrialEndReason::kInterrupted:
+      return "interrupted";
+    case TrialEndReason::kBadReading:
+      return "bad-reading";
+  }
+  return "robot-fault";
+}
+
+TrialEndReason parse_trial_end_reason(std::string_view name) {
+  for (TrialEndReason reason : kEndReasons) {
+    if (trial_end_reason_name(reason) == name) return reason;
+  }
+  std::string known;
+  for (TrialEndReason reason : kEndReasons) {
+    known += (known.empty() ? "" : ", ") + std::string(trial_end_reason_name(reason));
+  }
+  throw std::invalid_argument("trial end reason '" + std::string(name) + "': unknown (expected " +
+                              known + ")");
+}
+
+int physics_steps_per_frame(double frame_s, double time_step_s, std::string_view who) {
+  const int steps = static_cast<int>(std::lround(frame_s / time_step_s));
+  if (steps < 1 || std::abs(steps * time_step_s - frame_s) > 1e-12) {
+    throw std::invalid_argument(std::string(who) +
+                                ": the joint frame must be a whole number of physics steps");
+  }
+  return steps;
+}
+
 physics::InitialState stand_start(const SimulatedRobotModel& robot, const WalkEngine& engine,
                                   const TrialConditions& conditions) {
   const WalkParameters& walk = engine.parameters();
-  const std::array<double, 12> stand = engine.stand_frame().targets.as_array();
+  const wear::PerServo<double> stand = engine.stand_frame().targets.as_array();
   physics::InitialState initial;
   initial.joint_positions.resize(robot.robot().num_actuated());
-  for (int s = 0; s < 12; ++s) initial.joint_positions[robot.joint_of_servo(s)] = stand[s];
+  for (int s = 0; s < wear::kServoCount; ++s)
+    initial.joint_positions[robot.joint_of_servo(s)] = stand[s];
   initial.base_position_m =
       Eigen::Vector3d(0.0, conditions.start_offset_m, walk.body_height_m + 0.002);
   initial.base_orientation =
@@ -97,7 +162,7 @@ physics::InitialState stand_start(const SimulatedRobotModel& robot, const WalkEn
   return initial;
 }
 
-ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limits,
+ServoCommand command_servo(physics::PdServo& pd, const wear::TorqueLimits& limits,
                            double torque_scale, double friction_nm, double target_rad,
                            double target_rad_s, double position_rad, double velocity_rad_s) {
   // drive torque in the direction of motion, brake torque against it
@@ -113,15 +178,24 @@ ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limit
   out.limited = out.motor_nm <= pd.torque_lower_nm() || out.motor_nm >= pd.torque_upper_nm();
 
   // friction grown beyond the new motor's (whose no-load current the limits already spend)
-  // against the motion, proportional to speed below kFrictionSpeedRadS
-  const double sliding = std::clamp(velocity_rad_s / kFrictionSpeedRadS, -1.0, 1.0);
-  out.joint_nm = out.motor_nm - friction_nm * sliding;
+  // against the motion
+  out.joint_nm = out.motor_nm - gear_friction_nm(friction_nm, velocity_rad_s);
   return out;
+}
+
+double gear_friction_nm(double friction_nm, double velocity_rad_s) {
+  const double sliding = std::clamp(velocity_rad_s / kFrictionSpeedRadS, -1.0, 1.0);
+  return friction_nm * sliding;
+}
+
+double servo_duty(double motor_nm, double available_nm) {
+  return available_nm > 0.0 ? std::clamp(motor_nm / available_nm, -1.0, 1.0) : 0.0;
 }
 
 TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
                       const TrialProtocol& protocol, const TrialConditions& conditions,
-                      wear::ServoBank& servos, bool wear_feedback, std::vector<TraceFrame>* trace) {
+                      wear::ServoBank& servos, WearFeedback wear_feedback,
+                      std::vector<TraceFrame>* trace) {
   validate_protocol(protocol);
   TrialResult result;
   const ClampResult clamped = clamp_to_safe_range(genes);
@@ -157,15 +231,13 @@ TrialConditions draw_conditions(const TrialNoise& noise, int laps, deal::Rng& rn
 void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceFrame>& trace) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::invalid_argument(path.string() + ": cannot write the trace");
-  static constexpr std::array<const char*, 12> kJoints = {"legLF1", "legLF2", "legLF3", "legRF1",
-                                                          "legRF2", "legRF3", "legLH1", "legLH2",
-                                                          "legLH3", "legRH1", "legRH2", "legRH3"};
   out << "time_s,base_x_m,base_y_m,base_z_m,base_qx,base_qy,base_qz,base_qw";
   for (const char* prefix :
        {"q_rad", "target_rad", "speed_rad_s", "torque_nm", "winding_c", "life_used"}) {
-    for (const char* j : kJoints) out << "," << j << "_" << prefix;
+    for (std::string_view j : wear::kServoNames) out << "," << j << "_" << prefix;
   }
-  out << ",paw_LF_contact,paw_RF_contact,paw_LH_contact,paw_RH_contact\n";
+  for (Leg leg : kAllLegs) out << ",paw_" << leg_code(leg) << "_contact";
+  out << "\n";
   out << std::setprecision(9);
   for (const TraceFrame& f : trace) {
     out << f.time_s;

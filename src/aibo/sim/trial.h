@@ -11,16 +11,19 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aibo/protocol/trial_protocol.h"
 #include "aibo/sim/plausibility.h"
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/walk/gait_genes.h"
+#include "aibo/walk/leg_kinematics.h"
 #include "aibo/walk/walk_engine.h"
 #include "deal/random.h"
 #include "physics/pd_servo.h"
 #include "wear/servo_bank.h"
+#include "wear/servo_layout.h"
 
 namespace wearlab::aibo {
 
@@ -63,6 +66,30 @@ struct ServoTrialSummary {
   double life_used = 0.0;          ///< largest of the above [-]
 };
 
+/// How a trial ended: the protocol's end (ProtocolEnd), with a numerical fault of the simulated
+/// robot told apart from its other faults.
+enum class TrialEndReason {
+  kCompleted,    ///< every lap walked and timed
+  kFell,         ///< the robot fell
+  kTimeout,      ///< a lap or a turn exceeded its time limit
+  kBlewUp,       ///< the physics produced NaN or runaway motion
+  kRobotFault,   ///< another fault of the robot
+  kInterrupted,  ///< the caller's stop flag
+  kBadReading,   ///< a reading the protocol cannot use
+};
+
+/// "completed", "fell", "timeout", "blew-up", "robot-fault", "interrupted" or "bad-reading":
+/// the name in traces, CSV and JSON.
+std::string_view trial_end_reason_name(TrialEndReason reason);
+
+/// The end reason named `name` (one of trial_end_reason_name's); throws std::invalid_argument
+/// naming the bad value and the known ones.
+TrialEndReason parse_trial_end_reason(std::string_view name);
+
+/// Whether a trial feels the wear of its servos: with kOn, the backlash and friction grown from
+/// gear wear act on the joints; with kOff, those of a new servo (the servos still heat and wear).
+enum class WearFeedback { kOff, kOn };
+
 /// Everything a trial reports.
 struct TrialResult {
   double speed_cm_s = 0.0;              ///< measured speed over completed laps (0 if none) [cm/s]
@@ -70,12 +97,8 @@ struct TrialResult {
   std::vector<double> lap_times_s;      ///< measured time of each completed lap [s]
   std::vector<double> lap_distances_m;  ///< distance of each completed lap (course geometry) [m]
   int laps_completed = 0;
-  bool fell = false;
+  TrialEndReason end_reason = TrialEndReason::kRobotFault;  ///< how the trial ended
   int fell_in_lap = 0;             ///< lap (1-based) the fall happened in; 0 = none/run-up
-  bool timed_out = false;          ///< a lap exceeded the time limit
-  bool blew_up = false;            ///< the physics produced NaN or runaway motion
-  std::string end_reason;          ///< "completed", "fell", "timeout", "blew-up" (or
-                                   ///< another protocol_end_name)
   double distance_m = 0.0;         ///< horizontal path of the body origin [m]
   double sim_time_s = 0.0;         ///< simulated time of the trial [s]
   double lateral_drift_m = 0.0;    ///< |offset from the track's centre line| at the end [m]
@@ -95,19 +118,26 @@ struct TrialResult {
   double winding_peak_c = 0.0;            ///< hottest winding during the trial [°C]
   Plausibility plausibility;              ///< contact, joint-speed, torque, sag and cost measures
   double realtime_factor = 0.0;           ///< simulated s per wall s of the protocol loop alone [-]
+
+  /// The robot fell.
+  bool fell() const { return end_reason == TrialEndReason::kFell; }
+  /// A lap or a turn exceeded its time limit.
+  bool timed_out() const { return end_reason == TrialEndReason::kTimeout; }
+  /// The physics produced NaN or runaway motion.
+  bool blew_up() const { return end_reason == TrialEndReason::kBlewUp; }
 };
 
 /// One row of a trial trace (every 8 ms joint frame).
 struct TraceFrame {
   double time_s = 0.0;
   std::array<double, 7> base_pose{};           ///< x, y, z [m], qx, qy, qz, qw
-  std::array<double, 12> joint_rad{};          ///< measured joint angles [rad]
-  std::array<double, 12> target_rad{};         ///< commanded joint angles [rad]
-  std::array<double, 12> joint_speed_rad_s{};  ///< [rad/s]
-  std::array<double, 12> torque_nm{};          ///< applied joint torque [N·m]
-  std::array<double, 12> winding_c{};          ///< winding temperature [°C]
-  std::array<double, 12> life_used{};  ///< servo's cumulative life used, largest mechanism [-]
-  std::array<bool, 4> paw_contact{};   ///< paw on the ground (LF, RF, LH, RH)
+  wear::PerServo<double> joint_rad{};          ///< measured joint angles [rad]
+  wear::PerServo<double> target_rad{};         ///< commanded joint angles [rad]
+  wear::PerServo<double> joint_speed_rad_s{};  ///< [rad/s]
+  wear::PerServo<double> torque_nm{};          ///< applied joint torque [N·m]
+  wear::PerServo<double> winding_c{};          ///< winding temperature [°C]
+  wear::PerServo<double> life_used{};  ///< servo's cumulative life used, largest mechanism [-]
+  std::array<bool, kLegCount> paw_contact{};  ///< paw on the ground (LF, RF, LH, RH)
 };
 
 /// The joint servo law of the trial (shared by the trial and the live simulation): the PD
@@ -123,32 +153,46 @@ struct ServoCommand {
 /// friction, stable in the explicit 1 kHz loop; docs/simulated-robot.md) [rad/s].
 inline constexpr double kFrictionSpeedRadS = 1.0;
 
+/// Physics steps of `time_step_s` [s] in one joint frame of `frame_s` [s] (the servo model
+/// advances once per frame, shared by the trial and the live simulation). Throws
+/// std::invalid_argument, its message starting with `who`, when the frame is not a whole number
+/// (at least one) of steps.
+int physics_steps_per_frame(double frame_s, double time_step_s, std::string_view who);
+
+/// The gear train's friction torque at `velocity_rad_s` [rad/s], in the direction of motion: the
+/// Coulomb friction `friction_nm` [N·m], proportional to speed below kFrictionSpeedRadS [N·m].
+double gear_friction_nm(double friction_nm, double velocity_rad_s);
+
+/// A servo's PWM duty in [-1, 1]: its motor torque over the available drive torque (both
+/// [N·m]), 0 when no torque is available.
+double servo_duty(double motor_nm, double available_nm);
+
 /// The robot's start: standing in `engine`'s stand pose with its paws just above the ground,
 /// the body at the genes' height and pitch, turned by the conditions' start yaw and roll and
 /// offset sideways by their start offset.
 physics::InitialState stand_start(const SimulatedRobotModel& robot, const WalkEngine& engine,
                                   const TrialConditions& conditions);
 
-/// One servo's command for one physics step: the PID law of `pd` at the target and measured
-/// state (advancing its integral), clamped to the motor's drive/brake limits (times
-/// `torque_scale`; the drive limit is negative above the no-load speed), then the friction
+/// Commands one servo for one physics step, changing `pd`: sets its torque bounds to the
+/// motor's drive/brake limits (times `torque_scale`; the drive limit is negative above the
+/// no-load speed) and runs its PID law at the target and measured state (advancing its
+/// integral), clamped to those bounds; then the friction
 /// `friction_nm` [N·m] subtracted against the joint speed. The new motor's own friction is
 /// already in the limits: pass only what wear adds to it (friction counted once).
 /// @param[in] target_rad, target_rad_s  position [rad] and speed [rad/s] targets.
 /// @param[in] position_rad, velocity_rad_s  measured joint state [rad], [rad/s].
-ServoCommand servo_command(physics::PdServo& pd, const wear::TorqueLimits& limits,
+ServoCommand command_servo(physics::PdServo& pd, const wear::TorqueLimits& limits,
                            double torque_scale, double friction_nm, double target_rad,
                            double target_rad_s, double position_rad, double velocity_rad_s);
 
 /// Walks `genes` (clamped to their safe range first, g09 times the calibrated timing factor)
 /// through `protocol` on a SimulatedTrialRobot built from `robot`, coupled both ways to the
-/// servo state `servos` (heating and damage accumulate in place). With `wear_feedback`, the
-/// backlash and friction grown from gear wear act on the joints; without, those of a new
-/// servo. If `trace` is given, every joint frame is appended to it. Throws
-/// std::invalid_argument for an invalid protocol.
+/// servo state `servos` (heating and damage accumulate in place). `wear_feedback` says whether
+/// the backlash and friction grown from gear wear act on the joints. If `trace` is given, every
+/// joint frame is appended to it. Throws std::invalid_argument for an invalid protocol.
 TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
                       const TrialProtocol& protocol, const TrialConditions& conditions,
-                      wear::ServoBank& servos, bool wear_feedback = true,
+                      wear::ServoBank& servos, WearFeedback wear_feedback = WearFeedback::kOn,
                       std::vector<TraceFrame>* trace = nullptr);
 
 /// Writes a trace as CSV (one row per frame; columns named with units).

@@ -65,7 +65,7 @@ TrialResult walk_row(const SimulatedRobotModel& robot, const LapLogRow& row,
                      LapDistanceReading reading, std::vector<TraceFrame>* trace) {
   wear::ServoBank bank(robot.servo_table());
   return run_trial(robot, genes_of(row), replay_protocol(row, reading), TrialConditions{}, bank,
-                   true, trace);
+                   WearFeedback::kOn, trace);
 }
 
 }  // namespace
@@ -152,7 +152,7 @@ JointAngleComparison compare_joint_angles(const Telemetry& logged,
     }
   }
   JointAngleComparison c;
-  std::array<double, kTelemetryJointCount> square_sum{};
+  wear::PerServo<double> square_sum{};
   for (const TelemetryFrame& f : logged.frames) {
     if (simulated.empty() || f.time_s < simulated.front().time_s ||
         f.time_s > simulated.back().time_s) {
@@ -165,14 +165,14 @@ JointAngleComparison compare_joint_angles(const Telemetry& logged,
     const TraceFrame& b = *after;
     const TraceFrame& a = after == simulated.begin() ? b : *(after - 1);
     const double w = b.time_s > a.time_s ? (f.time_s - a.time_s) / (b.time_s - a.time_s) : 1.0;
-    for (int j = 0; j < kTelemetryJointCount; ++j) {
+    for (int j = 0; j < wear::kServoCount; ++j) {
       const double sim = (1.0 - w) * a.joint_rad[j] + w * b.joint_rad[j];
       const double e = sim - f.joint_rad[j];
       square_sum[j] += e * e;
     }
     ++c.frames;
   }
-  for (int j = 0; j < kTelemetryJointCount; ++j) {
+  for (int j = 0; j < wear::kServoCount; ++j) {
     c.rms_error_rad[j] = c.frames > 0 ? std::sqrt(square_sum[j] / c.frames) : kNaN;
   }
   return c;
@@ -250,7 +250,7 @@ TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, cons
   r.sim_speed_cm_s = replay_speed_cm_s(row, result, reading);
   r.error_cm_s = r.sim_speed_cm_s - *row.speed_cm_s;
   r.sim_laps_completed = result.laps_completed;
-  r.sim_end_reason = result.end_reason;
+  r.sim_end_reason = trial_end_reason_name(result.end_reason);
   if (telemetry) r.joints = compare_joint_angles(*telemetry, trace);
   return r;
 }

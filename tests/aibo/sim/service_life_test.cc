@@ -99,7 +99,7 @@ TEST(ServiceLife, ThesisGaitOnShippedRobotLastsHundredsToThousandsOfHours) {
   const SimulatedRobotModel robot(dir / "aibo_ers7.urdf", dir / "servos.toml");
   const ServiceLifeRun run = walk_service_life(robot, gait_preset("thesis-gen002"), 2);
   EXPECT_EQ(run.trials, 2);
-  EXPECT_EQ(run.last.end_reason, "completed");
+  EXPECT_EQ(trial_end_reason_name(run.last.end_reason), "completed");
   const EndOfLife& nominal = run.life.first[kNominal];
   EXPECT_GE(nominal.hours, 300.0);
   EXPECT_LE(nominal.hours, 3000.0);

@@ -58,12 +58,12 @@ TEST(SimulatedRobot, StandsFiveSecondsAtTheKinematicHeight) {
     const physics::HealthMonitor health(robot->robot(), robot->health_limits());
     wear::ServoBank bank(robot->servo_table());
     std::vector<physics::PdServo> pd = robot->make_servos();
-    const std::array<double, 12> stand = engine.stand_frame().targets.as_array();
+    const wear::PerServo<double> stand = engine.stand_frame().targets.as_array();
     for (int step = 0; step < 5000; ++step) {
-      for (int s = 0; s < 12; ++s) {
+      for (int s = 0; s < wear::kServoCount; ++s) {
         const int j = robot->joint_of_servo(s);
         const double qd = world.joint_velocity(j);
-        const ServoCommand c = servo_command(pd[s], bank.torque_limits(s, qd), 1.0, 0.04, stand[s],
+        const ServoCommand c = command_servo(pd[s], bank.torque_limits(s, qd), 1.0, 0.04, stand[s],
                                              0.0, world.joint_position(j), qd);
         world.set_joint_torque(j, c.joint_nm);
       }
@@ -121,31 +121,6 @@ TEST(SimulatedRobot, MotorSpeedScaleDividesTheGearRatio) {
   ASSERT_EQ(settings.joint_armature_kg_m2.size(), 12u);
   EXPECT_NEAR(settings.joint_armature_kg_m2[fast->joint_of_servo(3)], fast->armature_kg_m2(3),
               1e-15);
-}
-
-// The servo law: the PD command is clipped to the motor's drive limit (and says so), and the
-// gear friction opposes the motion, in full above kFrictionSpeedRadS and in proportion below.
-TEST(SimulatedRobot, ServoCommandClipsToTheMotorAndSubtractsFriction) {
-  physics::PdServo pd(30.0, 0.05, 5.0, 10.0);
-  wear::TorqueLimits limits;
-  limits.drive_nm = 1.0;
-  limits.brake_nm = 2.0;
-  // moving forward at 2 rad/s, far behind the target: drive limit, full friction
-  ServoCommand c = servo_command(pd, limits, 1.0, 0.04, 1.0, 0.0, 0.0, 2.0);
-  EXPECT_TRUE(c.limited);
-  EXPECT_DOUBLE_EQ(c.motor_nm, 1.0);
-  EXPECT_DOUBLE_EQ(c.joint_nm, 1.0 - 0.04);
-  // moving forward, target behind: braking allowed up to the brake limit
-  c = servo_command(pd, limits, 1.0, 0.04, -1.0, 0.0, 0.0, 2.0);
-  EXPECT_DOUBLE_EQ(c.motor_nm, -2.0);
-  // slow, small error: unclipped PD, friction in proportion to speed
-  c = servo_command(pd, limits, 1.0, 0.04, 0.01, 0.0, 0.0, 0.25);
-  EXPECT_FALSE(c.limited);
-  EXPECT_NEAR(c.motor_nm, 30.0 * 0.01 - 0.05 * 0.25, 1e-12);
-  EXPECT_NEAR(c.joint_nm, c.motor_nm - 0.04 * 0.25 / kFrictionSpeedRadS, 1e-12);
-  // a torque scale multiplies both limits
-  c = servo_command(pd, limits, 0.5, 0.0, 1.0, 0.0, 0.0, 2.0);
-  EXPECT_DOUBLE_EQ(c.motor_nm, 0.5);
 }
 
 // Simulator parameters round-trip through their TOML text exactly.

@@ -57,8 +57,8 @@ TEST(Trial, ThesisLogGaitsWalkBothLapsForwardWithinTheSanityBand) {
     wear::ServoBank bank(robot().servo_table());
     const TrialResult r =
         run_trial(robot(), genes_of(row), TrialProtocol{}, TrialConditions{}, bank);
-    EXPECT_EQ(r.end_reason, "completed") << row.trial_id;
-    EXPECT_FALSE(r.fell) << row.trial_id;
+    EXPECT_EQ(trial_end_reason_name(r.end_reason), "completed") << row.trial_id;
+    EXPECT_FALSE(r.fell()) << row.trial_id;
     EXPECT_EQ(r.laps_completed, 2) << row.trial_id;
     EXPECT_GT(r.speed_cm_s, 20.0) << row.trial_id;
     EXPECT_LT(r.speed_cm_s, 50.0) << row.trial_id;
@@ -81,8 +81,8 @@ TEST(Trial, SameTrialTwiceGivesIdenticalTraceBytes) {
   for (int run = 0; run < 2; ++run) {
     wear::ServoBank bank(robot().servo_table());
     std::vector<TraceFrame> trace;
-    run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), conditions, bank, true,
-              &trace);
+    run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), conditions, bank,
+              WearFeedback::kOn, &trace);
     ASSERT_GT(trace.size(), 100u);
     const std::filesystem::path path = dir / ("trial_determinism_" + std::to_string(run) + ".csv");
     write_trace_csv(path, trace);
@@ -98,10 +98,10 @@ TEST(Trial, TraceLifeUsedGrowsToTheServosLifeUsed) {
   wear::ServoBank bank(robot().servo_table());
   std::vector<TraceFrame> trace;
   const TrialResult r = run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(),
-                                  TrialConditions{}, bank, true, &trace);
+                                  TrialConditions{}, bank, WearFeedback::kOn, &trace);
   ASSERT_GT(trace.size(), 100u);
   ASSERT_EQ(r.servos.size(), 12u);
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     for (std::size_t k = 1; k < trace.size(); ++k) {
       ASSERT_GE(trace[k].life_used[s], trace[k - 1].life_used[s])
           << "servo " << s << " frame " << k;
@@ -119,8 +119,8 @@ TEST(Trial, ChestRayEndsTheLapAtTheCourseDistance) {
   wear::ServoBank bank(robot().servo_table());
   std::vector<TraceFrame> trace;
   const TrialResult r = run_trial(robot(), gait_preset("thesis-gen002"), protocol,
-                                  TrialConditions{}, bank, true, &trace);
-  ASSERT_EQ(r.end_reason, "completed");
+                                  TrialConditions{}, bank, WearFeedback::kOn, &trace);
+  ASSERT_EQ(trial_end_reason_name(r.end_reason), "completed");
   ASSERT_EQ(r.lap_distances_m.size(), 1u);
   EXPECT_DOUBLE_EQ(r.lap_distances_m[0], lap_distance_m(protocol.course, 1));
   const double walked_x = trace.back().base_pose[0] - trace.front().base_pose[0];
@@ -151,8 +151,8 @@ TEST(Trial, LapTimeLimitEndsATrialThatDoesNotAdvance) {
   protocol.lap_time_limit_s = 2.0;
   wear::ServoBank bank(robot().servo_table());
   const TrialResult r = run_trial(robot(), GaitGenes(values), protocol, TrialConditions{}, bank);
-  EXPECT_TRUE(r.timed_out);
-  EXPECT_EQ(r.end_reason, "timeout");
+  EXPECT_TRUE(r.timed_out());
+  EXPECT_EQ(trial_end_reason_name(r.end_reason), "timeout");
   EXPECT_EQ(r.laps_completed, 0);
   EXPECT_EQ(r.speed_cm_s, 0.0);
 }
@@ -181,7 +181,7 @@ TEST(Trial, HotServosLimitTheWalkAndTheWalkHeatsTheServos) {
   const TrialResult hot = run_trial(robot(), genes, short_protocol(), TrialConditions{}, hot_bank);
   EXPECT_LT(hot.available_torque_min_nm, 0.5 * cool.available_torque_min_nm);
   EXPECT_GT(hot.torque_limited_share, cool.torque_limited_share);
-  EXPECT_TRUE(hot.fell || hot.timed_out || hot.speed_cm_s < cool.speed_cm_s);
+  EXPECT_TRUE(hot.fell() || hot.timed_out() || hot.speed_cm_s < cool.speed_cm_s);
 }
 
 // A fall is a result, not an exception: a robot started on its side (80° roll) is reported as
@@ -193,9 +193,9 @@ TEST(Trial, TippedStartIsReportedAsAFall) {
   TrialResult r;
   ASSERT_NO_THROW(
       r = run_trial(robot(), gait_preset("thesis-gen002"), TrialProtocol{}, conditions, bank));
-  EXPECT_TRUE(r.fell);
-  EXPECT_FALSE(r.blew_up);
-  EXPECT_EQ(r.end_reason, "fell");
+  EXPECT_TRUE(r.fell());
+  EXPECT_FALSE(r.blew_up());
+  EXPECT_EQ(trial_end_reason_name(r.end_reason), "fell");
   EXPECT_EQ(r.fell_in_lap, 0);
   EXPECT_EQ(r.laps_completed, 0);
   EXPECT_EQ(r.speed_cm_s, 0.0);
@@ -219,7 +219,7 @@ TEST(Trial, TippedStartIsReportedAsAFall) {
 double tracking_error_rad(const std::vector<TraceFrame>& trace) {
   double sum = 0.0;
   for (const TraceFrame& f : trace) {
-    for (int s = 0; s < 12; ++s) sum += std::abs(f.joint_rad[s] - f.target_rad[s]);
+    for (int s = 0; s < wear::kServoCount; ++s) sum += std::abs(f.joint_rad[s] - f.target_rad[s]);
   }
   return sum / (12.0 * static_cast<double>(trace.size()));
 }
@@ -236,7 +236,7 @@ TEST(Trial, WornGearsWalkMeasurablyDifferently) {
     deal::Rng rng(seed);
     const TrialConditions conditions = draw_conditions(TrialNoise{}, 1, rng);
     std::vector<TraceFrame> trace;
-    run_trial(robot(), genes, short_protocol(), conditions, bank, true, &trace);
+    run_trial(robot(), genes, short_protocol(), conditions, bank, WearFeedback::kOn, &trace);
     return tracking_error_rad(trace);
   };
   const double new_a = walk(0.0, 1);
@@ -281,6 +281,77 @@ TEST(Trial, DrawnConditionsAreSeededAndBounded) {
     EXPECT_GE(c.friction_scale, 0.5);
     EXPECT_LE(c.friction_scale, 1.5);
   }
+}
+
+// The servo law: the PD command is clipped to the motor's drive limit (and says so), and the
+// gear friction opposes the motion, in full above kFrictionSpeedRadS and in proportion below.
+TEST(Trial, CommandServoClipsToTheMotorAndSubtractsFriction) {
+  physics::PdServo pd(30.0, 0.05, 5.0, 10.0);
+  wear::TorqueLimits limits;
+  limits.drive_nm = 1.0;
+  limits.brake_nm = 2.0;
+  // moving forward at 2 rad/s, far behind the target: drive limit, full friction
+  ServoCommand c = command_servo(pd, limits, 1.0, 0.04, 1.0, 0.0, 0.0, 2.0);
+  EXPECT_TRUE(c.limited);
+  EXPECT_DOUBLE_EQ(c.motor_nm, 1.0);
+  EXPECT_DOUBLE_EQ(c.joint_nm, 1.0 - 0.04);
+  // moving forward, target behind: braking allowed up to the brake limit
+  c = command_servo(pd, limits, 1.0, 0.04, -1.0, 0.0, 0.0, 2.0);
+  EXPECT_DOUBLE_EQ(c.motor_nm, -2.0);
+  // slow, small error: unclipped PD, friction in proportion to speed
+  c = command_servo(pd, limits, 1.0, 0.04, 0.01, 0.0, 0.0, 0.25);
+  EXPECT_FALSE(c.limited);
+  EXPECT_NEAR(c.motor_nm, 30.0 * 0.01 - 0.05 * 0.25, 1e-12);
+  EXPECT_NEAR(c.joint_nm, c.motor_nm - 0.04 * 0.25 / kFrictionSpeedRadS, 1e-12);
+  // a torque scale multiplies both limits
+  c = command_servo(pd, limits, 0.5, 0.0, 1.0, 0.0, 0.0, 2.0);
+  EXPECT_DOUBLE_EQ(c.motor_nm, 0.5);
+}
+
+// Every end reason's name parses back to it; an unknown name is refused naming it and the
+// known ones.
+TEST(Trial, EndReasonNamesRoundTripAndUnknownNamesAreRefused) {
+  for (TrialEndReason reason :
+       {TrialEndReason::kCompleted, TrialEndReason::kFell, TrialEndReason::kTimeout,
+        TrialEndReason::kBlewUp, TrialEndReason::kRobotFault, TrialEndReason::kInterrupted,
+        TrialEndReason::kBadReading}) {
+    EXPECT_EQ(parse_trial_end_reason(trial_end_reason_name(reason)), reason)
+        << trial_end_reason_name(reason);
+  }
+  EXPECT_EQ(trial_end_reason_name(TrialEndReason::kBlewUp), "blew-up");
+  try {
+    parse_trial_end_reason("tripped");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'tripped'"), std::string::npos) << what;
+    EXPECT_NE(what.find("completed, fell, timeout, blew-up"), std::string::npos) << what;
+  }
+}
+
+// A joint frame of 8 ms is 8 steps of 1 ms; a frame that is not a whole number of steps is
+// refused, the message starting with the caller's name.
+TEST(Trial, PhysicsStepsPerFrameAreWholeOrRefused) {
+  EXPECT_EQ(physics_steps_per_frame(0.008, 0.001, "trial"), 8);
+  EXPECT_EQ(physics_steps_per_frame(0.008, 0.008, "trial"), 1);
+  try {
+    physics_steps_per_frame(0.008, 0.003, "live simulation");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("live simulation: ", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(physics_steps_per_frame(0.0005, 0.001, "trial"), std::invalid_argument);
+}
+
+// The gear friction is Coulomb above kFrictionSpeedRadS, proportional to speed below; the duty
+// is the motor torque over the available torque, clipped to [-1, 1], 0 without torque.
+TEST(Trial, GearFrictionAndDutyFollowTheirLaws) {
+  EXPECT_DOUBLE_EQ(gear_friction_nm(0.04, 3.0 * kFrictionSpeedRadS), 0.04);
+  EXPECT_DOUBLE_EQ(gear_friction_nm(0.04, -3.0 * kFrictionSpeedRadS), -0.04);
+  EXPECT_NEAR(gear_friction_nm(0.04, 0.25 * kFrictionSpeedRadS), 0.01, 1e-15);
+  EXPECT_DOUBLE_EQ(servo_duty(0.5, 2.0), 0.25);
+  EXPECT_DOUBLE_EQ(servo_duty(-3.0, 2.0), -1.0);
+  EXPECT_DOUBLE_EQ(servo_duty(0.5, 0.0), 0.0);
 }
 
 }  // namespace

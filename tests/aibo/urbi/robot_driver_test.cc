@@ -63,7 +63,7 @@ class TrackRobot final : public UrbiRobotBackend {
   std::vector<bool> motors;
 
  private:
-  std::array<double, 12> targets_{};
+  wear::PerServo<double> targets_{};
   long frames_ = 0;
 };
 
@@ -164,9 +164,10 @@ TEST(RobotDriver, StreamsWalkEngineTargets) {
   for (const TelemetryFrame& f : r.telemetry.frames) {
     if (f.time_s <= lap_start_s + 1e-9 || f.time_s > event_time(r, "box") + 1e-9) continue;
     const auto expected = engine.advance(state, 0.0).targets.as_array();
-    for (int j = 0; j < 12; ++j) ASSERT_NEAR(f.target_rad[j], expected[j], 1e-9) << j;
+    for (int j = 0; j < wear::kServoCount; ++j)
+      ASSERT_NEAR(f.target_rad[j], expected[j], 1e-9) << j;
     // the servos follow exactly, and angles travel in degrees with 6 decimals
-    for (int j = 0; j < 12; ++j) ASSERT_NEAR(f.joint_rad[j], expected[j], 1e-6) << j;
+    for (int j = 0; j < wear::kServoCount; ++j) ASSERT_NEAR(f.joint_rad[j], expected[j], 1e-6) << j;
     ++checked;
   }
   EXPECT_EQ(checked, std::lround((4.0 - lap_start_s) / kFrameS));
@@ -512,7 +513,7 @@ TEST(RobotDriverPaced, CatchUpAfterStallIsSpeedLimited) {
   ASSERT_GT(jump, 0u);
   // the driver sees the jump in reply `jump` and limits every frame it sends after it
   for (std::size_t k = jump + 1; k < frames.size(); ++k) {
-    for (int j = 0; j < 12; ++j) {
+    for (int j = 0; j < wear::kServoCount; ++j) {
       ASSERT_LE(std::abs(frames[k].target_rad[j] - frames[k - 1].target_rad[j]), step_rad + 1e-9)
           << "frame " << k << " joint " << j;
     }
@@ -702,7 +703,8 @@ TEST(RobotDriver, SameProtocolDrivesSimulatedTrialAndLoopbackRobot) {
 
   const WalkEngine engine(genes(), protocol.walk);
   wear::ServoBank bank(model.servo_table());
-  SimulatedTrialRobot simulated(model, engine, TrialConditions{}, protocol.course, bank, true);
+  SimulatedTrialRobot simulated(model, engine, TrialConditions{}, protocol.course, bank,
+                                WearFeedback::kOn);
   const ProtocolResult direct = run_protocol(protocol, genes(), simulated);
 
   LiveSimulation simulation(model, protocol.course, TrialConditions{});

@@ -59,7 +59,7 @@ LapLog simulated_log(const std::vector<std::string>& presets, const SimulatorPar
     wear::ServoBank bank(robot.servo_table());
     const TrialResult r = run_trial(robot, genes, replay_protocol(row, LapDistanceReading::kWalked),
                                     TrialConditions{}, bank);
-    EXPECT_EQ(r.end_reason, "completed") << preset;
+    EXPECT_EQ(trial_end_reason_name(r.end_reason), "completed") << preset;
     row.speed_cm_s = r.speed_cm_s;
     row.lap_times_s = r.lap_times_s;
     row.lap_distances_m = r.lap_distances_m;  // as the driver logs them (format version 2)

@@ -119,21 +119,22 @@ TEST(Validation, JointAngleErrorOfConstantOffsetIsThatOffset) {
   for (int k = 1; k <= 50; ++k) {
     TraceFrame f;
     f.time_s = 0.008 * k;
-    for (int j = 0; j < 12; ++j) f.joint_rad[j] = (0.1 + 0.05 * j) * f.time_s - 0.2;
+    for (int j = 0; j < wear::kServoCount; ++j) f.joint_rad[j] = (0.1 + 0.05 * j) * f.time_s - 0.2;
     trace.push_back(f);
   }
   Telemetry logged;
   for (int k = 1; k <= 30; ++k) {
     TelemetryFrame f;
     f.time_s = 0.013 * k;  // between trace frames; the last ones after 0.4 s are outside
-    for (int j = 0; j < 12; ++j)
+    for (int j = 0; j < wear::kServoCount; ++j)
       f.joint_rad[j] = (0.1 + 0.05 * j) * f.time_s - 0.2 - 0.01 * (j + 1);
     logged.frames.push_back(f);
   }
   const JointAngleComparison c = compare_joint_angles(logged, trace);
   EXPECT_EQ(c.frames, 30);  // 0.013 * 30 = 0.39 s, inside [0.008, 0.4]
   EXPECT_EQ(c.frames_outside, 0);
-  for (int j = 0; j < 12; ++j) EXPECT_NEAR(c.rms_error_rad[j], 0.01 * (j + 1), 1e-12) << j;
+  for (int j = 0; j < wear::kServoCount; ++j)
+    EXPECT_NEAR(c.rms_error_rad[j], 0.01 * (j + 1), 1e-12) << j;
 
   TelemetryFrame late = logged.frames.back();
   late.time_s = 0.5;
@@ -180,8 +181,8 @@ TEST(Validation, SimulatorAgreesWithItsOwnLogAndTelemetry) {
   std::vector<TraceFrame> trace;
   const TrialResult result = run_trial(robot, gait_preset("thesis-gen002"),
                                        replay_protocol(row, LapDistanceReading::kWalked),
-                                       TrialConditions{}, bank, true, &trace);
-  ASSERT_EQ(result.end_reason, "completed");
+                                       TrialConditions{}, bank, WearFeedback::kOn, &trace);
+  ASSERT_EQ(trial_end_reason_name(result.end_reason), "completed");
   Telemetry telemetry;
   for (const TraceFrame& f : trace) {
     TelemetryFrame t;

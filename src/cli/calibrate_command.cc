@@ -238,6 +238,13 @@ void print_calibration(const CalibrateOptions& o, const aibo::CalibrationResult&
   std::cout << "wrote " << o.out_file << "\n";
 }
 
+// what the calibration is doing, for its progress lines
+enum class CalibrationStage { kFit, kLeaveOneOut };
+
+const char* calibration_stage_name(CalibrationStage stage) {
+  return stage == CalibrationStage::kFit ? "fit" : "leave-one-out";
+}
+
 // `wearlab calibrate`: fits (and with --loo cross-validates) the parameters, reporting each
 // evaluation on stderr, and writes the params file
 void run_calibrate(const CalibrateOptions& o, CommandStatus& status) {
@@ -251,22 +258,22 @@ void run_calibrate(const CalibrateOptions& o, CommandStatus& status) {
   report_unfitted_rows(o, log);
 
   // progress on stderr; a leave-one-out fold is a whole calibration of `budget` evaluations
-  std::string stage = "fit";
+  CalibrationStage stage = CalibrationStage::kFit;
   int folds_done = 0;
   const int folds = static_cast<int>(aibo::calibration_rows(log).size());
   settings.on_evaluation = [&, budget = settings.budget](int i,
                                                          const aibo::CalibrationEvaluation& e) {
-    std::cerr << "wearlab calibrate: " << stage;
-    if (stage != "fit") std::cerr << " fold " << folds_done + 1 << "/" << folds;
+    std::cerr << "wearlab calibrate: " << calibration_stage_name(stage);
+    if (stage != CalibrationStage::kFit) std::cerr << " fold " << folds_done + 1 << "/" << folds;
     std::cerr << ": evaluation " << i + 1 << "/" << budget << ": loss " << std::fixed
               << std::setprecision(3) << e.loss_cm2_s2 << " cm^2/s^2 (" << params_text(e.params)
               << ")\n";
-    if (stage != "fit" && i + 1 == budget) ++folds_done;
+    if (stage != CalibrationStage::kFit && i + 1 == budget) ++folds_done;
   };
   const aibo::CalibrationResult fit = aibo::calibrate(files, log, settings);
   std::optional<aibo::LeaveOneOutResult> loo;
   if (o.loo) {
-    stage = "leave-one-out";
+    stage = CalibrationStage::kLeaveOneOut;
     loo = aibo::leave_one_out(files, log, settings);
   }
   study::write_file_atomically(

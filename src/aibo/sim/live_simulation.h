@@ -26,7 +26,8 @@ namespace wearlab::aibo {
 class LiveSimulation {
  public:
   /// Places the robot in the stand pose at the course's start, facing the second box. Throws
-  /// std::invalid_argument for an invalid course.
+  /// std::invalid_argument for an invalid course, or when the 8 ms joint frame (the servo
+  /// model's step) is not a whole number of the robot's physics steps.
   LiveSimulation(const SimulatedRobotModel& robot, const Course& course,
                  const TrialConditions& conditions);
   ~LiveSimulation();

@@ -21,12 +21,13 @@ namespace wearlab::aibo {
 
 /// A live simulation: owns its physics world and servo state. The robot starts in the stand pose
 /// of the `default` gait preset with its motors on, holding that pose; the servo law is the
-/// trial's (`servo_command`) with a step target (target speed 0), and the servo bank advances
+/// trial's (`command_servo`) with a step target (target speed 0), and the servo bank advances
 /// every 8 ms joint frame.
 class LiveSimulation {
  public:
   /// Places the robot in the stand pose at the course's start, facing the second box. Throws
-  /// std::invalid_argument for an invalid course.
+  /// std::invalid_argument for an invalid course, or when the 8 ms joint frame (the servo
+  /// model's step) is not a whole number of the robot's physics steps.
   LiveSimulation(const SimulatedRobotModel& robot, const Course& course,
                  const TrialConditions& conditions);
   ~LiveSimulation();

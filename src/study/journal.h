@@ -3,6 +3,11 @@
 /// that a run killed at any moment resumes without repeating or losing a trial. Reading it
 /// never drops data silently: a torn last line (a kill mid-write) is cut off and recomputed;
 /// a bad line anywhere else is an error naming the file and line.
+///
+/// Every line is a JSON object with named keys and the format's version, `"v": 2`
+/// (docs/study.md, "The journal's format"). Lines of version 1 (no "v": servo summaries and
+/// servo states as arrays by position) are still read; a line of any other version is refused,
+/// wherever it is in the file.
 
 #include <cstddef>
 #include <filesystem>
@@ -15,6 +20,9 @@
 #include "wear/servo_bank.h"
 
 namespace wearlab::study {
+
+/// The version of the journal format this wearlab writes (the "v" of every line).
+inline constexpr int kJournalVersion = 2;
 
 /// One journal line: the proposal, and for a walked proposal the servo state after its trial.
 struct JournalEntry {
@@ -32,13 +40,14 @@ struct JournalContents {
 /// The journal line of a proposal (without the '\n'); `bank` is written only for a walked one.
 std::string journal_line(const ProposalRecord& record, const wear::ServoBankState& bank);
 
-/// Parses a journal line. Throws std::invalid_argument saying what is wrong (missing key, wrong
-/// type, wrong count of genes or servos, a value out of range).
+/// Parses a journal line of version 1 or 2. Throws std::invalid_argument saying what is wrong
+/// (another version, a missing key, a wrong type, a wrong count of genes or servos, a value out
+/// of range), naming the key.
 JournalEntry parse_journal_line(std::string_view line, const wear::ServoTable& table);
 
 /// Parses a journal's text. The last line is torn when it has no '\n' or does not parse: it is
-/// left out (`torn_tail`). Any other bad line throws std::invalid_argument naming
-/// `source_name:LINE` and the reason.
+/// left out (`torn_tail`). Any other bad line, and a line of another version of the format
+/// wherever it is, throws std::invalid_argument naming `source_name:LINE` and the reason.
 JournalContents parse_journal(std::string_view text, const std::string& source_name,
                               const wear::ServoTable& table);
 

@@ -117,9 +117,10 @@ std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
           << "," << format_number(p.life_used_sum) << ","
           << (evaluated ? format_number(p.winding_peak_c) : "");
       for (Eigen::Index g = 0; g < p.genes.size(); ++g) out << "," << format_number(p.genes[g]);
-      out << "," << p.phase << "," << csv_field(p.origin) << "," << (p.clamped ? "true" : "false")
-          << "," << (evaluated ? format_number(p.true_speed_cm_s) : "") << "," << p.end_reason
-          << "," << format_number(p.life_used_max_low) << "," << format_number(p.life_used_max_high)
+      out << "," << study_phase_name(p.phase) << "," << csv_field(p.origin) << ","
+          << (p.clamped ? "true" : "false") << ","
+          << (evaluated ? format_number(p.true_speed_cm_s) : "") << "," << p.end_reason << ","
+          << format_number(p.life_used_max_low) << "," << format_number(p.life_used_max_high)
           << "\n";
     }
   }

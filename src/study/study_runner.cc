@@ -22,7 +22,7 @@ namespace {
 // the learner of a stage, and its trial budget
 struct Stage {
   std::unique_ptr<deal::Learner> learner;
-  std::string phase;
+  StudyPhase phase = StudyPhase::kLearning;
   int budget = 0;
 };
 
@@ -65,12 +65,12 @@ class RunExecutor {
     std::size_t next = 0;
 
     // stages: DEAL's paid first phase (a standard GA), then the learner itself
-    std::vector<std::pair<std::string, int>> stages;
+    std::vector<std::pair<StudyPhase, int>> stages;
     if (paid_history) {
-      stages.emplace_back("history", spec_.first_phase_trials);
-      stages.emplace_back("learning", total_budget - spec_.first_phase_trials);
+      stages.emplace_back(StudyPhase::kHistory, spec_.first_phase_trials);
+      stages.emplace_back(StudyPhase::kLearning, total_budget - spec_.first_phase_trials);
     } else {
-      stages.emplace_back("learning", total_budget);
+      stages.emplace_back(StudyPhase::kLearning, total_budget);
     }
     for (const auto& [phase, budget] : stages) {
       Stage stage = make_stage(phase, budget);
@@ -96,11 +96,11 @@ class RunExecutor {
   }
 
  private:
-  Stage make_stage(const std::string& phase, int budget) {
+  Stage make_stage(StudyPhase phase, int budget) {
     Stage stage;
     stage.phase = phase;
     stage.budget = budget;
-    if (phase == "history") {
+    if (phase == StudyPhase::kHistory) {
       stage.learner =
           deal::make_learner("ga", effective_settings(spec_, "ga", {}), context_.space(),
                              population_, deal::derive_seed(run_seed_, "history-learner"));
@@ -141,7 +141,7 @@ class RunExecutor {
   deal::DealHistory deal_history(const deal::GeneticLearner& ga) const {
     std::vector<deal::RunRecord> first_phase;
     for (const ProposalRecord& r : record_.proposals) {
-      if (r.phase != "history" || !r.trial) continue;
+      if (r.phase != StudyPhase::kHistory || !r.trial) continue;
       first_phase.push_back({r.genes, r.speed_cm_s, !r.fell && r.end_reason == "completed"});
     }
     deal::DealHistory history = deal::select_history(first_phase);
@@ -168,9 +168,10 @@ class RunExecutor {
       if (same_genes(g, genes)) return v;
     }
     wear::ServoBank fresh(context_.robot().servo_table());
+    const bool wear_feedback = false;  // the friction and backlash of new servos
     const aibo::TrialResult r =
         aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(genes), context_.protocol(),
-                        aibo::TrialConditions{}, fresh, false);
+                        aibo::TrialConditions{}, fresh, wear_feedback);
     true_speed_cache_.emplace_back(genes, r.true_speed_cm_s);
     return r.true_speed_cm_s;
   }
@@ -285,6 +286,24 @@ class RunExecutor {
 };
 
 }  // namespace
+
+std::string_view study_phase_name(StudyPhase phase) {
+  switch (phase) {
+    case StudyPhase::kHistory:
+      return "history";
+    case StudyPhase::kLearning:
+      return "learning";
+  }
+  throw std::logic_error("study_phase_name: not a StudyPhase");
+}
+
+StudyPhase parse_study_phase(std::string_view name) {
+  for (const StudyPhase phase : {StudyPhase::kHistory, StudyPhase::kLearning}) {
+    if (study_phase_name(phase) == name) return phase;
+  }
+  throw std::invalid_argument("phase '" + std::string(name) +
+                              "' is not a study phase (expected history or learning)");
+}
 
 StudyContext::StudyContext(StudySpec spec, ExternalLearners external)
     : spec_(std::move(spec)), protocol_(spec_.protocol), external_(std::move(external)) {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,12 +26,25 @@
 
 namespace wearlab::study {
 
+/// The phase of a run a proposal belongs to.
+enum class StudyPhase {
+  kHistory,   ///< DEAL's paid first phase: a standard GA whose trials become DEAL's history
+  kLearning,  ///< the run's learner itself
+};
+
+/// The phase's name in the journal and in trials.csv: "history" or "learning".
+std::string_view study_phase_name(StudyPhase phase);
+
+/// The phase named `name` ("history" or "learning"). Throws std::invalid_argument naming the
+/// bad value and the expected ones.
+StudyPhase parse_study_phase(std::string_view name);
+
 /// One candidate a learner proposed: a row of trials.csv (and, when walked, twelve rows of
 /// servos.csv).
 struct ProposalRecord {
-  std::int64_t candidate = 0;         ///< 0-based index among the run's proposals
-  std::optional<int> trial;           ///< 1-based physical trial index; empty when rejected
-  std::string phase = "learning";     ///< "history" (DEAL's paid first phase) or "learning"
+  std::int64_t candidate = 0;                ///< 0-based index among the run's proposals
+  std::optional<int> trial;                  ///< 1-based physical trial index; empty when rejected
+  StudyPhase phase = StudyPhase::kLearning;  ///< DEAL's paid first phase, or the learner
   std::string origin;                 ///< how the learner made it ("initial", "offspring", ...)
   bool clamped = false;               ///< genes were moved into the search space
   std::string rejected_reason;        ///< empty when evaluated

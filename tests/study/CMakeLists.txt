@@ -17,6 +17,8 @@ wearlab_add_test_suite(study_tests
     mpi_runner_test.cc
   LIBS wearlab_study)
 add_dependencies(study_tests wearlab)
+# the journal tests read the committed journal of format version 1 (journal_v1.jsonl)
+target_compile_definitions(study_tests PRIVATE WEARLAB_STUDY_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # the MPI tests start mpirun (skipped, with a message, where MPI or mpirun is missing)
 target_compile_definitions(study_tests PRIVATE WEARLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 

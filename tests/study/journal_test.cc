@@ -1,11 +1,13 @@
 #include "study/journal.h"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -176,6 +178,182 @@ TEST(Journal, MalformedRecordsAreRejectedWithAReason) {
   c["bank"]["servos"][0] = nlohmann::json::array({1.0});
   rejects(c, "bank servo");
   rejects(nlohmann::json::array({1, 2}), "object");
+}
+
+// a line carries the format's version and names every field, nested records included
+TEST(Journal, LineCarriesTheVersionAndNamedKeys) {
+  wear::ServoBankState bank;
+  bank.servos[3].damage.brush = 4e-4;
+  bank.servos[5].counters.runaway_intervals = 7;
+  const nlohmann::json j = nlohmann::json::parse(journal_line(walked(4, 3), bank));
+  EXPECT_EQ(j.at("v"), 2);
+  EXPECT_EQ(j.at("candidate"), 4);
+  EXPECT_EQ(j.at("phase"), "learning");
+  EXPECT_EQ(j.at("servos").at(11).at("winding_peak_c"), 41.0);
+  EXPECT_EQ(j.at("bank").at("servos").at(3).at("brush"), 4e-4);
+  EXPECT_EQ(j.at("bank").at("servos").at(5).at("runaway_intervals"), 7);
+  EXPECT_TRUE(j.at("bank").at("servos").at(0).at("first_derating_s").is_null());
+}
+
+// every field of a servo state and of a servo summary reads back to the value written
+TEST(Journal, ServoStateAndSummaryReadBackFieldByField) {
+  wear::ServoBankState bank;
+  bank.ambient_k = 300.5;
+  wear::ServoState& s = bank.servos[7];
+  s.winding_k = 310.25;
+  s.housing_k = 305.5;
+  s.damage = {1e-7, 2e-7, 3e-7, 4e-7, 5e-7, 6e-7, 7e-7};
+  s.electrical_energy_j = 8.5;
+  s.heat_lost_j = 0.25;
+  s.work_j = -1.5;
+  s.last_torque_nm = 0.125;
+  s.rainflow = wear::RainflowCounter({-1.0, 2.0, -0.5});
+  s.fatigue_closed = {1e-9, 2e-9, 3e-9};
+  s.peak_winding_k = 311.0;
+  s.first_derating_s = 12.5;
+  s.counters = {1, 2, 3, 4, 5};
+  ProposalRecord r = walked(0, 1);
+  r.phase = StudyPhase::kHistory;
+  r.servos[2].life_brush = 3.5e-8;
+  const JournalEntry e = parse_journal_line(journal_line(r, bank), table());
+  ASSERT_TRUE(e.bank.has_value());
+  const wear::ServoState& back = e.bank->servos[7];
+  EXPECT_EQ(e.bank->ambient_k, 300.5);
+  EXPECT_EQ(back.winding_k, 310.25);
+  EXPECT_EQ(back.housing_k, 305.5);
+  EXPECT_EQ(back.damage.gear_wear, 1e-7);
+  EXPECT_EQ(back.damage.gear_fatigue, 2e-7);
+  EXPECT_EQ(back.damage.gear_fatigue_low, 3e-7);
+  EXPECT_EQ(back.damage.gear_fatigue_high, 4e-7);
+  EXPECT_EQ(back.damage.bearing, 5e-7);
+  EXPECT_EQ(back.damage.brush, 6e-7);
+  EXPECT_EQ(back.damage.insulation, 7e-7);
+  EXPECT_EQ(back.electrical_energy_j, 8.5);
+  EXPECT_EQ(back.heat_lost_j, 0.25);
+  EXPECT_EQ(back.work_j, -1.5);
+  EXPECT_EQ(back.last_torque_nm, 0.125);
+  EXPECT_EQ(back.rainflow.stack(), (std::vector<double>{-1.0, 2.0, -0.5}));
+  EXPECT_EQ(back.fatigue_closed, (std::array<double, 3>{1e-9, 2e-9, 3e-9}));
+  EXPECT_EQ(back.peak_winding_k, 311.0);
+  EXPECT_EQ(back.first_derating_s, 12.5);
+  EXPECT_FALSE(back.first_over_temperature_s.has_value());
+  EXPECT_EQ(back.counters.derating_events, 1);
+  EXPECT_EQ(back.counters.over_temperature_events, 2);
+  EXPECT_EQ(back.counters.runaway_intervals, 3);
+  EXPECT_EQ(back.counters.solver_failures, 4);
+  EXPECT_EQ(back.counters.bad_inputs, 5);
+  EXPECT_EQ(e.record.phase, StudyPhase::kHistory);
+  EXPECT_EQ(e.record.servos[2].life_brush, 3.5e-8);
+  EXPECT_EQ(e.record.servos[2].joint, "legLF3");
+  EXPECT_EQ(e.record.servos[2].joint_type, "J3");
+}
+
+// the committed journal of format version 1 (arrays by position; two walked proposals and a
+// rejected one) still reads, with the values its lines hold
+TEST(Journal, VersionOneJournalStillReads) {
+  const std::string text = slurp(fs::path(WEARLAB_STUDY_TEST_DIR) / "journal_v1.jsonl");
+  const JournalContents c = parse_journal(text, "journal_v1.jsonl", table());
+  ASSERT_EQ(c.entries.size(), 3u);
+  EXPECT_FALSE(c.torn_tail);
+  const JournalEntry& first = c.entries[0];
+  EXPECT_EQ(first.record.candidate, 0);
+  EXPECT_EQ(first.record.trial, 1);
+  EXPECT_EQ(first.record.phase, StudyPhase::kLearning);
+  EXPECT_EQ(first.record.life_used_max_low, 2.0878862120253625e-07);
+  ASSERT_EQ(first.record.servos.size(), 12u);
+  EXPECT_EQ(first.record.servos[3].winding_peak_c, 27.42415916630648);
+  EXPECT_EQ(first.record.servos[3].life_gear_fatigue, 6.7026100211354785e-06);
+  EXPECT_EQ(first.record.servos[3].joint, "legRF1");
+  ASSERT_TRUE(first.bank.has_value());
+  EXPECT_EQ(first.bank->time_s, 3.784000000000003);
+  EXPECT_EQ(first.bank->servos[0].winding_k, 301.38150954501714);
+  EXPECT_EQ(first.bank->servos[0].counters.runaway_intervals, 3);
+  EXPECT_EQ(first.bank->servos[0].fatigue_closed[2], 1.081769641125388e-05);
+  ASSERT_EQ(first.bank->servos[0].rainflow.stack().size(), 7u);
+  EXPECT_EQ(first.bank->servos[0].rainflow.stack()[0], -2.897498840204819);
+  EXPECT_EQ(c.entries[1].bank->servos[0].counters.runaway_intervals, 8);
+  const JournalEntry& rejected = c.entries[2];
+  EXPECT_EQ(rejected.record.candidate, 3);
+  EXPECT_FALSE(rejected.record.trial.has_value());
+  EXPECT_FALSE(rejected.bank.has_value());
+  EXPECT_EQ(rejected.record.life_used_max, 0.00010007462410820177);
+}
+
+// a line of version 1 and its rewrite in version 2 read to the same record: writing the
+// version-1 entry, reading it back and writing it again gives the same line
+TEST(Journal, VersionOneLineReadsAsItsVersionTwoRewrite) {
+  const std::string text = slurp(fs::path(WEARLAB_STUDY_TEST_DIR) / "journal_v1.jsonl");
+  for (const JournalEntry& e : parse_journal(text, "journal_v1.jsonl", table()).entries) {
+    const wear::ServoBankState bank = e.bank.value_or(wear::ServoBankState{});
+    const std::string line = journal_line(e.record, bank);
+    const JournalEntry again = parse_journal_line(line, table());
+    EXPECT_EQ(journal_line(again.record, again.bank.value_or(wear::ServoBankState{})), line);
+    EXPECT_EQ(again.record.genes, e.record.genes);
+    EXPECT_EQ(again.record.rejected_reason, e.record.rejected_reason);
+  }
+}
+
+// the first journals of version 1 had no fatigue band, rainflow residue or life band: their
+// lines read with those at zero and the band's ends at the nominal life
+TEST(Journal, EarliestVersionOneLineStartsTheBandsAtZero) {
+  const std::string text = slurp(fs::path(WEARLAB_STUDY_TEST_DIR) / "journal_v1.jsonl");
+  nlohmann::json j = nlohmann::json::parse(text.substr(0, text.find('\n')));
+  for (nlohmann::json& s : j["bank"]["servos"]) {
+    while (s.size() > 19) s.erase(s.size() - 1);
+  }
+  j.erase("life_used_max_low");
+  j.erase("life_used_max_high");
+  const JournalEntry e = parse_journal_line(j.dump(), table());
+  EXPECT_EQ(e.record.life_used_max_low, e.record.life_used_max);
+  EXPECT_EQ(e.record.life_used_max_high, e.record.life_used_max);
+  EXPECT_EQ(e.bank->servos[0].winding_k, 301.38150954501714);
+  EXPECT_EQ(e.bank->servos[0].counters.bad_inputs, 0);
+  EXPECT_EQ(e.bank->servos[0].damage.gear_fatigue_low, 0.0);
+  EXPECT_EQ(e.bank->servos[0].fatigue_closed, (std::array<double, 3>{}));
+  EXPECT_TRUE(e.bank->servos[0].rainflow.stack().empty());
+}
+
+// a line of another format version is refused naming file:line and both versions, also as the
+// last line (it parses, so it is not a torn write to recompute), and the file is left unchanged
+TEST(Journal, OtherVersionIsRefusedEvenOnTheLastLine) {
+  const std::string good = journal_text(2);
+  nlohmann::json future = nlohmann::json::parse(journal_line(walked(2, 2), {}));
+  future["v"] = 3;
+  const fs::path p = tmp_file("future.jsonl", good + future.dump() + "\n");
+  try {
+    read_journal(p, table());
+    FAIL() << "a line of version 3 was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("future.jsonl:3:"), std::string::npos) << what;
+    EXPECT_NE(what.find("version 3"), std::string::npos) << what;
+    EXPECT_NE(what.find("versions 1 and 2"), std::string::npos) << what;
+  }
+  EXPECT_EQ(slurp(p), good + future.dump() + "\n");
+  EXPECT_THROW(parse_journal(future.dump() + "\n" + good, "j.jsonl", table()),
+               std::invalid_argument);
+}
+
+// a missing field is named by its key, in a proposal and in a servo state
+TEST(Journal, MissingKeyIsNamed) {
+  const nlohmann::json j = nlohmann::json::parse(journal_line(walked(0, 1), {}));
+  const auto message = [](const nlohmann::json& bad) {
+    try {
+      parse_journal_line(bad.dump(), table());
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  nlohmann::json a = j;
+  a.erase("energy_j");
+  EXPECT_NE(message(a).find("'energy_j'"), std::string::npos) << message(a);
+  nlohmann::json b = j;
+  b["bank"]["servos"][4].erase("rainflow");
+  EXPECT_NE(message(b).find("'rainflow'"), std::string::npos) << message(b);
+  nlohmann::json c = j;
+  c["phase"] = "warmup";
+  EXPECT_NE(message(c).find("warmup"), std::string::npos) << message(c);
 }
 
 }  // namespace

@@ -313,6 +313,23 @@ TEST(StudyRunner, FailingRunStopsTheOthersWithinOneTrial) {
   EXPECT_LE(count_lines(other), 2) << "the other run went on after the failure";
 }
 
+// a phase's name (the journal's and trials.csv's) reads back to the phase; any other name is
+// refused naming it and the expected ones
+TEST(StudyRunner, StudyPhaseNamesReadBackAndOtherNamesAreRefused) {
+  EXPECT_EQ(study_phase_name(StudyPhase::kHistory), "history");
+  EXPECT_EQ(study_phase_name(StudyPhase::kLearning), "learning");
+  for (const StudyPhase phase : {StudyPhase::kHistory, StudyPhase::kLearning}) {
+    EXPECT_EQ(parse_study_phase(study_phase_name(phase)), phase);
+  }
+  try {
+    parse_study_phase("History");
+    FAIL() << "a phase 'History' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'History'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("history or learning"), std::string::npos) << e.what();
+  }
+}
+
 // without --resume a folder that holds a study is refused rather than overwritten
 TEST(StudyRunner, RefusesToOverwriteWithoutResume) {
   const fs::path out = tmp("twice");
@@ -350,8 +367,8 @@ history = "first-phase"
   std::vector<const ProposalRecord*> history;
   const ProposalRecord* first_learning = nullptr;
   for (const ProposalRecord& p : run.proposals) {
-    if (p.phase == "history" && p.trial) history.push_back(&p);
-    if (p.phase == "learning" && first_learning == nullptr) first_learning = &p;
+    if (p.phase == StudyPhase::kHistory && p.trial) history.push_back(&p);
+    if (p.phase == StudyPhase::kLearning && first_learning == nullptr) first_learning = &p;
   }
   ASSERT_EQ(history.size(), 4u);
   ASSERT_NE(first_learning, nullptr);

@@ -184,7 +184,7 @@ GitState git_state(const std::filesystem::path& source_dir) {
                  std::to_string(status) + ")";
     return state;
   }
-  state.dirty = trim(output).empty() ? "false" : "true";
+  state.dirty = !trim(output).empty();
   return state;
 }
 

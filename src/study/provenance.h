@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -30,13 +31,14 @@ std::string pretty_name_from_os_release(const std::string& os_release_text);
 /// The git state of a source tree at the time of the call.
 struct GitState {
   std::string commit = "unknown";  ///< `git rev-parse HEAD`, or "unknown"
-  std::string dirty = "unknown";  ///< "true" or "false" from `git status --porcelain`, or "unknown"
-  std::string note;               ///< why a field is "unknown" (empty when both are known)
+  /// Whether `git status --porcelain` lists a change; empty when unknown.
+  std::optional<bool> dirty;
+  std::string note;  ///< why a field is unknown (empty when both are known)
 };
 
 /// Runs `git -C source_dir rev-parse HEAD` and `git -C source_dir status --porcelain`.
-/// Never throws: when git or the repository is missing the fields are "unknown" and `note` says
-/// why.
+/// Never throws: when git or the repository is missing, `commit` is "unknown", `dirty` empty,
+/// and `note` says why.
 GitState git_state(const std::filesystem::path& source_dir);
 
 /// {"name", "cpu_model", "cpu_count", "os", "kernel_release"} of the machine running the study.

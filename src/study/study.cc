@@ -349,8 +349,7 @@ StudyOutcome run_study(const StudySpec& spec, const StudyOptions& options, std::
   // the source tree's state now, and the commit CMake saw when the binary was configured
   const GitState git = git_state(build_source_dir());
   meta["git_commit"] = git.commit;
-  meta["git_dirty"] =
-      git.dirty == "unknown" ? nlohmann::json("unknown") : nlohmann::json(git.dirty == "true");
+  meta["git_dirty"] = git.dirty ? nlohmann::json(*git.dirty) : nlohmann::json("unknown");
   if (!git.note.empty()) meta["git_note"] = git.note;
   meta["build_git_commit"] = options.git_commit;
   meta["seed"] = spec.seed;

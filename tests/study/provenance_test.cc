@@ -110,10 +110,10 @@ TEST(Provenance, OsPrettyNameLosesItsQuotes) {
 }
 
 TEST(Provenance, GitStateOfAFolderOutsideAnyRepositoryIsUnknown) {
-  // /proc is never a git work tree: both fields "unknown" and the note says why
+  // /proc is never a git work tree: both fields unknown and the note says why
   const GitState state = git_state("/proc");
   EXPECT_EQ(state.commit, "unknown");
-  EXPECT_EQ(state.dirty, "unknown");
+  EXPECT_FALSE(state.dirty.has_value());
   EXPECT_NE(state.note.find("/proc"), std::string::npos) << state.note;
 }
 
@@ -124,7 +124,7 @@ TEST(Provenance, GitStateOfTheSourceTreeIsItsHeadCommit) {
   if (state.commit == "unknown") GTEST_SKIP() << state.note;
   EXPECT_EQ(state.commit.size(), 40u);
   EXPECT_EQ(state.commit.find_first_not_of("0123456789abcdef"), std::string::npos) << state.commit;
-  EXPECT_TRUE(state.dirty == "true" || state.dirty == "false") << state.dirty;
+  EXPECT_TRUE(state.dirty.has_value());
   EXPECT_TRUE(state.note.empty()) << state.note;
 }
 

@@ -94,31 +94,21 @@ ShardFolder read_shard(const StudySpec& spec, const fs::path& dir) {
   return folder;
 }
 
-}  // namespace
-
-std::string shard_spec_text(const fs::path& shard_dir) {
-  const fs::path spec = shard_dir / "spec.toml";
-  if (!fs::exists(spec)) {
-    throw std::invalid_argument(shard_dir.string() + ": no spec.toml: not a study folder");
-  }
-  return read_text(spec);
-}
-
-StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, std::ostream& log) {
-  if (options.shard_dirs.empty()) throw std::invalid_argument("merge: no shard folder given");
-  const fs::path runs_dir = options.out_dir / "runs";
-  if (fs::exists(runs_dir)) {
-    for (const auto& entry : fs::directory_iterator(runs_dir)) {
-      if (entry.path().extension() == ".jsonl") {
-        throw std::invalid_argument(options.out_dir.string() +
-                                    ": already holds a study; merge into a new folder");
-      }
+// a merge goes into a new folder
+void refuse_folder_with_journals(const fs::path& out_dir) {
+  const fs::path runs_dir = out_dir / "runs";
+  if (!fs::exists(runs_dir)) return;
+  for (const auto& entry : fs::directory_iterator(runs_dir)) {
+    if (entry.path().extension() == ".jsonl") {
+      throw std::invalid_argument(out_dir.string() +
+                                  ": already holds a study; merge into a new folder");
     }
   }
+}
 
-  // every shard: this spec, finished, one of 1/N..N/N exactly once, all of one provenance
-  std::vector<ShardFolder> shards;
-  for (const fs::path& dir : options.shard_dirs) shards.push_back(read_shard(spec, dir));
+// every shard: this spec, finished, one of 1/N..N/N exactly once, all of one provenance
+void check_shards(const StudySpec& spec, const MergeOptions& options,
+                  const std::vector<ShardFolder>& shards) {
   const ShardFolder& first = shards.front();
   const json mine = {{"spec_sha256", sha256_hex(spec.source_text)},
                      {"seed", spec.seed},
@@ -149,14 +139,17 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
                                   " is missing (give every shard folder)");
     }
   }
+}
 
-  // the journals, copied whole, then replayed: no trial is walked again
-  fs::create_directories(runs_dir);
+// the shards' journals, copied whole into out_dir; returns meta.json's `merged_from`
+json copy_journals(const StudySpec& spec, const fs::path& out_dir,
+                   const std::vector<ShardFolder>& shards) {
+  fs::create_directories(out_dir / "runs");
   json merged_from = json::array();
   for (const ShardFolder& s : shards) {
     for (const RunId& r : shard_runs(spec, s.shard)) {
       const fs::path from = journal_path(s.dir, spec, r.learner, r.seed);
-      fs::copy_file(from, journal_path(options.out_dir, spec, r.learner, r.seed));
+      fs::copy_file(from, journal_path(out_dir, spec, r.learner, r.seed));
     }
     json entry = {{"dir", fs::absolute(s.dir).string()}, {"shard", shard_text(s.shard)}};
     for (const char* key : {"host", "jobs", "started_utc", "finished_utc", "wall_s",
@@ -165,6 +158,13 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
     }
     merged_from.push_back(entry);
   }
+  return merged_from;
+}
+
+// the copied journals replayed as a resumed study that walks no new trial: the tables and
+// meta.json; a run that stops before its budget removes the copies and throws
+StudyOutcome replay_journals(const StudySpec& spec, const MergeOptions& options,
+                             const json& merged_from, std::ostream& log) {
   std::atomic<bool> no_new_trial{true};
   StudyOptions study;
   study.out_dir = options.out_dir;
@@ -180,11 +180,32 @@ StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, st
       if (!r.finished)
         unfinished += " " + spec.learners[r.learner].label + "-seed" + std::to_string(r.seed);
     }
-    fs::remove_all(runs_dir);
+    fs::remove_all(options.out_dir / "runs");
     throw std::invalid_argument("merge: the shards' journals of" + unfinished +
                                 " stop before their budget: a shard is incomplete (resume it)");
   }
   return outcome;
+}
+
+}  // namespace
+
+std::string shard_spec_text(const fs::path& shard_dir) {
+  const fs::path spec = shard_dir / "spec.toml";
+  if (!fs::exists(spec)) {
+    throw std::invalid_argument(shard_dir.string() + ": no spec.toml: not a study folder");
+  }
+  return read_text(spec);
+}
+
+StudyOutcome merge_shards(const StudySpec& spec, const MergeOptions& options, std::ostream& log) {
+  if (options.shard_dirs.empty()) throw std::invalid_argument("merge: no shard folder given");
+  refuse_folder_with_journals(options.out_dir);
+  std::vector<ShardFolder> shards;
+  for (const fs::path& dir : options.shard_dirs) shards.push_back(read_shard(spec, dir));
+  check_shards(spec, options, shards);
+  // the journals, copied whole, then replayed: no trial is walked again
+  const json merged_from = copy_journals(spec, options.out_dir, shards);
+  return replay_journals(spec, options, merged_from, log);
 }
 
 }  // namespace wearlab::study

@@ -193,6 +193,74 @@ Interval bootstrap_median_interval(std::span<const double> values, std::mt19937_
   return bootstrap_interval(values, statistic, rng, resamples, confidence);
 }
 
+namespace {
+
+// the midranks of |d| (an infinite difference ranks above every finite one) summed into
+// R+ and R-; returns the tie term, the sum of t(t^2 - 1) over groups of t tied |d|
+double rank_sums(const std::vector<double>& d, WilcoxonResult& result) {
+  const std::size_t n = d.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return std::abs(d[a]) < std::abs(d[b]); });
+  double tie_term = 0.0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t end = i + 1;
+    while (end < n && std::abs(d[order[end]]) == std::abs(d[order[i]])) ++end;
+    const double t = static_cast<double>(end - i);
+    const double midrank = static_cast<double>(i + 1 + end) / 2.0;  // mean of ranks i+1..end
+    for (std::size_t k = i; k < end; ++k) {
+      (d[order[k]] > 0.0 ? result.r_plus : result.r_minus) += midrank;
+    }
+    tie_term += t * (t * t - 1.0);
+    i = end;
+  }
+  return tie_term;
+}
+
+// the exact p-value of R+ over `n` nonzero differences
+double exact_p_value(std::size_t n, double r_plus, Alternative alternative) {
+  const std::vector<double> pmf = signed_rank_pmf(n);
+  // scipy 1.10 truncates R+ to an integer here, also when midranks make it a half
+  const auto r = static_cast<std::size_t>(r_plus);
+  double p_less = 0.0;
+  double p_greater = 0.0;
+  for (std::size_t k = 0; k < pmf.size(); ++k) {
+    if (k <= r) p_less += pmf[k];
+    if (k >= r) p_greater += pmf[k];
+  }
+  double p = 0.0;
+  if (alternative == Alternative::kTwoSided) {
+    p = r == (pmf.size() - 1) / 2 ? 1.0 : 2.0 * std::min(p_less, p_greater);
+  } else {
+    p = alternative == Alternative::kGreater ? p_greater : p_less;
+  }
+  return std::clamp(p, 0.0, 1.0);
+}
+
+// the normal approximation with the tie correction and no continuity correction: sets z and
+// the p-value
+void normal_p_value(std::size_t n, double tie_term, Alternative alternative,
+                    WilcoxonResult& result) {
+  const double nd = static_cast<double>(n);
+  const double mean = nd * (nd + 1.0) / 4.0;
+  const double variance = (nd * (nd + 1.0) * (2.0 * nd + 1.0) - 0.5 * tie_term) / 24.0;
+  if (!(variance > 0.0)) {
+    result.p_value = 1.0;
+    return;
+  }
+  result.z = (result.statistic - mean) / std::sqrt(variance);
+  if (alternative == Alternative::kTwoSided) {
+    result.p_value = std::min(1.0, 2.0 * normal_sf(std::abs(result.z)));
+  } else if (alternative == Alternative::kGreater) {
+    result.p_value = normal_sf(result.z);
+  } else {
+    result.p_value = normal_sf(-result.z);
+  }
+}
+
+}  // namespace
+
 WilcoxonResult wilcoxon_signed_rank(std::span<const double> x, std::span<const double> y,
                                     Alternative alternative, WilcoxonMethod method) {
   require_sample("wilcoxon_signed_rank", "x", x);
@@ -225,61 +293,13 @@ WilcoxonResult wilcoxon_signed_rank(std::span<const double> x, std::span<const d
     return result;
   }
 
-  // midranks of |d| (an infinite difference ranks above every finite one), and the tie term
-  const std::size_t n = d.size();
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return std::abs(d[a]) < std::abs(d[b]); });
-  double tie_term = 0.0;
-  for (std::size_t i = 0; i < n;) {
-    std::size_t end = i + 1;
-    while (end < n && std::abs(d[order[end]]) == std::abs(d[order[i]])) ++end;
-    const double t = static_cast<double>(end - i);
-    const double midrank = static_cast<double>(i + 1 + end) / 2.0;  // mean of ranks i+1..end
-    for (std::size_t k = i; k < end; ++k) {
-      (d[order[k]] > 0.0 ? result.r_plus : result.r_minus) += midrank;
-    }
-    tie_term += t * (t * t - 1.0);
-    i = end;
-  }
+  const double tie_term = rank_sums(d, result);
   result.statistic = alternative == Alternative::kTwoSided ? std::min(result.r_plus, result.r_minus)
                                                            : result.r_plus;
-
   if (method == WilcoxonMethod::kExact) {
-    const std::vector<double> pmf = signed_rank_pmf(n);
-    // scipy 1.10 truncates R+ to an integer here, also when midranks make it a half
-    const auto r = static_cast<std::size_t>(result.r_plus);
-    double p_less = 0.0;
-    double p_greater = 0.0;
-    for (std::size_t k = 0; k < pmf.size(); ++k) {
-      if (k <= r) p_less += pmf[k];
-      if (k >= r) p_greater += pmf[k];
-    }
-    if (alternative == Alternative::kTwoSided) {
-      result.p_value = r == (pmf.size() - 1) / 2 ? 1.0 : 2.0 * std::min(p_less, p_greater);
-    } else {
-      result.p_value = alternative == Alternative::kGreater ? p_greater : p_less;
-    }
-    result.p_value = std::clamp(result.p_value, 0.0, 1.0);
-    return result;
-  }
-
-  // normal approximation with the tie correction and no continuity correction
-  const double nd = static_cast<double>(n);
-  const double mean = nd * (nd + 1.0) / 4.0;
-  const double variance = (nd * (nd + 1.0) * (2.0 * nd + 1.0) - 0.5 * tie_term) / 24.0;
-  if (!(variance > 0.0)) {
-    result.p_value = 1.0;
-    return result;
-  }
-  result.z = (result.statistic - mean) / std::sqrt(variance);
-  if (alternative == Alternative::kTwoSided) {
-    result.p_value = std::min(1.0, 2.0 * normal_sf(std::abs(result.z)));
-  } else if (alternative == Alternative::kGreater) {
-    result.p_value = normal_sf(result.z);
+    result.p_value = exact_p_value(d.size(), result.r_plus, alternative);
   } else {
-    result.p_value = normal_sf(-result.z);
+    normal_p_value(d.size(), tie_term, alternative, result);
   }
   return result;
 }

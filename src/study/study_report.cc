@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "aibo/walk/gait_genes.h"
 #include "deal/random.h"
 #include "study/output_files.h"
 
@@ -28,7 +29,7 @@ std::string prefix(const StudySpec& spec, const RunRecord& run) {
 
 std::string gene_header() {
   std::string out;
-  for (int g = 1; g <= 20; ++g) out += (g < 10 ? ",g0" : ",g") + std::to_string(g);
+  for (int g = 1; g <= aibo::kGeneCount; ++g) out += (g < 10 ? ",g0" : ",g") + std::to_string(g);
   return out;
 }
 
@@ -204,10 +205,8 @@ Comparison compare(const Samples& x, const std::vector<double>& xv, const Sample
   return {wilcoxon_signed_rank(a, b).p_value, kNaN, a12_better(a, b, better)};
 }
 
-}  // namespace
-
-std::vector<LearnerSummary> summarize(const StudySpec& spec,
-                                      const std::vector<RunMetrics>& metrics) {
+// each learner's samples (spec order), from the runs' metrics
+std::vector<Samples> gather_samples(const StudySpec& spec, const std::vector<RunMetrics>& metrics) {
   const std::size_t targets = spec.targets_cm_s.size();
   std::vector<Samples> samples(spec.learners.size());
   for (Samples& s : samples) {
@@ -235,47 +234,48 @@ std::vector<LearnerSummary> summarize(const StudySpec& spec,
     s.proposals += m.proposals;
     s.rejected += m.rejected;
   }
+  return samples;
+}
 
-  std::vector<LearnerSummary> out;
-  for (std::size_t i = 0; i < spec.learners.size(); ++i) {
-    const std::string& label = spec.learners[i].label;
-    const Samples& s = samples[i];
-    const Interval best = median_interval(s.best, summary_seed(spec, label, "best"));
-    const Interval life_final =
-        median_interval(s.life_final, summary_seed(spec, label, "life_final"));
-    const Interval trials = median_interval(s.trials, summary_seed(spec, label, "trials"));
-    for (std::size_t k = 0; k < targets; ++k) {
-      const std::string at = label + "/" + format_number(spec.targets_cm_s[k]);
-      LearnerSummary r;
-      r.learner = label;
-      r.target_cm_s = spec.targets_cm_s[k];
-      r.runs = static_cast<int>(s.best.size());
-      r.reached = static_cast<int>(std::count_if(s.art_trials[k].begin(), s.art_trials[k].end(),
-                                                 [](const RunToTarget& t) { return t.reached; }));
-      r.best_true_speed_cm_s = best;
-      r.life_used_final = life_final;
-      r.trials = trials;
-      r.trials_to_target = median_interval(s.to_target[k], summary_seed(spec, at, "to_target"));
-      r.life_used_to_target =
-          median_interval(s.life_to_target[k], summary_seed(spec, at, "life_to_target"));
-      if (!s.art_trials[k].empty()) {
-        std::mt19937_64 rng_t(summary_seed(spec, at, "art_trials"));
-        r.trials_to_target_art =
-            bootstrap_average_runtime_interval(s.art_trials[k], rng_t, kBootstrapResamples);
-        std::mt19937_64 rng_l(summary_seed(spec, at, "art_life"));
-        r.life_used_to_target_art =
-            bootstrap_average_runtime_interval(s.art_life[k], rng_l, kBootstrapResamples);
-      } else {
-        r.trials_to_target_art = r.life_used_to_target_art = {kNaN, kNaN, kNaN};
-      }
-      r.rejected_fraction = s.proposals > 0 ? double(s.rejected) / s.proposals : 0.0;
-      r.vs_trials_to_target = r.vs_life_used_to_target = r.vs_best_speed =
-          r.vs_life_used_final = {kNaN, kNaN, kNaN};
-      out.push_back(r);
-    }
+// one learner's row at target `k`, its comparisons left NaN; `best`, `life_final` and `trials`
+// do not depend on the target
+LearnerSummary target_row(const StudySpec& spec, const std::string& label, const Samples& s,
+                          std::size_t k, const Interval& best, const Interval& life_final,
+                          const Interval& trials) {
+  const std::string at = label + "/" + format_number(spec.targets_cm_s[k]);
+  LearnerSummary r;
+  r.learner = label;
+  r.target_cm_s = spec.targets_cm_s[k];
+  r.runs = static_cast<int>(s.best.size());
+  r.reached = static_cast<int>(std::count_if(s.art_trials[k].begin(), s.art_trials[k].end(),
+                                             [](const RunToTarget& t) { return t.reached; }));
+  r.best_true_speed_cm_s = best;
+  r.life_used_final = life_final;
+  r.trials = trials;
+  r.trials_to_target = median_interval(s.to_target[k], summary_seed(spec, at, "to_target"));
+  r.life_used_to_target =
+      median_interval(s.life_to_target[k], summary_seed(spec, at, "life_to_target"));
+  if (!s.art_trials[k].empty()) {
+    std::mt19937_64 rng_t(summary_seed(spec, at, "art_trials"));
+    r.trials_to_target_art =
+        bootstrap_average_runtime_interval(s.art_trials[k], rng_t, kBootstrapResamples);
+    std::mt19937_64 rng_l(summary_seed(spec, at, "art_life"));
+    r.life_used_to_target_art =
+        bootstrap_average_runtime_interval(s.art_life[k], rng_l, kBootstrapResamples);
+  } else {
+    r.trials_to_target_art = r.life_used_to_target_art = {kNaN, kNaN, kNaN};
   }
+  r.rejected_fraction = s.proposals > 0 ? double(s.rejected) / s.proposals : 0.0;
+  r.vs_trials_to_target = r.vs_life_used_to_target = r.vs_best_speed =
+      r.vs_life_used_final = {kNaN, kNaN, kNaN};
+  return r;
+}
 
-  // every learner against the reference, paired by seed; then Holm over the whole family
+// every learner against the reference, paired by seed, into the rows of `out` (learner-major,
+// then target); then Holm over the whole family
+void compare_with_reference(const StudySpec& spec, const std::vector<Samples>& samples,
+                            std::vector<LearnerSummary>& out) {
+  const std::size_t targets = spec.targets_cm_s.size();
   const std::size_t ref = reference_index(spec);
   std::vector<double> p_values;
   std::vector<std::vector<Comparison*>> rows_of;  // the summary fields each p-value fills
@@ -311,6 +311,26 @@ std::vector<LearnerSummary> summarize(const StudySpec& spec,
   for (std::size_t h = 0; h < adjusted.size(); ++h) {
     for (Comparison* f : rows_of[h]) f->p_holm = adjusted[h];
   }
+}
+
+}  // namespace
+
+std::vector<LearnerSummary> summarize(const StudySpec& spec,
+                                      const std::vector<RunMetrics>& metrics) {
+  const std::vector<Samples> samples = gather_samples(spec, metrics);
+  std::vector<LearnerSummary> out;
+  for (std::size_t i = 0; i < spec.learners.size(); ++i) {
+    const std::string& label = spec.learners[i].label;
+    const Samples& s = samples[i];
+    const Interval best = median_interval(s.best, summary_seed(spec, label, "best"));
+    const Interval life_final =
+        median_interval(s.life_final, summary_seed(spec, label, "life_final"));
+    const Interval trials = median_interval(s.trials, summary_seed(spec, label, "trials"));
+    for (std::size_t k = 0; k < spec.targets_cm_s.size(); ++k) {
+      out.push_back(target_row(spec, label, s, k, best, life_final, trials));
+    }
+  }
+  compare_with_reference(spec, samples, out);
   return out;
 }
 

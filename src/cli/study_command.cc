@@ -46,6 +46,111 @@ void report(const StudyCommandOptions& o, const std::filesystem::path& out,
   }
 }
 
+// option combinations refused before the spec is read
+void check_merge_options(const StudyCommandOptions& o, const std::string& launcher) {
+  if (!o.merge.empty() && (!o.shard.empty() || o.resume)) {
+    throw std::invalid_argument("--merge takes neither --shard nor --resume");
+  }
+  if (!o.merge.empty() && !launcher.empty()) {
+    throw std::invalid_argument("--merge runs as one process, not under an MPI launcher (" +
+                                launcher + ")");
+  }
+}
+
+// the spec given, else the first shard's for --merge, else the embedded quick study
+study::StudySpec load_spec(const StudyCommandOptions& o, const std::filesystem::path& base) {
+  if (!o.spec.empty()) return study::load_study_spec(o.spec, base);
+  if (!o.merge.empty()) {
+    return study::parse_study_spec(study::shard_spec_text(o.merge.front()),
+                                   (std::filesystem::path(o.merge.front()) / "spec.toml").string(),
+                                   base);
+  }
+  return study::parse_study_spec(kQuickStudyToml, "studies/quick.toml (embedded)", base);
+}
+
+// the output folder and the threads
+study::StudyOptions folder_and_jobs(const StudyCommandOptions& o, const study::StudySpec& spec,
+                                    const std::string& launcher) {
+  study::StudyOptions options;
+  options.out_dir = o.out.empty() ? std::filesystem::path("wearlab-out") / spec.name
+                                  : std::filesystem::path(o.out);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  // under MPI --jobs is threads per rank, one unless given (ranks are placed one per core)
+  options.jobs = o.jobs > 0 ? o.jobs : launcher.empty() ? static_cast<int>(cores) : 1;
+  if (o.jobs < 0)
+    throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o.jobs));
+  return options;
+}
+
+// --merge: the shard folders combined into the output folder; returns the exit code
+int merge(const StudyCommandOptions& o, const study::StudySpec& spec,
+          const study::StudyOptions& options) {
+  study::MergeOptions merge;
+  merge.out_dir = options.out_dir;
+  merge.shard_dirs.assign(o.merge.begin(), o.merge.end());
+  merge.jobs = options.jobs;
+  merge.git_commit = WEARLAB_GIT_COMMIT;
+  std::cerr << "wearlab study: merging " << o.merge.size() << " shards of " << spec.name << " -> "
+            << options.out_dir.string() << "\n";
+  report(o, options.out_dir, study::merge_shards(spec, merge, std::cerr));
+  return 0;
+}
+
+// resuming, the build's identity, and Ctrl-C stopping the study after each run's current trial
+void set_session(const StudyCommandOptions& o, study::StudyOptions& options) {
+  if (o.force_resume && !o.resume) throw std::invalid_argument("--force-resume needs --resume");
+  options.resume = o.resume;
+  options.force_resume = o.force_resume;
+  options.version = WEARLAB_VERSION;
+  options.git_commit = WEARLAB_GIT_COMMIT;
+  options.stop = &interrupted;
+  std::signal(SIGINT, on_study_interrupt);
+  std::signal(SIGTERM, on_study_interrupt);
+}
+
+// "N learners x S seeds, B trials per run[, shard I/N]"
+std::string study_size(const StudyCommandOptions& o, const study::StudySpec& spec) {
+  return std::to_string(spec.learners.size()) + " learners x " + std::to_string(spec.seeds) +
+         " seeds, " + std::to_string(spec.budget) + " trials per run" +
+         (o.shard.empty() ? "" : ", shard " + o.shard);
+}
+
+// under mpirun/srun: every rank runs this; rank 0 alone prints and writes. Returns the exit code
+int run_under_mpi(const StudyCommandOptions& o, const study::StudySpec& spec,
+                  const study::StudyOptions& options) {
+  const study::MpiSession session;
+  if (session.rank() == 0) {
+    std::cerr << "wearlab study: " << spec.name << " — " << study_size(o, spec) << ", "
+              << session.size() << " MPI ranks x " << options.jobs << " threads -> "
+              << options.out_dir.string() << "\n";
+  }
+  const study::StudyOutcome outcome = study::run_study_mpi(session, spec, options, std::cerr);
+  const int exit_code = session.rank() != 0 || outcome.complete ? 0 : 130;
+  if (session.rank() != 0 || !outcome.complete) return exit_code;
+  if (!o.shard.empty()) {
+    std::cout << "shard " << o.shard << " done in " << options.out_dir.string() << "\n";
+  } else {
+    report(o, options.out_dir, outcome);
+  }
+  return exit_code;
+}
+
+// the thread pool of this process; returns the exit code (130: interrupted)
+int run_here(const StudyCommandOptions& o, const study::StudySpec& spec,
+             const study::StudyOptions& options) {
+  std::cerr << "wearlab study: " << spec.name << " — " << study_size(o, spec) << ", "
+            << options.jobs << " jobs -> " << options.out_dir.string() << "\n";
+  const study::StudyOutcome outcome = study::run_study(spec, options, std::cerr);
+  if (!outcome.complete) return 130;
+  if (!o.shard.empty()) {
+    std::cout << "shard " << o.shard << " done in " << options.out_dir.string()
+              << " (combine every shard with wearlab study --out DIR --merge SHARD_DIR...)\n";
+    return 0;
+  }
+  report(o, options.out_dir, outcome);
+  return 0;
+}
+
 }  // namespace
 
 void add_study_command(CLI::App& root, CommandStatus& status) {
@@ -71,88 +176,17 @@ void add_study_command(CLI::App& root, CommandStatus& status) {
   cmd->callback([o, &status] {
     const std::filesystem::path base = data_dir();
     const std::string launcher = study::mpi_launcher_variable();
-    if (!o->merge.empty() && (!o->shard.empty() || o->resume)) {
-      throw std::invalid_argument("--merge takes neither --shard nor --resume");
-    }
-    if (!o->merge.empty() && !launcher.empty()) {
-      throw std::invalid_argument("--merge runs as one process, not under an MPI launcher (" +
-                                  launcher + ")");
-    }
-    const study::StudySpec spec =
-        !o->spec.empty() ? study::load_study_spec(o->spec, base)
-        : !o->merge.empty()
-            ? study::parse_study_spec(
-                  study::shard_spec_text(o->merge.front()),
-                  (std::filesystem::path(o->merge.front()) / "spec.toml").string(), base)
-            : study::parse_study_spec(kQuickStudyToml, "studies/quick.toml (embedded)", base);
-    study::StudyOptions options;
-    options.out_dir = o->out.empty() ? std::filesystem::path("wearlab-out") / spec.name
-                                     : std::filesystem::path(o->out);
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    // under MPI --jobs is threads per rank, one unless given (ranks are placed one per core)
-    options.jobs = o->jobs > 0 ? o->jobs : launcher.empty() ? static_cast<int>(cores) : 1;
-    if (o->jobs < 0)
-      throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(o->jobs));
+    check_merge_options(*o, launcher);
+    const study::StudySpec spec = load_spec(*o, base);
+    study::StudyOptions options = folder_and_jobs(*o, spec, launcher);
     if (!o->merge.empty()) {
-      study::MergeOptions merge;
-      merge.out_dir = options.out_dir;
-      merge.shard_dirs.assign(o->merge.begin(), o->merge.end());
-      merge.jobs = options.jobs;
-      merge.git_commit = WEARLAB_GIT_COMMIT;
-      std::cerr << "wearlab study: merging " << o->merge.size() << " shards of " << spec.name
-                << " -> " << options.out_dir.string() << "\n";
-      report(*o, options.out_dir, study::merge_shards(spec, merge, std::cerr));
-      status.exit_code = 0;
+      status.exit_code = merge(*o, spec, options);
       return;
     }
-    if (!o->shard.empty()) {
-      study::select_shard(spec, study::parse_shard(o->shard), options);
-    }
-    if (o->force_resume && !o->resume) throw std::invalid_argument("--force-resume needs --resume");
-    options.resume = o->resume;
-    options.force_resume = o->force_resume;
-    options.version = WEARLAB_VERSION;
-    options.git_commit = WEARLAB_GIT_COMMIT;
-    options.stop = &interrupted;
-    std::signal(SIGINT, on_study_interrupt);
-    std::signal(SIGTERM, on_study_interrupt);
-
-    const std::string what = std::to_string(spec.learners.size()) + " learners x " +
-                             std::to_string(spec.seeds) + " seeds, " + std::to_string(spec.budget) +
-                             " trials per run" + (o->shard.empty() ? "" : ", shard " + o->shard);
-    if (!launcher.empty()) {
-      // under mpirun/srun: every rank runs this; rank 0 alone prints and writes
-      const study::MpiSession session;
-      if (session.rank() == 0) {
-        std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << session.size()
-                  << " MPI ranks x " << options.jobs << " threads -> " << options.out_dir.string()
-                  << "\n";
-      }
-      const study::StudyOutcome outcome = study::run_study_mpi(session, spec, options, std::cerr);
-      status.exit_code = session.rank() != 0 || outcome.complete ? 0 : 130;
-      if (session.rank() != 0 || !outcome.complete) return;
-      if (!o->shard.empty()) {
-        std::cout << "shard " << o->shard << " done in " << options.out_dir.string() << "\n";
-      } else {
-        report(*o, options.out_dir, outcome);
-      }
-      return;
-    }
-    std::cerr << "wearlab study: " << spec.name << " — " << what << ", " << options.jobs
-              << " jobs -> " << options.out_dir.string() << "\n";
-    const study::StudyOutcome outcome = study::run_study(spec, options, std::cerr);
-    if (!outcome.complete) {
-      status.exit_code = 130;
-      return;
-    }
-    if (!o->shard.empty()) {
-      std::cout << "shard " << o->shard << " done in " << options.out_dir.string()
-                << " (combine every shard with wearlab study --out DIR --merge SHARD_DIR...)\n";
-      status.exit_code = 0;
-      return;
-    }
-    report(*o, options.out_dir, outcome);
-    status.exit_code = 0;
+    if (!o->shard.empty()) study::select_shard(spec, study::parse_shard(o->shard), options);
+    set_session(*o, options);
+    status.exit_code =
+        launcher.empty() ? run_here(*o, spec, options) : run_under_mpi(*o, spec, options);
   });
 }
 

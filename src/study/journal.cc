@@ -445,7 +445,8 @@ JournalContents parse_journal(std::string_view text, const std::string& source_n
   return contents;
 }
 
-JournalContents read_journal(const std::filesystem::path& path, const wear::ServoTable& table) {
+JournalContents read_and_trim_journal(const std::filesystem::path& path,
+                                      const wear::ServoTable& table) {
   bool exists = false;
   const std::string text = slurp(path, exists);
   if (!exists) return {};

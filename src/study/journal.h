@@ -53,10 +53,11 @@ JournalContents parse_journal(std::string_view text, const std::string& source_n
 
 /// Reads the journal at `path` (none: no entries), cutting a torn last line off the file so the
 /// run recomputes it. Throws std::invalid_argument as parse_journal, leaving the file untouched.
-JournalContents read_journal(const std::filesystem::path& path, const wear::ServoTable& table);
+JournalContents read_and_trim_journal(const std::filesystem::path& path,
+                                      const wear::ServoTable& table);
 
-/// Checks the journal at `path` as read_journal does, without changing the file. Returns whether
-/// its last line is torn (and would be cut off and recomputed).
+/// Checks the journal at `path` as read_and_trim_journal does, without changing the file. Returns
+/// whether its last line is torn (and would be cut off and recomputed).
 bool check_journal(const std::filesystem::path& path, const wear::ServoTable& table);
 
 }  // namespace wearlab::study

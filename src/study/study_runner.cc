@@ -61,7 +61,7 @@ class RunExecutor {
     const bool paid_history = pays_first_phase(spec_, entry_);
     const int total_budget = budget_of(spec_, entry_);
     const std::vector<JournalEntry> replay =
-        read_journal(journal, context_.robot().servo_table()).entries;
+        read_and_trim_journal(journal, context_.robot().servo_table()).entries;
     std::size_t next = 0;
 
     // stages: DEAL's paid first phase (a standard GA), then the learner itself

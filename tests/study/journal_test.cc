@@ -109,12 +109,12 @@ TEST(Journal, NanSpeedReadsBackAsNan) {
   EXPECT_TRUE(std::isnan(e.record.speed_cm_s));
 }
 
-// a last line cut short (no newline) is left out, and read_journal cuts it off the file
+// a last line cut short (no newline) is left out, and read_and_trim_journal cuts it off the file
 TEST(Journal, TornLastLineIsCutOffTheFile) {
   const std::string good = journal_text(3);
   const std::string next = journal_text(4).substr(good.size());
   const fs::path p = tmp_file("torn.jsonl", good + next.substr(0, next.size() / 2));
-  const JournalContents c = read_journal(p, table());
+  const JournalContents c = read_and_trim_journal(p, table());
   EXPECT_EQ(c.entries.size(), 3u);
   EXPECT_TRUE(c.torn_tail);
   EXPECT_EQ(c.good_bytes, good.size());
@@ -140,7 +140,7 @@ TEST(Journal, CorruptLineBeforeTheLastNamesFileAndLineAndChangesNothing) {
   corrupt[second + 5] = '#';  // line 2
   const fs::path p = tmp_file("corrupt.jsonl", corrupt);
   try {
-    read_journal(p, table());
+    read_and_trim_journal(p, table());
     FAIL() << "a corrupt line was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("corrupt.jsonl:2:"), std::string::npos) << e.what();
@@ -321,7 +321,7 @@ TEST(Journal, OtherVersionIsRefusedEvenOnTheLastLine) {
   future["v"] = 3;
   const fs::path p = tmp_file("future.jsonl", good + future.dump() + "\n");
   try {
-    read_journal(p, table());
+    read_and_trim_journal(p, table());
     FAIL() << "a line of version 3 was accepted";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();

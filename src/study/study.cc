@@ -134,7 +134,7 @@ std::vector<RunId> every_run(const StudySpec& spec) {
   return runs;
 }
 
-// a folder holds one study: refuse to overwrite it without --resume, and to mix specs
+// a folder holds one study: refuse to overwrite it without --resume
 void refuse_another_study(const StudyOptions& options, bool has_journals) {
   if (has_journals && !options.resume) {
     throw std::invalid_argument(

@@ -212,6 +212,9 @@ class RunPool {
   // runs them all (or until stopped), showing progress on `log` from `t0`; returns the records
   // by index into every_run (runs not asked for left empty). Rethrows the first failure.
   std::vector<RunRecord> run(std::ostream& log, Clock::time_point t0) {
+    // stopped before the start (a merge's replay): the runs replay their journals and walk no
+    // new trial, which the display's first check would leave to the threads' timing
+    if (options_.stop != nullptr && options_.stop->load()) stop_all_ = true;
     std::vector<std::thread> pool;
     const int threads = std::min<int>(options_.jobs, static_cast<int>(order_.size()));
     for (int t = 0; t < threads; ++t) pool.emplace_back([this] { work(); });

@@ -244,6 +244,27 @@ TEST(StudyRunner, ResumeRefusesChangedInputsUnlessForced) {
       << "the forced session's inputs are the new record";
 }
 
+// a study stopped before it starts (a merge's replay) replays its journals and walks no new
+// trial: a journal one trial short stays as it is and its run unfinished
+TEST(StudyRunner, StudyStoppedBeforeItStartsWalksNoNewTrial) {
+  const fs::path dir = tmp("stopped-before");
+  const StudySpec spec = one_run_spec(dir);
+  std::ostringstream log;
+  const fs::path out = dir / "out";
+  const std::atomic<bool> go{false};
+  ASSERT_TRUE(run_study(spec, stopped_options(out, &go), log).complete);
+  const fs::path journal = out / "runs" / "hill-climbing-seed1.jsonl";
+  std::string text = slurp(journal);
+  text.erase(text.rfind('\n', text.size() - 2) + 1);
+  std::ofstream(journal, std::ios::binary) << text;
+  const std::atomic<bool> stop{true};
+  StudyOptions options = stopped_options(out, &stop);
+  options.resume = true;
+  const StudyOutcome outcome = run_study(spec, options, log);
+  EXPECT_FALSE(outcome.complete);
+  EXPECT_EQ(slurp(journal), text);
+}
+
 // a corrupt journal line before the last stops a resume naming file:line, with nothing written
 TEST(StudyRunner, CorruptJournalLineStopsResumeNamingFileAndLine) {
   const fs::path dir = tmp("corrupt");

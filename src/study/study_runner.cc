@@ -22,7 +22,7 @@ namespace {
 // the learner of a stage, and its trial budget
 struct Stage {
   std::unique_ptr<deal::Learner> learner;
-  std::string phase;
+  StudyPhase phase = StudyPhase::kLearning;
   int budget = 0;
 };
 
@@ -61,16 +61,16 @@ class RunExecutor {
     const bool paid_history = pays_first_phase(spec_, entry_);
     const int total_budget = budget_of(spec_, entry_);
     const std::vector<JournalEntry> replay =
-        read_journal(journal, context_.robot().servo_table()).entries;
+        read_and_trim_journal(journal, context_.robot().servo_table()).entries;
     std::size_t next = 0;
 
     // stages: DEAL's paid first phase (a standard GA), then the learner itself
-    std::vector<std::pair<std::string, int>> stages;
+    std::vector<std::pair<StudyPhase, int>> stages;
     if (paid_history) {
-      stages.emplace_back("history", spec_.first_phase_trials);
-      stages.emplace_back("learning", total_budget - spec_.first_phase_trials);
+      stages.emplace_back(StudyPhase::kHistory, spec_.first_phase_trials);
+      stages.emplace_back(StudyPhase::kLearning, total_budget - spec_.first_phase_trials);
     } else {
-      stages.emplace_back("learning", total_budget);
+      stages.emplace_back(StudyPhase::kLearning, total_budget);
     }
     for (const auto& [phase, budget] : stages) {
       Stage stage = make_stage(phase, budget);
@@ -96,11 +96,11 @@ class RunExecutor {
   }
 
  private:
-  Stage make_stage(const std::string& phase, int budget) {
+  Stage make_stage(StudyPhase phase, int budget) {
     Stage stage;
     stage.phase = phase;
     stage.budget = budget;
-    if (phase == "history") {
+    if (phase == StudyPhase::kHistory) {
       stage.learner =
           deal::make_learner("ga", effective_settings(spec_, "ga", {}), context_.space(),
                              population_, deal::derive_seed(run_seed_, "history-learner"));
@@ -141,8 +141,9 @@ class RunExecutor {
   deal::DealHistory deal_history(const deal::GeneticLearner& ga) const {
     std::vector<deal::RunRecord> first_phase;
     for (const ProposalRecord& r : record_.proposals) {
-      if (r.phase != "history" || !r.trial) continue;
-      first_phase.push_back({r.genes, r.speed_cm_s, !r.fell && r.end_reason == "completed"});
+      if (r.phase != StudyPhase::kHistory || !r.trial) continue;
+      first_phase.push_back(
+          {r.genes, r.speed_cm_s, !r.fell && r.end_reason == aibo::TrialEndReason::kCompleted});
     }
     deal::DealHistory history = deal::select_history(first_phase);
     if (history.individuals.size() < 2) {
@@ -168,6 +169,7 @@ class RunExecutor {
       if (same_genes(g, genes)) return v;
     }
     wear::ServoBank fresh(context_.robot().servo_table());
+    // new servos, without the friction and backlash that wear feedback would add
     const aibo::TrialResult r =
         aibo::run_trial(context_.robot(), aibo::GaitGenes::from_vector(genes), context_.protocol(),
                         aibo::TrialConditions{}, fresh, aibo::WearFeedback::kOff);
@@ -255,7 +257,7 @@ class RunExecutor {
       r.speed_cm_s = t.speed_cm_s;
       r.true_speed_cm_s = t.true_speed_cm_s;
       r.fell = t.fell();
-      r.end_reason = aibo::trial_end_reason_name(t.end_reason);
+      r.end_reason = t.end_reason;
       r.energy_j = t.energy_j;
       r.life_used_max = t.life_used_max;
       r.life_used_max_low = t.life_used_max_low;
@@ -285,6 +287,24 @@ class RunExecutor {
 };
 
 }  // namespace
+
+std::string_view study_phase_name(StudyPhase phase) {
+  switch (phase) {
+    case StudyPhase::kHistory:
+      return "history";
+    case StudyPhase::kLearning:
+      return "learning";
+  }
+  throw std::logic_error("study_phase_name: not a StudyPhase");
+}
+
+StudyPhase parse_study_phase(std::string_view name) {
+  for (const StudyPhase phase : {StudyPhase::kHistory, StudyPhase::kLearning}) {
+    if (study_phase_name(phase) == name) return phase;
+  }
+  throw std::invalid_argument("phase '" + std::string(name) +
+                              "' is not a study phase (expected history or learning)");
+}
 
 StudyContext::StudyContext(StudySpec spec, ExternalLearners external)
     : spec_(std::move(spec)), protocol_(spec_.protocol), external_(std::move(external)) {

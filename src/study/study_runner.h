@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,12 +26,25 @@
 
 namespace wearlab::study {
 
+/// The phase of a run a proposal belongs to.
+enum class StudyPhase {
+  kHistory,   ///< DEAL's paid first phase: a standard GA whose trials become DEAL's history
+  kLearning,  ///< the run's learner itself
+};
+
+/// The phase's name in the journal and in trials.csv: "history" or "learning".
+std::string_view study_phase_name(StudyPhase phase);
+
+/// The phase named `name` ("history" or "learning"). Throws std::invalid_argument naming the
+/// bad value and the expected ones.
+StudyPhase parse_study_phase(std::string_view name);
+
 /// One candidate a learner proposed: a row of trials.csv (and, when walked, twelve rows of
 /// servos.csv).
 struct ProposalRecord {
-  std::int64_t candidate = 0;         ///< 0-based index among the run's proposals
-  std::optional<int> trial;           ///< 1-based physical trial index; empty when rejected
-  std::string phase = "learning";     ///< "history" (DEAL's paid first phase) or "learning"
+  std::int64_t candidate = 0;                ///< 0-based index among the run's proposals
+  std::optional<int> trial;                  ///< 1-based physical trial index; empty when rejected
+  StudyPhase phase = StudyPhase::kLearning;  ///< DEAL's paid first phase, or the learner
   std::string origin;                 ///< how the learner made it ("initial", "offspring", ...)
   bool clamped = false;               ///< genes were moved into the search space
   std::string rejected_reason;        ///< empty when evaluated
@@ -40,9 +54,9 @@ struct ProposalRecord {
   double best_speed_cm_s = 0.0;       ///< learner's best measured speed so far [cm/s]
   double best_true_speed_cm_s = 0.0;  ///< noise-free speed of the learner's current best [cm/s]
   bool fell = false;
-  std::string end_reason;           ///< trial end ("completed", "fell", "timeout", "blew-up")
-  double energy_j = 0.0;            ///< electrical energy of this trial [J]
-  double life_used_max = 0.0;       ///< robot's life used after this proposal [-]
+  std::optional<aibo::TrialEndReason> end_reason;  ///< how its trial ended; none if not walked
+  double energy_j = 0.0;                           ///< electrical energy of this trial [J]
+  double life_used_max = 0.0;                      ///< robot's life used after this proposal [-]
   double life_used_max_low = 0.0;   ///< the same with the band's least-damage parameters [-]
   double life_used_max_high = 0.0;  ///< the same with the band's most-damage parameters [-]
   double life_used_sum = 0.0;       ///< sum of the servos' life used after this proposal [-]

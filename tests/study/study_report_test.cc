@@ -36,7 +36,7 @@ ProposalRecord walked(int trial, double speed, double best_true, double life) {
   p.best_true_speed_cm_s = best_true;
   p.life_used_max = life;
   p.life_used_sum = 2 * life;
-  p.end_reason = "completed";
+  p.end_reason = aibo::TrialEndReason::kCompleted;
   return p;
 }
 

@@ -244,6 +244,27 @@ TEST(StudyRunner, ResumeRefusesChangedInputsUnlessForced) {
       << "the forced session's inputs are the new record";
 }
 
+// a study stopped before it starts (a merge's replay) replays its journals and walks no new
+// trial: a journal one trial short stays as it is and its run unfinished
+TEST(StudyRunner, StudyStoppedBeforeItStartsWalksNoNewTrial) {
+  const fs::path dir = tmp("stopped-before");
+  const StudySpec spec = one_run_spec(dir);
+  std::ostringstream log;
+  const fs::path out = dir / "out";
+  const std::atomic<bool> go{false};
+  ASSERT_TRUE(run_study(spec, stopped_options(out, &go), log).complete);
+  const fs::path journal = out / "runs" / "hill-climbing-seed1.jsonl";
+  std::string text = slurp(journal);
+  text.erase(text.rfind('\n', text.size() - 2) + 1);
+  std::ofstream(journal, std::ios::binary) << text;
+  const std::atomic<bool> stop{true};
+  StudyOptions options = stopped_options(out, &stop);
+  options.resume = true;
+  const StudyOutcome outcome = run_study(spec, options, log);
+  EXPECT_FALSE(outcome.complete);
+  EXPECT_EQ(slurp(journal), text);
+}
+
 // a corrupt journal line before the last stops a resume naming file:line, with nothing written
 TEST(StudyRunner, CorruptJournalLineStopsResumeNamingFileAndLine) {
   const fs::path dir = tmp("corrupt");
@@ -313,6 +334,23 @@ TEST(StudyRunner, FailingRunStopsTheOthersWithinOneTrial) {
   EXPECT_LE(count_lines(other), 2) << "the other run went on after the failure";
 }
 
+// a phase's name (the journal's and trials.csv's) reads back to the phase; any other name is
+// refused naming it and the expected ones
+TEST(StudyRunner, StudyPhaseNamesReadBackAndOtherNamesAreRefused) {
+  EXPECT_EQ(study_phase_name(StudyPhase::kHistory), "history");
+  EXPECT_EQ(study_phase_name(StudyPhase::kLearning), "learning");
+  for (const StudyPhase phase : {StudyPhase::kHistory, StudyPhase::kLearning}) {
+    EXPECT_EQ(parse_study_phase(study_phase_name(phase)), phase);
+  }
+  try {
+    parse_study_phase("History");
+    FAIL() << "a phase 'History' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'History'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("history or learning"), std::string::npos) << e.what();
+  }
+}
+
 // without --resume a folder that holds a study is refused rather than overwritten
 TEST(StudyRunner, RefusesToOverwriteWithoutResume) {
   const fs::path out = tmp("twice");
@@ -350,8 +388,8 @@ history = "first-phase"
   std::vector<const ProposalRecord*> history;
   const ProposalRecord* first_learning = nullptr;
   for (const ProposalRecord& p : run.proposals) {
-    if (p.phase == "history" && p.trial) history.push_back(&p);
-    if (p.phase == "learning" && first_learning == nullptr) first_learning = &p;
+    if (p.phase == StudyPhase::kHistory && p.trial) history.push_back(&p);
+    if (p.phase == StudyPhase::kLearning && first_learning == nullptr) first_learning = &p;
   }
   ASSERT_EQ(history.size(), 4u);
   ASSERT_NE(first_learning, nullptr);

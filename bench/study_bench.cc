@@ -65,7 +65,7 @@ void BM_LearnerProposal(benchmark::State& state, const char* name) {
   std::vector<Eigen::VectorXd> population(12, Eigen::VectorXd::Constant(20, 0.5));
   wearlab::deal::DealHistory history =
       wearlab::deal::DealHistory::of_deviation_reference(Eigen::VectorXd::Constant(20, 0.01));
-  auto learner = std::string(name) == "deal"
+  auto learner = wearlab::deal::find_learner_kind(name) == wearlab::deal::LearnerKind::kDeal
                      ? wearlab::deal::make_learner(name, {}, space, population, 1, history)
                      : wearlab::deal::make_learner(name, {}, space, population, 1);
   wearlab::deal::Rng rng(7);

@@ -18,6 +18,7 @@ add_library(wearlab_deal STATIC
   gaussian_process.cc
   bayesian_optimization.cc
   random_search.cc
+  learner_kind.cc
   learner_factory.cc
   test_functions.cc
   function_optimization.cc

@@ -17,8 +17,16 @@ namespace wearlab::deal {
 
 namespace {
 
+// why a run stopped; its name is FunctionRunResult::stop_reason
+enum class StopReason { kBudget, kProposals };
+
+std::string stop_reason_name(StopReason reason) {
+  return reason == StopReason::kProposals ? "proposals" : "budget";
+}
+
 struct RunState {
   FunctionRunResult result;
+  StopReason stop = StopReason::kBudget;
   std::int64_t proposals = 0;
   double best_true = std::numeric_limits<double>::infinity();
   std::vector<RunRecord> records;  // evaluated candidates of the current phase
@@ -31,7 +39,7 @@ void drive(Learner& learner, int evaluations, std::int64_t max_proposals,
   const int stop_at = run.result.evaluations + evaluations;
   while (run.result.evaluations < stop_at) {
     if (run.proposals >= max_proposals) {
-      run.result.stop_reason = "proposals";
+      run.stop = StopReason::kProposals;
       return;
     }
     const Candidate c = learner.ask();
@@ -63,17 +71,15 @@ void drive(Learner& learner, int evaluations, std::int64_t max_proposals,
     run.records.push_back({c.genes, -row.measured, true});
     run.result.trace.push_back(row);
   }
-  run.result.stop_reason = "budget";
+  run.stop = StopReason::kBudget;
 }
 
 bool has_key(const SettingsList& list, const std::string& key) {
   return std::any_of(list.begin(), list.end(), [&](const auto& kv) { return kv.first == key; });
 }
 
-}  // namespace
-
-FunctionRunResult run_on_test_function(const FunctionRunOptions& options) {
-  const TestFunction function = parse_test_function(options.function, options.noise_level);
+// the options' ranges (the test function's name is checked by parse_test_function)
+void check_run_options(const FunctionRunOptions& options) {
   if (options.dimension < 1) {
     throw std::invalid_argument("dimension = " + std::to_string(options.dimension) +
                                 ", expected >= 1");
@@ -89,71 +95,104 @@ FunctionRunResult run_on_test_function(const FunctionRunOptions& options) {
     throw std::invalid_argument("max proposals factor = " +
                                 std::to_string(options.max_proposals_factor) + ", expected >= 1");
   }
-  const SearchSpace space = uniform_box(options.dimension, -5.0, 5.0, options.step_fraction);
-  const bool deal = options.learner == "deal" || options.learner == "deal-wear";
-  const bool population_learner = deal || options.learner == "ga";
+}
 
-  // DEAL's settings: its diversity reference scales with the gene count when not given
-  SettingsList settings = options.settings;
-  SettingsList ga_settings;
+// the learner's settings, and the GA's share of them (DEAL's first phase, a population's size)
+struct RunSettings {
+  SettingsList learner;
+  SettingsList ga;
+};
+
+// DEAL's settings: its diversity reference scales with the gene count when not given
+RunSettings run_settings(const FunctionRunOptions& options, LearnerKind kind) {
+  RunSettings out{options.settings, {}};
   const auto& deal_keys = deal_only_setting_keys();
   const auto& wear_keys = wear_setting_keys();
-  for (const auto& kv : settings) {
+  for (const auto& kv : out.learner) {
     if (std::find(deal_keys.begin(), deal_keys.end(), kv.first) == deal_keys.end() &&
         std::find(wear_keys.begin(), wear_keys.end(), kv.first) == wear_keys.end()) {
-      ga_settings.push_back(kv);
+      out.ga.push_back(kv);
     }
   }
-  if (deal && !has_key(settings, "diversity_reference")) {
-    settings.emplace_back("diversity_reference",
-                          std::ceil(12.0 / 20.0 * static_cast<double>(options.dimension)));
+  if (uses_history(kind) && !has_key(out.learner, "diversity_reference")) {
+    out.learner.emplace_back("diversity_reference",
+                             std::ceil(12.0 / 20.0 * static_cast<double>(options.dimension)));
   }
+  return out;
+}
 
-  // the start, uniform in the box; population learners draw their whole population
-  int start_count = 1;
-  if (population_learner) {
-    start_count = parse_ga_settings(ga_settings).population_size;
-  }
+// the start, uniform in the box; population learners draw their whole population
+std::vector<Eigen::VectorXd> draw_start(const FunctionRunOptions& options, const SearchSpace& space,
+                                        int count) {
   Rng start_rng(derive_seed(options.seed, "start"));
   std::vector<Eigen::VectorXd> initial;
-  for (int i = 0; i < start_count; ++i) {
+  for (int i = 0; i < count; ++i) {
     Eigen::VectorXd x(options.dimension);
     for (int g = 0; g < options.dimension; ++g) {
       x[g] = uniform(start_rng, space.lower[g], space.upper[g]);
     }
     initial.push_back(x);
   }
-  Rng noise(derive_seed(options.seed, "noise"));
-  const auto max_proposals =
-      static_cast<std::int64_t>(options.budget) * options.max_proposals_factor;
-  RunState run;
-  std::unique_ptr<Learner> learner;
-  if (deal) {
-    // phase one: the standard GA gathers the history
-    const int first = options.first_phase >= 0 ? std::min(options.first_phase, options.budget)
-                                               : options.budget / 2;
-    GeneticLearner ga(parse_ga_settings(ga_settings), space, initial, {}, options.seed);
-    drive(ga, first, max_proposals, function, options, noise, run);
-    DealHistory history = select_history(run.records);
-    if (history.individuals.size() < 2) {
-      // too few local maxima: the GA's final population stands in
-      history = DealHistory{};
-      history.individuals = ga.population();
-    }
-    std::vector<double> values(ga.fitness().data(), ga.fitness().data() + ga.fitness().size());
-    LearnerExtras extras;
-    extras.initial_values = values;
-    extras.history = history;
-    learner = make_learner(options.learner, settings, space, ga.population(),
-                           derive_seed(options.seed, "deal"), extras);
-  } else {
-    learner = make_learner(options.learner, settings, space, initial, options.seed);
+  return initial;
+}
+
+// what every phase of a run shares
+struct RunContext {
+  const FunctionRunOptions& options;
+  const TestFunction& function;
+  const SearchSpace& space;
+  std::int64_t max_proposals;
+  Rng& noise;
+};
+
+// DEAL's first phase: the standard GA gathers the history; DEAL then starts from the GA's
+// final population
+std::unique_ptr<Learner> run_first_phase(LearnerKind kind, const RunSettings& settings,
+                                         const std::vector<Eigen::VectorXd>& initial,
+                                         const RunContext& context, RunState& run) {
+  const FunctionRunOptions& options = context.options;
+  const int first =
+      options.first_phase >= 0 ? std::min(options.first_phase, options.budget) : options.budget / 2;
+  GeneticLearner ga(parse_ga_settings(settings.ga), context.space, initial, {}, options.seed);
+  drive(ga, first, context.max_proposals, context.function, options, context.noise, run);
+  DealHistory history = select_history(run.records);
+  if (history.individuals.size() < 2) {
+    // too few local maxima: the GA's final population stands in
+    history = DealHistory{};
+    history.individuals = ga.population();
   }
-  if (run.result.stop_reason != "proposals") {
-    drive(*learner, options.budget - run.result.evaluations, max_proposals, function, options,
-          noise, run);
+  std::vector<double> values(ga.fitness().data(), ga.fitness().data() + ga.fitness().size());
+  LearnerExtras extras;
+  extras.initial_values = values;
+  extras.history = history;
+  return make_learner(kind, settings.learner, context.space, ga.population(),
+                      derive_seed(options.seed, "deal"), extras);
+}
+
+}  // namespace
+
+FunctionRunResult run_on_test_function(const FunctionRunOptions& options) {
+  const TestFunction function = parse_test_function(options.function, options.noise_level);
+  check_run_options(options);
+  const SearchSpace space = uniform_box(options.dimension, -5.0, 5.0, options.step_fraction);
+  const LearnerKind kind = parse_learner_kind(options.learner);
+  const RunSettings settings = run_settings(options, kind);
+  const int start_count = has_population(kind) ? parse_ga_settings(settings.ga).population_size : 1;
+  const std::vector<Eigen::VectorXd> initial = draw_start(options, space, start_count);
+  Rng noise(derive_seed(options.seed, "noise"));
+  const RunContext context{options, function, space,
+                           static_cast<std::int64_t>(options.budget) * options.max_proposals_factor,
+                           noise};
+  RunState run;
+  const std::unique_ptr<Learner> learner =
+      uses_history(kind) ? run_first_phase(kind, settings, initial, context, run)
+                         : make_learner(kind, settings.learner, space, initial, options.seed);
+  if (run.stop != StopReason::kProposals) {
+    drive(*learner, options.budget - run.result.evaluations, context.max_proposals, function,
+          options, noise, run);
   }
   FunctionRunResult result = std::move(run.result);
+  result.stop_reason = stop_reason_name(run.stop);
   result.best_genes = learner->best().genes;
   result.best_value = function.value(result.best_genes);
   result.best_evaluated_value = run.best_true;

@@ -94,7 +94,7 @@ class GeneticLearner : public Learner {
                  const std::vector<Eigen::VectorXd>& initial_population,
                  const std::vector<double>& initial_values, std::uint64_t seed);
 
-  std::string name() const override { return deal_ ? "deal" : "ga"; }
+  LearnerKind kind() const override { return deal_ ? LearnerKind::kDeal : LearnerKind::kGa; }
   std::unique_ptr<Learner> clone() const override;
 
   /// The current population (population_size x n_genes each) and its fitness (speeds).

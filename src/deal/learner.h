@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 
+#include "deal/learner_kind.h"
 #include "deal/random.h"
 #include "deal/search_space.h"
 
@@ -84,8 +85,11 @@ class Learner {
   /// The best individual told so far (by told value; ties keep the earlier one).
   const Best& best() const { return best_; }
 
-  /// The factory name of this learner ("deal", "ga", "cmaes", ...).
-  virtual std::string name() const = 0;
+  /// The factory kind of this learner.
+  virtual LearnerKind kind() const = 0;
+
+  /// The factory name of this learner ("deal", "ga", "cmaes", ...): the name of `kind()`.
+  std::string name() const { return std::string(learner_kind_name(kind())); }
 
   /// A copy of this learner, state included.
   virtual std::unique_ptr<Learner> clone() const = 0;

@@ -15,6 +15,7 @@
 
 #include "deal/deal_history.h"
 #include "deal/learner.h"
+#include "deal/learner_kind.h"
 #include "deal/settings_reader.h"
 
 namespace wearlab::deal {
@@ -22,11 +23,10 @@ namespace wearlab::deal {
 /// Every learner name the factory knows, in the order above.
 const std::vector<std::string>& learner_names();
 
-/// Whether learner `name` needs DEAL's Database History (`deal`, `deal-wear`).
+/// `uses_history(kind)` of the learner called `name`; false for an unknown name.
 bool uses_history(const std::string& name);
 
-/// Whether learner `name` keeps a population whose size is the `population_size` setting
-/// (`deal`, `deal-wear`, `ga`).
+/// `has_population(kind)` of the learner called `name`; false for an unknown name.
 bool has_population(const std::string& name);
 
 /// What a learner may be given beyond the common arguments.
@@ -41,10 +41,17 @@ struct LearnerExtras {
   std::optional<DealHistory> history;
 };
 
-/// Builds learner `name` with `settings` over `space`, starting from `initial_population`
+/// Builds a learner of `kind` with `settings` over `space`, starting from `initial_population`
 /// (may be empty: see each learner) and seeded with `seed`. Throws std::invalid_argument for an
-/// unknown name (listing the valid ones), an unknown setting key (listing the valid ones), an
-/// impossible value, or `deal` without a history.
+/// unknown setting key (listing the valid ones), an impossible value, or `deal` without a
+/// history.
+std::unique_ptr<Learner> make_learner(LearnerKind kind, const SettingsList& settings,
+                                      const SearchSpace& space,
+                                      const std::vector<Eigen::VectorXd>& initial_population,
+                                      std::uint64_t seed, const LearnerExtras& extras = {});
+
+/// As make_learner(parse_learner_kind(name), ...): also throws std::invalid_argument for an
+/// unknown name (listing the valid ones).
 std::unique_ptr<Learner> make_learner(const std::string& name, const SettingsList& settings,
                                       const SearchSpace& space,
                                       const std::vector<Eigen::VectorXd>& initial_population,

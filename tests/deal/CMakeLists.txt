@@ -16,6 +16,7 @@ wearlab_add_test_suite(deal_tests
     gaussian_process_test.cc
     bayesian_optimization_test.cc
     random_search_test.cc
+    learner_kind_test.cc
     learner_factory_test.cc
     learner_contract_test.cc
     test_functions_test.cc

@@ -22,6 +22,30 @@ TEST(LearnerFactory, BuildsEveryNamedLearner) {
   }
 }
 
+// the factory builds a learner of every kind, which reports that kind; the names are the kinds
+TEST(LearnerFactory, BuildsEveryKind) {
+  const SearchSpace space = uniform_box(20, 0.0, 1.0, 0.05);
+  ASSERT_EQ(learner_names().size(), kLearnerKinds.size());
+  for (std::size_t i = 0; i < kLearnerKinds.size(); ++i) {
+    const LearnerKind kind = kLearnerKinds[i];
+    EXPECT_EQ(learner_names()[i], learner_kind_name(kind));
+    LearnerExtras extras;
+    extras.history =
+        DealHistory::of_individuals({Eigen::VectorXd::Zero(20), Eigen::VectorXd::Ones(20)});
+    EXPECT_EQ(make_learner(kind, {}, space, {}, 1, extras)->kind(), kind);
+  }
+}
+
+// the name queries follow the kinds, and are false for an unknown name
+TEST(LearnerFactory, NameQueriesFollowTheKinds) {
+  EXPECT_TRUE(uses_history("deal-wear"));
+  EXPECT_FALSE(uses_history("ga"));
+  EXPECT_TRUE(has_population("ga"));
+  EXPECT_FALSE(has_population("cmaes"));
+  EXPECT_FALSE(uses_history("simulated-annealing"));
+  EXPECT_FALSE(has_population("simulated-annealing"));
+}
+
 // an unknown name is an error listing the valid ones
 TEST(LearnerFactory, UnknownNameListsTheValidOnes) {
   try {

@@ -146,7 +146,7 @@ void CalibrationSettings::validate() const {
   }
   if (jobs < 1)
     throw std::invalid_argument("calibration: jobs " + std::to_string(jobs) + " (expected >= 1)");
-  if (learner == "deal") {
+  if (deal::find_learner_kind(learner) == deal::LearnerKind::kDeal) {
     throw std::invalid_argument(
         "calibration: learner 'deal' needs a gait history (expected another "
         "learner, e.g. cmaes)");

@@ -30,6 +30,21 @@ CmaesSettings parse_cmaes_settings(const SettingsList& list) {
   return s;
 }
 
+bool refresh_eigendecomposition(Eigen::MatrixXd& cov, Eigen::MatrixXd& basis,
+                                Eigen::VectorXd& scale) {
+  if (cov.allFinite()) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
+    if (eig.info() == Eigen::Success) {
+      basis = eig.eigenvectors();
+      scale = eig.eigenvalues().cwiseMax(1e-300).cwiseSqrt();
+      return true;
+    }
+  }
+  // keep sampling from the last good distribution shape, and adapt from it
+  cov = basis * scale.cwiseAbs2().asDiagonal() * basis.transpose();
+  return false;
+}
+
 Cmaes::Cmaes(const CmaesSettings& settings, const SearchSpace& space,
              const std::vector<Eigen::VectorXd>& initial_population,
              const std::vector<double>& initial_values, std::uint64_t seed)
@@ -147,13 +162,12 @@ void Cmaes::update() {
   cov_ = (1.0 + c1_ * delta_h - c1_ - cmu_) * cov_ + c1_ * path_c_ * path_c_.transpose() +
          cmu_ * rank_mu;
   cov_ = 0.5 * (cov_ + cov_.transpose());
-  // step size
+  // step size, capped where a larger one samples the same distribution (kCmaesMaxSigma)
   sigma_ *= std::exp((cs_ / ds_) * (ps_norm / chi_n_ - 1.0));
-  sigma_ = std::min(sigma_, 10.0);
+  if (sigma_ > kCmaesMaxSigma) ++sigma_capped_;
+  sigma_ = std::min(sigma_, kCmaesMaxSigma);
   // eigendecomposition C = B D^2 B^T
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov_);
-  basis_ = eig.eigenvectors();
-  scale_ = eig.eigenvalues().cwiseMax(1e-300).cwiseSqrt();
+  if (!refresh_eigendecomposition(cov_, basis_, scale_)) ++eigendecomposition_failures_;
   ++generation_;
 }
 

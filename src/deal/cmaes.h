@@ -31,6 +31,26 @@ struct CmaesSettings {
 /// Parses CMA-ES settings from key/value pairs (unknown keys are errors).
 CmaesSettings parse_cmaes_settings(const SettingsList& list);
 
+/// Largest step size σ of `Cmaes`, in normalised coordinates (widths of the box). Every sample
+/// is reflected into the principal domain [−a, 1 + a] (bound_transform.h), a reflection of
+/// period P = 2 (1 + 2a) <= 4 for every admissible margin a <= 0.5. A normal deviate of
+/// standard deviation σ so folded has a density within a relative 2 Σ_k exp(−2π²k²σ²/P²) of
+/// the uniform one (its Fourier series): already 1e-8 at σ = P, below 1e-50 at σ = 10. A larger
+/// σ would sample the same uniform distribution and only take longer to shrink back, so the
+/// cap changes no sample that matters and keeps σ finite. σ starts at sigma0 <= 1 and stays far
+/// below the cap in the tests' and the studies' runs (`Cmaes::sigma_capped` counts the
+/// generations it acted in).
+inline constexpr double kCmaesMaxSigma = 10.0;
+
+/// Refreshes the eigendecomposition C = B D² Bᵀ of a covariance matrix C (n x n, symmetric):
+/// `basis` B (n x n, eigenvectors as columns) and `scale` D (n x 1, square roots of the
+/// eigenvalues, each at least 1e-150). Returns true on success. When C is not finite or Eigen's
+/// solver does not report Eigen::Success, keeps B and D (the last good decomposition, as
+/// pagmo2's cmaes does), sets C = B D² Bᵀ so that the next update starts from that valid
+/// matrix instead of compounding the bad one, and returns false.
+bool refresh_eigendecomposition(Eigen::MatrixXd& cov, Eigen::MatrixXd& basis,
+                                Eigen::VectorXd& scale);
+
 /// CMA-ES; the initial mean is the fastest initial individual (the box centre when none).
 class Cmaes final : public Learner {
  public:
@@ -39,7 +59,7 @@ class Cmaes final : public Learner {
         const std::vector<Eigen::VectorXd>& initial_population,
         const std::vector<double>& initial_values, std::uint64_t seed);
 
-  std::string name() const override { return "cmaes"; }
+  LearnerKind kind() const override { return LearnerKind::kCmaes; }
   std::unique_ptr<Learner> clone() const override;
 
   /// λ, μ and μ_eff as computed from the defaults.
@@ -55,6 +75,11 @@ class Cmaes final : public Learner {
   /// The current step size σ (normalised coordinates) and generation count.
   double sigma() const { return sigma_; }
   int generation() const { return generation_; }
+  /// Generations whose eigendecomposition failed (the distribution's shape was kept; see
+  /// refresh_eigendecomposition).
+  int eigendecomposition_failures() const { return eigendecomposition_failures_; }
+  /// Generations whose step size was capped at kCmaesMaxSigma.
+  int sigma_capped() const { return sigma_capped_; }
   /// The current mean in genes (n x 1), through the bound transform.
   Eigen::VectorXd mean_genes() const;
 
@@ -86,6 +111,9 @@ class Cmaes final : public Learner {
   Eigen::VectorXd path_c_;  // p_c
   Eigen::VectorXd path_s_;  // p_σ
   int generation_ = 0;
+  // numerical events, counted as data (not part of the state: they do not change the future)
+  int eigendecomposition_failures_ = 0;
+  int sigma_capped_ = 0;
   // the current generation
   Eigen::MatrixXd samples_;    // genotypes, reflected into the principal domain (n x λ)
   std::vector<bool> clamped_;  // whether each sample left the box before reflection

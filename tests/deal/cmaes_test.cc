@@ -1,5 +1,9 @@
 #include "deal/cmaes.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "deal/function_optimization.h"
@@ -65,6 +69,60 @@ TEST(Cmaes, ConvergesToTheBoundWhenTheOptimumIsOutside) {
     es.tell(c, -(c.genes.array() - 7.0).square().sum());
   }
   EXPECT_LT((es.best().genes.array() - 5.0).abs().maxCoeff(), 1e-3);
+  EXPECT_EQ(es.eigendecomposition_failures(), 0);
+  EXPECT_EQ(es.sigma_capped(), 0);
+}
+
+// on a normal run (the 20-gene box of a study, a sphere around an inside optimum) σ stays far
+// below its cap and every eigendecomposition succeeds
+TEST(Cmaes, NormalRunNeverCapsSigmaNorFailsADecomposition) {
+  const SearchSpace space = uniform_box(20, 0.0, 1.0, 0.05);
+  Cmaes es(CmaesSettings{}, space, {}, {}, 5);
+  double largest_sigma = es.sigma();
+  for (int k = 0; k < 3000; ++k) {
+    const Candidate c = es.ask();
+    es.screen(c);
+    es.tell(c, -(c.genes.array() - 0.3).square().sum());
+    largest_sigma = std::max(largest_sigma, es.sigma());
+  }
+  EXPECT_GT(es.generation(), 100);
+  EXPECT_LT(largest_sigma, 0.1 * kCmaesMaxSigma);
+  EXPECT_EQ(es.sigma_capped(), 0);
+  EXPECT_EQ(es.eigendecomposition_failures(), 0);
+}
+
+// a good covariance is decomposed into C = B D² Bᵀ
+TEST(Cmaes, RefreshDecomposesAGoodCovariance) {
+  Eigen::MatrixXd cov(2, 2);
+  cov << 4.0, 1.0, 1.0, 3.0;
+  const Eigen::MatrixXd original = cov;
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Identity(2, 2);
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(2);
+  ASSERT_TRUE(refresh_eigendecomposition(cov, basis, scale));
+  EXPECT_EQ(cov, original);
+  EXPECT_LT((basis * scale.cwiseAbs2().asDiagonal() * basis.transpose() - original).norm(), 1e-12);
+}
+
+// a covariance holding a NaN fails: the last decomposition is kept and C is reset from it
+TEST(Cmaes, RefreshKeepsTheLastDecompositionOnFailure) {
+  Eigen::MatrixXd cov(2, 2);
+  cov << 4.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+      3.0;
+  Eigen::MatrixXd basis(2, 2);
+  basis << std::sqrt(0.5), -std::sqrt(0.5), std::sqrt(0.5), std::sqrt(0.5);
+  Eigen::VectorXd scale(2);
+  scale << 2.0, 0.5;
+  const Eigen::MatrixXd basis_before = basis;
+  const Eigen::VectorXd scale_before = scale;
+  EXPECT_FALSE(refresh_eigendecomposition(cov, basis, scale));
+  EXPECT_EQ(basis, basis_before);
+  EXPECT_EQ(scale, scale_before);
+  // B D² Bᵀ written out: ((4 + 0.25) / 2, (4 - 0.25) / 2; (4 - 0.25) / 2, (4 + 0.25) / 2)
+  ASSERT_TRUE(cov.allFinite());
+  EXPECT_NEAR(cov(0, 0), 2.125, 1e-12);
+  EXPECT_NEAR(cov(0, 1), 1.875, 1e-12);
+  EXPECT_NEAR(cov(1, 0), 1.875, 1e-12);
+  EXPECT_NEAR(cov(1, 1), 2.125, 1e-12);
 }
 
 }  // namespace

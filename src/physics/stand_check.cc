@@ -127,6 +127,7 @@ StandReport run_stand(const RobotModel& model, const StandOptions& options) {
   report.steps_per_s = elapsed_s > 0.0 ? report.steps / elapsed_s : 0.0;
   report.base_height_end_m = world.base_position_m().z();
   report.duration_s = world.time_s();
+  report.step_warnings = world.step_warnings();
   return report;
 }
 

@@ -46,6 +46,8 @@ struct StandReport {
   std::vector<double> pose;
   /// `World::warnings()` of the stand's world (e.g. pairs filtered because they overlap).
   std::vector<std::string> world_warnings;
+  /// `World::step_warnings()` of the stand's world at the end (none for a healthy stand).
+  WorldWarnings step_warnings;
 };
 
 /// Servo gains of the stand, from the robot's total mass M [kg] and the base's start height

@@ -101,6 +101,33 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
+std::string_view world_warning_name(WorldWarning warning) {
+  switch (warning) {
+    case WorldWarning::kNonFiniteTorque:
+      return "non_finite_torque";
+    case WorldWarning::kNonFiniteJoint:
+      return "non_finite_joint";
+    case WorldWarning::kNonFiniteBase:
+      return "non_finite_base";
+  }
+  return "unknown";
+}
+
+std::int64_t WorldWarnings::total() const {
+  std::int64_t total = 0;
+  for (const WarningStats& stats : stats_) total += stats.count;
+  return total;
+}
+
+void WorldWarnings::raise(WorldWarning warning, int joint, std::int64_t step) {
+  WarningStats& stats = stats_[static_cast<std::size_t>(warning)];
+  if (stats.count == 0) {
+    stats.first_joint = joint;
+    stats.first_step = step;
+  }
+  ++stats.count;
+}
+
 struct World::Impl {
   Impl(const RobotModel& robot, const WorldSettings& world_settings)
       : model(&robot),
@@ -134,9 +161,24 @@ struct World::Impl {
     return info;
   }
 
+  // building, in order (build lists the stages)
   void build(const InitialState& initial);
+  void configure_solver_and_ground();
+  std::vector<Eigen::Vector3d> compute_bullet_frames();
+  void create_multi_body(const std::vector<Eigen::Vector3d>& principal_moments_kg_m2);
+  void set_initial_state(const InitialState& initial);
+  void allow_collision_pairs();
+  void create_colliders();
+  void add_collider(int body, std::unique_ptr<btCompoundShape> compound);
   void exclude_overlapping_pairs();
+  void create_joint_constraints();
+  void allocate_step_arrays();
+  // after every step: sensing and the finiteness warnings
   void refresh();
+  bool finite() const {
+    return warnings_raised[WorldWarning::kNonFiniteJoint].count == 0 &&
+           warnings_raised[WorldWarning::kNonFiniteBase].count == 0;
+  }
 
   const RobotModel* model;
   WorldSettings settings;
@@ -188,18 +230,27 @@ struct World::Impl {
   mutable btAlignedObjectArray<btVector3> scratch_velocity;
 
   std::int64_t steps = 0;
-  bool finite = true;
+  WorldWarnings warnings_raised;
 };
 
 void World::Impl::build(const InitialState& initial) {
-  const RobotModel& robot = *model;
-  const auto& bodies = robot.bodies();
-  const auto& links = robot.links();
-  const auto& joints = robot.joints();
-  const int num_bodies = static_cast<int>(bodies.size());
-  const int num_actuated = robot.num_actuated();
+  configure_solver_and_ground();
+  create_multi_body(compute_bullet_frames());
+  set_initial_state(initial);
+  allow_collision_pairs();
+  create_colliders();
+  if (settings.self_collision != SelfCollision::kOff && settings.exclude_overlapping_pairs) {
+    exclude_overlapping_pairs();
+  }
+  multi_body->forwardKinematics(scratch_rotation, scratch_origin);
+  multi_body->updateCollisionObjectWorldTransforms(scratch_rotation, scratch_origin);
+  create_joint_constraints();
+  allocate_step_arrays();
+  refresh();
+}
 
-  // solver and collision settings (docs/physics.md)
+// solver and collision settings (docs/physics.md), and the ground plane
+void World::Impl::configure_solver_and_ground() {
   btContactSolverInfo& info = dynamics.getSolverInfo();
   info.m_numIterations = settings.solver_iterations;
   info.m_erp = settings.joint_limit_erp;
@@ -211,14 +262,17 @@ void World::Impl::build(const InitialState& initial) {
   dynamics.setGravity(to_bt(settings.gravity_m_s2));
   collision_config.setPlaneConvexMultipointIterations(3, 3);
 
-  // ground plane
   ground.setCollisionShape(&ground_shape);
   ground.setFriction(settings.ground_friction);
   ground.setRestitution(settings.restitution);
   dynamics.addCollisionObject(&ground, btBroadphaseProxy::StaticFilter,
                               btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+}
 
-  // bullet frames: centre of mass and principal axes of every body
+// bullet frames: centre of mass and principal axes of every body; returns the principal
+// moments of inertia [kg·m²] of each body
+std::vector<Eigen::Vector3d> World::Impl::compute_bullet_frames() {
+  const auto& bodies = model->bodies();
   body_to_bullet.resize(bodies.size());
   std::vector<Eigen::Vector3d> principal(bodies.size(), Eigen::Vector3d::Zero());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -233,11 +287,18 @@ void World::Impl::build(const InitialState& initial) {
     }
     body_to_bullet[b] = frame;
   }
+  return principal;
+}
 
-  // the multibody: base, then one link per further body
-  const bool fixed = robot.fixed_base();
+// the multibody: base, then one link per further body
+void World::Impl::create_multi_body(const std::vector<Eigen::Vector3d>& principal_moments_kg_m2) {
+  const auto& bodies = model->bodies();
+  const auto& joints = model->joints();
+  const int num_bodies = static_cast<int>(bodies.size());
+  const auto& principal = principal_moments_kg_m2;
   multi_body = std::make_unique<btMultiBody>(num_bodies - 1, bodies[0].mass_kg, to_bt(principal[0]),
-                                             fixed, false);
+                                             /*fixedBase=*/model->fixed_base(),
+                                             /*canSleep=*/false);
   btMultiBody& mb = *multi_body;
   for (int b = 1; b < num_bodies; ++b) {
     const RigidBody& body = bodies[b];
@@ -256,10 +317,11 @@ void World::Impl::build(const InitialState& initial) {
         to_bt(Eigen::Vector3d(child_frame.linear().transpose() * child_frame.translation()));
     if (joint.type == JointType::kPrismatic) {
       mb.setupPrismatic(b - 1, body.mass_kg, to_bt(principal[b]), body.parent_body - 1, rotation,
-                        axis, parent_com_to_pivot, pivot_to_com, true);
+                        axis, parent_com_to_pivot, pivot_to_com,
+                        /*disableParentCollision=*/true);
     } else {
       mb.setupRevolute(b - 1, body.mass_kg, to_bt(principal[b]), body.parent_body - 1, rotation,
-                       axis, parent_com_to_pivot, pivot_to_com, true);
+                       axis, parent_com_to_pivot, pivot_to_com, /*disableParentCollision=*/true);
     }
   }
   mb.finalizeMultiDof();
@@ -268,13 +330,16 @@ void World::Impl::build(const InitialState& initial) {
   mb.setMaxCoordinateVelocity(settings.max_joint_speed);
   mb.setHasSelfCollision(settings.self_collision != SelfCollision::kOff);
   mb.setCanSleep(false);
+}
 
-  // initial pose and velocities
+// initial pose and velocities; the multibody joins the world
+void World::Impl::set_initial_state(const InitialState& initial) {
+  btMultiBody& mb = *multi_body;
   const Eigen::Isometry3d root_pose =
       Eigen::Translation3d(initial.base_position_m) * initial.base_orientation.normalized();
   const Eigen::Isometry3d base_pose = root_pose * body_to_bullet[0];
   mb.setBaseWorldTransform(to_bt(base_pose));
-  if (!fixed) {
+  if (!model->fixed_base()) {
     const Eigen::Vector3d omega = initial.base_angular_velocity_rad_s;
     const Eigen::Vector3d com_velocity =
         initial.base_linear_velocity_m_s +
@@ -282,10 +347,11 @@ void World::Impl::build(const InitialState& initial) {
     mb.setBaseVel(to_bt(com_velocity));
     mb.setBaseOmega(to_bt(omega));
   }
+  const int num_actuated = model->num_actuated();
   bullet_link.resize(num_actuated);
   for (int j = 0; j < num_actuated; ++j) {
-    const Joint& joint = robot.actuated_joint(j);
-    bullet_link[j] = links[joint.child_link].body - 1;
+    const Joint& joint = model->actuated_joint(j);
+    bullet_link[j] = model->links()[joint.child_link].body - 1;
     if (!initial.joint_positions.empty()) {
       mb.setJointPos(bullet_link[j], initial.joint_positions[j]);
     }
@@ -294,8 +360,13 @@ void World::Impl::build(const InitialState& initial) {
     }
   }
   dynamics.addMultiBody(&mb);
+}
 
-  // which body pairs may collide
+// which body pairs may collide: the self-collision mode, less the excluded pairs
+void World::Impl::allow_collision_pairs() {
+  const auto& bodies = model->bodies();
+  const auto& links = model->links();
+  const int num_bodies = static_cast<int>(bodies.size());
   allowed_pairs.assign(static_cast<std::size_t>(num_bodies * num_bodies), 0);
   auto is_ancestor = [&](int ancestor, int body) {
     for (int b = bodies[body].parent_body; b >= 0; b = bodies[b].parent_body) {
@@ -321,48 +392,63 @@ void World::Impl::build(const InitialState& initial) {
     }
   }
   for (const auto& [first, second] : settings.excluded_collision_pairs) {
-    const int a = links[robot.link_index(first)].body;
-    const int b = links[robot.link_index(second)].body;
+    const int a = links[model->link_index(first)].body;
+    const int b = links[model->link_index(second)].body;
     allowed_pairs[static_cast<std::size_t>(a * num_bodies + b)] = 0;
     allowed_pairs[static_cast<std::size_t>(b * num_bodies + a)] = 0;
   }
+}
 
-  // colliders: one compound per body holding the collision shapes of all its links
+namespace {
+
+// the Bullet shape of one collision geometry; boxes, cylinders and hulls get `margin_m`
+std::unique_ptr<btCollisionShape> make_collision_shape(const Geometry& geometry, double margin_m) {
+  std::unique_ptr<btCollisionShape> shape;
+  switch (geometry.type) {
+    case GeometryType::kSphere:
+      shape = std::make_unique<btSphereShape>(geometry.radius_m);
+      break;
+    case GeometryType::kBox:
+      shape = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(0.5 * geometry.box_size_m)));
+      shape->setMargin(margin_m);
+      break;
+    case GeometryType::kCylinder:
+      shape = std::make_unique<btCylinderShapeZ>(
+          btVector3(geometry.radius_m, geometry.radius_m, 0.5 * geometry.length_m));
+      shape->setMargin(margin_m);
+      break;
+    case GeometryType::kMesh: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Eigen::Vector3d& v : geometry.hull_vertices_m)
+        hull->addPoint(to_bt(v), /*recalculateLocalAabb=*/false);
+      hull->recalcLocalAabb();
+      hull->setMargin(margin_m);
+      shape = std::move(hull);
+      break;
+    }
+  }
+  return shape;
+}
+
+}  // namespace
+
+// colliders: one compound per body holding the collision shapes of all its links
+void World::Impl::create_colliders() {
+  const auto& bodies = model->bodies();
+  const auto& links = model->links();
+  const int num_bodies = static_cast<int>(bodies.size());
   link_in_bullet.resize(links.size());
   for (std::size_t l = 0; l < links.size(); ++l) {
     link_in_bullet[l] = body_to_bullet[links[l].body].inverse() * links[l].pose_in_body;
   }
   colliders.resize(bodies.size());
   child_link.resize(bodies.size());
-  const double margin_m = settings.collision_margin_m;
   for (int b = 0; b < num_bodies; ++b) {
-    auto compound = std::make_unique<btCompoundShape>(false);
+    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
     for (int l : bodies[b].links) {
       for (const Geometry& geometry : links[l].collisions) {
-        std::unique_ptr<btCollisionShape> shape;
-        switch (geometry.type) {
-          case GeometryType::kSphere:
-            shape = std::make_unique<btSphereShape>(geometry.radius_m);
-            break;
-          case GeometryType::kBox:
-            shape = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(0.5 * geometry.box_size_m)));
-            shape->setMargin(margin_m);
-            break;
-          case GeometryType::kCylinder:
-            shape = std::make_unique<btCylinderShapeZ>(
-                btVector3(geometry.radius_m, geometry.radius_m, 0.5 * geometry.length_m));
-            shape->setMargin(margin_m);
-            break;
-          case GeometryType::kMesh: {
-            auto hull = std::make_unique<btConvexHullShape>();
-            for (const Eigen::Vector3d& v : geometry.hull_vertices_m)
-              hull->addPoint(to_bt(v), false);
-            hull->recalcLocalAabb();
-            hull->setMargin(margin_m);
-            shape = std::move(hull);
-            break;
-          }
-        }
+        std::unique_ptr<btCollisionShape> shape =
+            make_collision_shape(geometry, settings.collision_margin_m);
         compound->addChildShape(to_bt(Eigen::Isometry3d(link_in_bullet[l] * geometry.origin)),
                                 shape.get());
         child_link[b].push_back(l);
@@ -370,65 +456,78 @@ void World::Impl::build(const InitialState& initial) {
       }
     }
     if (compound->getNumChildShapes() == 0) continue;
-    auto collider = std::make_unique<TableCollider>(&mb, b - 1, &allowed_pairs, num_bodies);
-    collider->setCollisionShape(compound.get());
-    shapes.push_back(std::move(compound));
-    collider->setFriction(bodies[b].lateral_friction.value_or(settings.default_link_friction));
-    collider->setRestitution(settings.restitution);
-    if (settings.contact_stiffness_n_m > 0.0) {
-      collider->setContactStiffnessAndDamping(settings.contact_stiffness_n_m,
-                                              settings.contact_damping_n_s_m);
-    }
-    collider->setActivationState(DISABLE_DEACTIVATION);
-    const bool is_static = fixed && b == 0;
-    if (b == 0) {
-      mb.setBaseCollider(collider.get());
-    } else {
-      mb.getLink(b - 1).m_collider = collider.get();
-    }
-    if (is_static) {
-      dynamics.addCollisionObject(collider.get(), btBroadphaseProxy::StaticFilter,
-                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-    } else {
-      // without self-collision a link only meets the ground: no broadphase pairs among links
-      const int mask = settings.self_collision == SelfCollision::kOff
-                           ? static_cast<int>(btBroadphaseProxy::StaticFilter)
-                           : static_cast<int>(btBroadphaseProxy::AllFilter);
-      dynamics.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, mask);
-    }
-    colliders[b] = std::move(collider);
+    add_collider(b, std::move(compound));
   }
-  if (settings.self_collision != SelfCollision::kOff && settings.exclude_overlapping_pairs) {
-    exclude_overlapping_pairs();
-  }
-  mb.forwardKinematics(scratch_rotation, scratch_origin);
-  mb.updateCollisionObjectWorldTransforms(scratch_rotation, scratch_origin);
+}
 
-  // joint limits and joint friction
+// the collider of body `body` with its compound shape, its contact properties and filters
+void World::Impl::add_collider(int body, std::unique_ptr<btCompoundShape> compound) {
+  btMultiBody& mb = *multi_body;
+  const int num_bodies = static_cast<int>(model->bodies().size());
+  const int b = body;
+  auto collider = std::make_unique<TableCollider>(&mb, b - 1, &allowed_pairs, num_bodies);
+  collider->setCollisionShape(compound.get());
+  shapes.push_back(std::move(compound));
+  collider->setFriction(
+      model->bodies()[b].lateral_friction.value_or(settings.default_link_friction));
+  collider->setRestitution(settings.restitution);
+  if (settings.contact_stiffness_n_m > 0.0) {
+    collider->setContactStiffnessAndDamping(settings.contact_stiffness_n_m,
+                                            settings.contact_damping_n_s_m);
+  }
+  collider->setActivationState(DISABLE_DEACTIVATION);
+  const bool is_static = model->fixed_base() && b == 0;
+  if (b == 0) {
+    mb.setBaseCollider(collider.get());
+  } else {
+    mb.getLink(b - 1).m_collider = collider.get();
+  }
+  if (is_static) {
+    dynamics.addCollisionObject(collider.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  } else {
+    // without self-collision a link only meets the ground: no broadphase pairs among links
+    const int mask = settings.self_collision == SelfCollision::kOff
+                         ? static_cast<int>(btBroadphaseProxy::StaticFilter)
+                         : static_cast<int>(btBroadphaseProxy::AllFilter);
+    dynamics.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, mask);
+  }
+  colliders[b] = std::move(collider);
+}
+
+// joint limits and joint friction (in the world only while positive), and room for rotors
+void World::Impl::create_joint_constraints() {
+  btMultiBody& mb = *multi_body;
+  const int num_actuated = model->num_actuated();
   friction_motors.resize(num_actuated);
   for (int j = 0; j < num_actuated; ++j) {
-    const Joint& joint = robot.actuated_joint(j);
+    const Joint& joint = model->actuated_joint(j);
     if (joint.type != JointType::kContinuous) {
       limits.push_back(
           std::make_unique<JointLimitConstraint>(&mb, bullet_link[j], joint.lower, joint.upper));
       dynamics.addMultiBodyConstraint(limits.back().get());
     }
-    friction_motors[j] = std::make_unique<btMultiBodyJointMotor>(&mb, bullet_link[j], 0.0, 0.0);
+    friction_motors[j] = std::make_unique<btMultiBodyJointMotor>(
+        &mb, bullet_link[j], /*desiredVelocity=*/0.0, /*maxMotorImpulse=*/0.0);
   }
   rotors.resize(num_actuated);
   armature.assign(num_actuated, 0.0);
+}
 
-  // per-step arrays
+// per-step arrays
+void World::Impl::allocate_step_arrays() {
+  const int num_actuated = model->num_actuated();
+  const std::size_t num_links = model->links().size();
+  const int num_bodies = static_cast<int>(model->bodies().size());
   torque.assign(num_actuated, 0.0);
   applied.assign(num_actuated, 0.0);
   friction.assign(num_actuated, 0.0);
   q.assign(num_actuated, 0.0);
   qd.assign(num_actuated, 0.0);
-  contact.assign(links.size(), 0);
-  normal_force_n.assign(links.size(), 0.0);
+  contact.assign(num_links, 0);
+  normal_force_n.assign(num_links, 0.0);
   scratch_omega.resize(num_bodies);
   scratch_velocity.resize(num_bodies);
-  refresh();
 }
 
 void World::Impl::exclude_overlapping_pairs() {
@@ -472,20 +571,26 @@ void World::Impl::refresh() {
   btMultiBody& mb = *multi_body;
   const double dt = settings.time_step_s;
 
-  // joints, and the cached world transform of every link
-  bool ok = true;
+  // joints, and the cached world transform of every link; a non-finite state is a warning
+  int bad_joint = -1;
   for (std::size_t j = 0; j < q.size(); ++j) {
     q[j] = mb.getJointPos(bullet_link[j]);
     qd[j] = mb.getJointVel(bullet_link[j]);
-    ok = ok && std::isfinite(q[j]) && std::isfinite(qd[j]);
+    if (bad_joint < 0 && !(std::isfinite(q[j]) && std::isfinite(qd[j]))) {
+      bad_joint = static_cast<int>(j);
+    }
   }
   const btVector3 base = mb.getBasePos();
   const btVector3 v = mb.getBaseVel();
   const btVector3 w = mb.getBaseOmega();
-  for (int i = 0; i < 3; ++i)
-    ok = ok && std::isfinite(base[i]) && std::isfinite(v[i]) && std::isfinite(w[i]);
-  finite = ok;
-  if (!finite) return;
+  bool base_finite = true;
+  for (int i = 0; i < 3; ++i) {
+    base_finite =
+        base_finite && std::isfinite(base[i]) && std::isfinite(v[i]) && std::isfinite(w[i]);
+  }
+  if (bad_joint >= 0) warnings_raised.raise(WorldWarning::kNonFiniteJoint, bad_joint, steps);
+  if (!base_finite) warnings_raised.raise(WorldWarning::kNonFiniteBase, -1, steps);
+  if (bad_joint >= 0 || !base_finite) return;
   mb.forwardKinematics(scratch_rotation, scratch_origin);
 
   // ground contacts per link: points that pushed, or that touch
@@ -514,8 +619,10 @@ void World::Impl::refresh() {
   }
 }
 
-World::World(const RobotModel& model, const WorldSettings& settings, const InitialState& initial) {
-  // validate settings and the initial state
+namespace {
+
+// the settings' ranges
+void validate_settings(const WorldSettings& settings) {
   require(std::isfinite(settings.time_step_s) && settings.time_step_s > 0.0,
           "time_step_s = " + std::to_string(settings.time_step_s) + "; expected > 0 s");
   require(settings.gravity_m_s2.allFinite(), "gravity_m_s2 is not finite");
@@ -545,6 +652,10 @@ World::World(const RobotModel& model, const WorldSettings& settings, const Initi
       "collision_margin_m = " + std::to_string(settings.collision_margin_m) + "; expected >= 0 m");
   require(settings.max_joint_speed > 0.0,
           "max_joint_speed = " + std::to_string(settings.max_joint_speed) + "; expected > 0");
+}
+
+// the initial state's sizes, finiteness and joint limits
+void validate_initial_state(const RobotModel& model, const InitialState& initial) {
   const std::size_t n = static_cast<std::size_t>(model.num_actuated());
   auto check_joint_array = [&](const std::vector<double>& values, const std::string& what) {
     if (!values.empty() && values.size() != n) {
@@ -576,7 +687,11 @@ World::World(const RobotModel& model, const WorldSettings& settings, const Initi
     throw std::invalid_argument(
         "initial state: the base pose or velocity is not finite (or the quaternion is zero)");
   }
+}
 
+// one rotor value per actuated joint, or none
+void validate_rotor_arrays(const RobotModel& model, const WorldSettings& settings) {
+  const std::size_t n = static_cast<std::size_t>(model.num_actuated());
   for (const auto* rotor : {&settings.joint_armature_kg_m2, &settings.joint_gear_torque_limit_nm}) {
     if (!rotor->empty() && rotor->size() != n) {
       throw std::invalid_argument("world settings: a rotor array has " +
@@ -584,7 +699,14 @@ World::World(const RobotModel& model, const WorldSettings& settings, const Initi
                                   std::to_string(n) + " (one per actuated joint) or none");
     }
   }
+}
 
+}  // namespace
+
+World::World(const RobotModel& model, const WorldSettings& settings, const InitialState& initial) {
+  validate_settings(settings);
+  validate_initial_state(model, initial);
+  validate_rotor_arrays(model, settings);
   impl_ = std::make_unique<Impl>(model, settings);
   impl_->build(initial);
   // rotors of the geared joints
@@ -679,10 +801,12 @@ double World::joint_drive_torque(int joint) const {
 void World::step() {
   Impl& s = *impl_;
   ++s.steps;
-  if (!s.finite) return;
+  if (!s.finite()) return;
   btMultiBody& mb = *s.multi_body;
   const double dt = s.settings.time_step_s;
+  int bad_torque = -1;
   for (std::size_t j = 0; j < s.torque.size(); ++j) {
+    if (bad_torque < 0 && !std::isfinite(s.torque[j])) bad_torque = static_cast<int>(j);
     // a joint with a rotor takes its torque through the rotor row, the others directly
     if (s.armature[j] > 0.0) {
       s.rotors[j]->set_drive(s.torque[j], s.qd[j], dt);
@@ -691,6 +815,7 @@ void World::step() {
     }
     s.applied[j] = s.torque[j];
   }
+  if (bad_torque >= 0) s.warnings_raised.raise(WorldWarning::kNonFiniteTorque, bad_torque, s.steps);
   s.dynamics.stepSimulation(dt, 0, dt);
   s.refresh();
 }
@@ -702,7 +827,10 @@ std::int64_t World::step_count() const {
   return impl_->steps;
 }
 bool World::state_finite() const {
-  return impl_->finite;
+  return impl_->finite();
+}
+const WorldWarnings& World::step_warnings() const {
+  return impl_->warnings_raised;
 }
 
 std::span<const double> World::joint_positions() const {

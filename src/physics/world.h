@@ -3,10 +3,12 @@
 /// (Featherstone, double precision) built from a `RobotModel`, stepped at a fixed time step,
 /// with joint torques in and joint, base, link and contact sensing out.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -95,6 +97,53 @@ struct InitialState {
   std::vector<double> joint_velocities{};
 };
 
+/// Numerical trouble a `World` detects while stepping (MuJoCo's mjtWarning). A warning is data
+/// on the world: the run goes on, and the caller (a trial, a test) decides what it means.
+enum class WorldWarning {
+  /// A joint torque [N·m] or force [N] applied in a step was not finite (NaN or ±inf), as set
+  /// by `set_joint_torque(s)`; first joint: that torque's joint.
+  kNonFiniteTorque,
+  /// A joint position or velocity became non-finite; first joint: the first such joint in
+  /// actuated order. From then on `step` stops calling Bullet and only advances the clock.
+  kNonFiniteJoint,
+  /// The base position or velocity became non-finite (same consequence); first joint: -1.
+  kNonFiniteBase,
+};
+
+/// Number of `WorldWarning` kinds.
+inline constexpr int kWorldWarningCount = 3;
+
+/// Name of a warning kind, e.g. "non_finite_joint".
+std::string_view world_warning_name(WorldWarning warning);
+
+/// How often one kind of warning was raised, and where first (MuJoCo's mjWarningStat).
+struct WarningStats {
+  /// Steps in which the warning was raised.
+  std::int64_t count = 0;
+  /// Actuated-order index of the joint first concerned, or -1 (none yet, or the base).
+  int first_joint = -1;
+  /// `World::step_count()` when the warning was first raised, or -1 (never).
+  std::int64_t first_step = -1;
+};
+
+/// The step warnings of a `World`: one `WarningStats` per `WorldWarning` kind.
+class WorldWarnings {
+ public:
+  /// The statistics of kind `warning`.
+  const WarningStats& operator[](WorldWarning warning) const {
+    return stats_[static_cast<std::size_t>(warning)];
+  }
+  /// Warnings raised over all kinds.
+  std::int64_t total() const;
+  /// True when any warning was raised.
+  bool any() const { return total() > 0; }
+  /// Counts one warning of kind `warning` about joint `joint` (or -1) at step `step`.
+  void raise(WorldWarning warning, int joint, std::int64_t step);
+
+ private:
+  std::array<WarningStats, kWorldWarningCount> stats_{};
+};
+
 /// One robot on a ground plane (z = 0, normal +z), simulated by Bullet.
 ///
 /// The robot's base floats unless the URDF root is `world`. Bullet's default multibody damping
@@ -106,8 +155,9 @@ struct InitialState {
 ///
 /// The `RobotModel` must outlive the World. Joint arrays are in `RobotModel::actuated_joints()`
 /// order; link indices are `RobotModel::links()` indices. Stepping and sensing do not allocate
-/// once Bullet's internal arrays have grown to their working size. Once the state is not finite,
-/// `step` stops calling Bullet and only advances the clock; `state_finite()` says so.
+/// once Bullet's internal arrays have grown to their working size. Numerical trouble is counted
+/// in `step_warnings()`; once the state is not finite, `step` stops calling Bullet and only
+/// advances the clock, and `state_finite()` says so.
 ///
 /// Example:
 /// @code
@@ -176,8 +226,11 @@ class World {
   double time_s() const;
   /// Steps taken.
   std::int64_t step_count() const;
-  /// True while every position and velocity is finite.
+  /// True while every position and velocity is finite: no kNonFiniteJoint or kNonFiniteBase
+  /// warning was raised.
   bool state_finite() const;
+  /// The numerical warnings raised while stepping (none for a healthy run).
+  const WorldWarnings& step_warnings() const;
 
   /// Joint positions [rad] or [m] after the last step (num_actuated).
   std::span<const double> joint_positions() const;

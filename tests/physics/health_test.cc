@@ -36,6 +36,7 @@ TEST(Health, StandingRobotIsOk) {
     const HealthReport report = monitor.check(world);
     ASSERT_TRUE(report.ok()) << k << ": " << monitor.describe(report);
   }
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a quadruped dropped upside down lands on its back, and the trunk touching is reported
@@ -55,6 +56,7 @@ TEST(Health, UpsideDownLandingIsReportedAsTrunkContact) {
   EXPECT_EQ(report.index, model.link_index("trunk"));
   EXPECT_EQ(monitor.describe(report), "link 'trunk' touches the ground");
   EXPECT_EQ(to_string(report.status), "forbidden_contact");
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // the head is merged into the trunk's body, yet its contact is told apart from the trunk's:
@@ -77,6 +79,7 @@ TEST(Health, MergedHeadContactIsReportedAsHead) {
   ASSERT_EQ(report.status, HealthStatus::kForbiddenContact);
   EXPECT_EQ(report.index, model.link_index("head"));
   EXPECT_FALSE(world.link_in_ground_contact(model.link_index("trunk")));
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // roll beyond the limit is reported with its value
@@ -108,6 +111,9 @@ TEST(Health, NanIsReportedAsNotFinite) {
   HealthReport report;
   EXPECT_NO_THROW(report = check_health(world, fall_limits()));
   EXPECT_EQ(report.status, HealthStatus::kNotFinite);
+  // the world's warnings name the NaN torque's joint
+  EXPECT_EQ(world.step_warnings()[WorldWarning::kNonFiniteTorque].count, 1);
+  EXPECT_EQ(world.step_warnings()[WorldWarning::kNonFiniteTorque].first_joint, 2);
 }
 
 // a base flying at 200 m/s is a runaway

@@ -1,12 +1,14 @@
 #pragma once
-/// Helpers shared by the physics tests: test data paths, temporary URDF files, and a PD-held
-/// quadruped.
+/// Helpers shared by the physics tests: test data paths, temporary URDF files, a PD-held
+/// quadruped, and the check that a world raised no step warning.
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "physics/pd_servo.h"
 #include "physics/robot_model.h"
@@ -72,6 +74,23 @@ inline void servo_step(World& world, const std::vector<PdServo>& servos,
                             world.joint_velocity(static_cast<int>(j))));
   }
   world.step();
+}
+
+/// Success when `world` raised no step warning; otherwise a failure naming each kind raised,
+/// its count, first joint and first step. Every test of a healthy world asserts it, so that a
+/// test fails on an unexpected warning (as MuJoCo's test fixture does).
+inline ::testing::AssertionResult no_step_warnings(const World& world) {
+  const WorldWarnings& warnings = world.step_warnings();
+  if (!warnings.any()) return ::testing::AssertionSuccess();
+  ::testing::AssertionResult failure = ::testing::AssertionFailure();
+  for (int k = 0; k < kWorldWarningCount; ++k) {
+    const auto kind = static_cast<WorldWarning>(k);
+    const WarningStats& stats = warnings[kind];
+    if (stats.count == 0) continue;
+    failure << world_warning_name(kind) << ": " << stats.count << " (first joint "
+            << stats.first_joint << ", step " << stats.first_step << ") ";
+  }
+  return failure;
 }
 
 }  // namespace wearlab::physics::testing

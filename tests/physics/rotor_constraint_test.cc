@@ -83,6 +83,7 @@ TEST(RotorConstraint, TorqueAcceleratesLinkAndRotorTogether) {
   // the link's share of the torque reaches it through the gear: τ I / (I + A)
   EXPECT_NEAR(world.joint_drive_torque(0),
               2.0 * pendulum_pivot_inertia() / (pendulum_pivot_inertia() + armature_kg_m2), 1e-6);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a load that back-drives the joint against a braking motor gets no more than the gear's limit
@@ -107,6 +108,7 @@ TEST(RotorConstraint, BackDrivenJointNeverExceedsTheGearLimit) {
   }
   EXPECT_LE(peak_nm, limit_nm * (1.0 + 1e-9));
   EXPECT_GT(peak_nm, 0.99 * limit_nm);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a stiff servo through a heavy rotor: the joint speed never changes sign within one step of a
@@ -128,6 +130,7 @@ TEST(RotorConstraint, StiffServoDoesNotReverseWithinAStep) {
   // a critically damped approach: zeta = 40 / (2 sqrt(400 (I + A))) ≈ 1.1
   EXPECT_EQ(reversals, 0);
   EXPECT_NEAR(world.joint_position(0), 0.3, 0.02);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // invalid rotors are refused

@@ -19,9 +19,11 @@ LoadOptions with_packages() {
   return LoadOptions{.package_paths = {robot_path("packages")}};
 }
 
-// a stand held: healthy, and the base sank by less than 5 % of its start height
+// a stand held: healthy, no step warning, and the base sank by less than 5 % of its start
+// height
 void expect_stands(const StandReport& stand) {
   EXPECT_TRUE(stand.healthy) << stand.problem;
+  EXPECT_FALSE(stand.step_warnings.any());
   EXPECT_GT(stand.base_height_start_m, 0.0);
   EXPECT_GT(stand.base_height_end_m, 0.95 * stand.base_height_start_m)
       << stand.base_height_start_m << " -> " << stand.base_height_end_m;

@@ -57,6 +57,7 @@ TEST(World, PendulumPeriodMatchesClosedForm) {
   // semi-implicit Euler changes the period by O((omega dt)²) ~ 2e-5 relative; the next
   // amplitude term is 11/3072 theta0^4 ~ 2e-8
   EXPECT_NEAR(period_s, expected_s, 1e-4 * expected_s);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a frictionless pendulum swinging 1 rad keeps its energy within the symplectic Euler bound
@@ -83,6 +84,7 @@ TEST(World, PendulumConservesEnergy) {
   }
   EXPECT_LT(worst_j, tolerance_j);
   EXPECT_LT(std::abs(late_mean_j - early_mean_j), 0.25 * tolerance_j);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a dropped box follows semi-implicit Euler's z0 - g dt² n(n+1)/2 exactly and ½ g t² within
@@ -101,6 +103,7 @@ TEST(World, FreeFallMatchesHalfGTSquared) {
   EXPECT_DOUBLE_EQ(world.base_position_m().x(), 0.3);
   EXPECT_DOUBLE_EQ(world.base_position_m().y(), -0.2);
   EXPECT_FALSE(world.link_in_ground_contact(0));
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a box set down on the plane stays where it is, carried by a normal force m g
@@ -116,6 +119,7 @@ TEST(World, BoxAtRestStaysPut) {
   EXPECT_LT(world.base_rpy_rad().head<2>().norm(), 1e-4);
   EXPECT_TRUE(world.link_in_ground_contact(0));
   EXPECT_NEAR(world.link_ground_normal_force_n(0), 2.0 * kG, 0.01 * 2.0 * kG);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a box sliding on the plane decelerates at mu g (mu = 0.5 link x 1.0 ground) in any direction
@@ -149,6 +153,7 @@ TEST(World, MeshColliderRestsOnItsHull) {
   EXPECT_NEAR(world.base_position_m().z(), 0.05 + world.settings().collision_margin_m, 1e-3);
   EXPECT_LT(world.base_linear_velocity_m_s().norm(), 1e-3);
   EXPECT_TRUE(world.link_in_ground_contact(0));
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a carriage on a vertical prismatic joint falls freely, then its lower limit holds it
@@ -170,6 +175,7 @@ TEST(World, PrismaticJointFallsToItsLimitAndStays) {
   EXPECT_GE(lowest, slide.lower - impact_speed * kDt * 1.5);
   EXPECT_NEAR(world.joint_position(0), slide.lower, 1e-4);
   EXPECT_NEAR(world.link_point_m(model.link_index("carriage")).z(), 1.0 + slide.lower, 1e-4);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // full effort into the shoulder's upper limit: the limit holds within one step of motion
@@ -189,6 +195,7 @@ TEST(World, RevoluteJointLimitHolds) {
   EXPECT_NEAR(world.joint_position(0), 1.5, 1e-3);
   EXPECT_NEAR(world.joint_position(1), -2.0, 1e-3);
   EXPECT_DOUBLE_EQ(world.applied_torques()[0], 10.0);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // link positions follow the arm's forward kinematics written out by hand
@@ -226,6 +233,7 @@ TEST(World, PdServoReachesTargetWithinTorqueLimit) {
   EXPECT_TRUE(saturated);
   EXPECT_NEAR(world.joint_position(0), 1.0, 1e-3);
   EXPECT_NEAR(world.joint_position(1), 0.0, 1e-3);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // equilibrium of the pendulum servoed to horizontal: kp (pi/2 - q - b/2) = m g l sin q
@@ -270,6 +278,8 @@ TEST(World, JointFrictionHoldsBelowBreakawayAndSlipsAbove) {
   const double acceleration = std::abs(slipping.joint_velocity(0)) / (steps * kDt);
   EXPECT_NEAR(acceleration, 0.5 * load_nm / pendulum_pivot_inertia(),
               0.01 * 0.5 * load_nm / pendulum_pivot_inertia());
+  EXPECT_TRUE(testing::no_step_warnings(held));
+  EXPECT_TRUE(testing::no_step_warnings(slipping));
 }
 
 // final state of the fork's left arm pushed toward the right arm, which friction holds
@@ -310,6 +320,7 @@ TEST(World, ExcludedPairDoesNotCollide) {
   world.set_joint_torque(0, -2.0);
   for (int k = 0; k < 1500; ++k) world.step();
   EXPECT_NEAR(world.joint_position(0), -1.5, 1e-2);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // bodies whose shapes overlap at the reference pose (every joint at 0) are excluded and
@@ -354,6 +365,7 @@ TEST(World, QuadrupedStandsOnItsPaws) {
   // the servos hold the joints within kp's sag of the pose: the trunk stays near its height
   EXPECT_NEAR(world.base_position_m().z(), testing::quadruped_stand_height_m(), 0.01);
   EXPECT_LT(world.base_rpy_rad().head<2>().norm(), 0.02);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // trajectory of the quadruped trotting in place for 2 s: base pose and joint angles every step
@@ -397,6 +409,7 @@ TEST(World, MoveKeepsTheSimulation) {
   moved.step();
   EXPECT_NEAR(moved.base_position_m().z(), 1.0 - kG * kDt * kDt * 101 * 102 / 2.0, 1e-12);
   EXPECT_EQ(moved.step_count(), 101);
+  EXPECT_TRUE(testing::no_step_warnings(moved));
 }
 
 // a NaN torque makes the state non-finite, and stepping on neither crashes nor throws
@@ -407,6 +420,64 @@ TEST(World, NanTorqueIsReportedNotFatal) {
   EXPECT_NO_THROW(for (int k = 0; k < 10; ++k) world.step());
   EXPECT_FALSE(world.state_finite());
   EXPECT_EQ(world.step_count(), 10);
+}
+
+// NaN torques raise kNonFiniteTorque on the first of their joints from the first step; the
+// non-finite state that follows raises kNonFiniteJoint once, on the first joint whose state the
+// world reports as not finite, and stepping stops applying torques there
+TEST(World, NanTorqueRaisesTorqueAndJointWarnings) {
+  const RobotModel model = load_robot_model(data_path("quadruped.urdf"));
+  World world(model, {}, InitialState{.base_position_m = {0, 0, 0.3}});
+  world.set_joint_torque(7, std::numeric_limits<double>::quiet_NaN());
+  world.set_joint_torque(4, std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < 10; ++k) world.step();
+  const WarningStats& torque = world.step_warnings()[WorldWarning::kNonFiniteTorque];
+  const WarningStats& joint = world.step_warnings()[WorldWarning::kNonFiniteJoint];
+  EXPECT_EQ(torque.first_joint, 4);
+  EXPECT_EQ(torque.first_step, 1);
+  int first_bad = -1;
+  for (int j = 0; j < model.num_actuated() && first_bad < 0; ++j) {
+    if (!std::isfinite(world.joint_position(j)) || !std::isfinite(world.joint_velocity(j))) {
+      first_bad = j;
+    }
+  }
+  ASSERT_GE(first_bad, 0);
+  EXPECT_EQ(joint.count, 1);
+  EXPECT_EQ(joint.first_joint, first_bad);
+  EXPECT_GE(joint.first_step, 1);
+  // torques were applied in every step up to the one that broke the state
+  EXPECT_EQ(torque.count, joint.first_step);
+  EXPECT_FALSE(world.state_finite());
+  EXPECT_EQ(world.step_warnings().total(),
+            torque.count + joint.count + world.step_warnings()[WorldWarning::kNonFiniteBase].count);
+}
+
+// a base flying off beyond the largest double raises kNonFiniteBase once, with no joint, in
+// the step that made the state non-finite
+TEST(World, BaseBeyondTheLargestDoubleRaisesABaseWarning) {
+  const RobotModel model = load_robot_model(data_path("box.urdf"));
+  World world(
+      model, {},
+      InitialState{.base_position_m = {0, 0, 1}, .base_linear_velocity_m_s = {1e308, 0, 0}});
+  std::int64_t broke_at = -1;
+  for (int k = 0; k < 5000 && broke_at < 0; ++k) {
+    world.step();
+    if (!world.state_finite()) broke_at = world.step_count();
+  }
+  ASSERT_GT(broke_at, 0);
+  const WarningStats& base = world.step_warnings()[WorldWarning::kNonFiniteBase];
+  EXPECT_EQ(base.count, 1);
+  EXPECT_EQ(base.first_joint, -1);
+  EXPECT_EQ(base.first_step, broke_at);
+  EXPECT_EQ(world.step_warnings()[WorldWarning::kNonFiniteJoint].count, 0);
+  EXPECT_EQ(world.step_warnings()[WorldWarning::kNonFiniteTorque].count, 0);
+}
+
+// every warning kind has its own name
+TEST(World, WarningKindsHaveNames) {
+  EXPECT_EQ(world_warning_name(WorldWarning::kNonFiniteTorque), "non_finite_torque");
+  EXPECT_EQ(world_warning_name(WorldWarning::kNonFiniteJoint), "non_finite_joint");
+  EXPECT_EQ(world_warning_name(WorldWarning::kNonFiniteBase), "non_finite_base");
 }
 
 // out-of-range settings and initial states are rejected with what was expected

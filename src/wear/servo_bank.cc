@@ -174,7 +174,7 @@ struct ServoBank::Impl {
   ServoBankOptions options;
   double time_s = 0.0;
   double ambient_k = 0.0;
-  std::array<Servo, kServoCount> servos;
+  PerServo<Servo> servos;
   long reinits = 0;
   long roots = 0;
 
@@ -542,7 +542,7 @@ void ServoBank::rest(double duration_s) {
                                 ": expected a finite duration >= 0 s");
   }
   if (duration_s == 0.0) return;
-  const std::array<double, kServoCount> zero{};
+  const PerServo<double> zero{};
   advance(duration_s, zero, zero);
 }
 

@@ -11,7 +11,7 @@
 /// Example (one control interval, then a rest between trials):
 /// @code
 ///   wear::ServoBank bank(wear::load_servo_table("robots/aibo_ers7/servos.toml"));
-///   std::array<double, wear::kServoCount> torque_nm{}, speed_rad_s{};
+///   wear::PerServo<double> torque_nm{}, speed_rad_s{};
 ///   const double limit_nm = bank.available_torque_nm(0, speed_rad_s[0]);  // every physics step
 ///   bank.sample(0, delivered_nm, speed_rad_s[0]);                         // every physics step
 ///   bank.advance(0.008);                                                  // every 8 ms
@@ -63,7 +63,7 @@ struct ServoState {
 struct ServoBankState {
   double time_s = 0.0;     ///< bank time [s]
   double ambient_k = 0.0;  ///< ambient temperature [K]
-  std::array<ServoState, kServoCount> servos;
+  PerServo<ServoState> servos;
 };
 
 /// What a servo is doing at the end of the last interval (computed, not stored).

@@ -122,9 +122,8 @@ class ServoTable {
   /// Builds and validates a table. `ambient_k` is the default ambient temperature [K];
   /// `source` names where the numbers came from (used in error messages).
   /// @throws std::invalid_argument for any parameter out of range.
-  ServoTable(std::array<ServoParams, kJointTypeCount> types,
-             std::array<JointType, kServoCount> servo_types, double ambient_k,
-             std::string source = "servo table");
+  ServoTable(std::array<ServoParams, kJointTypeCount> types, PerServo<JointType> servo_types,
+             double ambient_k, std::string source = "servo table");
 
   /// Parameters of servo `servo` (0..11, URBI order).
   const ServoParams& params(int servo) const;
@@ -139,7 +138,7 @@ class ServoTable {
 
  private:
   std::array<ServoParams, kJointTypeCount> types_;
-  std::array<JointType, kServoCount> servo_types_;
+  PerServo<JointType> servo_types_;
   double ambient_k_;  // [K]
   std::string source_;
 };

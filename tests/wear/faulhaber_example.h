@@ -64,7 +64,7 @@ inline ServoParams faulhaber_1524sr_example() {
 }
 
 inline ServoTable uniform_table(const ServoParams& params, double ambient_k) {
-  std::array<JointType, kServoCount> types{};
+  PerServo<JointType> types{};
   for (int i = 0; i < kServoCount; ++i) types[i] = static_cast<JointType>(i % kJointTypeCount);
   return ServoTable({params, params, params}, types, ambient_k, "test table");
 }

@@ -18,7 +18,7 @@ namespace {
 
 using testing::faulhaber_1524sr_example;
 using testing::uniform_table;
-using Inputs = std::array<double, kServoCount>;
+using Inputs = PerServo<double>;
 
 constexpr double kAmbientK = 25.0 + kZeroCelsiusK;
 constexpr double kPi = std::numbers::pi;
@@ -273,7 +273,7 @@ TEST(ServoBank, DamageNeverDecreases) {
   Inputs torque;
   Inputs speed;
   Inputs peak;
-  std::array<Damage, kServoCount> last{};
+  PerServo<Damage> last{};
   for (int k = 0; k < 1500; ++k) {
     gait_inputs(k * 0.008, torque, speed);
     for (int i = 0; i < kServoCount; ++i) peak[i] = (k % 97 == 0) ? 4.0 : std::abs(torque[i]);

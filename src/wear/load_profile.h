@@ -21,11 +21,11 @@ struct LoadProfile {
   /// Distinct times, increasing [s]; step k runs from times_s[k] to times_s[k + 1].
   std::vector<double> times_s;
   /// Joint torque of each servo during step k [N·m] (times_s.size() − 1 steps).
-  std::vector<std::array<double, kServoCount>> torque_nm;
+  std::vector<PerServo<double>> torque_nm;
   /// Joint speed of each servo during step k [rad/s].
-  std::vector<std::array<double, kServoCount>> speed_rad_s;
+  std::vector<PerServo<double>> speed_rad_s;
   /// True for the servos that appear in the file.
-  std::array<bool, kServoCount> servo_used{};
+  PerServo<bool> servo_used{};
 };
 
 /// Parses a profile from CSV text; `source` names it in error messages.

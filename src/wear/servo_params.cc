@@ -257,8 +257,7 @@ void validate_servo_params(const ServoParams& params, std::string_view where) {
 }
 
 ServoTable::ServoTable(std::array<ServoParams, kJointTypeCount> types,
-                       std::array<JointType, kServoCount> servo_types, double ambient_k,
-                       std::string source)
+                       PerServo<JointType> servo_types, double ambient_k, std::string source)
     : types_(types), servo_types_(servo_types), ambient_k_(ambient_k), source_(std::move(source)) {
   for (int t = 0; t < kJointTypeCount; ++t) {
     validate_servo_params(
@@ -290,17 +289,20 @@ JointType ServoTable::joint_type(int servo) const {
   return servo_types_.at(static_cast<std::size_t>(servo));
 }
 
-ServoTable parse_servo_table(std::string_view toml_text, std::string_view source) {
-  const std::string src(source);
-  toml::table root;
+namespace {
+
+// the TOML document, or a syntax error naming the source and line
+toml::table parse_toml(std::string_view toml_text, std::string_view source) {
   try {
-    root = toml::parse(toml_text, source);
+    return toml::parse(toml_text, source);
   } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(src + ":" + std::to_string(e.source().begin.line) +
+    throw std::invalid_argument(std::string(source) + ":" + std::to_string(e.source().begin.line) +
                                 ": TOML syntax error: " + std::string(e.description()));
   }
+}
 
-  // only the sections the layout defines
+// only the sections the layout defines
+void check_sections(const toml::table& root, const std::string& src) {
   for (const auto& [key, node] : root) {
     const std::string_view k = key.str();
     if (k != "bank" && k != "common" && k != "types" && k != "servos") {
@@ -308,45 +310,43 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
                                   "': expected bank, common, types or servos");
     }
   }
-  auto section = [&](std::string_view name) -> const toml::table& {
-    const toml::table* table = root[name].as_table();
-    if (table == nullptr) {
-      throw std::invalid_argument(src + ": missing table [" + std::string(name) + "]");
-    }
-    return *table;
-  };
-  const toml::table& bank = section("bank");
-  const toml::table& types = section("types");
-  const toml::table& servos = section("servos");
-  const toml::table empty;
-  const toml::table* common = root["common"].as_table();
-  if (common == nullptr) common = &empty;
+}
 
-  // a number read from `table`, naming `path` when it is not one
-  auto number_at = [&](const toml::node& node, const std::string& path) -> double {
-    if (!node.is_number()) {
-      throw std::invalid_argument(src + line_of(node) + ": " + path + ": expected a number");
-    }
-    // toml++ gives no double for an integer beyond 2^53, so an integer converts here
-    return node.is_integer() ? static_cast<double>(*node.value<std::int64_t>())
-                             : *node.value<double>();
-  };
+const toml::table& required_table(const toml::table& root, std::string_view name,
+                                  const std::string& src) {
+  const toml::table* table = root[name].as_table();
+  if (table == nullptr) {
+    throw std::invalid_argument(src + ": missing table [" + std::string(name) + "]");
+  }
+  return *table;
+}
 
-  // keys the parameter sections may hold
+// a number read from `node`, naming `path` when it is not one
+double number_at(const toml::node& node, const std::string& path, const std::string& src) {
+  if (!node.is_number()) {
+    throw std::invalid_argument(src + line_of(node) + ": " + path + ": expected a number");
+  }
+  // toml++ gives no double for an integer beyond 2^53, so an integer converts here
+  return node.is_integer() ? static_cast<double>(*node.value<std::int64_t>())
+                           : *node.value<double>();
+}
+
+// only the keys a parameter section may hold
+void check_parameter_keys(const toml::table& table, const std::string& prefix,
+                          const std::string& src) {
   std::set<std::string_view> known;
   for (const Field& field : kFields) known.insert(field.key);
   known.insert(kMaterialKey);
-  auto check_keys = [&](const toml::table& table, const std::string& prefix) {
-    for (const auto& [key, node] : table) {
-      if (known.count(key.str()) == 0) {
-        throw std::invalid_argument(src + line_of(node) + ": unknown key '" + prefix + "." +
-                                    std::string(key.str()) + "'");
-      }
+  for (const auto& [key, node] : table) {
+    if (known.count(key.str()) == 0) {
+      throw std::invalid_argument(src + line_of(node) + ": unknown key '" + prefix + "." +
+                                  std::string(key.str()) + "'");
     }
-  };
-  check_keys(*common, "common");
+  }
+}
 
-  // bank-wide values
+// bank-wide values: the ambient temperature [K]
+double read_ambient_k(const toml::table& bank, const std::string& src) {
   for (const auto& [key, node] : bank) {
     if (key.str() != "ambient_c") {
       throw std::invalid_argument(src + line_of(node) + ": unknown key 'bank." +
@@ -359,9 +359,64 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
                                 ": missing key 'bank.ambient_c' (ambient temperature [°C], "
                                 "expected a number in [-40, 80])");
   }
-  const double ambient_k = number_at(*ambient_node, "bank.ambient_c") + kZeroCelsiusK;
+  return number_at(*ambient_node, "bank.ambient_c", src) + kZeroCelsiusK;
+}
 
-  // the three joint types: each key from [types.Jx], else from [common]
+// the output stage's material of joint type `name`, a name from [types.name] or [common]
+GearMaterial read_material(const std::string& name, const toml::table& own,
+                           const toml::table& common, const std::string& src) {
+  const std::string material_key(kMaterialKey);
+  const toml::node* material = own.get(material_key);
+  std::string material_path = "types." + name + "." + material_key;
+  if (material == nullptr) {
+    material = common.get(material_key);
+    material_path = "common." + material_key;
+  }
+  if (material == nullptr) {
+    throw std::invalid_argument(src + ": missing key 'types." + name + "." + material_key +
+                                "' (nor common." + material_key +
+                                "): expected \"pom\", \"pa66\", \"steel_case_carburized\" "
+                                "or \"steel_through_hardened\"");
+  }
+  const auto material_name = material->value<std::string>();
+  return parse_gear_material(material_name.value_or(""),
+                             src + line_of(*material) + ": " + material_path);
+}
+
+// the parameters of joint type `name`: each key from [types.name], else from [common]
+ServoParams read_joint_type(const std::string& name, const toml::table& types,
+                            const toml::table& common, const std::string& src) {
+  const toml::table* own = types[name].as_table();
+  if (own == nullptr) {
+    throw std::invalid_argument(src + ": missing table [types." + name + "]");
+  }
+  check_parameter_keys(*own, "types." + name, src);
+  ServoParams params{};
+  for (const Field& field : kFields) {
+    const std::string key(field.key);
+    const toml::node* node = own->get(key);
+    std::string path = "types." + name + "." + key;
+    if (node == nullptr) {
+      node = common.get(key);
+      path = "common." + key;
+    }
+    if (node == nullptr) {
+      throw std::invalid_argument(src + ": missing key 'types." + name + "." + key +
+                                  "' (nor common." + key + "): expected a number in " +
+                                  range_text(field));
+    }
+    const double value = number_at(*node, path, src);
+    check_field(field, value, src + line_of(*node) + ": " + path.substr(0, path.rfind('.')));
+    params.*field.member = to_si(field.unit, value);
+  }
+  params.fatigue_material = read_material(name, *own, common, src);
+  return params;
+}
+
+// the three joint types J1, J2, J3 (no other)
+std::array<ServoParams, kJointTypeCount> read_joint_types(const toml::table& types,
+                                                          const toml::table& common,
+                                                          const std::string& src) {
   for (const auto& [key, node] : types) {
     if (!parse_joint_type(key.str())) {
       throw std::invalid_argument(src + line_of(node) + ": unknown joint type 'types." +
@@ -370,56 +425,21 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
   }
   std::array<ServoParams, kJointTypeCount> params{};
   for (int t = 0; t < kJointTypeCount; ++t) {
-    const std::string name(joint_type_name(static_cast<JointType>(t)));
-    const toml::table* own = types[name].as_table();
-    if (own == nullptr) {
-      throw std::invalid_argument(src + ": missing table [types." + name + "]");
-    }
-    check_keys(*own, "types." + name);
-    for (const Field& field : kFields) {
-      const std::string key(field.key);
-      const toml::node* node = own->get(key);
-      std::string path = "types." + name + "." + key;
-      if (node == nullptr) {
-        node = common->get(key);
-        path = "common." + key;
-      }
-      if (node == nullptr) {
-        throw std::invalid_argument(src + ": missing key 'types." + name + "." + key +
-                                    "' (nor common." + key + "): expected a number in " +
-                                    range_text(field));
-      }
-      const double value = number_at(*node, path);
-      check_field(field, value, src + line_of(*node) + ": " + path.substr(0, path.rfind('.')));
-      params[t].*field.member = to_si(field.unit, value);
-    }
-    // the output stage's material, a name
-    const std::string material_key(kMaterialKey);
-    const toml::node* material = own->get(material_key);
-    std::string material_path = "types." + name + "." + material_key;
-    if (material == nullptr) {
-      material = common->get(material_key);
-      material_path = "common." + material_key;
-    }
-    if (material == nullptr) {
-      throw std::invalid_argument(src + ": missing key 'types." + name + "." + material_key +
-                                  "' (nor common." + material_key +
-                                  "): expected \"pom\", \"pa66\", \"steel_case_carburized\" "
-                                  "or \"steel_through_hardened\"");
-    }
-    const auto material_name = material->value<std::string>();
-    params[t].fatigue_material = parse_gear_material(
-        material_name.value_or(""), src + line_of(*material) + ": " + material_path);
+    params[t] = read_joint_type(std::string(joint_type_name(static_cast<JointType>(t))), types,
+                                common, src);
   }
+  return params;
+}
 
-  // each servo's type
-  std::array<JointType, kServoCount> servo_types{};
+// each servo's joint type, every servo named once
+PerServo<JointType> read_servo_types(const toml::table& servos, const std::string& src) {
   for (const auto& [key, node] : servos) {
     if (!servo_index(key.str())) {
       throw std::invalid_argument(src + line_of(node) + ": unknown servo 'servos." +
                                   std::string(key.str()) + "': expected one of legLF1..legRH3");
     }
   }
+  PerServo<JointType> servo_types{};
   for (int i = 0; i < kServoCount; ++i) {
     const std::string name(kServoNames[i]);
     const toml::node* node = servos.get(name);
@@ -435,6 +455,25 @@ ServoTable parse_servo_table(std::string_view toml_text, std::string_view source
     }
     servo_types[i] = *parsed;
   }
+  return servo_types;
+}
+
+}  // namespace
+
+ServoTable parse_servo_table(std::string_view toml_text, std::string_view source) {
+  const std::string src(source);
+  const toml::table root = parse_toml(toml_text, source);
+  check_sections(root, src);
+  const toml::table& bank = required_table(root, "bank", src);
+  const toml::table& types = required_table(root, "types", src);
+  const toml::table& servos = required_table(root, "servos", src);
+  const toml::table empty;
+  const toml::table* common = root["common"].as_table();
+  if (common == nullptr) common = &empty;
+  check_parameter_keys(*common, "common", src);
+  const double ambient_k = read_ambient_k(bank, src);
+  const std::array<ServoParams, kJointTypeCount> params = read_joint_types(types, *common, src);
+  const PerServo<JointType> servo_types = read_servo_types(servos, src);
   return ServoTable(params, servo_types, ambient_k, src);
 }
 

@@ -46,8 +46,11 @@ Eigen::VectorXd population_deviation(const std::vector<Eigen::VectorXd>& individ
 
 namespace {
 
-void check_vector(const Eigen::VectorXd& v, int dimension, const std::string& what,
-                  bool nonnegative) {
+// the values a history vector may hold
+enum class Values { kFinite, kFiniteNonNegative };
+
+void check_vector(const Eigen::VectorXd& v, int dimension, const std::string& what, Values values) {
+  const bool nonnegative = values == Values::kFiniteNonNegative;
   if (v.size() != dimension) {
     throw std::invalid_argument("DEAL history: " + what + " has " + std::to_string(v.size()) +
                                 " genes, expected " + std::to_string(dimension));
@@ -66,7 +69,8 @@ void check_vector(const Eigen::VectorXd& v, int dimension, const std::string& wh
 HistoryStatistics history_statistics(const DealHistory& history, int dimension,
                                      const std::vector<Eigen::VectorXd>& fallback_population) {
   for (std::size_t i = 0; i < history.individuals.size(); ++i) {
-    check_vector(history.individuals[i], dimension, "individual " + std::to_string(i + 1), false);
+    check_vector(history.individuals[i], dimension, "individual " + std::to_string(i + 1),
+                 Values::kFinite);
   }
   if (!history.speeds.empty() && history.speeds.size() != history.individuals.size()) {
     throw std::invalid_argument("DEAL history: " + std::to_string(history.speeds.size()) +
@@ -97,13 +101,14 @@ HistoryStatistics history_statistics(const DealHistory& history, int dimension,
                 : history.individuals.empty() ? 7
                                               : static_cast<int>(history.individuals.size());
   if (history.deviation_reference) {
-    check_vector(*history.deviation_reference, dimension, "deviation reference", true);
+    check_vector(*history.deviation_reference, dimension, "deviation reference",
+                 Values::kFiniteNonNegative);
     stats.deviation = *history.deviation_reference;
   } else {
     stats.deviation = population_deviation(history.individuals);
   }
   if (history.mean) {
-    check_vector(*history.mean, dimension, "mean", false);
+    check_vector(*history.mean, dimension, "mean", Values::kFinite);
     stats.mean = *history.mean;
   } else if (!history.individuals.empty()) {
     stats.mean = population_mean(history.individuals);

@@ -23,12 +23,15 @@ enum class LearnerKind {
 };
 
 /// Every learner kind, in the factory's order (the order of `learner_names()`).
-inline constexpr std::array<LearnerKind, 9> kLearnerKinds = {
-    LearnerKind::kDeal,           LearnerKind::kGa,
-    LearnerKind::kHillClimbing,   LearnerKind::kCmaes,
-    LearnerKind::kOnePlusOneEs,   LearnerKind::kPolicyGradient,
-    LearnerKind::kBayesianOptimization, LearnerKind::kRandomSearch,
-    LearnerKind::kDealWear};
+inline constexpr std::array<LearnerKind, 9> kLearnerKinds = {LearnerKind::kDeal,
+                                                             LearnerKind::kGa,
+                                                             LearnerKind::kHillClimbing,
+                                                             LearnerKind::kCmaes,
+                                                             LearnerKind::kOnePlusOneEs,
+                                                             LearnerKind::kPolicyGradient,
+                                                             LearnerKind::kBayesianOptimization,
+                                                             LearnerKind::kRandomSearch,
+                                                             LearnerKind::kDealWear};
 
 /// The factory name of `kind`, e.g. "hill-climbing".
 std::string_view learner_kind_name(LearnerKind kind);

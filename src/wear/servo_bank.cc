@@ -225,7 +225,7 @@ struct ServoBank::Impl {
     for (Servo& s : servos) {
       s.state = ServoState{};
       s.state.winding_k = s.state.housing_k = s.state.peak_winding_k = ambient_k;
-      s.inputs = ServoInputs{0.0, 0.0, ambient_k, false, {}};
+      s.inputs = ServoInputs{.ambient_k = ambient_k, .sampled = false, .load = {}};
       s.samples = SampleSums{};
       s.needs_reinit = true;
     }
@@ -293,8 +293,11 @@ struct ServoBank::Impl {
     const SampleSums sum = s.samples;
     s.samples = SampleSums{};
     const double n = static_cast<double>(sum.count);
-    ServoInputs inputs{sum.torque_nm / n, sum.speed_rad_s / n, ambient_k, true, {}};
-    inputs.sampled = true;
+    ServoInputs inputs{.torque_nm = sum.torque_nm / n,
+                       .speed_rad_s = sum.speed_rad_s / n,
+                       .ambient_k = ambient_k,
+                       .sampled = true,
+                       .load = {}};
     inputs.load = SampledLoad{sum.load.current_sq_a2 / n,   sum.load.housing_loss_w / n,
                               sum.load.emf_power_w / n,     sum.load.work_w / n,
                               sum.load.gear_wear_per_s / n, sum.load.bearing_per_s / n,
@@ -349,7 +352,7 @@ struct ServoBank::Impl {
     for (int i = 0; i < kServoCount; ++i) {
       Servo& s = servos[static_cast<std::size_t>(i)];
       s.state = state.servos[static_cast<std::size_t>(i)];
-      s.inputs = ServoInputs{0.0, 0.0, ambient_k, false, {}};
+      s.inputs = ServoInputs{.ambient_k = ambient_k, .sampled = false, .load = {}};
       s.samples = SampleSums{};
       s.needs_reinit = true;
     }
@@ -417,7 +420,11 @@ struct ServoBank::Impl {
       torque_nm = speed_rad_s = 0.0;
       peak_nm.reset();
     }
-    const ServoInputs inputs{torque_nm, speed_rad_s, ambient_k, false, {}};
+    const ServoInputs inputs{.torque_nm = torque_nm,
+                             .speed_rad_s = speed_rad_s,
+                             .ambient_k = ambient_k,
+                             .sampled = false,
+                             .load = {}};
 
     // fatigue: the delivered torque at the interval's start, its peak, and at its end
     const double start_nm = delivered_torque(p, inputs, s.state.winding_k).torque_nm;

@@ -7,7 +7,7 @@
 
 namespace wearlab::physics {
 
-std::string_view to_string(HealthStatus status) {
+std::string_view health_status_name(HealthStatus status) {
   switch (status) {
     case HealthStatus::kOk:
       return "ok";

@@ -27,7 +27,7 @@ enum class HealthStatus {
 };
 
 /// Name of a status, e.g. "forbidden_contact".
-std::string_view to_string(HealthStatus status);
+std::string_view health_status_name(HealthStatus status);
 
 /// What the monitor watches, with limits.
 struct HealthLimits {

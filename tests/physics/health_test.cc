@@ -55,7 +55,7 @@ TEST(Health, UpsideDownLandingIsReportedAsTrunkContact) {
   ASSERT_EQ(report.status, HealthStatus::kForbiddenContact);
   EXPECT_EQ(report.index, model.link_index("trunk"));
   EXPECT_EQ(monitor.describe(report), "link 'trunk' touches the ground");
-  EXPECT_EQ(to_string(report.status), "forbidden_contact");
+  EXPECT_EQ(health_status_name(report.status), "forbidden_contact");
   EXPECT_TRUE(testing::no_step_warnings(world));
 }
 

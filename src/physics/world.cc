@@ -279,6 +279,11 @@ std::vector<Eigen::Vector3d> World::Impl::compute_bullet_frames() {
     Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
     if (bodies[b].mass_kg > 0.0) {
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver_3(bodies[b].inertia_kg_m2);
+      // the loader checked every moving body's tensor finite and positive definite
+      if (solver_3.info() != Eigen::Success) {
+        throw std::logic_error("World: the inertia tensor of body " + std::to_string(b) +
+                               " has no eigendecomposition");
+      }
       Eigen::Matrix3d axes = solver_3.eigenvectors();
       if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
       frame.linear() = axes;

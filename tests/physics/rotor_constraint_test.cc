@@ -56,6 +56,7 @@ TEST(RotorConstraint, PendulumWithArmaturePeriodMatchesClosedForm) {
       (1.0 + amplitude_rad * amplitude_rad / 16.0);
   // semi-implicit Euler: O((omega dt)²) ~ 1e-5 relative
   EXPECT_NEAR(measured_period_s(world), expected_s, 1e-4 * expected_s);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // removing the rotor gives back the bare pendulum's period
@@ -68,6 +69,7 @@ TEST(RotorConstraint, RemovedRotorRestoresTheBarePeriod) {
                             std::sqrt(pendulum_pivot_inertia() / (1.0 * kG * 0.5)) *
                             (1.0 + 0.05 * 0.05 / 16.0);
   EXPECT_NEAR(measured_period_s(world), expected_s, 1e-4 * expected_s);
+  EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
 // a motor torque on the rotor accelerates link and rotor together: q̈ = τ / (I + A)

@@ -142,6 +142,7 @@ TEST(World, SlidingBoxDeceleratesAtMuG) {
     EXPECT_NEAR(distance_m, 4.0 / (2.0 * mu * kG), 0.02 * 4.0 / (2.0 * mu * kG))
         << direction.transpose();
     EXPECT_LT(world.base_linear_velocity_m_s().norm(), 1e-3);
+    EXPECT_TRUE(testing::no_step_warnings(world));
   }
 }
 
@@ -257,6 +258,7 @@ TEST(World, BacklashDeadBandShiftsTheLoadedEquilibrium) {
     for (int k = 0; k < 5000; ++k) testing::servo_step(world, servos, {std::numbers::pi / 2});
     EXPECT_NEAR(world.joint_position(0), servo_sag_equilibrium(50.0, backlash_rad), 1e-5)
         << backlash_rad;
+    EXPECT_TRUE(testing::no_step_warnings(world));
   }
 }
 
@@ -288,6 +290,7 @@ double pushed_arm_angle(const RobotModel& model, SelfCollision mode) {
   world.set_joint_friction(1, 50.0);
   world.set_joint_torque(0, -2.0);
   for (int k = 0; k < 1500; ++k) world.step();
+  EXPECT_TRUE(testing::no_step_warnings(world));
   return world.joint_position(0);
 }
 
@@ -307,6 +310,7 @@ TEST(World, SelfCollisionSkipsAdjacentAndStopsUnrelatedLinks) {
     World world(model, WorldSettings{.self_collision = mode},
                 InitialState{.joint_positions = {0.0, -0.3}});
     for (int k = 0; k < 250; ++k) world.step();
+    EXPECT_TRUE(testing::no_step_warnings(world));
     return world.joint_position(1);
   };
   EXPECT_EQ(free_swing(SelfCollision::kNonAdjacent), free_swing(SelfCollision::kOff));
@@ -385,6 +389,7 @@ std::vector<double> trot_trajectory(const RobotModel& model) {
     out.insert(out.end(), {p.x(), p.y(), p.z(), r.w(), r.x(), r.y(), r.z()});
     out.insert(out.end(), world.joint_positions().begin(), world.joint_positions().end());
   }
+  EXPECT_TRUE(testing::no_step_warnings(world));
   return out;
 }
 

@@ -107,7 +107,7 @@ std::string actuators_mjcf(const aibo::SimulatedRobotModel& robot) {
   const std::vector<physics::PdServo> pd = robot.make_servos();
   std::ostringstream out;
   out << "  <actuator>\n";
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     const std::string name(wear::kServoNames[s]);
     out << "    <motor name=\"" << name << "\" joint=\"" << name << "\" gear=\"1\" "
         << "ctrllimited=\"true\" ctrlrange=\"" << number_text(pd[s].torque_lower_nm()) << " "
@@ -224,7 +224,7 @@ DataPtr start_state(const mjModel* m, const aibo::SimulatedRobotModel& robot,
   d->qpos[4] = start.base_orientation.x();
   d->qpos[5] = start.base_orientation.y();
   d->qpos[6] = start.base_orientation.z();
-  for (int s = 0; s < 12; ++s) {
+  for (int s = 0; s < wear::kServoCount; ++s) {
     const std::string name(wear::kServoNames[s]);
     const int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
     const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
@@ -241,9 +241,9 @@ bench::ReplayOutcome replay_on_mujoco(const mjModel* m, const aibo::SimulatedRob
                                       const bench::RecordedTrial& trial) {
   DataPtr d = start_state(m, robot, trial);
   std::vector<physics::PdServo> pd = robot.make_servos();
-  std::array<int, 12> qpos{};
-  std::array<int, 12> qvel{};
-  for (int s = 0; s < 12; ++s) {
+  wear::PerServo<int> qpos{};
+  wear::PerServo<int> qvel{};
+  for (int s = 0; s < wear::kServoCount; ++s) {
     const int joint = mj_name2id(m, mjOBJ_JOINT, std::string(wear::kServoNames[s]).c_str());
     qpos[s] = m->jnt_qposadr[joint];
     qvel[s] = m->jnt_dofadr[joint];
@@ -255,7 +255,7 @@ bench::ReplayOutcome replay_on_mujoco(const mjModel* m, const aibo::SimulatedRob
   const double begin = bench::thread_cpu_s();
   for (long frame = 0; frame < static_cast<long>(trial.trace.size()); ++frame) {
     for (int k = 1; k <= trial.steps_per_frame; ++k) {
-      for (int s = 0; s < 12; ++s) {
+      for (int s = 0; s < wear::kServoCount; ++s) {
         d->ctrl[s] = pd[s].command_nm(trial.target_rad(frame, k, s), trial.target_rad_s(frame, s),
                                       d->qpos[qpos[s]], d->qvel[qvel[s]]);
       }

@@ -121,8 +121,8 @@ RecordedTrial record_trial(const aibo::SimulatedRobotModel& robot, const aibo::G
 ReplayOutcome replay_on_bullet(const aibo::SimulatedRobotModel& robot, const RecordedTrial& trial) {
   physics::World world(robot.robot(), robot.world_settings(1.0), trial.start);
   std::vector<physics::PdServo> pd = robot.make_servos();
-  std::array<int, 12> joint{};
-  for (int s = 0; s < 12; ++s) joint[s] = robot.joint_of_servo(s);
+  wear::PerServo<int> joint{};
+  for (int s = 0; s < wear::kServoCount; ++s) joint[s] = robot.joint_of_servo(s);
   const std::span<const double> q = world.joint_positions();
   const std::span<const double> qd = world.joint_velocities();
   Eigen::Vector3d last_m = world.base_position_m();
@@ -133,7 +133,7 @@ ReplayOutcome replay_on_bullet(const aibo::SimulatedRobotModel& robot, const Rec
   const double begin = thread_cpu_s();
   for (long frame = 0; frame < frames; ++frame) {
     for (int k = 1; k <= trial.steps_per_frame; ++k) {
-      for (int s = 0; s < 12; ++s) {
+      for (int s = 0; s < wear::kServoCount; ++s) {
         const int j = joint[s];
         world.set_joint_torque(j, pd[s].command_nm(trial.target_rad(frame, k, s),
                                                    trial.target_rad_s(frame, s), q[j], qd[j]));
@@ -183,8 +183,8 @@ double servo_pass_cpu_s(const aibo::SimulatedRobotModel& robot, const RecordedTr
                         bool feed_bank) {
   wear::ServoBank bank(robot.servo_table());
   std::vector<physics::PdServo> pd = robot.make_servos();
-  std::array<double, 12> friction_nm{};
-  for (int s = 0; s < 12; ++s) {
+  wear::PerServo<double> friction_nm{};
+  for (int s = 0; s < wear::kServoCount; ++s) {
     // wear feedback: only what wear adds to the new motor's friction (in its limits already)
     friction_nm[s] = bank.friction_nm(s) - bank.table().params(s).friction_new_nm;
     pd[s].set_backlash_rad(bank.backlash_rad(s));
@@ -192,8 +192,8 @@ double servo_pass_cpu_s(const aibo::SimulatedRobotModel& robot, const RecordedTr
   const double torque_scale = robot.params().torque_scale;
   const double frame_s = trial.steps_per_frame * trial.time_step_s;
   const long frames = static_cast<long>(trial.trace.size());
-  std::array<double, 12> q = trial.stand_rad;
-  std::array<double, 12> qd{};
+  wear::PerServo<double> q = trial.stand_rad;
+  wear::PerServo<double> qd{};
   double checksum = 0.0;
   const double begin = thread_cpu_s();
   for (long frame = 0; frame < frames; ++frame) {
@@ -202,7 +202,7 @@ double servo_pass_cpu_s(const aibo::SimulatedRobotModel& robot, const RecordedTr
       qd = trial.trace[frame - 1].joint_speed_rad_s;
     }
     for (int k = 1; k <= trial.steps_per_frame; ++k) {
-      for (int s = 0; s < 12; ++s) {
+      for (int s = 0; s < wear::kServoCount; ++s) {
         const aibo::ServoCommand command = aibo::command_servo(
             pd[s], bank.torque_limits(s, qd[s]), torque_scale, friction_nm[s],
             trial.target_rad(frame, k, s), trial.target_rad_s(frame, s), q[s], qd[s]);

@@ -15,6 +15,7 @@
 #include "aibo/sim/trial.h"
 #include "aibo/walk/gait_genes.h"
 #include "physics/world.h"
+#include "wear/servo_layout.h"
 
 namespace wearlab::bench {
 
@@ -26,7 +27,7 @@ struct RecordedTrial {
   aibo::GeneVector walked_genes{};             ///< the genes as walked (clamped, timing factor on)
   aibo::TrialProtocol protocol;                ///< the protocol it ran
   physics::InitialState start;                 ///< the stand start (physics joint order)
-  std::array<double, 12> stand_rad{};          ///< stand-pose targets, URBI order [rad]
+  wear::PerServo<double> stand_rad{};          ///< stand-pose targets, URBI order [rad]
   std::vector<aibo::TraceFrame> trace;         ///< every joint frame of the trial
   std::vector<aibo::SensorReadings> readings;  ///< what the robot answered, start then each frame
   long frames = 0;                             ///< joint frames the protocol sent

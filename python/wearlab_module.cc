@@ -353,6 +353,7 @@ class PythonLearner : public deal::Learner {
         name_(std::move(name)),
         object_(std::move(object)) {}
 
+  std::optional<deal::LearnerKind> kind() const override { return std::nullopt; }
   std::string name() const override { return name_; }
   std::unique_ptr<deal::Learner> clone() const override {
     return std::make_unique<PythonLearner>(*this);

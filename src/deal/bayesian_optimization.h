@@ -51,7 +51,7 @@ class BayesianOptimization final : public Learner {
                        const std::vector<Eigen::VectorXd>& initial_population,
                        const std::vector<double>& initial_values, std::uint64_t seed);
 
-  LearnerKind kind() const override { return LearnerKind::kBayesianOptimization; }
+  std::optional<LearnerKind> kind() const override { return LearnerKind::kBayesianOptimization; }
   std::unique_ptr<Learner> clone() const override;
 
   /// The hyperparameters of the last fit (none before the model is first used).

@@ -59,7 +59,7 @@ class Cmaes final : public Learner {
         const std::vector<Eigen::VectorXd>& initial_population,
         const std::vector<double>& initial_values, std::uint64_t seed);
 
-  LearnerKind kind() const override { return LearnerKind::kCmaes; }
+  std::optional<LearnerKind> kind() const override { return LearnerKind::kCmaes; }
   std::unique_ptr<Learner> clone() const override;
 
   /// λ, μ and μ_eff as computed from the defaults.

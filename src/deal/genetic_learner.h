@@ -94,7 +94,9 @@ class GeneticLearner : public Learner {
                  const std::vector<Eigen::VectorXd>& initial_population,
                  const std::vector<double>& initial_values, std::uint64_t seed);
 
-  LearnerKind kind() const override { return deal_ ? LearnerKind::kDeal : LearnerKind::kGa; }
+  std::optional<LearnerKind> kind() const override {
+    return deal_ ? LearnerKind::kDeal : LearnerKind::kGa;
+  }
   std::unique_ptr<Learner> clone() const override;
 
   /// The current population (population_size x n_genes each) and its fitness (speeds).

@@ -46,7 +46,7 @@ class HillClimber final : public Learner {
               const std::vector<Eigen::VectorXd>& initial_population,
               const std::vector<double>& initial_values, std::uint64_t seed);
 
-  LearnerKind kind() const override { return LearnerKind::kHillClimbing; }
+  std::optional<LearnerKind> kind() const override { return LearnerKind::kHillClimbing; }
   std::unique_ptr<Learner> clone() const override;
 
   /// The current individual (n x 1) and its speed.

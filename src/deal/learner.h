@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,11 +86,16 @@ class Learner {
   /// The best individual told so far (by told value; ties keep the earlier one).
   const Best& best() const { return best_; }
 
-  /// The factory kind of this learner.
-  virtual LearnerKind kind() const = 0;
+  /// The factory kind of this learner; none for a learner made outside the factory (a Python
+  /// object's, `wearlab.Learner`).
+  virtual std::optional<LearnerKind> kind() const = 0;
 
-  /// The factory name of this learner ("deal", "ga", "cmaes", ...): the name of `kind()`.
-  std::string name() const { return std::string(learner_kind_name(kind())); }
+  /// The learner's name: its kind's factory name ("deal", "ga", "cmaes", ...); a learner made
+  /// outside the factory names itself ("external" unless it says otherwise).
+  virtual std::string name() const {
+    const std::optional<LearnerKind> k = kind();
+    return k ? std::string(learner_kind_name(*k)) : std::string("external");
+  }
 
   /// A copy of this learner, state included.
   virtual std::unique_ptr<Learner> clone() const = 0;

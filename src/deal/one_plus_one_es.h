@@ -37,7 +37,7 @@ class OnePlusOneEs final : public Learner {
                const std::vector<Eigen::VectorXd>& initial_population,
                const std::vector<double>& initial_values, std::uint64_t seed);
 
-  LearnerKind kind() const override { return LearnerKind::kOnePlusOneEs; }
+  std::optional<LearnerKind> kind() const override { return LearnerKind::kOnePlusOneEs; }
   std::unique_ptr<Learner> clone() const override;
 
   /// The current step size σ (normalised coordinates).

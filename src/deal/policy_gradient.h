@@ -39,7 +39,7 @@ class PolicyGradient final : public Learner {
                  const std::vector<Eigen::VectorXd>& initial_population,
                  const std::vector<double>& initial_values, std::uint64_t seed);
 
-  LearnerKind kind() const override { return LearnerKind::kPolicyGradient; }
+  std::optional<LearnerKind> kind() const override { return LearnerKind::kPolicyGradient; }
   std::unique_ptr<Learner> clone() const override;
 
   /// The current policy θ (n x 1).

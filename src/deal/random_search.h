@@ -28,7 +28,7 @@ class RandomSearch final : public Learner {
                const std::vector<Eigen::VectorXd>& initial_population,
                const std::vector<double>& initial_values, std::uint64_t seed);
 
-  LearnerKind kind() const override { return LearnerKind::kRandomSearch; }
+  std::optional<LearnerKind> kind() const override { return LearnerKind::kRandomSearch; }
   std::unique_ptr<Learner> clone() const override;
 
  protected:

@@ -63,7 +63,7 @@ class WearAwareDeal final : public GeneticLearner {
                 const std::vector<double>& initial_values, std::uint64_t seed,
                 const std::vector<double>& initial_costs = {});
 
-  LearnerKind kind() const override { return LearnerKind::kDealWear; }
+  std::optional<LearnerKind> kind() const override { return LearnerKind::kDealWear; }
   std::unique_ptr<Learner> clone() const override;
 
   /// Total cost told so far [-].

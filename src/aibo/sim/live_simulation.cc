@@ -66,11 +66,9 @@ struct LiveSimulation::State {
   Eigen::Vector3d previous_velocity_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d acceleration_m_s2 = Eigen::Vector3d::Zero();
 
-  // the servo model's inputs over the running joint frame
+  // the physics steps of the running joint frame, and each motor's torque in the last one [N·m]
   int frame_steps = 0;
-  wear::PerServo<double> frame_torque{};
-  wear::PerServo<double> frame_speed{};
-  wear::PerServo<double> frame_peak{};
+  wear::PerServo<double> step_motor_nm{};
 };
 
 void LiveSimulation::State::step() {
@@ -93,28 +91,21 @@ void LiveSimulation::State::step() {
       duty[s] = 0.0;
     }
     world.set_joint_torque(j, joint_nm);
-    frame_torque[s] += motor_nm;
-    frame_peak[s] = std::max(frame_peak[s], std::abs(motor_nm));
+    step_motor_nm[s] = motor_nm;
   }
   world.step();
-  for (int s = 0; s < wear::kServoCount; ++s) frame_speed[s] += qd[joint[s]];
+  // the servo model at the physics rate, as in the trial
+  sample_servo_step(bank, world, joint, step_motor_nm);
 
   // accelerometer: the base's acceleration over the step
   const Eigen::Vector3d velocity = world.base_linear_velocity_m_s();
   acceleration_m_s2 = (velocity - previous_velocity_m_s) / world.settings().time_step_s;
   previous_velocity_m_s = velocity;
 
-  // the servo model every joint frame, with the frame's mean torques and speeds
+  // the servo model advanced once per joint frame, over the frame's samples
   if (++frame_steps == steps_per_frame) {
-    for (int s = 0; s < wear::kServoCount; ++s) {
-      frame_torque[s] /= frame_steps;
-      frame_speed[s] /= frame_steps;
-    }
-    bank.advance(frame_steps * world.settings().time_step_s, frame_torque, frame_speed, frame_peak);
+    bank.advance(frame_steps * world.settings().time_step_s);
     frame_steps = 0;
-    frame_torque.fill(0.0);
-    frame_speed.fill(0.0);
-    frame_peak.fill(0.0);
   }
 }
 

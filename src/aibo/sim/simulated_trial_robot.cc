@@ -126,10 +126,9 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
       duty_[s] = servo_duty(command.motor_nm, torque_scale * limits.drive_nm);
     }
     world_.step();
+    // the servo model at the physics rate
+    sample_servo_step(servos_, world_, joint_, step_motor_nm_);
     for (int s = 0; s < wear::kServoCount; ++s) {
-      // the servo model at the physics rate: the motor's torque heats the winding, the torque
-      // the gear train passed to the link (rotor inertia taken off) loads the teeth
-      servos_.sample(s, step_motor_nm_[s], world_.joint_drive_torque(joint_[s]), qd[joint_[s]]);
       speed_peak_[s] = std::max(speed_peak_[s], std::abs(qd[joint_[s]]));
     }
   }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -190,6 +191,14 @@ double gear_friction_nm(double friction_nm, double velocity_rad_s) {
 
 double servo_duty(double motor_nm, double available_nm) {
   return available_nm > 0.0 ? std::clamp(motor_nm / available_nm, -1.0, 1.0) : 0.0;
+}
+
+void sample_servo_step(wear::ServoBank& servos, const physics::World& world,
+                       const wear::PerServo<int>& joint, const wear::PerServo<double>& motor_nm) {
+  const std::span<const double> qd = world.joint_velocities();
+  for (int s = 0; s < wear::kServoCount; ++s) {
+    servos.sample(s, motor_nm[s], world.joint_drive_torque(joint[s]), qd[joint[s]]);
+  }
 }
 
 TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,

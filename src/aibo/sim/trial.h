@@ -167,6 +167,14 @@ double gear_friction_nm(double friction_nm, double velocity_rad_s);
 /// [N·m]), 0 when no torque is available.
 double servo_duty(double motor_nm, double available_nm);
 
+/// One physics step of every servo's model, just after `world` stepped: servo `s` is given its
+/// motor's torque `motor_nm[s]` [N·m] (current, heat, brushes, energy), the torque its gear
+/// train passed to joint `joint[s]` (physics::World::joint_drive_torque, the rotor's inertia
+/// taken off: teeth and bearing) and that joint's speed after the step [rad/s]. The trial and the
+/// live simulation couple the servo model this way, and advance `servos` once per joint frame.
+void sample_servo_step(wear::ServoBank& servos, const physics::World& world,
+                       const wear::PerServo<int>& joint, const wear::PerServo<double>& motor_nm);
+
 /// The robot's start: standing in `engine`'s stand pose with its paws just above the ground,
 /// the body at the genes' height and pitch, turned by the conditions' start yaw and roll and
 /// offset sideways by their start offset.

@@ -99,7 +99,6 @@ void visit_fields(Record& r, Visit&& visit) {
   visit("true_speed_cm_s", r.true_speed_cm_s);
   visit("best_speed_cm_s", r.best_speed_cm_s);
   visit("best_true_speed_cm_s", r.best_true_speed_cm_s);
-  visit("fell", r.fell);
   visit("end_reason", r.end_reason);
   visit("energy_j", r.energy_j);
   visit("life_used_max", r.life_used_max);

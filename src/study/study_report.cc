@@ -67,7 +67,7 @@ std::vector<RunMetrics> run_metrics(const StudySpec& spec, const std::vector<Run
         continue;
       }
       m.trials = *p.trial;
-      m.falls += p.fell ? 1 : 0;
+      m.falls += p.fell() ? 1 : 0;
       m.energy_j += p.energy_j;
       m.best_speed_cm_s = p.best_speed_cm_s;
       m.best_true_speed_cm_s = p.best_true_speed_cm_s;
@@ -113,7 +113,7 @@ std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
           << "," << csv_field(p.rejected_reason) << ","
           << (evaluated ? format_number(p.speed_cm_s) : "") << ","
           << format_number(p.best_speed_cm_s) << "," << format_number(p.best_true_speed_cm_s) << ","
-          << (evaluated ? (p.fell ? "true" : "false") : "") << ","
+          << (evaluated ? (p.fell() ? "true" : "false") : "") << ","
           << (evaluated ? format_number(p.energy_j) : "") << "," << format_number(p.life_used_max)
           << "," << format_number(p.life_used_sum) << ","
           << (evaluated ? format_number(p.winding_peak_c) : "");

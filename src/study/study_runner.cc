@@ -143,7 +143,7 @@ class RunExecutor {
     for (const ProposalRecord& r : record_.proposals) {
       if (r.phase != StudyPhase::kHistory || !r.trial) continue;
       first_phase.push_back(
-          {r.genes, r.speed_cm_s, !r.fell && r.end_reason == aibo::TrialEndReason::kCompleted});
+          {r.genes, r.speed_cm_s, r.end_reason == aibo::TrialEndReason::kCompleted});
     }
     deal::DealHistory history = deal::select_history(first_phase);
     if (history.individuals.size() < 2) {
@@ -256,7 +256,6 @@ class RunExecutor {
       stage.learner->tell(c, t.speed_cm_s, trial_cost(r));
       r.speed_cm_s = t.speed_cm_s;
       r.true_speed_cm_s = t.true_speed_cm_s;
-      r.fell = t.fell();
       r.end_reason = t.end_reason;
       r.energy_j = t.energy_j;
       r.life_used_max = t.life_used_max;

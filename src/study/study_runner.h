@@ -53,7 +53,6 @@ struct ProposalRecord {
   double true_speed_cm_s = 0.0;       ///< the same trial without timing noise [cm/s]
   double best_speed_cm_s = 0.0;       ///< learner's best measured speed so far [cm/s]
   double best_true_speed_cm_s = 0.0;  ///< noise-free speed of the learner's current best [cm/s]
-  bool fell = false;
   std::optional<aibo::TrialEndReason> end_reason;  ///< how its trial ended; none if not walked
   double energy_j = 0.0;                           ///< electrical energy of this trial [J]
   double life_used_max = 0.0;                      ///< robot's life used after this proposal [-]
@@ -62,6 +61,9 @@ struct ProposalRecord {
   double life_used_sum = 0.0;       ///< sum of the servos' life used after this proposal [-]
   double winding_peak_c = 0.0;      ///< hottest winding in this trial [°C]
   std::vector<aibo::ServoTrialSummary> servos;  ///< per servo (evaluated only)
+
+  /// Whether its trial ended in a fall.
+  bool fell() const { return end_reason == aibo::TrialEndReason::kFell; }
 };
 
 /// A finished (or interrupted) run.

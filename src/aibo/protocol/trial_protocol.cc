@@ -1,14 +1,23 @@
 #include "aibo/protocol/trial_protocol.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Core>
 
 namespace wearlab::aibo {
 namespace {
+
+// every end reason, in the order of its enum
+constexpr std::array kEndReasons = {
+    TrialEndReason::kCompleted,  TrialEndReason::kFell,       TrialEndReason::kTimeout,
+    TrialEndReason::kBlewUp,     TrialEndReason::kRobotFault, TrialEndReason::kInterrupted,
+    TrialEndReason::kBadReading,
+};
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
@@ -69,7 +78,7 @@ class ProtocolRun {
 
   ProtocolResult run() {
     std::optional<SensorReadings> first = robot_.start(result_.fault);
-    if (!first) return end(ProtocolEnd::kRobotFault, result_.fault.reason, false);
+    if (!first) return end(TrialEndReason::kRobotFault, result_.fault.reason, false);
     last_ = *first;
     first_time_s_ = last_.time_s;
     initial_pose_ = last_.joint_rad;
@@ -77,22 +86,22 @@ class ProtocolRun {
     start_phase(TrialPhase::kStand);
     while (true) {
       if (stop_ != nullptr && stop_->load()) {
-        return end(ProtocolEnd::kInterrupted, "interrupted by the operator", true);
+        return end(TrialEndReason::kInterrupted, "interrupted by the operator", true);
       }
       const FrameCommand command = next_command();
       std::optional<SensorReadings> reading = robot_.apply_frame(command, result_.fault);
-      if (!reading) return end(ProtocolEnd::kRobotFault, result_.fault.reason, true);
+      if (!reading) return end(TrialEndReason::kRobotFault, result_.fault.reason, true);
       ++result_.frames;
       last_targets_ = command.targets;
       last_ = *reading;
-      if (auto fall = check_fall()) return end(ProtocolEnd::kFell, *fall, true);
+      if (auto fall = check_fall()) return end(TrialEndReason::kFell, *fall, true);
       if (auto broken = advance_phase()) return end(broken->first, broken->second, true);
-      if (done_) return end(ProtocolEnd::kCompleted, "", false);
+      if (done_) return end(TrialEndReason::kCompleted, "", false);
     }
   }
 
  private:
-  using Broken = std::pair<ProtocolEnd, std::string>;
+  using Broken = std::pair<TrialEndReason, std::string>;
 
   double phase_elapsed_s() const { return last_.time_s - phase_start_s_; }
   int lap_number() const { return static_cast<int>(result_.lap_times_s.size()) + 1; }
@@ -210,7 +219,7 @@ class ProtocolRun {
     if (phase_elapsed_s() < p_.stand_s) return std::nullopt;
     if (gravity_sum_.norm() == 0.0) gravity_sum_ = vector_of(last_.accel_m_s2);
     if (!(gravity_sum_.norm() > 0.0)) {
-      return Broken{ProtocolEnd::kBadReading, "the accelerometer read zero while standing"};
+      return Broken{TrialEndReason::kBadReading, "the accelerometer read zero while standing"};
     }
     start_phase(TrialPhase::kWalk);
     return std::nullopt;
@@ -238,9 +247,9 @@ class ProtocolRun {
       return std::nullopt;
     }
     if (lap_s > p_.lap_time_limit_s) {
-      return Broken{ProtocolEnd::kTimeout, "lap " + std::to_string(lap_number()) +
-                                               ": no box within " +
-                                               seconds_text(p_.lap_time_limit_s) + " s"};
+      return Broken{TrialEndReason::kTimeout, "lap " + std::to_string(lap_number()) +
+                                                  ": no box within " +
+                                                  seconds_text(p_.lap_time_limit_s) + " s"};
     }
     return std::nullopt;
   }
@@ -274,9 +283,9 @@ class ProtocolRun {
       return std::nullopt;
     }
     if (phase_elapsed_s() > p_.turn_time_limit_s) {
-      return Broken{ProtocolEnd::kTimeout, "turn before lap " + std::to_string(lap_number()) +
-                                               ": not done within " +
-                                               seconds_text(p_.turn_time_limit_s) + " s"};
+      return Broken{TrialEndReason::kTimeout, "turn before lap " + std::to_string(lap_number()) +
+                                                  ": not done within " +
+                                                  seconds_text(p_.turn_time_limit_s) + " s"};
     }
     return std::nullopt;
   }
@@ -307,18 +316,22 @@ class ProtocolRun {
     standing_.clear();
   }
 
-  ProtocolResult end(ProtocolEnd how, const std::string& reason, bool stop_robot) {
-    result_.end = how;
+  ProtocolResult end(TrialEndReason how, const std::string& reason, bool stop_robot) {
+    // a fault of the simulation itself (NaN, runaway motion) is a blow-up, not the robot's
+    result_.end = how == TrialEndReason::kRobotFault && result_.fault.numerical
+                      ? TrialEndReason::kBlewUp
+                      : how;
     result_.reason = reason;
     result_.end_lap =
-        phase_ == TrialPhase::kWalk && how != ProtocolEnd::kCompleted ? lap_number() : 0;
+        phase_ == TrialPhase::kWalk && how != TrialEndReason::kCompleted ? lap_number() : 0;
     result_.robot_time_s = last_.time_s - first_time_s_;
-    if (how != ProtocolEnd::kCompleted)
-      note(last_.time_s, how == ProtocolEnd::kFell ? "fell" : "aborted");
-    if (how == ProtocolEnd::kCompleted) {
+    if (how != TrialEndReason::kCompleted)
+      note(last_.time_s, how == TrialEndReason::kFell ? "fell" : "aborted");
+    if (how == TrialEndReason::kCompleted) {
       result_.speed_cm_s = speed_cm_s(result_.lap_distances_m, result_.lap_times_s);
     }
-    if (stop_robot) robot_.stop(result_.fault.connection_lost && how == ProtocolEnd::kRobotFault);
+    if (stop_robot)
+      robot_.stop(result_.fault.connection_lost && how == TrialEndReason::kRobotFault);
     return std::move(result_);
   }
 
@@ -384,22 +397,36 @@ void validate_protocol(const TrialProtocol& p) {
           "plausible_max_cm_s must exceed plausible_min_cm_s >= 0");
 }
 
-const char* protocol_end_name(ProtocolEnd end) {
-  switch (end) {
-    case ProtocolEnd::kCompleted:
+std::string_view trial_end_reason_name(TrialEndReason reason) {
+  switch (reason) {
+    case TrialEndReason::kCompleted:
       return "completed";
-    case ProtocolEnd::kFell:
+    case TrialEndReason::kFell:
       return "fell";
-    case ProtocolEnd::kTimeout:
+    case TrialEndReason::kTimeout:
       return "timeout";
-    case ProtocolEnd::kRobotFault:
+    case TrialEndReason::kBlewUp:
+      return "blew-up";
+    case TrialEndReason::kRobotFault:
       return "robot-fault";
-    case ProtocolEnd::kInterrupted:
+    case TrialEndReason::kInterrupted:
       return "interrupted";
-    case ProtocolEnd::kBadReading:
+    case TrialEndReason::kBadReading:
       return "bad-reading";
   }
   return "robot-fault";
+}
+
+TrialEndReason parse_trial_end_reason(std::string_view name) {
+  for (TrialEndReason reason : kEndReasons) {
+    if (trial_end_reason_name(reason) == name) return reason;
+  }
+  std::string known;
+  for (TrialEndReason reason : kEndReasons) {
+    known += (known.empty() ? "" : ", ") + std::string(trial_end_reason_name(reason));
+  }
+  throw std::invalid_argument("trial end reason '" + std::string(name) + "': unknown (expected " +
+                              known + ")");
 }
 
 ProtocolResult run_protocol(const TrialProtocol& protocol, const GaitGenes& genes,

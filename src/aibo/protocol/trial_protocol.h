@@ -31,6 +31,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aibo/protocol/course.h"
@@ -75,18 +76,24 @@ struct TrialProtocol {
 /// Throws std::invalid_argument naming the setting for settings that cannot make a trial.
 void validate_protocol(const TrialProtocol& protocol);
 
-/// How a run of the protocol ended.
-enum class ProtocolEnd {
+/// How a trial (a run of the protocol, on either robot) ended.
+enum class TrialEndReason {
   kCompleted,    ///< every lap walked and timed
   kFell,         ///< the robot fell (tilt held, or the robot reported it)
   kTimeout,      ///< a lap or a turn exceeded its time limit
-  kRobotFault,   ///< the robot could not go on (link, malformed reply, blow-up)
+  kBlewUp,       ///< the simulated robot's physics produced NaN or runaway motion
+  kRobotFault,   ///< another fault of the robot (link, malformed reply)
   kInterrupted,  ///< the caller's stop flag
   kBadReading,   ///< a reading the protocol cannot use (the accelerometer read zero)
 };
 
-/// "completed", "fell", "timeout", "robot-fault", "interrupted" or "bad-reading".
-const char* protocol_end_name(ProtocolEnd end);
+/// "completed", "fell", "timeout", "blew-up", "robot-fault", "interrupted" or "bad-reading":
+/// the name in traces, CSV and JSON.
+std::string_view trial_end_reason_name(TrialEndReason reason);
+
+/// The end reason named `name` (one of trial_end_reason_name's); throws std::invalid_argument
+/// naming the bad value and the known ones.
+TrialEndReason parse_trial_end_reason(std::string_view name);
 
 /// A step of the protocol, on the robot's clock.
 struct ProtocolEvent {
@@ -96,7 +103,7 @@ struct ProtocolEvent {
 
 /// What a run of the protocol reports.
 struct ProtocolResult {
-  ProtocolEnd end = ProtocolEnd::kRobotFault;
+  TrialEndReason end = TrialEndReason::kRobotFault;
   std::string reason;                    ///< why it ended early (empty when completed)
   RobotFault fault;                      ///< the robot's fault (end == kRobotFault)
   std::vector<double> lap_times_s;       ///< each completed lap, robot clock [s]

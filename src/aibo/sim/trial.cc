@@ -23,40 +23,15 @@ GaitGenes walk_genes(const GaitGenes& clamped, double gait_timing_factor) {
   return GaitGenes(values);
 }
 
-constexpr std::array kEndReasons = {
-    TrialEndReason::kCompleted,  TrialEndReason::kFell,       TrialEndReason::kTimeout,
-    TrialEndReason::kBlewUp,     TrialEndReason::kRobotFault, TrialEndReason::kInterrupted,
-    TrialEndReason::kBadReading,
-};
-
-// the trial's end: the protocol's, with a numerical fault told apart as a blow-up
-TrialEndReason end_reason_of(const ProtocolResult& run) {
-  switch (run.end) {
-    case ProtocolEnd::kCompleted:
-      return TrialEndReason::kCompleted;
-    case ProtocolEnd::kFell:
-      return TrialEndReason::kFell;
-    case ProtocolEnd::kTimeout:
-      return TrialEndReason::kTimeout;
-    case ProtocolEnd::kRobotFault:
-      return run.fault.numerical ? TrialEndReason::kBlewUp : TrialEndReason::kRobotFault;
-    case ProtocolEnd::kInterrupted:
-      return TrialEndReason::kInterrupted;
-    case ProtocolEnd::kBadReading:
-      return TrialEndReason::kBadReading;
-  }
-  return TrialEndReason::kRobotFault;
-}
-
 // how the protocol ended, its laps and speeds (lap-time noise on the measured ones)
 void take_outcome(const ProtocolResult& run, const TrialConditions& conditions, TrialResult& r) {
-  r.end_reason = end_reason_of(run);
+  r.end_reason = run.end;
   r.fell_in_lap = r.fell() ? run.end_lap : 0;
   r.lap_times_s = run.lap_times_s;
   r.lap_distances_m = run.lap_distances_m;
   r.laps_completed = static_cast<int>(run.lap_times_s.size());
   r.unreachable_targets = static_cast<int>(run.unreachable_frames);
-  if (run.end != ProtocolEnd::kCompleted) return;
+  if (run.end != TrialEndReason::kCompleted) return;
   r.true_speed_cm_s = speed_cm_s(r.lap_distances_m, r.lap_times_s);
   for (int i = 0; i < r.laps_completed; ++i) {
     const double noise = i < static_cast<int>(conditions.lap_time_noise_s.size())
@@ -104,38 +79,6 @@ void take_account(const SimulatedRobotModel& robot, const SimulatedTrialRobot& s
 }
 
 }  // namespace
-
-std::string_view trial_end_reason_name(TrialEndReason reason) {
-  switch (reason) {
-    case TrialEndReason::kCompleted:
-      return "completed";
-    case TrialEndReason::kFell:
-      return "fell";
-    case TrialEndReason::kTimeout:
-      return "timeout";
-    case TrialEndReason::kBlewUp:
-      return "blew-up";
-    case TrialEndReason::kRobotFault:
-      return "robot-fault";
-    case TrialEndReason::kInterrupted:
-      return "interrupted";
-    case TrialEndReason::kBadReading:
-      return "bad-reading";
-  }
-  return "robot-fault";
-}
-
-TrialEndReason parse_trial_end_reason(std::string_view name) {
-  for (TrialEndReason reason : kEndReasons) {
-    if (trial_end_reason_name(reason) == name) return reason;
-  }
-  std::string known;
-  for (TrialEndReason reason : kEndReasons) {
-    known += (known.empty() ? "" : ", ") + std::string(trial_end_reason_name(reason));
-  }
-  throw std::invalid_argument("trial end reason '" + std::string(name) + "': unknown (expected " +
-                              known + ")");
-}
 
 int physics_steps_per_frame(double frame_s, double time_step_s, std::string_view who) {
   const int steps = static_cast<int>(std::lround(frame_s / time_step_s));

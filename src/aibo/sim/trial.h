@@ -66,26 +66,6 @@ struct ServoTrialSummary {
   double life_used = 0.0;          ///< largest of the above [-]
 };
 
-/// How a trial ended: the protocol's end (ProtocolEnd), with a numerical fault of the simulated
-/// robot told apart from its other faults.
-enum class TrialEndReason {
-  kCompleted,    ///< every lap walked and timed
-  kFell,         ///< the robot fell
-  kTimeout,      ///< a lap or a turn exceeded its time limit
-  kBlewUp,       ///< the physics produced NaN or runaway motion
-  kRobotFault,   ///< another fault of the robot
-  kInterrupted,  ///< the caller's stop flag
-  kBadReading,   ///< a reading the protocol cannot use
-};
-
-/// "completed", "fell", "timeout", "blew-up", "robot-fault", "interrupted" or "bad-reading":
-/// the name in traces, CSV and JSON.
-std::string_view trial_end_reason_name(TrialEndReason reason);
-
-/// The end reason named `name` (one of trial_end_reason_name's); throws std::invalid_argument
-/// naming the bad value and the known ones.
-TrialEndReason parse_trial_end_reason(std::string_view name);
-
 /// Whether a trial feels the wear of its servos: with kOn, the backlash and friction grown from
 /// gear wear act on the joints; with kOff, those of a new servo (the servos still heat and wear).
 enum class WearFeedback { kOff, kOn };

@@ -421,7 +421,7 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
   validate_protocol(options.protocol);
   UrbiTrialRobot robot(options);
   const ProtocolResult run = run_protocol(options.protocol, genes, robot, &stop_requested);
-  if (run.end == ProtocolEnd::kCompleted) {
+  if (run.end == TrialEndReason::kCompleted) {
     if (options.motors_off_at_end) {
       robot.stop(false);
     } else {
@@ -429,9 +429,9 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
     }
   }
   RobotTrialResult result = robot.take_result();
-  result.status = run.end == ProtocolEnd::kCompleted ? TrialStatus::kOk
-                  : run.end == ProtocolEnd::kFell    ? TrialStatus::kFell
-                                                     : TrialStatus::kAborted;
+  result.status = run.end == TrialEndReason::kCompleted ? TrialStatus::kOk
+                  : run.end == TrialEndReason::kFell    ? TrialStatus::kFell
+                                                        : TrialStatus::kAborted;
   result.abort_reason = run.reason;
   result.lap_times_s = run.lap_times_s;
   result.lap_distances_m = run.lap_distances_m;

@@ -20,7 +20,7 @@ class ScriptedRobot final : public TrialRobot {
   std::optional<SensorReadings> apply_frame(const FrameCommand& c, RobotFault& fault) override {
     ++frames_;
     if (frames_ == fault_at_frame) {
-      fault = {"scripted fault", false, false};
+      fault = {"scripted fault", false, numerical_fault};
       return std::nullopt;
     }
     if (c.phase == TrialPhase::kWalk) x_m_ += heading_ * speed_m_s * kFrameS;
@@ -32,6 +32,7 @@ class ScriptedRobot final : public TrialRobot {
 
   double speed_m_s = 0.25;
   long fault_at_frame = -1;
+  bool numerical_fault = false;  // the fault is the simulation's own (NaN, runaway motion)
   long tip_at_frame = -1;
   int stops = 0;
   Course course;
@@ -68,7 +69,7 @@ TEST(TrialProtocol, TimesLapsToBoxAndScoresGeometryDistances) {
   ScriptedRobot robot;
   const TrialProtocol protocol;
   const ProtocolResult r = run_protocol(protocol, gait_preset("thesis-gen002"), robot);
-  ASSERT_EQ(r.end, ProtocolEnd::kCompleted) << r.reason;
+  ASSERT_EQ(r.end, TrialEndReason::kCompleted) << r.reason;
   ASSERT_EQ(r.lap_times_s.size(), 2u);
   EXPECT_DOUBLE_EQ(r.lap_distances_m[0], lap_distance_m(protocol.course, 1));
   ASSERT_EQ(r.standing_chest_m.size(), 1u);
@@ -92,7 +93,7 @@ TEST(TrialProtocol, RobotFaultEndsRunAndStopsRobot) {
   ScriptedRobot robot;
   robot.fault_at_frame = 400;
   const ProtocolResult r = run_protocol(TrialProtocol{}, gait_preset("thesis-gen002"), robot);
-  EXPECT_EQ(r.end, ProtocolEnd::kRobotFault);
+  EXPECT_EQ(r.end, TrialEndReason::kRobotFault);
   EXPECT_EQ(r.reason, "scripted fault");
   EXPECT_EQ(r.end_lap, 1);
   EXPECT_EQ(r.frames, 399);
@@ -105,7 +106,7 @@ TEST(TrialProtocol, HeldTiltIsAFall) {
   ScriptedRobot robot;
   robot.tip_at_frame = 375;  // 3.0 s
   const ProtocolResult r = run_protocol(TrialProtocol{}, gait_preset("thesis-gen002"), robot);
-  EXPECT_EQ(r.end, ProtocolEnd::kFell);
+  EXPECT_EQ(r.end, TrialEndReason::kFell);
   EXPECT_NE(r.reason.find("fell in lap 1"), std::string::npos) << r.reason;
   EXPECT_NEAR(r.robot_time_s, 3.256, 1e-9);  // the first frame 0.25 s after 3.0 s
   EXPECT_EQ(robot.stops, 1);
@@ -118,7 +119,7 @@ TEST(TrialProtocol, LapWithoutBoxTimesOut) {
   TrialProtocol protocol;
   protocol.lap_time_limit_s = 2.0;
   const ProtocolResult r = run_protocol(protocol, gait_preset("thesis-gen002"), robot);
-  EXPECT_EQ(r.end, ProtocolEnd::kTimeout);
+  EXPECT_EQ(r.end, TrialEndReason::kTimeout);
   EXPECT_EQ(r.reason, "lap 1: no box within 2 s");
 }
 
@@ -136,5 +137,40 @@ TEST(TrialProtocol, RejectsBadSettings) {
   EXPECT_THROW(run_protocol(p, gait_preset("default"), robot), std::invalid_argument);
 }
 
+// A numerical fault of the robot (the simulation's NaN or runaway motion) ends the run as a
+// blow-up, not as a robot fault, and the robot is stopped.
+TEST(TrialProtocol, NumericalFaultEndsRunAsBlowUp) {
+  ScriptedRobot robot;
+  robot.fault_at_frame = 400;
+  robot.numerical_fault = true;
+  const ProtocolResult r = run_protocol(TrialProtocol{}, gait_preset("thesis-gen002"), robot);
+  EXPECT_EQ(r.end, TrialEndReason::kBlewUp);
+  EXPECT_EQ(r.reason, "scripted fault");
+  EXPECT_EQ(r.frames, 399);
+  EXPECT_EQ(robot.stops, 1);
+}
+
+// Every end reason's name parses back to it; an unknown name is refused naming it and the
+// known ones.
+TEST(TrialProtocol, EndReasonNamesRoundTripAndUnknownNamesAreRefused) {
+  for (TrialEndReason reason :
+       {TrialEndReason::kCompleted, TrialEndReason::kFell, TrialEndReason::kTimeout,
+        TrialEndReason::kBlewUp, TrialEndReason::kRobotFault, TrialEndReason::kInterrupted,
+        TrialEndReason::kBadReading}) {
+    EXPECT_EQ(parse_trial_end_reason(trial_end_reason_name(reason)), reason)
+        << trial_end_reason_name(reason);
+  }
+  EXPECT_EQ(trial_end_reason_name(TrialEndReason::kBlewUp), "blew-up");
+  try {
+    parse_trial_end_reason("tripped");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'tripped'"), std::string::npos) << what;
+    EXPECT_NE(what.find("completed, fell, timeout, blew-up"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
+
 }  // namespace wearlab::aibo

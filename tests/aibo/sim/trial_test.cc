@@ -308,27 +308,6 @@ TEST(Trial, CommandServoClipsToTheMotorAndSubtractsFriction) {
   EXPECT_DOUBLE_EQ(c.motor_nm, 0.5);
 }
 
-// Every end reason's name parses back to it; an unknown name is refused naming it and the
-// known ones.
-TEST(Trial, EndReasonNamesRoundTripAndUnknownNamesAreRefused) {
-  for (TrialEndReason reason :
-       {TrialEndReason::kCompleted, TrialEndReason::kFell, TrialEndReason::kTimeout,
-        TrialEndReason::kBlewUp, TrialEndReason::kRobotFault, TrialEndReason::kInterrupted,
-        TrialEndReason::kBadReading}) {
-    EXPECT_EQ(parse_trial_end_reason(trial_end_reason_name(reason)), reason)
-        << trial_end_reason_name(reason);
-  }
-  EXPECT_EQ(trial_end_reason_name(TrialEndReason::kBlewUp), "blew-up");
-  try {
-    parse_trial_end_reason("tripped");
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("'tripped'"), std::string::npos) << what;
-    EXPECT_NE(what.find("completed, fell, timeout, blew-up"), std::string::npos) << what;
-  }
-}
-
 // A joint frame of 8 ms is 8 steps of 1 ms; a frame that is not a whole number of steps is
 // refused, the message starting with the caller's name.
 TEST(Trial, PhysicsStepsPerFrameAreWholeOrRefused) {

@@ -717,7 +717,7 @@ TEST(RobotDriver, SameProtocolDrivesSimulatedTrialAndLoopbackRobot) {
   loopback.stop(false);
 
   for (const ProtocolResult* r : {&direct, &over_urbi}) {
-    ASSERT_EQ(r->end, ProtocolEnd::kCompleted) << r->reason;
+    ASSERT_EQ(r->end, TrialEndReason::kCompleted) << r->reason;
     ASSERT_EQ(r->lap_distances_m.size(), 1u);
     EXPECT_DOUBLE_EQ(r->lap_distances_m[0], lap_distance_m(protocol.course, 1));
     std::vector<std::string> steps;

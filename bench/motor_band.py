@@ -8,7 +8,12 @@ each logged gait.
     /usr/bin/python3 bench/motor_band.py --wearlab build/src/cli/wearlab \
         --log ../shared/data/thesis_laps.csv
 
-docs/simulated-robot.md, "The motor against the real robot's speeds", holds its output.
+With --grid TORQUES SPEEDS it walks issue 9's six targets instead, over the grid of
+torque_scale x motor_speed_scale on the default motor, and counts the targets each motor meets;
+--urdf replays a copy of the robot (another centre of mass, say).
+
+docs/simulated-robot.md, "The motor against the real robot's speeds" and "Why its hind paws
+drag", holds its output; docs/results/motor-grid.md the whole grid.
 """
 import argparse
 import concurrent.futures
@@ -31,6 +36,8 @@ MOTORS = [
     ("RE-max 17 class, 1.5 x the torque", REMAX, 1.5, 1.0),
     ("RE-max 17 class, twice the torque", REMAX, 2.0, 1.0),
 ]
+# the default motor's joint stall torque at 22 °C (servos.toml header) [N·m]
+REMAX_STALL_NM = 1.481
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -38,46 +45,98 @@ def run_json(command):
     return json.loads(subprocess.run(command, capture_output=True, text=True, check=True).stdout)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--wearlab", default="build/src/cli/wearlab")
-    ap.add_argument("--log", default="../shared/data/thesis_laps.csv")
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--lap-distance", default="nominal", choices=("nominal", "walked"),
-                    help="how validate reads the log's lap distance (docs/calibration.md)")
-    args = ap.parse_args()
-    with open(args.log, newline="") as f:
-        rows = list(csv.DictReader(f))
-    work = tempfile.mkdtemp(prefix="wearlab-motor-band-")
+def evaluate(args, rows, work, servos, torque, speed):
+    """validate's speeds and the trials' plausibility keys for one motor (a dict)."""
+    params = os.path.join(work, f"p_{torque}_{speed}.toml")
+    with open(params, "w") as p:
+        p.write(f"[simulator]\ntorque_scale = {torque}\nmotor_speed_scale = {speed}\n")
+    servos_path = os.path.join(REPO, servos)
+    report = run_json([args.wearlab, "validate", "--log", args.log, "--urdf", args.urdf,
+                       "--servos", servos_path,
+                       "--params", params, "--json", "--no-figure", "--jobs", str(args.jobs),
+                       "--lap-distance", args.lap_distance,
+                       "--out", os.path.join(work, f"validation_{torque}_{speed}")])
+    sim = {t["trial_id"]: t["sim_speed_cm_s"] for t in report["trials"]}
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
+        trials = list(ex.map(lambda r: run_json(
+            [args.wearlab, "trial", "--log", args.log, "--trial-id", r["trial_id"],
+             "--urdf", args.urdf, "--servos", servos_path, "--params", params, "--json"]), rows))
+    plaus = [t["plausibility"] for t in trials]
+    # the no-load speed at 22 °C, from the motor lines of the servo table and the scale
+    no_load = no_load_speed_rad_s(servos_path) * speed
+    return {
+        "speeds": [sim[r["trial_id"]] for r in rows],
+        "errors": [sim[r["trial_id"]] - float(r["speed_cm_s"]) for r in rows],
+        "mae": report["mae_cm_s"], "bias": report["bias_cm_s"], "spearman": report["spearman"],
+        "double_touchdowns": [p["double_touchdowns"] for p in plaus],
+        "slip_mm": max(p["slip_per_stance_mm_max"] for p in plaus),
+        "contact": min(p["stance_contact_fraction_min"] for p in plaus),
+        "swing_contact": max(p["swing_contact_fraction_max"] for p in plaus),
+        "speed_ratio": max(p["joint_speed_max_rad_s"] for p in plaus) / no_load,
+    }
+
+
+def print_band(args, rows, work):
+    """one row per motor of MOTORS"""
     print("| motor | " + " | ".join(r["trial_id"] for r in rows)
           + " | MAE / bias [cm/s] | Spearman | double touchdowns | slip max [mm] |"
           + " stance contact min | joint speed max / no-load |")
     print("|---|" + "---|" * (len(rows) + 6))
     print("| real robot | " + " | ".join(r["speed_cm_s"] for r in rows) + " | | | | | | |")
     for label, servos, torque, speed in MOTORS:
-        params = os.path.join(work, f"p_{torque}_{speed}.toml")
-        with open(params, "w") as p:
-            p.write(f"[simulator]\ntorque_scale = {torque}\nmotor_speed_scale = {speed}\n")
-        servos_path = os.path.join(REPO, servos)
-        report = run_json([args.wearlab, "validate", "--log", args.log, "--servos", servos_path,
-                           "--params", params, "--json", "--no-figure", "--jobs", str(args.jobs),
-                           "--lap-distance", args.lap_distance,
-                           "--out", os.path.join(work, "validation")])
-        sim = {t["trial_id"]: t["sim_speed_cm_s"] for t in report["trials"]}
-        with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
-            trials = list(ex.map(lambda r: run_json(
-                [args.wearlab, "trial", "--log", args.log, "--trial-id", r["trial_id"],
-                 "--servos", servos_path, "--params", params, "--json"]), rows))
-        plaus = [t["plausibility"] for t in trials]
-        dtd = [p["double_touchdowns"] for p in plaus]
-        # the no-load speed at 22 °C, from the motor lines of the servo table and the scale
-        no_load = no_load_speed_rad_s(servos_path) * speed
-        print(f"| {label} | " + " | ".join(f"{sim[r['trial_id']]:.1f}" for r in rows)
-              + f" | {report['mae_cm_s']:.1f} / {report['bias_cm_s']:+.1f}"
-              + f" | {report['spearman']:+.2f} | {min(dtd)}–{max(dtd)}"
-              + f" | {max(p['slip_per_stance_mm_max'] for p in plaus):.1f}"
-              + f" | {min(p['stance_contact_fraction_min'] for p in plaus):.2f}"
-              + f" | {max(p['joint_speed_max_rad_s'] for p in plaus) / no_load:.2f} |")
+        e = evaluate(args, rows, work, servos, torque, speed)
+        dtd = e["double_touchdowns"]
+        print(f"| {label} | " + " | ".join(f"{v:.1f}" for v in e["speeds"])
+              + f" | {e['mae']:.1f} / {e['bias']:+.1f} | {e['spearman']:+.2f}"
+              + f" | {min(dtd)}–{max(dtd)} | {e['slip_mm']:.1f} | {e['contact']:.2f}"
+              + f" | {e['speed_ratio']:.2f} |", flush=True)
+
+
+def print_grid(args, rows, work):
+    """issue 9's targets over a grid of torque_scale x motor_speed_scale on the default motor:
+    every gait within 3 cm/s, MAE <= 3, Spearman > 0, slip <= 2 mm, stance contact >= 0.9,
+    no joint above 1.1x its no-load speed"""
+    torques = [float(v) for v in args.grid[0].split(",")]
+    speeds = [float(v) for v in args.grid[1].split(",")]
+    print("| torque_scale | motor_speed_scale | no-load / stall at the joint | largest error [cm/s]"
+          " | MAE / bias | Spearman | slip max [mm] | stance contact min | swing contact max"
+          " | joint speed max / no-load | targets met |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    no_load = no_load_speed_rad_s(os.path.join(REPO, REMAX))
+    for torque in torques:
+        for speed in speeds:
+            e = evaluate(args, rows, work, REMAX, torque, speed)
+            worst = max(e["errors"], key=abs)
+            met = [abs(worst) <= 3.0, e["mae"] <= 3.0, e["spearman"] > 0.0,
+                   e["slip_mm"] <= 2.0, e["contact"] >= 0.9, e["speed_ratio"] <= 1.1]
+            print(f"| {torque:g} | {speed:g} | {no_load * speed:.2f} rad/s / "
+                  f"{REMAX_STALL_NM * torque / speed:.2f} N·m | {worst:+.1f}"
+                  f" | {e['mae']:.1f} / {e['bias']:+.1f} | {e['spearman']:+.2f}"
+                  f" | {e['slip_mm']:.1f} | {e['contact']:.2f} | {e['swing_contact']:.2f}"
+                  f" | {e['speed_ratio']:.2f}"
+                  f" | {sum(met)} of 6 |", flush=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--wearlab", default="build/src/cli/wearlab")
+    ap.add_argument("--log", default="../shared/data/thesis_laps.csv")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--urdf", default=os.path.join(REPO, "robots/aibo_ers7/aibo_ers7.urdf"),
+                    help="robot description (a copy with another centre of mass, say)")
+    ap.add_argument("--lap-distance", default="nominal", choices=("nominal", "walked"),
+                    help="how validate reads the log's lap distance (docs/calibration.md)")
+    ap.add_argument("--grid", nargs=2, metavar=("TORQUE_SCALES", "SPEED_SCALES"),
+                    help="comma-separated torque_scale and motor_speed_scale values: the "
+                         "targets over their grid on the default motor, instead of the band")
+    args = ap.parse_args()
+    with open(args.log, newline="") as f:
+        rows = list(csv.DictReader(f))
+    work = tempfile.mkdtemp(prefix="wearlab-motor-band-")
+    if args.grid:
+        print_grid(args, rows, work)
+    else:
+        print_band(args, rows, work)
 
 
 def no_load_speed_rad_s(servos_path):

@@ -24,6 +24,7 @@ std::string number(double v) {
 
 nlohmann::json plausibility_json(const aibo::Plausibility& p) {
   return {{"stance_contact_fraction_min", p.stance_contact_fraction_min},
+          {"swing_contact_fraction_max", p.swing_contact_fraction_max},
           {"double_touchdowns", p.double_touchdowns},
           {"slip_per_stance_mm_max", p.slip_per_stance_mm_max},
           {"joint_speed_max_rad_s", p.joint_speed_max_rad_s},

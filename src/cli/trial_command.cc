@@ -49,8 +49,8 @@ void print_text(const aibo::TrialResult& r) {
   const aibo::Plausibility& p = r.plausibility;
   std::cout << std::setprecision(3)
             << "plausibility: stance contact >= " << p.stance_contact_fraction_min
-            << ", double touchdowns " << p.double_touchdowns
-            << ", slip <= " << p.slip_per_stance_mm_max
+            << ", swing contact <= " << p.swing_contact_fraction_max << ", double touchdowns "
+            << p.double_touchdowns << ", slip <= " << p.slip_per_stance_mm_max
             << " mm/stance, joint speed <= " << p.joint_speed_max_rad_s << " rad/s ("
             << 100.0 * p.joint_speed_over_no_load_fraction << " % over no-load), torque-limited "
             << 100.0 * p.torque_limited_fraction << " %, stance sag " << p.stance_sag_mm

@@ -10,6 +10,8 @@ namespace {
 struct StanceAccount {
   long stance_frames = 0;
   long contact_frames = 0;
+  long swing_frames = 0;
+  long swing_contact_frames = 0;
   int touchdowns = 0;   // in the current stance
   double slip_m = 0.0;  // in the current stance
   bool in_stance = false;
@@ -33,6 +35,10 @@ void account_paws(const std::vector<PlausibilityFrame>& frames, Plausibility& ou
       const bool stance = f.walking && f.intended_stance[leg];
       if (!stance) {
         if (a.in_stance) close_stance(a, out);
+        if (f.walking) {
+          ++a.swing_frames;
+          if (f.paw_contact[leg]) ++a.swing_contact_frames;
+        }
         a.was_in_contact = f.paw_contact[leg];
         continue;
       }
@@ -54,6 +60,10 @@ void account_paws(const std::vector<PlausibilityFrame>& frames, Plausibility& ou
     if (a.stance_frames > 0) {
       out.stance_contact_fraction_min = std::min(
           out.stance_contact_fraction_min, double(a.contact_frames) / double(a.stance_frames));
+    }
+    if (a.swing_frames > 0) {
+      out.swing_contact_fraction_max = std::max(
+          out.swing_contact_fraction_max, double(a.swing_contact_frames) / double(a.swing_frames));
     }
   }
 }

@@ -36,6 +36,9 @@ struct PlausibilityFrame {
 struct Plausibility {
   /// Smallest, over the paws, share of intended-stance walking frames with the paw in contact [-].
   double stance_contact_fraction_min = 1.0;
+  /// Largest, over the paws, share of intended-swing walking frames with the paw in contact [-]:
+  /// a paw dragged along the ground instead of carried (0 for a walk that lifts every paw).
+  double swing_contact_fraction_max = 0.0;
   /// Touchdowns beyond the first within one intended stance (a paw that bounces), all paws.
   int double_touchdowns = 0;
   /// Largest horizontal travel of the paw's contact point while in contact within one stance

@@ -25,6 +25,25 @@ TEST(Plausibility, StanceContactFractionCountsContactFrames) {
   EXPECT_DOUBLE_EQ(plausibility_of(frames, 2.0).stance_contact_fraction_min, 0.9);
 }
 
+// A paw on the ground in 3 of its 4 intended-swing walking frames drags at 0.75; swing frames
+// while standing and stance frames do not count, and the largest paw is reported.
+TEST(Plausibility, SwingContactFractionCountsDraggedSwingFrames) {
+  std::vector<PlausibilityFrame> frames(6, walking_frame());
+  for (int i = 0; i < 4; ++i) {
+    frames[i].intended_stance[3] = false;  // RH swings for four frames
+    frames[i].paw_contact[3] = i != 2;     // and leaves the ground in one of them
+    frames[i].intended_stance[1] = false;  // RF swings cleanly
+    frames[i].paw_contact[1] = false;
+  }
+  frames[5].walking = false;  // a standing frame with RH "in swing" and down
+  frames[5].standing = true;
+  frames[5].intended_stance[3] = false;
+  EXPECT_DOUBLE_EQ(plausibility_of(frames, 2.0).swing_contact_fraction_max, 0.75);
+  EXPECT_DOUBLE_EQ(plausibility_of(std::vector<PlausibilityFrame>(3, walking_frame()), 2.0)
+                       .swing_contact_fraction_max,
+                   0.0);
+}
+
 // Contact 1, 1, 0, 1, 1 within one stance is one touchdown too many; a new stance after a
 // swing starts counting again.
 TEST(Plausibility, BounceWithinStanceIsOneDoubleTouchdown) {

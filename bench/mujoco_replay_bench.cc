@@ -16,7 +16,9 @@
 // reflected rotor inertia as joint armature (SimulatedRobotModel::armature_kg_m2, the inertia
 // of the trial's rotor rows), the trial's time step and paw friction. Only paws, lower legs,
 // body and head collide, and only with the floor (the trial's world has no self collision).
-// Everything else is MuJoCo's default (Euler, Newton solver, pyramidal cones).
+// Everything else is MuJoCo's default (Euler, Newton solver, pyramidal cones). A second MuJoCo
+// model follows issue 9's wording literally: plain position actuators (the law's kp, its kd as
+// joint damping, its torque bound as force range), without armature and without the law.
 
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -57,6 +59,16 @@ struct DataDeleter {
 };
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// how the MuJoCo robot's joints are driven
+enum class Actuation {
+  // the trial's PID law as torque (motor) actuators, each joint with its reflected rotor inertia
+  // as armature: the same geared actuator as the trial's
+  kTrialLaw,
+  // issue 9's wording: plain position actuators (kp of the trial's law, the law's kd as joint
+  // damping, force range of the law's bound), no armature and no law in front of them
+  kPosition,
+};
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -101,17 +113,24 @@ std::string number_text(double v) {
   return out.str();
 }
 
-// one torque actuator per leg servo (URBI order), its control range the bound of the trial's
-// servo law
-std::string actuators_mjcf(const aibo::SimulatedRobotModel& robot) {
+// one actuator per leg servo (URBI order), its force bounded as the trial's servo law: a torque
+// actuator the law drives, or a position actuator with the law's kp
+std::string actuators_mjcf(const aibo::SimulatedRobotModel& robot, Actuation actuation) {
   const std::vector<physics::PdServo> pd = robot.make_servos();
   std::ostringstream out;
   out << "  <actuator>\n";
   for (int s = 0; s < wear::kServoCount; ++s) {
     const std::string name(wear::kServoNames[s]);
-    out << "    <motor name=\"" << name << "\" joint=\"" << name << "\" gear=\"1\" "
-        << "ctrllimited=\"true\" ctrlrange=\"" << number_text(pd[s].torque_lower_nm()) << " "
-        << number_text(pd[s].torque_upper_nm()) << "\"/>\n";
+    const std::string range =
+        number_text(pd[s].torque_lower_nm()) + " " + number_text(pd[s].torque_upper_nm());
+    if (actuation == Actuation::kTrialLaw) {
+      out << "    <motor name=\"" << name << "\" joint=\"" << name << "\" gear=\"1\" "
+          << "ctrllimited=\"true\" ctrlrange=\"" << range << "\"/>\n";
+    } else {
+      out << "    <position name=\"" << name << "\" joint=\"" << name << "\" kp=\""
+          << number_text(pd[s].stiffness_nm_rad()) << "\" forcelimited=\"true\" forcerange=\""
+          << range << "\"/>\n";
+    }
   }
   out << "  </actuator>\n";
   return out.str();
@@ -119,7 +138,9 @@ std::string actuators_mjcf(const aibo::SimulatedRobotModel& robot) {
 
 // MuJoCo's MJCF of the URDF, completed for the trial but for the actuators (see the file
 // comment); one element per line, as mj_saveLastXML writes it
-std::string complete_mjcf(const aibo::SimulatedRobotModel& robot, const std::string& mjcf) {
+std::string complete_mjcf(const aibo::SimulatedRobotModel& robot, const std::string& mjcf,
+                          Actuation actuation) {
+  const std::vector<physics::PdServo> pd = robot.make_servos();
   const double friction = robot.world_settings(1.0).ground_friction;
   const double dt_s = robot.world_settings(1.0).time_step_s;
   const std::string friction_attr = " friction=\"" + std::to_string(friction) + " 0 0\"";
@@ -153,10 +174,14 @@ std::string complete_mjcf(const aibo::SimulatedRobotModel& robot, const std::str
                                                "\" conaffinity=\"0\"" + friction_attr + " ");
     } else if (line.find("<joint ") != std::string::npos) {
       const std::optional<int> servo = wear::servo_index(attribute(line, "name"));
-      if (servo) {
+      if (servo && actuation == Actuation::kTrialLaw) {
         // the geared motor's rotor, as the trial's world couples it (rigid spur train)
         line.insert(line.find("<joint ") + 7,
                     "armature=\"" + number_text(robot.armature_kg_m2(*servo)) + "\" ");
+      } else if (servo) {
+        // the law's kd as joint damping, which MuJoCo integrates implicitly
+        line.insert(line.find("<joint ") + 7,
+                    "damping=\"" + number_text(pd[*servo].damping_nm_s_rad()) + "\" ");
       }
     }
     out << line << "\n";
@@ -185,7 +210,8 @@ std::string saved_mjcf(const mjModel* model, const fs::path& path) {
 // and compiled again, which fuses the static links (paws, neck, head, tail) into their moving
 // parents; the actuators added (MuJoCo 2.2.2 fuses no static bodies in a model with
 // actuators). The files live in a scratch folder that is removed afterwards.
-ModelPtr load_mujoco_ers7(const aibo::SimulatedRobotModel& robot, const fs::path& urdf) {
+ModelPtr load_mujoco_ers7(const aibo::SimulatedRobotModel& robot, const fs::path& urdf,
+                          Actuation actuation) {
   std::string text = read_text(urdf);
   const std::size_t robot_tag = text.find("<robot");
   if (robot_tag == std::string::npos) throw std::invalid_argument(urdf.string() + ": no <robot>");
@@ -200,11 +226,13 @@ ModelPtr load_mujoco_ers7(const aibo::SimulatedRobotModel& robot, const fs::path
   try {
     write_text(scratch / "aibo_ers7.urdf", text);
     const ModelPtr imported = load_xml(scratch / "aibo_ers7.urdf");
-    write_text(scratch / "scene.xml",
-               complete_mjcf(robot, saved_mjcf(imported.get(), scratch / "imported.xml")));
+    write_text(
+        scratch / "scene.xml",
+        complete_mjcf(robot, saved_mjcf(imported.get(), scratch / "imported.xml"), actuation));
     const ModelPtr fused = load_xml(scratch / "scene.xml");
     const std::string fused_mjcf = saved_mjcf(fused.get(), scratch / "fused.xml");
-    write_text(scratch / "actuated.xml", insert_before_end(fused_mjcf, actuators_mjcf(robot)));
+    write_text(scratch / "actuated.xml",
+               insert_before_end(fused_mjcf, actuators_mjcf(robot, actuation)));
     model = load_xml(scratch / "actuated.xml");
   } catch (...) {
     fs::remove_all(scratch);
@@ -235,10 +263,10 @@ DataPtr start_state(const mjModel* m, const aibo::SimulatedRobotModel& robot,
   return d;
 }
 
-// the recorded targets replayed on MuJoCo: the trial's servo law into ctrl, one mj_step,
-// every step
+// the recorded targets replayed on MuJoCo, one mj_step every step: the trial's servo law into
+// ctrl, or the target itself into a position actuator's ctrl
 bench::ReplayOutcome replay_on_mujoco(const mjModel* m, const aibo::SimulatedRobotModel& robot,
-                                      const bench::RecordedTrial& trial) {
+                                      const bench::RecordedTrial& trial, Actuation actuation) {
   DataPtr d = start_state(m, robot, trial);
   std::vector<physics::PdServo> pd = robot.make_servos();
   wear::PerServo<int> qpos{};
@@ -256,8 +284,11 @@ bench::ReplayOutcome replay_on_mujoco(const mjModel* m, const aibo::SimulatedRob
   for (long frame = 0; frame < static_cast<long>(trial.trace.size()); ++frame) {
     for (int k = 1; k <= trial.steps_per_frame; ++k) {
       for (int s = 0; s < wear::kServoCount; ++s) {
-        d->ctrl[s] = pd[s].command_nm(trial.target_rad(frame, k, s), trial.target_rad_s(frame, s),
-                                      d->qpos[qpos[s]], d->qvel[qvel[s]]);
+        const double target_rad = trial.target_rad(frame, k, s);
+        d->ctrl[s] = actuation == Actuation::kPosition
+                         ? target_rad
+                         : pd[s].command_nm(target_rad, trial.target_rad_s(frame, s),
+                                            d->qpos[qpos[s]], d->qvel[qvel[s]]);
       }
       mj_step(m, d.get());
       contacts += d->ncon;
@@ -305,7 +336,9 @@ struct Fixture {
   aibo::SimulatedRobotModel robot{kRobotDir / "aibo_ers7.urdf", kRobotDir / "servos.toml"};
   aibo::GaitGenes genes = aibo::gait_preset("thesis-gen002");
   bench::RecordedTrial trial = bench::record_trial(robot, genes);
-  ModelPtr mujoco = load_mujoco_ers7(robot, kRobotDir / "aibo_ers7.urdf");
+  ModelPtr mujoco = load_mujoco_ers7(robot, kRobotDir / "aibo_ers7.urdf", Actuation::kTrialLaw);
+  ModelPtr mujoco_position =
+      load_mujoco_ers7(robot, kRobotDir / "aibo_ers7.urdf", Actuation::kPosition);
 };
 
 // the recorded targets on MuJoCo; one iteration = the whole trial's steps
@@ -314,7 +347,7 @@ void BM_MuJoCoReplay(benchmark::State& state) {
   bench::ReplayOutcome sum;
   bench::ReplayOutcome last;
   for (auto _ : state) {
-    last = replay_on_mujoco(f.mujoco.get(), f.robot, f.trial);
+    last = replay_on_mujoco(f.mujoco.get(), f.robot, f.trial, Actuation::kTrialLaw);
     add(sum, last);
   }
   report(state, sum, last, f.trial.time_step_s);
@@ -325,6 +358,19 @@ void BM_MuJoCoReplay(benchmark::State& state) {
   state.counters["colliders"] = colliders;
 }
 BENCHMARK(BM_MuJoCoReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// the recorded targets on MuJoCo's plain position actuators (issue 9's wording)
+void BM_MuJoCoPositionReplay(benchmark::State& state) {
+  const Fixture f;
+  bench::ReplayOutcome sum;
+  bench::ReplayOutcome last;
+  for (auto _ : state) {
+    last = replay_on_mujoco(f.mujoco_position.get(), f.robot, f.trial, Actuation::kPosition);
+    add(sum, last);
+  }
+  report(state, sum, last, f.trial.time_step_s);
+}
+BENCHMARK(BM_MuJoCoPositionReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // the same targets on Bullet with the same servo law (the trial's physics alone)
 void BM_BulletReplay(benchmark::State& state) {
@@ -339,19 +385,24 @@ void BM_BulletReplay(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// side by side: one iteration = one full trial, one MuJoCo replay of its targets and one Bullet
-// replay of them, so that all three meet the same machine load; ratio = trial steps/s over
-// MuJoCo steps/s (the target: >= 1), bullet_ratio = Bullet replay steps/s over MuJoCo steps/s
+// side by side: one iteration = one full trial, one MuJoCo replay of its targets with the trial's
+// law, one with plain position actuators and one Bullet replay, so that all four meet the same
+// machine load; ratio = trial steps/s over MuJoCo's with the law (the target: >= 1),
+// position_ratio = trial over MuJoCo's with position actuators, bullet_ratio = Bullet replay
+// over MuJoCo with the law
 void BM_TrialVersusMuJoCo(benchmark::State& state) {
   const Fixture f;
   bench::ReplayOutcome trial_sum;
   bench::ReplayOutcome mujoco_sum;
+  bench::ReplayOutcome position_sum;
   bench::ReplayOutcome bullet_sum;
   bench::ReplayOutcome trial_last;
   for (auto _ : state) {
     trial_last = run_full_trial(f.robot, f.genes);
     add(trial_sum, trial_last);
-    add(mujoco_sum, replay_on_mujoco(f.mujoco.get(), f.robot, f.trial));
+    add(mujoco_sum, replay_on_mujoco(f.mujoco.get(), f.robot, f.trial, Actuation::kTrialLaw));
+    add(position_sum,
+        replay_on_mujoco(f.mujoco_position.get(), f.robot, f.trial, Actuation::kPosition));
     add(bullet_sum, bench::replay_on_bullet(f.robot, f.trial));
   }
   const auto rate = [](const bench::ReplayOutcome& sum) {
@@ -362,6 +413,8 @@ void BM_TrialVersusMuJoCo(benchmark::State& state) {
   state.counters["bullet_steps_per_s"] = rate(bullet_sum);
   state.counters["ratio"] = rate(trial_sum) / rate(mujoco_sum);
   state.counters["bullet_ratio"] = rate(bullet_sum) / rate(mujoco_sum);
+  state.counters["mujoco_position_steps_per_s"] = rate(position_sum);
+  state.counters["position_ratio"] = rate(trial_sum) / rate(position_sum);
   state.counters["trial_x_real_time"] = rate(trial_sum) * f.trial.time_step_s;
   state.counters["trial_distance_m"] = trial_last.distance_m;
 }

@@ -6,8 +6,10 @@
 //   cmake --build build --target random_gaits
 //   build/bench/random_gaits --count 10000 --seed 1 --out random_gaits.csv
 //
-// Prints the count of each end reason, of unflagged non-finite results and of exceptions; the
-// exit code is 0 only when both of those are 0. --out writes one CSV row per gait.
+// Prints the count of each end reason, of non-finite results, of trials whose physics raised a
+// warning (World::step_warnings), each split into flagged and unflagged, and of exceptions; the
+// exit code is 0 only when the unflagged ones and the exceptions are 0. --out writes one CSV row
+// per gait.
 
 #include <chrono>
 #include <cmath>
@@ -85,13 +87,16 @@ int main(int argc, char** argv) {
       if (!csv) throw std::invalid_argument(o.out + ": cannot be written");
       csv << "gait";
       for (int g = 1; g <= aibo::kGeneCount; ++g) csv << ",g" << (g < 10 ? "0" : "") << g;
-      csv << ",end_reason,speed_cm_s,energy_j,life_used_max,winding_peak_c,finite,exception\n";
+      csv << ",end_reason,speed_cm_s,energy_j,life_used_max,winding_peak_c,finite,world_warnings,"
+             "exception\n";
       csv.precision(17);
     }
     std::map<std::string, long> ends;
     long unflagged_nonfinite = 0;
     long flagged_nonfinite = 0;
     long exceptions = 0;
+    long warned = 0;
+    long unflagged_warned = 0;
     double best_speed_cm_s = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     for (long i = 0; i < o.count; ++i) {
@@ -110,6 +115,7 @@ int main(int argc, char** argv) {
         finite = all_finite(r);
         const bool flagged = r.fell() || r.timed_out() || r.blew_up();
         if (!finite) ++(flagged ? flagged_nonfinite : unflagged_nonfinite);
+        if (r.world_warnings.any()) ++(flagged ? warned : unflagged_warned);
         if (finite) best_speed_cm_s = std::max(best_speed_cm_s, r.speed_cm_s);
       } catch (const std::exception& e) {
         ++exceptions;
@@ -120,7 +126,8 @@ int main(int argc, char** argv) {
         csv << i;
         for (int g = 0; g < aibo::kGeneCount; ++g) csv << "," << genes[g];
         csv << "," << end << "," << r.speed_cm_s << "," << r.energy_j << "," << r.life_used_max
-            << "," << r.winding_peak_c << "," << (finite ? 1 : 0) << ",\"" << what << "\"\n";
+            << "," << r.winding_peak_c << "," << (finite ? 1 : 0) << "," << r.world_warnings.total()
+            << ",\"" << what << "\"\n";
       }
     }
     const double wall_s =
@@ -130,9 +137,11 @@ int main(int argc, char** argv) {
     for (const auto& [end, n] : ends) std::cout << "  " << end << ": " << n << "\n";
     std::cout << "  non-finite results, flagged: " << flagged_nonfinite << "\n"
               << "  non-finite results, unflagged: " << unflagged_nonfinite << "\n"
+              << "  physics warnings (World::step_warnings), flagged: " << warned << "\n"
+              << "  physics warnings, unflagged: " << unflagged_warned << "\n"
               << "  exceptions: " << exceptions << "\n"
               << "  best finite speed: " << best_speed_cm_s << " cm/s\n";
-    return unflagged_nonfinite == 0 && exceptions == 0 ? 0 : 1;
+    return unflagged_nonfinite == 0 && unflagged_warned == 0 && exceptions == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "random_gaits: " << e.what() << "\n";
     return 2;

@@ -34,6 +34,21 @@ nlohmann::json plausibility_json(const aibo::Plausibility& p) {
           {"cost_of_transport", p.cost_of_transport}};
 }
 
+// every warning kind by name: how often, and where first (null when never)
+nlohmann::json world_warnings_json(const physics::WorldWarnings& warnings) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int k = 0; k < physics::kWorldWarningCount; ++k) {
+    const auto kind = static_cast<physics::WorldWarning>(k);
+    const physics::WarningStats& w = warnings[kind];
+    out[std::string(physics::world_warning_name(kind))] = {
+        {"count", w.count},
+        {"first_step", w.first_step < 0 ? nlohmann::json(nullptr) : nlohmann::json(w.first_step)},
+        {"first_joint_index",
+         w.first_joint < 0 ? nlohmann::json(nullptr) : nlohmann::json(w.first_joint)}};
+  }
+  return out;
+}
+
 nlohmann::json hours_json(double h) {
   return std::isfinite(h) ? nlohmann::json(h) : nlohmann::json(nullptr);
 }
@@ -106,6 +121,7 @@ nlohmann::json trial_json(const aibo::TrialResult& r) {
           {"winding_peak_c", r.winding_peak_c},
           {"plausibility", plausibility_json(r.plausibility)},
           {"realtime_factor", r.realtime_factor},
+          {"world_warnings", world_warnings_json(r.world_warnings)},
           {"servos", servos}};
 }
 

@@ -167,6 +167,7 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
   result.plausibility = plausibility_of(sim.plausibility_frames(), robot.robot().total_mass_kg(),
                                         -robot.world_settings(1.0).gravity_m_s2.z());
   result.realtime_factor = wall_s > 0.0 ? result.sim_time_s / wall_s : 0.0;
+  result.world_warnings = sim.world().step_warnings();
   return result;
 }
 

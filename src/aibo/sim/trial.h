@@ -22,6 +22,7 @@
 #include "aibo/walk/walk_engine.h"
 #include "deal/random.h"
 #include "physics/pd_servo.h"
+#include "physics/world.h"
 #include "wear/servo_bank.h"
 #include "wear/servo_layout.h"
 
@@ -98,6 +99,9 @@ struct TrialResult {
   double winding_peak_c = 0.0;            ///< hottest winding during the trial [°C]
   Plausibility plausibility;              ///< contact, joint-speed, torque, sag and cost measures
   double realtime_factor = 0.0;           ///< simulated s per wall s of the protocol loop alone [-]
+  /// Numerical trouble the physics raised during the trial (`World::step_warnings`), as data:
+  /// a healthy trial has none; a trial with any also ends as kBlewUp once its state is lost.
+  physics::WorldWarnings world_warnings;
 
   /// The robot fell.
   bool fell() const { return end_reason == TrialEndReason::kFell; }

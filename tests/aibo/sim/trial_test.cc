@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -182,6 +183,29 @@ TEST(Trial, HotServosLimitTheWalkAndTheWalkHeatsTheServos) {
   EXPECT_LT(hot.available_torque_min_nm, 0.5 * cool.available_torque_min_nm);
   EXPECT_GT(hot.torque_limited_share, cool.torque_limited_share);
   EXPECT_TRUE(hot.fell() || hot.timed_out() || hot.speed_cm_s < cool.speed_cm_s);
+}
+
+// A healthy trial raises no physics warning, and its result carries the world's (empty) record.
+TEST(Trial, HealthyTrialRaisesNoWorldWarning) {
+  wear::ServoBank bank(robot().servo_table());
+  const TrialResult r =
+      run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), TrialConditions{}, bank);
+  EXPECT_EQ(r.world_warnings.total(), 0);
+  EXPECT_FALSE(r.blew_up());
+}
+
+// A start offset that is not finite is bad input, refused before the first step with the
+// world's message, rather than a trial of NaNs.
+TEST(Trial, NonFiniteStartIsRefusedBeforeAnyStep) {
+  TrialConditions conditions;
+  conditions.start_offset_m = std::numeric_limits<double>::quiet_NaN();
+  wear::ServoBank bank(robot().servo_table());
+  try {
+    run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), conditions, bank);
+    FAIL() << "a NaN start offset was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
 }
 
 // A fall is a result, not an exception: a robot started on its side (80° roll) is reported as

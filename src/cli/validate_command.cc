@@ -54,9 +54,10 @@ std::string validation_csv(const aibo::ValidationReport& report) {
   for (std::string_view j : wear::kServoNames) out << "," << j << "_rms_error_rad";
   out << "\n";
   for (const aibo::TrialReplay& t : report.trials) {
-    out << study::csv_field(t.trial_id) << "," << t.line << "," << t.generation << "," << t.status
-        << "," << t.laps << "," << study::format_number(t.lap_distance_m) << ","
-        << (t.replayed ? 1 : 0) << "," << study::csv_field(t.note) << ","
+    out << study::csv_field(t.trial_id) << "," << t.line << "," << t.generation << ","
+        << aibo::to_string(t.status) << "," << t.laps << ","
+        << study::format_number(t.lap_distance_m) << "," << (t.replayed ? 1 : 0) << ","
+        << study::csv_field(t.note) << ","
         << (t.real_speed_cm_s ? study::format_number(*t.real_speed_cm_s) : "") << ",";
     if (t.replayed) {
       out << study::format_number(t.sim_speed_cm_s) << "," << study::format_number(t.error_cm_s)
@@ -105,7 +106,7 @@ nlohmann::json report_json(const aibo::ValidationReport& report, const std::stri
     nlohmann::json row = {{"trial_id", t.trial_id},
                           {"line", t.line},
                           {"generation", t.generation},
-                          {"status", t.status},
+                          {"status", aibo::to_string(t.status)},
                           {"laps", t.laps},
                           {"lap_distance_m", t.lap_distance_m},
                           {"replayed", t.replayed},

@@ -235,7 +235,7 @@ TrialReplay replay_row(const SimulatedRobotModel& robot, const LapLog& log, cons
   r.trial_id = row.trial_id;
   r.line = row.line;
   r.generation = row.generation;
-  r.status = to_string(row.status);
+  r.status = row.status;
   r.laps = row.laps;
   r.lap_distance_m = row.lap_distance_m;
   r.real_speed_cm_s = row.speed_cm_s;

@@ -115,7 +115,7 @@ struct TrialReplay {
   std::string trial_id;
   int line = 0;                           ///< line of the row in the log
   int generation = 0;                     ///< logged learner generation
-  std::string status;                     ///< logged status ("ok", "fell", "aborted")
+  TrialStatus status = TrialStatus::kOk;  ///< logged status
   int laps = 0;                           ///< logged laps
   double lap_distance_m = 0.0;            ///< logged lap length [m]
   bool replayed = false;                  ///< false: `note` says why the row was not compared

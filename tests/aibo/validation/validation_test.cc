@@ -213,6 +213,8 @@ TEST(Validation, SimulatorAgreesWithItsOwnLogAndTelemetry) {
   EXPECT_EQ(t.joints->frames_outside, 0);
   for (double e : t.joints->rms_error_rad) EXPECT_NEAR(e, 0.0, 1e-12);
   EXPECT_FALSE(report.trials[1].replayed);
+  EXPECT_EQ(report.trials[1].status, TrialStatus::kFell);
+  EXPECT_EQ(t.status, TrialStatus::kOk);
   EXPECT_NE(report.trials[1].note.find("fell"), std::string::npos) << report.trials[1].note;
   EXPECT_EQ(report.stats.count, 1);
 }

@@ -128,7 +128,9 @@ if(NOT WEARLAB_GIT_COMMIT)
   set(WEARLAB_GIT_COMMIT "unknown")
 endif()
 
-# libraries in dependency order: cli -> {study, view} -> aibo -> {physics, wear, deal}
+# libraries in dependency order: cli -> {study, view} -> aibo -> {physics, wear, deal}; aibo
+# and view read CSV through io
+add_subdirectory(src/io)
 add_subdirectory(src/physics)
 add_subdirectory(src/wear)
 add_subdirectory(src/deal)

@@ -18,6 +18,7 @@ function(wearlab_add_test_suite name)
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+add_subdirectory(io)
 add_subdirectory(physics)
 add_subdirectory(wear)
 add_subdirectory(deal)

@@ -23,5 +23,5 @@ add_library(wearlab_aibo STATIC
   validation/calibration.cc
 )
 target_include_directories(wearlab_aibo PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(wearlab_aibo PUBLIC wearlab_physics wearlab_wear wearlab_deal Eigen3::Eigen
+target_link_libraries(wearlab_aibo PUBLIC wearlab_physics wearlab_wear wearlab_deal wearlab_io Eigen3::Eigen
   PRIVATE wearlab_warnings tomlplusplus::tomlplusplus)

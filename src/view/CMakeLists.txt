@@ -48,5 +48,5 @@ add_library(wearlab_view STATIC
 # three.module.min.js is one long string literal
 set_source_files_properties(${view_generated} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 target_include_directories(wearlab_view PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(wearlab_view PUBLIC wearlab_aibo wearlab_physics nlohmann_json::nlohmann_json
+target_link_libraries(wearlab_view PUBLIC wearlab_aibo wearlab_physics wearlab_io nlohmann_json::nlohmann_json
   PRIVATE wearlab_warnings)

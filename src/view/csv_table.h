@@ -19,10 +19,12 @@ struct CsvTable {
   std::size_t index(std::string_view name) const;
 };
 
-/// Reads a CSV file: fields separated by commas, a field in double quotes may hold commas,
-/// line breaks and doubled quotes; a final newline and CR LF line ends are fine.
+/// Reads a CSV file (`io::split_csv`, line breaks allowed in quoted fields): fields separated by
+/// commas, a field in double quotes may hold commas, line breaks and doubled quotes; blank
+/// lines, a final newline and CR LF line ends are fine.
 /// @throws std::invalid_argument naming FILE:LINE for an unreadable or empty file, an
-///   unterminated quote, or a row with another number of fields than the header.
+///   unterminated quote, text after a closing quote, or a row with another number of fields
+///   than the header.
 CsvTable read_csv_table(const std::filesystem::path& path);
 
 }  // namespace wearlab::view

@@ -2,26 +2,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
+#include "io/csv.h"
+
 namespace wearlab::view {
-namespace {
-
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(
-        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-}  // namespace
 
 bool TraceTable::has(std::string_view name) const {
   for (const std::string& n : names_) {
@@ -38,41 +23,44 @@ const std::vector<double>& TraceTable::column(std::string_view name) const {
                               "' (expected a trace written by `wearlab trial --trace`)");
 }
 
-TraceTable read_trace_table(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path.string() + ": cannot read the trace");
-  TraceTable t;
-  t.source_ = path;
-  const std::string where = path.string() + ":";
-  std::string line;
-  if (!std::getline(in, line))
-    throw std::invalid_argument(where + "1: empty file, expected a header row");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  t.names_ = split_fields(line);
-  for (std::size_t i = 0; i < t.names_.size(); ++i) {
-    if (t.names_[i].empty()) {
+namespace {
+
+// the header's names: none empty, none twice
+void check_names(const std::vector<std::string>& names, const std::string& where) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) {
       throw std::invalid_argument(where + "1: column " + std::to_string(i + 1) + " has no name");
     }
     for (std::size_t j = 0; j < i; ++j) {
-      if (t.names_[j] == t.names_[i]) {
-        throw std::invalid_argument(where + "1: column '" + t.names_[i] + "' appears twice");
+      if (names[j] == names[i]) {
+        throw std::invalid_argument(where + "1: column '" + names[i] + "' appears twice");
       }
     }
   }
+}
+
+}  // namespace
+
+TraceTable read_trace_table(const std::filesystem::path& path) {
+  const std::vector<io::CsvRecord> records =
+      io::read_csv_file(path, io::LineBreaksInFields::kRefused);
+  TraceTable t;
+  t.source_ = path;
+  const std::string where = path.string() + ":";
+  if (records.empty()) throw std::invalid_argument(where + "1: empty file, expected a header row");
+  t.names_ = records.front().fields;
+  check_names(t.names_, where);
   t.columns_.resize(t.names_.size());
   std::size_t time_column = t.names_.size();
   for (std::size_t i = 0; i < t.names_.size(); ++i) {
     if (t.names_[i] == "time_s") time_column = i;
   }
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string> fields = split_fields(line);
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    if (records[r].blank()) continue;
+    const std::vector<std::string>& fields = records[r].fields;
+    const std::string at = where + std::to_string(records[r].line) + ": ";
     if (fields.size() != t.names_.size()) {
-      throw std::invalid_argument(where + std::to_string(line_number) + ": " +
-                                  std::to_string(fields.size()) + " fields, expected " +
+      throw std::invalid_argument(at + std::to_string(fields.size()) + " fields, expected " +
                                   std::to_string(t.names_.size()) + " as in the header");
     }
     for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -80,12 +68,12 @@ TraceTable read_trace_table(const std::filesystem::path& path) {
       double v = 0.0;
       const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
       if (ec != std::errc() || end != f.data() + f.size() || f.empty() || !std::isfinite(v)) {
-        throw std::invalid_argument(where + std::to_string(line_number) + ": column '" +
-                                    t.names_[i] + "': '" + f + "' is not a finite number");
+        throw std::invalid_argument(at + "column '" + t.names_[i] + "': '" + f +
+                                    "' is not a finite number");
       }
       if (i == time_column && !t.columns_[i].empty() && v <= t.columns_[i].back()) {
-        throw std::invalid_argument(where + std::to_string(line_number) + ": column 'time_s': " +
-                                    f + " s, expected more than the previous row's time");
+        throw std::invalid_argument(at + "column 'time_s': " + f +
+                                    " s, expected more than the previous row's time");
       }
       t.columns_[i].push_back(v);
     }

@@ -32,8 +32,9 @@ class TraceTable {
   std::size_t frames_ = 0;
 };
 
-/// Reads a trace CSV: a header of unique, non-empty names, then rows of as many finite numbers,
-/// with `time_s` (when present) strictly increasing. Blank lines and a final newline are fine.
+/// Reads a trace CSV (`io::split_csv`, no line breaks in fields): a header of unique, non-empty
+/// names, then rows of as many finite numbers, with `time_s` (when present) strictly
+/// increasing. Blank lines and a final newline are fine.
 /// @throws std::invalid_argument naming FILE:LINE and the column for an unreadable file, an
 ///   empty or duplicate name, a row with the wrong number of fields, a field that is not a
 ///   finite number, time going backwards, or no rows at all.

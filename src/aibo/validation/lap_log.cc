@@ -19,6 +19,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "io/csv.h"
+
 namespace wearlab::aibo {
 namespace {
 
@@ -64,84 +66,19 @@ using FieldError = std::function<void(const std::string&, const std::string&)>;
 // ---------------------------------------------------------------------------------------------
 // reading CSV text
 
-struct CsvLine {
-  int number = 0;                   // 1-based line number
-  std::vector<std::string> fields;  // unquoted
-};
+using CsvLine = io::CsvRecord;
 
-// the file's lines, split into fields (RFC 4180 quoting, no line breaks inside a field)
+// the file's lines, split into fields (RFC 4180 quoting, no line breaks inside a field); a
+// blank line is an error anywhere but as the file's last line
 std::vector<CsvLine> read_csv_lines(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw std::invalid_argument(path.string() + ": cannot open (expected a readable CSV file)");
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
-
-  std::vector<CsvLine> lines;
-  std::size_t start = 0;
-  int number = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    ++number;
-    start = end + 1;
-
-    // split one line, honouring double quotes
-    CsvLine parsed;
-    parsed.number = number;
-    std::string field;
-    bool quoted = false;
-    bool was_quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (quoted) {
-        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-          field.push_back('"');
-          ++i;
-        } else if (c == '"') {
-          quoted = false;
-        } else {
-          field.push_back(c);
-        }
-      } else if (c == ',') {
-        parsed.fields.push_back(field);
-        field.clear();
-        was_quoted = false;
-      } else if (c == '"' && field.empty() && !was_quoted) {
-        quoted = true;
-        was_quoted = true;
-      } else if (was_quoted) {
-        throw std::invalid_argument(path.string() + ":" + std::to_string(number) + ": column " +
-                                    std::to_string(parsed.fields.size() + 1) +
-                                    ": text after a closing quote (expected a comma)");
-      } else {
-        field.push_back(c);
-      }
-    }
-    if (quoted) {
-      throw std::invalid_argument(path.string() + ":" + std::to_string(number) + ": column " +
-                                  std::to_string(parsed.fields.size() + 1) +
-                                  ": unterminated quote (fields may not span lines)");
-    }
-    parsed.fields.push_back(field);
-    lines.push_back(std::move(parsed));
-  }
-  // a blank line is an error anywhere but as the file's last line
+  std::vector<CsvLine> lines = io::read_csv_file(path, io::LineBreaksInFields::kRefused);
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const bool blank = lines[i].fields.size() == 1 && lines[i].fields[0].empty();
-    if (blank && i + 1 < lines.size()) {
-      throw std::invalid_argument(path.string() + ":" + std::to_string(lines[i].number) +
+    if (lines[i].blank() && i + 1 < lines.size()) {
+      throw std::invalid_argument(path.string() + ":" + std::to_string(lines[i].line) +
                                   ": empty line (expected a row of values)");
     }
   }
-  if (!lines.empty() && lines.back().fields.size() == 1 && lines.back().fields[0].empty()) {
-    lines.pop_back();
-  }
+  if (!lines.empty() && lines.back().blank()) lines.pop_back();
   if (lines.empty()) {
     throw std::invalid_argument(path.string() + ":1: empty file (expected a header line)");
   }
@@ -181,7 +118,7 @@ class RowReader {
     }
   }
 
-  std::string prefix() const { return path_.string() + ":" + std::to_string(line_.number) + ": "; }
+  std::string prefix() const { return path_.string() + ":" + std::to_string(line_.line) + ": "; }
 
   [[noreturn]] void fail_column(std::size_t c, const std::string& message) const {
     throw std::invalid_argument(prefix() + "column " + std::to_string(c + 1) + " (" +
@@ -218,7 +155,7 @@ class RowReader {
     return value;
   }
 
-  int line_number() const { return line_.number; }
+  int line_number() const { return line_.line; }
 
  private:
   const std::filesystem::path& path_;

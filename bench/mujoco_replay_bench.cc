@@ -341,16 +341,23 @@ struct Fixture {
       load_mujoco_ers7(robot, kRobotDir / "aibo_ers7.urdf", Actuation::kPosition);
 };
 
-// the recorded targets on MuJoCo; one iteration = the whole trial's steps
-void BM_MuJoCoReplay(benchmark::State& state) {
-  const Fixture f;
+// every iteration one replay of the recorded targets on the MuJoCo model of `actuation`, and the
+// counters of their sum
+void replay_iterations(benchmark::State& state, const Fixture& f, Actuation actuation) {
+  const mjModel* m = actuation == Actuation::kTrialLaw ? f.mujoco.get() : f.mujoco_position.get();
   bench::ReplayOutcome sum;
   bench::ReplayOutcome last;
   for (auto _ : state) {
-    last = replay_on_mujoco(f.mujoco.get(), f.robot, f.trial, Actuation::kTrialLaw);
+    last = replay_on_mujoco(m, f.robot, f.trial, actuation);
     add(sum, last);
   }
   report(state, sum, last, f.trial.time_step_s);
+}
+
+// the recorded targets on MuJoCo; one iteration = the whole trial's steps
+void BM_MuJoCoReplay(benchmark::State& state) {
+  const Fixture f;
+  replay_iterations(state, f, Actuation::kTrialLaw);
   // the model as MuJoCo compiled it: bodies (static links fused) and robot colliders
   int colliders = 0;
   for (int g = 0; g < f.mujoco->ngeom; ++g) colliders += f.mujoco->geom_contype[g] != 0 ? 1 : 0;
@@ -362,13 +369,7 @@ BENCHMARK(BM_MuJoCoReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
 // the recorded targets on MuJoCo's plain position actuators (issue 9's wording)
 void BM_MuJoCoPositionReplay(benchmark::State& state) {
   const Fixture f;
-  bench::ReplayOutcome sum;
-  bench::ReplayOutcome last;
-  for (auto _ : state) {
-    last = replay_on_mujoco(f.mujoco_position.get(), f.robot, f.trial, Actuation::kPosition);
-    add(sum, last);
-  }
-  report(state, sum, last, f.trial.time_step_s);
+  replay_iterations(state, f, Actuation::kPosition);
 }
 BENCHMARK(BM_MuJoCoPositionReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
 

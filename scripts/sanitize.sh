@@ -4,7 +4,7 @@
 #   scripts/sanitize.sh                   # everything (docs/hardening.md gives the time)
 #   scripts/sanitize.sh study_tests -R 'StudySpec|Journal'   # one test binary, a ctest subset
 #   scripts/sanitize.sh study_tests,physics_tests -R 'Journal|MeshLoader'   # several binaries
-#   scripts/sanitize.sh --no-cli wear_tests,deal_tests,physics_tests -L '^(wear|deal|physics)_tests$'
+#   scripts/sanitize.sh --no-cli wear_tests,deal_tests,physics_tests,io_tests -L '^(wear|deal|physics|io)_tests$'
 # The first argument, when given, is the build target (or a comma-separated list of them; the
 # wearlab command is built too, as tests start it, unless --no-cli comes first: for suites that
 # never start it); the rest go to ctest. Without ctest options the MPI tests (MpiStudy.*) run

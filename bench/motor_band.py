@@ -36,8 +36,6 @@ MOTORS = [
     ("RE-max 17 class, 1.5 x the torque", REMAX, 1.5, 1.0),
     ("RE-max 17 class, twice the torque", REMAX, 2.0, 1.0),
 ]
-# the default motor's joint stall torque at 22 °C (servos.toml header) [N·m]
-REMAX_STALL_NM = 1.481
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -103,6 +101,7 @@ def print_grid(args, rows, work):
           " | joint speed max / no-load | targets met |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     no_load = no_load_speed_rad_s(os.path.join(REPO, REMAX))
+    stall = stall_torque_nm(os.path.join(REPO, REMAX))
     for torque in torques:
         for speed in speeds:
             e = evaluate(args, rows, work, REMAX, torque, speed)
@@ -110,7 +109,7 @@ def print_grid(args, rows, work):
             met = [abs(worst) <= 3.0, e["mae"] <= 3.0, e["spearman"] > 0.0,
                    e["slip_mm"] <= 2.0, e["contact"] >= 0.9, e["speed_ratio"] <= 1.1]
             print(f"| {torque:g} | {speed:g} | {no_load * speed:.2f} rad/s / "
-                  f"{REMAX_STALL_NM * torque / speed:.2f} N·m | {worst:+.1f}"
+                  f"{stall * torque / speed:.2f} N·m | {worst:+.1f}"
                   f" | {e['mae']:.1f} / {e['bias']:+.1f} | {e['spearman']:+.2f}"
                   f" | {e['slip_mm']:.1f} | {e['contact']:.2f} | {e['swing_contact']:.2f}"
                   f" | {e['speed_ratio']:.2f}"
@@ -139,8 +138,8 @@ def main():
         print_band(args, rows, work)
 
 
-def no_load_speed_rad_s(servos_path):
-    """(V - R I0) / (k_M N) of the table's J1 motor at its reference temperature [rad/s]."""
+def motor_lines(servos_path):
+    """the [common] and [types.J1] keys of a servo table, as text"""
     values = {}
     section = ""
     with open(servos_path) as f:
@@ -151,12 +150,25 @@ def no_load_speed_rad_s(servos_path):
             elif "=" in line and section in ("[common]", "[types.J1]"):
                 key, value = (s.strip() for s in line.split("=", 1))
                 values[key] = value
-    v = float(values["supply_voltage_v"])
-    r = float(values["resistance_ohm"])
-    i0 = float(values["no_load_current_a"])
-    k = float(values["torque_constant_nm_a"])
-    n = float(values["gear_ratio"])
-    return (v - r * i0) / (k * n)
+    return values
+
+
+def no_load_speed_rad_s(servos_path):
+    """(V - R I0) / (k_M N) of the table's J1 motor at its reference temperature [rad/s]."""
+    m = {k: float(v) for k, v in motor_lines(servos_path).items() if k in (
+        "supply_voltage_v", "resistance_ohm", "no_load_current_a", "torque_constant_nm_a",
+        "gear_ratio")}
+    return (m["supply_voltage_v"] - m["resistance_ohm"] * m["no_load_current_a"]) / (
+        m["torque_constant_nm_a"] * m["gear_ratio"])
+
+
+def stall_torque_nm(servos_path):
+    """N eta k_M (V/R - I0) of the table's J1 motor at its reference temperature [N m]."""
+    m = {k: float(v) for k, v in motor_lines(servos_path).items() if k in (
+        "supply_voltage_v", "resistance_ohm", "no_load_current_a", "torque_constant_nm_a",
+        "gear_ratio", "gear_efficiency")}
+    return m["gear_ratio"] * m["gear_efficiency"] * m["torque_constant_nm_a"] * (
+        m["supply_voltage_v"] / m["resistance_ohm"] - m["no_load_current_a"])
 
 
 if __name__ == "__main__":

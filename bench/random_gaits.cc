@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     long unflagged_nonfinite = 0;
     long flagged_nonfinite = 0;
     long exceptions = 0;
-    long warned = 0;
+    long flagged_warned = 0;
     long unflagged_warned = 0;
     double best_speed_cm_s = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
         finite = all_finite(r);
         const bool flagged = r.fell() || r.timed_out() || r.blew_up();
         if (!finite) ++(flagged ? flagged_nonfinite : unflagged_nonfinite);
-        if (r.world_warnings.any()) ++(flagged ? warned : unflagged_warned);
+        if (r.world_warnings.any()) ++(flagged ? flagged_warned : unflagged_warned);
         if (finite) best_speed_cm_s = std::max(best_speed_cm_s, r.speed_cm_s);
       } catch (const std::exception& e) {
         ++exceptions;
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     for (const auto& [end, n] : ends) std::cout << "  " << end << ": " << n << "\n";
     std::cout << "  non-finite results, flagged: " << flagged_nonfinite << "\n"
               << "  non-finite results, unflagged: " << unflagged_nonfinite << "\n"
-              << "  physics warnings (World::step_warnings), flagged: " << warned << "\n"
+              << "  physics warnings (World::step_warnings), flagged: " << flagged_warned << "\n"
               << "  physics warnings, unflagged: " << unflagged_warned << "\n"
               << "  exceptions: " << exceptions << "\n"
               << "  best finite speed: " << best_speed_cm_s << " cm/s\n";

@@ -137,6 +137,17 @@ py::dict trace_arrays(const std::vector<aibo::TraceFrame>& trace) {
   d["winding_c"] = frames_array(trace, &aibo::TraceFrame::winding_c);
   d["life_used"] = frames_array(trace, &aibo::TraceFrame::life_used);
   d["paw_contact"] = frames_array(trace, &aibo::TraceFrame::paw_contact);
+  d["paw_stance"] = frames_array(trace, &aibo::TraceFrame::paw_stance);
+  py::array_t<double> paw_position_m({trace.size(), std::size_t{aibo::kLegCount}, std::size_t{3}});
+  auto paws = paw_position_m.mutable_unchecked<3>();
+  for (std::size_t f = 0; f < trace.size(); ++f) {
+    for (std::size_t leg = 0; leg < aibo::kLegCount; ++leg) {
+      for (std::size_t a = 0; a < 3; ++a) paws(f, leg, a) = trace[f].paw_position_m[leg][a];
+    }
+  }
+  d["paw_position_m"] = paw_position_m;
+  d["paw_normal_force_n"] = frames_array(trace, &aibo::TraceFrame::paw_normal_force_n);
+  d["com_m"] = frames_array(trace, &aibo::TraceFrame::com_m);
   d["servos"] = servos;
   return d;
 }

@@ -38,6 +38,22 @@ Eigen::Vector3d to_eigen(const btVector3& v) {
   return Eigen::Vector3d(v.x(), v.y(), v.z());
 }
 
+// the whole multibody's mass [kg] and first moment of mass about the world origin [kg·m];
+// every Bullet body's frame sits at its centre of mass
+struct MassMoment {
+  double mass_kg = 0.0;
+  Eigen::Vector3d moment_kg_m = Eigen::Vector3d::Zero();
+};
+
+MassMoment mass_moment(const btMultiBody& mb) {
+  MassMoment m{mb.getBaseMass(), mb.getBaseMass() * to_eigen(mb.getBasePos())};
+  for (int i = 0; i < mb.getNumLinks(); ++i) {
+    m.mass_kg += mb.getLinkMass(i);
+    m.moment_kg_m += mb.getLinkMass(i) * to_eigen(mb.getLink(i).m_cachedWorldTransform.getOrigin());
+  }
+  return m;
+}
+
 btQuaternion to_bt(const Eigen::Quaterniond& q) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
@@ -934,16 +950,13 @@ double World::kinetic_energy_j() const {
   return energy_j;
 }
 
+Eigen::Vector3d World::centre_of_mass_m() const {
+  const MassMoment m = mass_moment(*impl_->multi_body);
+  return m.moment_kg_m / m.mass_kg;
+}
+
 double World::potential_energy_j() const {
-  const Impl& s = *impl_;
-  const btMultiBody& mb = *s.multi_body;
-  double energy_j = -mb.getBaseMass() * to_eigen(mb.getBasePos()).dot(s.settings.gravity_m_s2);
-  for (int i = 0; i < mb.getNumLinks(); ++i) {
-    energy_j -=
-        mb.getLinkMass(i) *
-        to_eigen(mb.getLink(i).m_cachedWorldTransform.getOrigin()).dot(s.settings.gravity_m_s2);
-  }
-  return energy_j;
+  return -mass_moment(*impl_->multi_body).moment_kg_m.dot(impl_->settings.gravity_m_s2);
 }
 
 double World::mechanical_energy_j() const {

@@ -274,6 +274,9 @@ class World {
   /// One flag per link (links().size()): 1 when the link touched the ground in the last step.
   std::span<const std::uint8_t> ground_contacts() const;
 
+  /// Centre of mass of the whole robot, world frame [m] (3).
+  Eigen::Vector3d centre_of_mass_m() const;
+
   /// Kinetic energy of all bodies and rotors [J].
   double kinetic_energy_j() const;
   /// Gravitational potential energy of all bodies relative to the world origin [J].

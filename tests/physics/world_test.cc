@@ -372,6 +372,43 @@ TEST(World, QuadrupedStandsOnItsPaws) {
   EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
+// the world's centre of mass (from Bullet's bodies) is the URDF links' mass-weighted centres
+// of mass at their poses; in free fall it follows g t² / 2 to the integrator's first-order
+// error, and however the servos swing the legs (internal torques, no external horizontal
+// force) it keeps its horizontal position up to an error that halves with the time step
+TEST(World, CentreOfMassFallsFreelyWhateverTheLegsDo) {
+  const RobotModel model = load_robot_model(data_path("quadruped.urdf"));
+  const InitialState start{.base_position_m = {0.1, -0.2, 2.0},
+                           .base_orientation = Eigen::Quaterniond(
+                               Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized())),
+                           .joint_positions = testing::quadruped_pose(0.2, 0.4)};
+  const std::vector<PdServo> servos = testing::make_servos(model, 10.0, 0.05);
+  // the horizontal drift of the centre of mass after 0.4 s of legs swinging at 2 Hz [m]
+  const auto drift_m = [&](double dt_s) {
+    World world(model, WorldSettings{.time_step_s = dt_s}, start);
+    const Eigen::Vector3d start_m = world.centre_of_mass_m();
+    const int steps = static_cast<int>(std::lround(0.4 / dt_s));
+    for (int n = 1; n <= steps; ++n) {
+      const double phase = 2.0 * std::numbers::pi * 2.0 * world.time_s();
+      testing::servo_step(world, servos, testing::quadruped_pose(0.5 * std::sin(phase), 0.6));
+      Eigen::Vector3d links_moment = Eigen::Vector3d::Zero();
+      for (int i = 0; i < static_cast<int>(model.links().size()); ++i) {
+        links_moment += model.links()[i].mass_kg * (world.link_pose(i) * model.links()[i].com_m);
+      }
+      const Eigen::Vector3d com_m = world.centre_of_mass_m();
+      EXPECT_LT((com_m - links_moment / model.total_mass_kg()).norm(), 1e-12) << n;
+      const double t = n * dt_s;
+      EXPECT_NEAR(com_m.z(), start_m.z() - 0.5 * kG * t * t, 0.5 * kG * dt_s * t + 1e-9) << n;
+    }
+    EXPECT_TRUE(testing::no_step_warnings(world));
+    return (world.centre_of_mass_m() - start_m).head<2>().norm();
+  };
+  const double coarse_m = drift_m(kDt);
+  const double fine_m = drift_m(kDt / 2.0);
+  EXPECT_LT(coarse_m, 2e-4);
+  EXPECT_NEAR(fine_m / coarse_m, 0.5, 0.1);
+}
+
 // trajectory of the quadruped trotting in place for 2 s: base pose and joint angles every step
 std::vector<double> trot_trajectory(const RobotModel& model) {
   World world(model, {},

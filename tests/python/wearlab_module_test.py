@@ -96,6 +96,17 @@ def test_trace_arrays_cover_the_trial():
     assert t["life_used"].shape == (n, 12)
     assert np.all(np.diff(t["life_used"], axis=0) >= 0)
     assert list(t["life_used"][-1]) == [s["life_used"] for s in py["servos"]]
+    # paws and centre of mass: standing still before the walk (1.0-1.4 s), the four paws carry
+    # the robot's weight (1.628 kg) and the centre of mass lies over the paws' rectangle
+    assert t["paw_stance"].shape == (n, 4) and t["paw_stance"].dtype == np.bool_
+    assert t["paw_position_m"].shape == (n, 4, 3) and t["paw_normal_force_n"].shape == (n, 4)
+    assert t["com_m"].shape == (n, 3)
+    still = (t["time_s"] >= 1.0) & (t["time_s"] <= 1.4)
+    weight_n = t["paw_normal_force_n"][still].sum(axis=1)
+    assert abs(weight_n.mean() - 1.628 * 9.81) < 0.02 * 1.628 * 9.81
+    paws_xy = t["paw_position_m"][still][:, :, :2]
+    com_xy = t["com_m"][still][:, :2]
+    assert np.all(com_xy > paws_xy.min(axis=1)) and np.all(com_xy < paws_xy.max(axis=1))
 
 
 def test_servo_and_life_match_cli_json():

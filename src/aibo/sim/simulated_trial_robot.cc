@@ -198,6 +198,14 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
     f.life_used[s] = servos_.life_used(s);
   }
   f.paw_contact = p.paw_contact;
+  f.paw_stance = p.intended_stance;
+  for (int leg = 0; leg < 4; ++leg) {
+    const Eigen::Vector3d paw = world_.link_point_m(robot_.paw_link(leg));
+    f.paw_position_m[leg] = {paw.x(), paw.y(), paw.z()};
+    f.paw_normal_force_n[leg] = world_.link_ground_normal_force_n(robot_.paw_link(leg));
+  }
+  const Eigen::Vector3d com = world_.centre_of_mass_m();
+  f.com_m = {com.x(), com.y(), com.z()};
   trace_->push_back(f);
 }
 

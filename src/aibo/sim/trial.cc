@@ -190,7 +190,11 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
     for (std::string_view j : wear::kServoNames) out << "," << j << "_" << prefix;
   }
   for (Leg leg : kAllLegs) out << ",paw_" << leg_code(leg) << "_contact";
-  out << "\n";
+  for (Leg leg : kAllLegs) {
+    const std::string paw = ",paw_" + leg_code(leg);
+    out << paw << "_stance" << paw << "_x_m" << paw << "_y_m" << paw << "_z_m" << paw << "_force_n";
+  }
+  out << ",com_x_m,com_y_m,com_z_m\n";
   out << std::setprecision(9);
   for (const TraceFrame& f : trace) {
     out << f.time_s;
@@ -200,6 +204,12 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
       for (double v : *block) out << "," << v;
     }
     for (bool c : f.paw_contact) out << "," << (c ? 1 : 0);
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      out << "," << (f.paw_stance[leg] ? 1 : 0);
+      for (double v : f.paw_position_m[leg]) out << "," << v;
+      out << "," << f.paw_normal_force_n[leg];
+    }
+    for (double v : f.com_m) out << "," << v;
     out << "\n";
   }
   if (!out) throw std::runtime_error(path.string() + ": write failed");

@@ -122,6 +122,11 @@ struct TraceFrame {
   wear::PerServo<double> winding_c{};          ///< winding temperature [°C]
   wear::PerServo<double> life_used{};  ///< servo's cumulative life used, largest mechanism [-]
   std::array<bool, kLegCount> paw_contact{};  ///< paw on the ground (LF, RF, LH, RH)
+  std::array<bool, kLegCount> paw_stance{};   ///< the walk's intended stance per paw
+  /// Centre of the paw ball per paw, world frame [m] (x, y, z).
+  std::array<std::array<double, 3>, kLegCount> paw_position_m{};
+  std::array<double, kLegCount> paw_normal_force_n{};  ///< ground's normal force on the paw [N]
+  std::array<double, 3> com_m{};  ///< the whole robot's centre of mass, world frame [m]
 };
 
 /// The joint servo law of the trial (shared by the trial and the live simulation): the PD

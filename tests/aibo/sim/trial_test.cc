@@ -1,5 +1,6 @@
 #include "aibo/sim/trial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +10,11 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "aibo/validation/lap_log.h"
 
@@ -269,6 +273,42 @@ TEST(Trial, WornGearsWalkMeasurablyDifferently) {
   const double noise = std::abs(new_a - new_b);
   EXPECT_GT(worn - new_a, 3.0 * noise) << "new " << new_a << " / " << new_b << ", worn " << worn;
   EXPECT_GT(worn, 1.1 * new_a);
+}
+
+// A trot stands on one diagonal, and the diagonal sweeps fore and aft under the centre of mass
+// through each stance by about the stroke, so gravity tips the body about it toward the hind
+// swing paw early in every stance (docs/simulated-robot.md, "Why its hind paws drag"). The
+// tipping grows with the stroke: thesis-gen095 with its own 13.2 cm per cycle rolls more than
+// 4 degrees and drags its hind paws through most of their swing; the same gait with a 3 cm
+// stroke rolls under 2 degrees and carries them clear in most swing frames.
+TEST(Trial, DiagonalTippingGrowsWithTheStroke) {
+  const auto walk = [&](double stroke_cm) {
+    GeneVector values = gait_preset("thesis-gen095").values();
+    values[gene_index(Gene::kMaximumForwardSpeed)] = stroke_cm;
+    TrialProtocol protocol = short_protocol();
+    protocol.lap_time_limit_s = 8.0;
+    wear::ServoBank bank(robot().servo_table());
+    std::vector<TraceFrame> trace;
+    const TrialResult r = run_trial(robot(), GaitGenes(values), protocol, TrialConditions{}, bank,
+                                    WearFeedback::kOn, &trace);
+    // |roll| through the steady walk: from 5 cm past the start to 35 cm (of the 44 cm lap)
+    std::vector<double> roll_deg;
+    for (const TraceFrame& f : trace) {
+      if (f.base_pose[0] < 0.05 || f.base_pose[0] > 0.35) continue;
+      const Eigen::Quaterniond o(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
+      const Eigen::Vector3d up = o.toRotationMatrix().col(2);
+      roll_deg.push_back(std::abs(std::atan2(up.y(), up.z())) * 180.0 / std::numbers::pi);
+    }
+    std::sort(roll_deg.begin(), roll_deg.end());
+    const double roll_p95_deg = roll_deg.at(roll_deg.size() * 95 / 100);
+    return std::pair(roll_p95_deg, r.plausibility.swing_contact_fraction_max);
+  };
+  const auto [long_roll_deg, long_swing] = walk(13.164);
+  const auto [short_roll_deg, short_swing] = walk(3.0);
+  EXPECT_GT(long_roll_deg, 4.0);
+  EXPECT_GT(long_swing, 0.5);
+  EXPECT_LT(short_roll_deg, 2.0);
+  EXPECT_LT(short_swing, 0.3);
 }
 
 // Protocols that cannot be walked are rejected with the field's name.

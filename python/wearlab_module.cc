@@ -147,7 +147,12 @@ py::dict trace_arrays(const std::vector<aibo::TraceFrame>& trace) {
   }
   d["paw_position_m"] = paw_position_m;
   d["paw_normal_force_n"] = frames_array(trace, &aibo::TraceFrame::paw_normal_force_n);
+  d["paw_slip_m"] = frames_array(trace, &aibo::TraceFrame::paw_slip_m);
   d["com_m"] = frames_array(trace, &aibo::TraceFrame::com_m);
+  py::list phase;
+  for (const aibo::TraceFrame& f : trace)
+    phase.append(std::string(aibo::trial_phase_name(f.phase)));
+  d["phase"] = phase;
   d["servos"] = servos;
   return d;
 }

@@ -100,7 +100,8 @@ def test_trace_arrays_cover_the_trial():
     # the robot's weight (1.628 kg) and the centre of mass lies over the paws' rectangle
     assert t["paw_stance"].shape == (n, 4) and t["paw_stance"].dtype == np.bool_
     assert t["paw_position_m"].shape == (n, 4, 3) and t["paw_normal_force_n"].shape == (n, 4)
-    assert t["com_m"].shape == (n, 3)
+    assert t["com_m"].shape == (n, 3) and t["paw_slip_m"].shape == (n, 4)
+    assert len(t["phase"]) == n and t["phase"][0] == "stand" and "turn" in t["phase"]
     still = (t["time_s"] >= 1.0) & (t["time_s"] <= 1.4)
     weight_n = t["paw_normal_force_n"][still].sum(axis=1)
     assert abs(weight_n.mean() - 1.628 * 9.81) < 0.02 * 1.628 * 9.81

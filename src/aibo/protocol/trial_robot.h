@@ -9,6 +9,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "wear/servo_layout.h"
 
@@ -33,8 +34,15 @@ struct SensorReadings {
   std::optional<double> box_bearing_rad;
 };
 
-/// What the protocol is doing in a frame (for the robot's own records).
-enum class TrialPhase { kStand, kWalk, kSettle, kTurn };
+/// What the protocol is doing in a frame (for the robot's own records). A trace CSV writes the
+/// number (its `phase` column), so the numbers are fixed.
+enum class TrialPhase { kStand = 0, kWalk = 1, kSettle = 2, kTurn = 3 };
+
+/// Name of a phase: "stand", "walk", "settle" or "turn" (the Python module's trace `phase`).
+constexpr std::string_view trial_phase_name(TrialPhase phase) {
+  constexpr std::string_view kNames[] = {"stand", "walk", "settle", "turn"};
+  return kNames[static_cast<int>(phase)];
+}
 
 /// One joint frame sent to the robot.
 struct FrameCommand {

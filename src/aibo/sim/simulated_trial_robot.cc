@@ -203,9 +203,13 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
     const Eigen::Vector3d paw = world_.link_point_m(robot_.paw_link(leg));
     f.paw_position_m[leg] = {paw.x(), paw.y(), paw.z()};
     f.paw_normal_force_n[leg] = world_.link_ground_normal_force_n(robot_.paw_link(leg));
+    const bool held = p.paw_contact[leg] && plausibility_.size() >= 2 &&
+                      plausibility_[plausibility_.size() - 2].paw_contact[leg];
+    f.paw_slip_m[leg] = held ? p.paw_contact_travel_m[leg] : 0.0;
   }
   const Eigen::Vector3d com = world_.centre_of_mass_m();
   f.com_m = {com.x(), com.y(), com.z()};
+  f.phase = command.phase;
   trace_->push_back(f);
 }
 

@@ -192,9 +192,10 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
   for (Leg leg : kAllLegs) out << ",paw_" << leg_code(leg) << "_contact";
   for (Leg leg : kAllLegs) {
     const std::string paw = ",paw_" + leg_code(leg);
-    out << paw << "_stance" << paw << "_x_m" << paw << "_y_m" << paw << "_z_m" << paw << "_force_n";
+    out << paw << "_stance" << paw << "_x_m" << paw << "_y_m" << paw << "_z_m" << paw << "_force_n"
+        << paw << "_slip_m";
   }
-  out << ",com_x_m,com_y_m,com_z_m\n";
+  out << ",com_x_m,com_y_m,com_z_m,phase\n";
   out << std::setprecision(9);
   for (const TraceFrame& f : trace) {
     out << f.time_s;
@@ -207,10 +208,10 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
     for (int leg = 0; leg < kLegCount; ++leg) {
       out << "," << (f.paw_stance[leg] ? 1 : 0);
       for (double v : f.paw_position_m[leg]) out << "," << v;
-      out << "," << f.paw_normal_force_n[leg];
+      out << "," << f.paw_normal_force_n[leg] << "," << f.paw_slip_m[leg];
     }
     for (double v : f.com_m) out << "," << v;
-    out << "\n";
+    out << "," << static_cast<int>(f.phase) << "\n";
   }
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }

@@ -126,7 +126,14 @@ struct TraceFrame {
   /// Centre of the paw ball per paw, world frame [m] (x, y, z).
   std::array<std::array<double, 3>, kLegCount> paw_position_m{};
   std::array<double, kLegCount> paw_normal_force_n{};  ///< ground's normal force on the paw [N]
+  /// Horizontal travel of each paw ball's contact point over the frame, when the paw touched
+  /// the ground in this frame and the one before, else 0 [m]. `slip_per_stance_mm_max` sums it
+  /// over each intended stance of walk and turn frames, from the stance's second frame on.
+  std::array<double, kLegCount> paw_slip_m{};
   std::array<double, 3> com_m{};  ///< the whole robot's centre of mass, world frame [m]
+  /// What the protocol was doing; the CSV's `phase` column writes it as its number (0 stand,
+  /// 1 walk, 2 settle, 3 turn), so that every field of a trace is a number.
+  TrialPhase phase = TrialPhase::kStand;
 };
 
 /// The joint servo law of the trial (shared by the trial and the live simulation): the PD
@@ -192,7 +199,7 @@ TrialResult run_trial(const SimulatedRobotModel& robot, const GaitGenes& genes,
                       wear::ServoBank& servos, WearFeedback wear_feedback = WearFeedback::kOn,
                       std::vector<TraceFrame>* trace = nullptr);
 
-/// Writes a trace as CSV (one row per frame; columns named with units).
+/// Writes a trace as CSV (one row per frame; columns named with units; every field a number).
 void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceFrame>& trace);
 
 }  // namespace wearlab::aibo

@@ -97,6 +97,42 @@ TEST(Trial, SameTrialTwiceGivesIdenticalTraceBytes) {
   EXPECT_TRUE(bytes[0] == bytes[1]);
 }
 
+// Every row of a trace CSV has one field per header column, and the header names the paw,
+// centre-of-mass and phase columns that analyses read by name; the phase field is the phase's
+// number (0 stand, 1 walk, 2 settle, 3 turn).
+TEST(Trial, TraceCsvRowsMatchTheirHeader) {
+  const std::filesystem::path path = std::filesystem::path(WEARLAB_TEST_TMP) / "trace_columns.csv";
+  std::filesystem::create_directories(path.parent_path());
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), TrialConditions{}, bank,
+            WearFeedback::kOn, &trace);
+  write_trace_csv(path, trace);
+  std::ifstream in(path);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  std::vector<std::string> header;
+  for (std::size_t start = 0, comma = 0; comma != std::string::npos; start = comma + 1) {
+    comma = line.find(',', start);
+    header.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
+  }
+  for (const char* name :
+       {"paw_LF_stance", "paw_RH_x_m", "paw_LH_force_n", "paw_RF_slip_m", "com_z_m", "phase"}) {
+    EXPECT_NE(std::find(header.begin(), header.end(), name), header.end()) << name;
+  }
+  EXPECT_EQ(header.back(), "phase");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    ASSERT_EQ(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1,
+              header.size())
+        << "row " << rows;
+    const std::string phase = line.substr(line.rfind(',') + 1);
+    EXPECT_TRUE(phase == "0" || phase == "1" || phase == "2" || phase == "3") << phase;
+  }
+  EXPECT_EQ(rows, trace.size());
+}
+
 // The trace's life used per servo never decreases from frame to frame and ends at the life
 // used the trial reports for that servo.
 TEST(Trial, TraceLifeUsedGrowsToTheServosLifeUsed) {
@@ -273,6 +309,45 @@ TEST(Trial, WornGearsWalkMeasurablyDifferently) {
   const double noise = std::abs(new_a - new_b);
   EXPECT_GT(worn - new_a, 3.0 * noise) << "new " << new_a << " / " << new_b << ", worn " << worn;
   EXPECT_GT(worn, 1.1 * new_a);
+}
+
+// The trace carries the plausibility's slip frame by frame: summing each paw's traced slip over
+// its intended stances of walk and turn frames, from each stance's second frame, gives
+// slip_per_stance_mm_max; and the trace names the protocol's phases in their order (the trial
+// ends when the last settle has brought the robot to its stand).
+TEST(Trial, TracedSlipSumsToThePlausibilitySlip) {
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  TrialProtocol protocol = short_protocol();
+  protocol.laps = 2;
+  const TrialResult r = run_trial(robot(), gait_preset("thesis-gen047"), protocol,
+                                  TrialConditions{}, bank, WearFeedback::kOn, &trace);
+  double largest_m = 0.0;
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    double stance_m = 0.0;
+    bool in_stance = false;
+    for (const TraceFrame& f : trace) {
+      const bool walking = f.phase == TrialPhase::kWalk || f.phase == TrialPhase::kTurn;
+      if (!(walking && f.paw_stance[leg])) {
+        in_stance = false;
+        continue;
+      }
+      if (!in_stance) stance_m = 0.0;
+      if (in_stance) stance_m += f.paw_slip_m[leg];
+      in_stance = true;
+      largest_m = std::max(largest_m, stance_m);
+    }
+  }
+  EXPECT_GT(largest_m, 0.0);
+  EXPECT_NEAR(1000.0 * largest_m, r.plausibility.slip_per_stance_mm_max, 1e-9);
+  std::vector<TrialPhase> phases;
+  for (const TraceFrame& f : trace) {
+    if (phases.empty() || phases.back() != f.phase) phases.push_back(f.phase);
+  }
+  const std::vector<TrialPhase> expected = {
+      TrialPhase::kStand,  TrialPhase::kWalk, TrialPhase::kSettle, TrialPhase::kTurn,
+      TrialPhase::kSettle, TrialPhase::kWalk, TrialPhase::kSettle};
+  EXPECT_EQ(phases, expected);
 }
 
 // A trot stands on one diagonal, and the diagonal sweeps fore and aft under the centre of mass

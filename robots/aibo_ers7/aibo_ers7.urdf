@@ -257,8 +257,8 @@
     <axis xyz="1 0 0"/>
     <limit lower="-0.1745329252" upper="1.5358897418" effort="5.4542" velocity="5.27962099"/>
   </joint>
-  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; collision box
-       35 x 28 x 65 mm [WB] centred between hip and knee -->
+  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; no collision shape: only
+       paws, lower legs, body and head meet the ground (docs/simulated-robot.md, "Contacts") -->
   <link name="legLH2_link">
     <inertial>
       <origin xyz="0 0 -0.04" rpy="0 0 0"/>
@@ -345,8 +345,8 @@
     <axis xyz="-1 0 0"/>
     <limit lower="-0.1745329252" upper="1.5358897418" effort="5.4542" velocity="5.27962099"/>
   </joint>
-  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; collision box
-       35 x 28 x 65 mm [WB] centred between hip and knee -->
+  <!-- upper leg: Webots mass and centre of mass (0, 0, -0.04) [WB]; no collision shape: only
+       paws, lower legs, body and head meet the ground (docs/simulated-robot.md, "Contacts") -->
   <link name="legRH2_link">
     <inertial>
       <origin xyz="0 0 -0.04" rpy="0 0 0"/>

@@ -950,6 +950,27 @@ double World::kinetic_energy_j() const {
   return energy_j;
 }
 
+Eigen::Vector3d World::angular_momentum_kg_m2_s() const {
+  const Impl& s = *impl_;
+  const btMultiBody& mb = *s.multi_body;
+  mb.compTreeLinkVelocities(&s.scratch_omega[0], &s.scratch_velocity[0]);
+  const Eigen::Vector3d com_m = centre_of_mass_m();
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+  // each body: its spin (principal inertia times its angular velocity, both in its frame) and
+  // the moment of its linear momentum about the centre of mass, in the world frame
+  for (int b = 0; b < s.scratch_omega.size(); ++b) {
+    const btTransform& frame =
+        b == 0 ? mb.getBaseWorldTransform() : mb.getLink(b - 1).m_cachedWorldTransform;
+    const double mass_kg = b == 0 ? mb.getBaseMass() : mb.getLinkMass(b - 1);
+    const btVector3 inertia = b == 0 ? mb.getBaseInertia() : mb.getLinkInertia(b - 1);
+    const btVector3& w = s.scratch_omega[b];
+    const btVector3 spin = frame.getBasis() * (inertia * w);
+    const Eigen::Vector3d velocity = to_eigen(frame.getBasis() * s.scratch_velocity[b]);
+    momentum += to_eigen(spin) + mass_kg * (to_eigen(frame.getOrigin()) - com_m).cross(velocity);
+  }
+  return momentum;
+}
+
 Eigen::Vector3d World::centre_of_mass_m() const {
   const MassMoment m = mass_moment(*impl_->multi_body);
   return m.moment_kg_m / m.mass_kg;

@@ -276,6 +276,9 @@ class World {
 
   /// Centre of mass of the whole robot, world frame [m] (3).
   Eigen::Vector3d centre_of_mass_m() const;
+  /// Angular momentum of all bodies about the whole robot's centre of mass, world frame
+  /// [kg·m²/s] (3). The rotors' reflected inertia acts in joint space only and carries none.
+  Eigen::Vector3d angular_momentum_kg_m2_s() const;
 
   /// Kinetic energy of all bodies and rotors [J].
   double kinetic_energy_j() const;

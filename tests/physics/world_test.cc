@@ -409,6 +409,41 @@ TEST(World, CentreOfMassFallsFreelyWhateverTheLegsDo) {
   EXPECT_NEAR(fine_m / coarse_m, 0.5, 0.1);
 }
 
+// in free fall gravity has no moment about the centre of mass, so the angular momentum about it
+// stays what the initial spin gave, however the servos and the rotor rows (armature, a joint-
+// space inertia acting between each joint's two links) swing the legs; the integrator's error
+// halves with the time step
+TEST(World, AngularMomentumIsConservedInFreeFallWhateverTheLegsDo) {
+  const RobotModel model = load_robot_model(data_path("quadruped.urdf"));
+  const std::vector<PdServo> servos = testing::make_servos(model, 10.0, 0.05);
+  // the largest change of the angular momentum over 0.4 s of legs swinging at 2 Hz [kg m²/s],
+  // and the momentum at the start
+  const auto drift = [&](double dt_s) {
+    WorldSettings settings{.time_step_s = dt_s};
+    settings.joint_armature_kg_m2.assign(model.num_actuated(), 2e-3);
+    World world(model, settings,
+                InitialState{.base_position_m = {0.0, 0.0, 2.0},
+                             .base_angular_velocity_rad_s = {0.4, -0.3, 0.2},
+                             .joint_positions = testing::quadruped_pose(0.2, 0.4)});
+    const Eigen::Vector3d start = world.angular_momentum_kg_m2_s();
+    double largest = 0.0;
+    const int steps = static_cast<int>(std::lround(0.4 / dt_s));
+    for (int n = 1; n <= steps; ++n) {
+      const double phase = 2.0 * std::numbers::pi * 2.0 * world.time_s();
+      testing::servo_step(world, servos, testing::quadruped_pose(0.5 * std::sin(phase), 0.6));
+      largest = std::max(largest, (world.angular_momentum_kg_m2_s() - start).norm());
+    }
+    EXPECT_TRUE(testing::no_step_warnings(world));
+    return std::pair(largest, start.norm());
+  };
+  const auto [coarse, spin] = drift(kDt);
+  const auto [fine, spin_fine] = drift(kDt / 2.0);
+  EXPECT_GT(spin, 0.0);
+  EXPECT_DOUBLE_EQ(spin, spin_fine);
+  EXPECT_LT(coarse, 0.02 * spin);
+  EXPECT_NEAR(fine / coarse, 0.5, 0.15);
+}
+
 // trajectory of the quadruped trotting in place for 2 s: base pose and joint angles every step
 std::vector<double> trot_trajectory(const RobotModel& model) {
   World world(model, {},

@@ -1,6 +1,9 @@
-# bench/diagonal_tipping.py (standard library only): its measures of a constructed trace
+# the trace analyses in bench/ (standard library only), each against a constructed trace
 if(EXISTS /usr/bin/python3)
   add_test(NAME BenchScripts.DiagonalTippingMeasuresAConstructedTrace
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/diagonal_tipping_test.py
-      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/diagonal_tipping)
+  add_test(NAME BenchScripts.TraceSlipSumsAConstructedTrace
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_slip_test.py
+      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/trace_slip)
 endif()

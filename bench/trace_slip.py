@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""Where a trial's paws slip, from a `wearlab trial --trace` CSV.
+
+A stance is a run of frames in which the walk intends a paw to stand (`paw_XX_stance`) within
+one walk or turn phase (`phase` 1 or 3). Its slip is the sum of the paw's traced slip
+(`paw_XX_slip_m`) from its second frame on, which is how `slip_per_stance_mm_max` counts it.
+For walk and turn stances this prints the count, the median, the 90th percentile and the largest
+slip with its paw and start time, the front and hind paws' medians, and the share of the slip
+that happened in frames in which the paw carried less than --light-n newtons.
+
+    build/src/cli/wearlab trial --preset thesis-gen047 --trace t.csv
+    python3 bench/trace_slip.py t.csv
+
+Standard library only. docs/simulated-robot.md, "Where the slip is", holds its output.
+"""
+import argparse
+import csv
+import math
+import sys
+
+LEGS = ("LF", "RF", "LH", "RH")
+PHASES = {"1": "walk", "3": "turn"}  # the trace's phase numbers (0 stand, 2 settle)
+
+
+def stances(rows, light_n):
+    """Per phase name, the list of (slip_mm, light_mm, leg, start_s) of every stance."""
+    out = {name: [] for name in PHASES.values()}
+    for leg in LEGS:
+        current = None  # [phase, slip_m, light_m, start_s, frames]
+        for row in rows + [None]:
+            phase = PHASES.get(row["phase"]) if row else None
+            standing = row is not None and phase is not None and row[f"paw_{leg}_stance"] == "1"
+            if current and (not standing or phase != current[0]):
+                out[current[0]].append((1000 * current[1], 1000 * current[2], leg, current[3]))
+                current = None
+            if not standing:
+                continue
+            if current is None:
+                current = [phase, 0.0, 0.0, float(row["time_s"])]
+                continue  # the stance's first frame does not count
+            slip_m = float(row[f"paw_{leg}_slip_m"])
+            current[1] += slip_m
+            if float(row[f"paw_{leg}_force_n"]) < light_n:
+                current[2] += slip_m
+    return out
+
+
+def percentile(values, q):
+    """The q-th percentile, linear between order statistics."""
+    s = sorted(values)
+    x = (len(s) - 1) * q / 100
+    lo = math.floor(x)
+    return s[lo] + (s[min(lo + 1, len(s) - 1)] - s[lo]) * (x - lo)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("trace", help="a wearlab trial --trace CSV")
+    parser.add_argument("--light-n", type=float, default=3.0,
+                        help="a paw under this normal force is lightly loaded [N] (default 3)")
+    args = parser.parse_args()
+    with open(args.trace, newline="") as f:
+        reader = csv.DictReader(f)
+        needed = ["time_s", "phase"] + [f"paw_{leg}_{c}" for leg in LEGS
+                                        for c in ("stance", "slip_m", "force_n")]
+        missing = [c for c in needed if c not in (reader.fieldnames or [])]
+        if missing:
+            print(f"{args.trace}: line 1: no column {missing[0]}; expected a `wearlab trial "
+                  "--trace` CSV with paw slip and phase columns", file=sys.stderr)
+            sys.exit(2)
+        rows = list(reader)
+    found = stances(rows, args.light_n)
+    if not any(found.values()):
+        print(f"{args.trace}: no walk or turn stance", file=sys.stderr)
+        sys.exit(2)
+    print(f"| phase | stances | median [mm] | 90th percentile [mm] | largest [mm] | front / hind "
+          f"median [mm] | share under {args.light_n:g} N |")
+    print("|---|---|---|---|---|---|---|")
+    for name, s in found.items():
+        if not s:
+            continue
+        slips = [x[0] for x in s]
+        worst = max(s, key=lambda x: x[0])  # the first of equal stances, in paw order
+        front = [x[0] for x in s if x[2].endswith("F")]
+        hind = [x[0] for x in s if x[2].endswith("H")]
+        total = sum(slips)
+        share = sum(x[1] for x in s) / total if total > 0 else 0.0
+        halves = " / ".join(f"{percentile(h, 50):.2f}" if h else "-" for h in (front, hind))
+        print(f"| {name} | {len(s)} | {percentile(slips, 50):.2f} | {percentile(slips, 90):.2f} "
+              f"| {worst[0]:.2f} ({worst[2]} at {worst[3]:.3f} s) | {halves} | {100 * share:.0f} % |")
+
+
+if __name__ == "__main__":
+    main()

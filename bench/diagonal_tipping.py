@@ -20,9 +20,9 @@ stance:
 Standard library only. docs/simulated-robot.md, "Why its hind paws drag", holds its output.
 """
 import argparse
-import csv
 import math
-import sys
+
+from trace_csv import fail, read_trace
 
 LEGS = ("LF", "RF", "LH", "RH")
 DIAGONALS = {("LF", "RH"): "LH", ("RF", "LH"): "RH"}  # stance pair -> its hind swing paw
@@ -89,21 +89,13 @@ def main():
     parser.add_argument("--from", dest="t_from", type=float, default=0.0, help="start [s]")
     parser.add_argument("--to", dest="t_to", type=float, default=math.inf, help="end [s]")
     args = parser.parse_args()
-    with open(args.trace, newline="") as f:
-        reader = csv.DictReader(f)
-        needed = ["time_s", "com_x_m", "com_y_m"] + [f"base_q{a}" for a in "xyzw"] + [
-            f"paw_{leg}_{c}" for leg in LEGS for c in ("stance", "contact", "x_m", "y_m", "z_m")]
-        missing = [c for c in needed if c not in (reader.fieldnames or [])]
-        if missing:
-            print(f"{args.trace}: line 1: no column {missing[0]}; expected a `wearlab trial "
-                  "--trace` CSV with paw and centre-of-mass columns", file=sys.stderr)
-            sys.exit(2)
-        rows = list(reader)
+    needed = ["time_s", "com_x_m", "com_y_m"] + [f"base_q{a}" for a in "xyzw"] + [
+        f"paw_{leg}_{c}" for leg in LEGS for c in ("stance", "contact", "x_m", "y_m", "z_m")]
+    rows = read_trace(args.trace, needed, "paw and centre-of-mass columns")
     found = stances(rows, args.t_from, args.t_to)
     if not found:
-        print(f"{args.trace}: no diagonal stance of 6 frames or more between {args.t_from} and "
-              f"{args.t_to} s", file=sys.stderr)
-        sys.exit(2)
+        fail(f"{args.trace}: no diagonal stance of 6 frames or more between {args.t_from} and "
+             f"{args.t_to} s")
     keys = ("com_mm", "roll_deg", "pitch_deg", "lift_mm", "touch")
     print(f"{len(found)} stances")
     print("| part of the stance | COM toward hind swing paw [mm] | roll toward its side [deg] "

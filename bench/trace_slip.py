@@ -14,9 +14,9 @@ that happened in frames in which the paw carried less than --light-n newtons.
 Standard library only. docs/simulated-robot.md, "Where the slip is", holds its output.
 """
 import argparse
-import csv
 import math
-import sys
+
+from trace_csv import fail, read_trace
 
 LEGS = ("LF", "RF", "LH", "RH")
 PHASES = {"1": "walk", "3": "turn"}  # the trace's phase numbers (0 stand, 2 settle)
@@ -59,20 +59,12 @@ def main():
     parser.add_argument("--light-n", type=float, default=3.0,
                         help="a paw under this normal force is lightly loaded [N] (default 3)")
     args = parser.parse_args()
-    with open(args.trace, newline="") as f:
-        reader = csv.DictReader(f)
-        needed = ["time_s", "phase"] + [f"paw_{leg}_{c}" for leg in LEGS
-                                        for c in ("stance", "slip_m", "force_n")]
-        missing = [c for c in needed if c not in (reader.fieldnames or [])]
-        if missing:
-            print(f"{args.trace}: line 1: no column {missing[0]}; expected a `wearlab trial "
-                  "--trace` CSV with paw slip and phase columns", file=sys.stderr)
-            sys.exit(2)
-        rows = list(reader)
+    needed = ["time_s", "phase"] + [f"paw_{leg}_{c}" for leg in LEGS
+                                    for c in ("stance", "slip_m", "force_n")]
+    rows = read_trace(args.trace, needed, "paw slip and phase columns")
     found = stances(rows, args.light_n)
     if not any(found.values()):
-        print(f"{args.trace}: no walk or turn stance", file=sys.stderr)
-        sys.exit(2)
+        fail(f"{args.trace}: no walk or turn stance")
     print(f"| phase | stances | median [mm] | 90th percentile [mm] | largest [mm] | front / hind "
           f"median [mm] | share under {args.light_n:g} N |")
     print("|---|---|---|---|---|---|---|")

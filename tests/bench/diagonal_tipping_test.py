@@ -6,22 +6,13 @@ Usage: python3 tests/bench/diagonal_tipping_test.py --source REPO --tmp DIR
 Exit code 0 when every check passes, 1 when one fails.
 """
 
-import argparse
-import csv
-import importlib.util
 import math
 import os
-import subprocess
 import sys
 
+from script_test_support import arguments, finish, load, run, write_csv
+
 LEGS = ("LF", "RF", "LH", "RH")
-
-
-def load(path):
-    spec = importlib.util.spec_from_file_location("diagonal_tipping", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def row(t, stance, paws, com, roll_rad, contact=()):
@@ -50,12 +41,8 @@ def check(failures, name, got, want, tol=1e-9):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--tmp", required=True)
-    args = parser.parse_args()
-    script = os.path.join(args.source, "bench", "diagonal_tipping.py")
-    tipping = load(script)
+    args = arguments()
+    tipping, script = load(args.source, "diagonal_tipping")
     failures = []
 
     # the centre of mass at (0, 0.01) lies |0.01 - 0| / sqrt(1.25) = 8.944 mm from y = x / 2, on
@@ -91,34 +78,22 @@ def main():
 
     # the command line: the table's first data row carries the hand-computed distance; a trace
     # without a diagonal stance is refused naming the file (exit 2)
-    os.makedirs(args.tmp, exist_ok=True)
     path = os.path.join(args.tmp, "trace.csv")
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    out = subprocess.run([sys.executable, script, path], capture_output=True, text=True)
-    lines = out.stdout.splitlines()
-    if out.returncode != 0 or lines[0] != "2 stances" or "| touchdown frame | +8.9 |" not in lines[3]:
-        failures.append(f"command line: exit {out.returncode}, output {lines[:4]}")
-    out = subprocess.run([sys.executable, script, path, "--from", "0.15"], capture_output=True,
-                         text=True)
-    if out.returncode != 2 or path not in out.stderr:
-        failures.append(f"no-stance window: exit {out.returncode}, stderr {out.stderr!r}")
+    write_csv(path, rows, list(rows[0]))
+    code, lines, _ = run(script, path)
+    if code != 0 or lines[0] != "2 stances" or "| touchdown frame | +8.9 |" not in lines[3]:
+        failures.append(f"command line: exit {code}, output {lines[:4]}")
+    code, _, err = run(script, path, "--from", "0.15")
+    if code != 2 or path not in err:
+        failures.append(f"no-stance window: exit {code}, stderr {err!r}")
     # a trace of an older format (no centre of mass) is refused naming the column
     old = os.path.join(args.tmp, "old.csv")
-    with open(old, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=[k for k in rows[0] if not k.startswith("com_")])
-        writer.writeheader()
-        writer.writerows({k: v for k, v in r.items() if not k.startswith("com_")} for r in rows)
-    out = subprocess.run([sys.executable, script, old], capture_output=True, text=True)
-    if out.returncode != 2 or "no column com_x_m" not in out.stderr:
-        failures.append(f"old trace: exit {out.returncode}, stderr {out.stderr!r}")
+    write_csv(old, rows, [k for k in rows[0] if not k.startswith("com_")])
+    code, _, err = run(script, old)
+    if code != 2 or "no column com_x_m" not in err:
+        failures.append(f"old trace: exit {code}, stderr {err!r}")
 
-    for f in failures:
-        print("FAIL", f)
-    print("ok" if not failures else f"{len(failures)} failures")
-    return 1 if failures else 0
+    return finish(failures)
 
 
 if __name__ == "__main__":

@@ -6,21 +6,12 @@ Usage: python3 tests/bench/trace_slip_test.py --source REPO --tmp DIR
 Exit code 0 when every check passes, 1 when one fails.
 """
 
-import argparse
-import csv
-import importlib.util
 import os
-import subprocess
 import sys
 
+from script_test_support import arguments, finish, load, run, write_csv
+
 LEGS = ("LF", "RF", "LH", "RH")
-
-
-def load(path):
-    spec = importlib.util.spec_from_file_location("trace_slip", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def row(t, phase, stance, slip_m, force_n):
@@ -34,12 +25,8 @@ def row(t, phase, stance, slip_m, force_n):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--tmp", required=True)
-    args = parser.parse_args()
-    script = os.path.join(args.source, "bench", "trace_slip.py")
-    slip = load(script)
+    args = arguments()
+    slip, script = load(args.source, "trace_slip")
     failures = []
 
     # stand (phase 0, ignored), then a walk stance of LF + RH over 4 frames slipping 1 mm each
@@ -63,37 +50,29 @@ def main():
         failures.append("median of 1..4 is not 2.5")
 
     # the command line: the walk row carries the sums; bad inputs exit 2 naming the file
-    os.makedirs(args.tmp, exist_ok=True)
     path = os.path.join(args.tmp, "trace.csv")
-
-    def write(p, rs, fields):
-        with open(p, "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
-            writer.writeheader()
-            writer.writerows(rs)
-
-    write(path, rows, list(rows[0]))
-    out = subprocess.run([sys.executable, script, path], capture_output=True, text=True)
-    lines = out.stdout.splitlines()
+    write_csv(path, rows, list(rows[0]))
+    code, lines, _ = run(script, path)
     walk_line = next((line for line in lines if line.startswith("| walk |")), "")
     expected = "| walk | 2 | 3.00 | 3.00 | 3.00 (LF at 0.024 s) | 3.00 / 3.00 | 0 % |"
-    if out.returncode != 0 or walk_line != expected:
-        failures.append(f"command line: exit {out.returncode}, output {lines}")
+    if code != 0 or walk_line != expected:
+        failures.append(f"command line: exit {code}, output {lines}")
     standing = os.path.join(args.tmp, "standing.csv")
-    write(standing, rows[:3], list(rows[0]))
-    out = subprocess.run([sys.executable, script, standing], capture_output=True, text=True)
-    if out.returncode != 2 or standing not in out.stderr:
-        failures.append(f"no stance: exit {out.returncode}, stderr {out.stderr!r}")
+    write_csv(standing, rows[:3], list(rows[0]))
+    code, _, err = run(script, standing)
+    if code != 2 or standing not in err:
+        failures.append(f"no stance: exit {code}, stderr {err!r}")
     old = os.path.join(args.tmp, "old.csv")
-    write(old, rows, [k for k in rows[0] if k != "phase"])
-    out = subprocess.run([sys.executable, script, old], capture_output=True, text=True)
-    if out.returncode != 2 or "no column phase" not in out.stderr:
-        failures.append(f"old trace: exit {out.returncode}, stderr {out.stderr!r}")
+    write_csv(old, rows, [k for k in rows[0] if k != "phase"])
+    code, _, err = run(script, old)
+    if code != 2 or "no column phase" not in err:
+        failures.append(f"old trace: exit {code}, stderr {err!r}")
+    missing = os.path.join(args.tmp, "missing.csv")
+    code, _, err = run(script, missing)
+    if code != 2 or f"{missing}: cannot be read" not in err:
+        failures.append(f"missing file: exit {code}, stderr {err!r}")
 
-    for f in failures:
-        print("FAIL", f)
-    print("ok" if not failures else f"{len(failures)} failures")
-    return 1 if failures else 0
+    return finish(failures)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,30 @@
+"""Reads a `wearlab trial --trace` CSV for the trace analyses in bench/ (standard library only).
+
+Bad input exits 2 with the file, the line and what was expected, as the wearlab commands do.
+"""
+import csv
+import sys
+
+
+def read_trace(path, needed, columns_meant):
+    """The rows of trace `path` as dicts; exits 2 when it cannot be read or a column of `needed`
+    is missing.
+
+    `columns_meant` says what the missing columns are for, e.g. "paw slip and phase columns".
+    """
+    try:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            missing = [c for c in needed if c not in (reader.fieldnames or [])]
+            if missing:
+                fail(f"{path}: line 1: no column {missing[0]}; expected a `wearlab trial --trace` "
+                     f"CSV with {columns_meant}")
+            return list(reader)
+    except OSError as e:
+        fail(f"{path}: cannot be read ({e.strerror}); expected a `wearlab trial --trace` CSV")
+
+
+def fail(message):
+    """Prints `message` on stderr and exits 2 (bad input)."""
+    print(message, file=sys.stderr)
+    sys.exit(2)

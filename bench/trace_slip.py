@@ -78,8 +78,9 @@ def main():
         total = sum(slips)
         share = sum(x[1] for x in s) / total if total > 0 else 0.0
         halves = " / ".join(f"{percentile(h, 50):.2f}" if h else "-" for h in (front, hind))
+        largest = f"{worst[0]:.2f} ({worst[2]} at {worst[3]:.3f} s)"
         print(f"| {name} | {len(s)} | {percentile(slips, 50):.2f} | {percentile(slips, 90):.2f} "
-              f"| {worst[0]:.2f} ({worst[2]} at {worst[3]:.3f} s) | {halves} | {100 * share:.0f} % |")
+              f"| {largest} | {halves} | {100 * share:.0f} % |")
 
 
 if __name__ == "__main__":

@@ -38,18 +38,32 @@ Eigen::Vector3d to_eigen(const btVector3& v) {
   return Eigen::Vector3d(v.x(), v.y(), v.z());
 }
 
-// the whole multibody's mass [kg] and first moment of mass about the world origin [kg·m];
-// every Bullet body's frame sits at its centre of mass
+// body b of the multibody (0: the base, b > 0: link b - 1): its world frame, which sits at its
+// centre of mass on its principal axes, its mass [kg] and principal inertia [kg·m²]
+struct BodyInertia {
+  btTransform frame;
+  double mass_kg = 0.0;
+  btVector3 inertia_kg_m2;
+};
+
+BodyInertia body_inertia(const btMultiBody& mb, int b) {
+  if (b == 0) return {mb.getBaseWorldTransform(), mb.getBaseMass(), mb.getBaseInertia()};
+  return {mb.getLink(b - 1).m_cachedWorldTransform, mb.getLinkMass(b - 1),
+          mb.getLinkInertia(b - 1)};
+}
+
+// the whole multibody's mass [kg] and first moment of mass about the world origin [kg·m]
 struct MassMoment {
   double mass_kg = 0.0;
   Eigen::Vector3d moment_kg_m = Eigen::Vector3d::Zero();
 };
 
 MassMoment mass_moment(const btMultiBody& mb) {
-  MassMoment m{mb.getBaseMass(), mb.getBaseMass() * to_eigen(mb.getBasePos())};
-  for (int i = 0; i < mb.getNumLinks(); ++i) {
-    m.mass_kg += mb.getLinkMass(i);
-    m.moment_kg_m += mb.getLinkMass(i) * to_eigen(mb.getLink(i).m_cachedWorldTransform.getOrigin());
+  MassMoment m;
+  for (int b = 0; b <= mb.getNumLinks(); ++b) {
+    const BodyInertia body = body_inertia(mb, b);
+    m.mass_kg += body.mass_kg;
+    m.moment_kg_m += body.mass_kg * to_eigen(body.frame.getOrigin());
   }
   return m;
 }
@@ -938,10 +952,10 @@ double World::kinetic_energy_j() const {
   double energy_j = 0.0;
   for (int b = 0; b < s.scratch_omega.size(); ++b) {
     if (b == 0 && s.model->fixed_base()) continue;
-    const double mass_kg = b == 0 ? mb.getBaseMass() : mb.getLinkMass(b - 1);
-    const btVector3 inertia = b == 0 ? mb.getBaseInertia() : mb.getLinkInertia(b - 1);
+    const BodyInertia body = body_inertia(mb, b);
+    const btVector3& inertia = body.inertia_kg_m2;
     const btVector3& w = s.scratch_omega[b];
-    energy_j += 0.5 * mass_kg * s.scratch_velocity[b].length2() +
+    energy_j += 0.5 * body.mass_kg * s.scratch_velocity[b].length2() +
                 0.5 * (inertia.x() * w.x() * w.x() + inertia.y() * w.y() * w.y() +
                        inertia.z() * w.z() * w.z());
   }
@@ -959,14 +973,12 @@ Eigen::Vector3d World::angular_momentum_kg_m2_s() const {
   // each body: its spin (principal inertia times its angular velocity, both in its frame) and
   // the moment of its linear momentum about the centre of mass, in the world frame
   for (int b = 0; b < s.scratch_omega.size(); ++b) {
-    const btTransform& frame =
-        b == 0 ? mb.getBaseWorldTransform() : mb.getLink(b - 1).m_cachedWorldTransform;
-    const double mass_kg = b == 0 ? mb.getBaseMass() : mb.getLinkMass(b - 1);
-    const btVector3 inertia = b == 0 ? mb.getBaseInertia() : mb.getLinkInertia(b - 1);
-    const btVector3& w = s.scratch_omega[b];
-    const btVector3 spin = frame.getBasis() * (inertia * w);
-    const Eigen::Vector3d velocity = to_eigen(frame.getBasis() * s.scratch_velocity[b]);
-    momentum += to_eigen(spin) + mass_kg * (to_eigen(frame.getOrigin()) - com_m).cross(velocity);
+    const BodyInertia body = body_inertia(mb, b);
+    const btMatrix3x3& to_world = body.frame.getBasis();
+    const btVector3 spin = to_world * (body.inertia_kg_m2 * s.scratch_omega[b]);
+    const Eigen::Vector3d velocity = to_eigen(to_world * s.scratch_velocity[b]);
+    momentum +=
+        to_eigen(spin) + body.mass_kg * (to_eigen(body.frame.getOrigin()) - com_m).cross(velocity);
   }
   return momentum;
 }

@@ -200,7 +200,7 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
   f.paw_contact = p.paw_contact;
   f.paw_stance = p.intended_stance;
   for (int leg = 0; leg < 4; ++leg) {
-    const Eigen::Vector3d paw = world_.link_point_m(robot_.paw_link(leg));
+    const Eigen::Vector3d paw = last_paw_pose_[leg].translation();  // this frame's, set above
     f.paw_position_m[leg] = {paw.x(), paw.y(), paw.z()};
     f.paw_normal_force_n[leg] = world_.link_ground_normal_force_n(robot_.paw_link(leg));
     const bool held = p.paw_contact[leg] && plausibility_.size() >= 2 &&

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "aibo/validation/lap_log.h"
+#include "io/csv.h"
 
 namespace wearlab::aibo {
 namespace {
@@ -108,26 +109,21 @@ TEST(Trial, TraceCsvRowsMatchTheirHeader) {
   run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(), TrialConditions{}, bank,
             WearFeedback::kOn, &trace);
   write_trace_csv(path, trace);
-  std::ifstream in(path);
-  std::string line;
-  ASSERT_TRUE(std::getline(in, line));
-  std::vector<std::string> header;
-  for (std::size_t start = 0, comma = 0; comma != std::string::npos; start = comma + 1) {
-    comma = line.find(',', start);
-    header.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
-  }
+  const std::vector<io::CsvRecord> records =
+      io::read_csv_file(path, io::LineBreaksInFields::kRefused);
+  ASSERT_FALSE(records.empty());
+  const std::vector<std::string>& header = records.front().fields;
   for (const char* name :
        {"paw_LF_stance", "paw_RH_x_m", "paw_LH_force_n", "paw_RF_slip_m", "com_z_m", "phase"}) {
     EXPECT_NE(std::find(header.begin(), header.end(), name), header.end()) << name;
   }
   EXPECT_EQ(header.back(), "phase");
   std::size_t rows = 0;
-  while (std::getline(in, line)) {
+  for (std::size_t r = 1; r < records.size(); ++r) {
     ++rows;
-    ASSERT_EQ(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1,
-              header.size())
-        << "row " << rows;
-    const std::string phase = line.substr(line.rfind(',') + 1);
+    const std::vector<std::string>& fields = records[r].fields;
+    ASSERT_EQ(fields.size(), header.size()) << "row " << rows;
+    const std::string& phase = fields.back();
     EXPECT_TRUE(phase == "0" || phase == "1" || phase == "2" || phase == "3") << phase;
   }
   EXPECT_EQ(rows, trace.size());

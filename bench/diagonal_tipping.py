@@ -43,8 +43,8 @@ def paw(row, leg):
 
 def frame_measures(row):
     """(diagonal, measures) of a frame standing on one diagonal, else None."""
-    stance = tuple(leg for leg in LEGS if row[f"paw_{leg}_stance"] == "1")
-    if stance not in DIAGONALS:
+    stance = diagonal_of(row)
+    if stance is None:
         return None
     swing_hind = DIAGONALS[stance]
     a, b, c = paw(row, stance[0]), paw(row, stance[1]), paw(row, swing_hind)
@@ -65,22 +65,33 @@ def frame_measures(row):
     }
 
 
-def stances(rows, t_from, t_to):
-    """The trace's diagonal stances in the window, each a list of frame measures."""
+def diagonal_of(row):
+    """The stance pair of a frame standing on one diagonal, else None."""
+    stance = tuple(leg for leg in LEGS if row[f"paw_{leg}_stance"] == "1")
+    return stance if stance in DIAGONALS else None
+
+
+def diagonal_rows(rows, t_from, t_to):
+    """The trace's diagonal stances in the window, each a list of its consecutive rows; whole
+    stances only (6 frames or more: a turn's step is shorter)."""
     out, current, last = [], [], None
     for row in rows:
         t = float(row["time_s"])
-        m = frame_measures(row) if t_from <= t <= t_to else None
-        diagonal = m[0] if m else None
+        diagonal = diagonal_of(row) if t_from <= t <= t_to else None
         if diagonal != last and current:
             out.append(current)
             current = []
-        if m:
-            current.append(m[1])
+        if diagonal:
+            current.append(row)
         last = diagonal
     if current:
         out.append(current)
-    return [s for s in out if len(s) >= 6]  # whole stances only (a turn's step is shorter)
+    return [s for s in out if len(s) >= 6]
+
+
+def stances(rows, t_from, t_to):
+    """The trace's diagonal stances in the window, each a list of frame measures."""
+    return [[frame_measures(row)[1] for row in s] for s in diagonal_rows(rows, t_from, t_to)]
 
 
 def main():

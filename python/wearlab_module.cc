@@ -149,6 +149,19 @@ py::dict trace_arrays(const std::vector<aibo::TraceFrame>& trace) {
   d["paw_normal_force_n"] = frames_array(trace, &aibo::TraceFrame::paw_normal_force_n);
   d["paw_slip_m"] = frames_array(trace, &aibo::TraceFrame::paw_slip_m);
   d["com_m"] = frames_array(trace, &aibo::TraceFrame::com_m);
+  d["ground_impulse_n_s"] = frames_array(trace, &aibo::TraceFrame::ground_impulse_n_s);
+  py::array_t<double> pressure_centre_m(
+      {trace.size(), std::size_t{aibo::kLegCount + 1}, std::size_t{2}});
+  auto centres = pressure_centre_m.mutable_unchecked<3>();
+  for (std::size_t f = 0; f < trace.size(); ++f) {
+    for (std::size_t slot = 0; slot <= aibo::kLegCount; ++slot) {
+      for (std::size_t a = 0; a < 2; ++a)
+        centres(f, slot, a) = trace[f].ground_pressure_centre_m[slot][a];
+    }
+  }
+  d["ground_pressure_centre_m"] = pressure_centre_m;
+  d["com_velocity_m_s"] = frames_array(trace, &aibo::TraceFrame::com_velocity_m_s);
+  d["angular_momentum_kg_m2_s"] = frames_array(trace, &aibo::TraceFrame::angular_momentum_kg_m2_s);
   py::list phase;
   for (const aibo::TraceFrame& f : trace)
     phase.append(std::string(aibo::trial_phase_name(f.phase)));

@@ -104,7 +104,8 @@
   </joint>
   <!-- lower leg: Webots mass [WB], centre of mass 40 mm from the knee [WB] on the knee-paw line;
        collision box 26 x 28 x 40 mm along the knee-paw line, 5..45 mm from the knee
-       (ending 20 mm short of the paw centre, so that only the paw touches the ground) -->
+       (ending 20 mm short of the paw centre; 26 mm deep, it reaches the ground behind
+       the paw in the thesis gaits: docs/simulated-robot.md, "The front lower legs on the ground") -->
   <link name="legLF3_link">
     <inertial>
       <origin xyz="-0.00307488645091 0 -0.0398816382978" rpy="0 0.0769480737973 0"/>
@@ -192,7 +193,8 @@
   </joint>
   <!-- lower leg: Webots mass [WB], centre of mass 40 mm from the knee [WB] on the knee-paw line;
        collision box 26 x 28 x 40 mm along the knee-paw line, 5..45 mm from the knee
-       (ending 20 mm short of the paw centre, so that only the paw touches the ground) -->
+       (ending 20 mm short of the paw centre; 26 mm deep, it reaches the ground behind
+       the paw in the thesis gaits: docs/simulated-robot.md, "The front lower legs on the ground") -->
   <link name="legRF3_link">
     <inertial>
       <origin xyz="-0.00307488645091 0 -0.0398816382978" rpy="0 0.0769480737973 0"/>
@@ -280,7 +282,7 @@
   </joint>
   <!-- lower leg: Webots mass [WB], centre of mass 40 mm from the knee [WB] on the knee-paw line;
        collision box 26 x 28 x 40 mm along the knee-paw line, 5..45 mm from the knee
-       (ending 20 mm short of the paw centre, so that only the paw touches the ground) -->
+       (ending 20 mm short of the paw centre, meant to leave only the paw on the ground) -->
   <link name="legLH3_link">
     <inertial>
       <origin xyz="0.00800002784442 0 -0.0391918302008" rpy="0 -0.201358631255 0"/>
@@ -368,7 +370,7 @@
   </joint>
   <!-- lower leg: Webots mass [WB], centre of mass 40 mm from the knee [WB] on the knee-paw line;
        collision box 26 x 28 x 40 mm along the knee-paw line, 5..45 mm from the knee
-       (ending 20 mm short of the paw centre, so that only the paw touches the ground) -->
+       (ending 20 mm short of the paw centre, meant to leave only the paw on the ground) -->
   <link name="legRH3_link">
     <inertial>
       <origin xyz="0.00800002784442 0 -0.0391918302008" rpy="0 -0.201358631255 0"/>

@@ -27,6 +27,8 @@ nlohmann::json plausibility_json(const aibo::Plausibility& p) {
           {"swing_contact_fraction_max", p.swing_contact_fraction_max},
           {"double_touchdowns", p.double_touchdowns},
           {"slip_per_stance_mm_max", p.slip_per_stance_mm_max},
+          {"non_paw_contact_fraction", p.non_paw_contact_fraction},
+          {"non_paw_load_fraction", p.non_paw_load_fraction},
           {"joint_speed_max_rad_s", p.joint_speed_max_rad_s},
           {"joint_speed_over_no_load_fraction", p.joint_speed_over_no_load_fraction},
           {"torque_limited_fraction", p.torque_limited_fraction},

@@ -252,6 +252,7 @@ struct World::Impl {
   // per link contact state
   std::vector<std::uint8_t> contact;
   std::vector<double> normal_force_n;
+  std::vector<Eigen::Vector3d> normal_force_moment_n_m;  // Σ normal force × contact point
 
   // scratch for kinematics and energy
   btAlignedObjectArray<btQuaternion> scratch_rotation;
@@ -561,6 +562,7 @@ void World::Impl::allocate_step_arrays() {
   qd.assign(num_actuated, 0.0);
   contact.assign(num_links, 0);
   normal_force_n.assign(num_links, 0.0);
+  normal_force_moment_n_m.assign(num_links, Eigen::Vector3d::Zero());
   scratch_omega.resize(num_bodies);
   scratch_velocity.resize(num_bodies);
 }
@@ -631,6 +633,8 @@ void World::Impl::refresh() {
   // ground contacts per link: points that pushed, or that touch
   std::fill(contact.begin(), contact.end(), 0);
   std::fill(normal_force_n.begin(), normal_force_n.end(), 0.0);
+  std::fill(normal_force_moment_n_m.begin(), normal_force_moment_n_m.end(),
+            Eigen::Vector3d::Zero());
   const int num_manifolds = dispatcher.getNumManifolds();
   for (int m = 0; m < num_manifolds; ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
@@ -649,7 +653,11 @@ void World::Impl::refresh() {
                            ? owners[static_cast<std::size_t>(child)]
                            : owners[0];
       contact[static_cast<std::size_t>(link)] = 1;
-      normal_force_n[static_cast<std::size_t>(link)] += point.m_appliedImpulse / dt;
+      const double force_n = point.m_appliedImpulse / dt;
+      normal_force_n[static_cast<std::size_t>(link)] += force_n;
+      const btVector3& on_ground =
+          ground_first ? point.getPositionWorldOnA() : point.getPositionWorldOnB();
+      normal_force_moment_n_m[static_cast<std::size_t>(link)] += force_n * to_eigen(on_ground);
     }
   }
 }
@@ -941,6 +949,13 @@ double World::link_ground_normal_force_n(int link) const {
   return impl_->normal_force_n.at(static_cast<std::size_t>(link));
 }
 
+Eigen::Vector3d World::link_ground_pressure_centre_m(int link) const {
+  const auto index = static_cast<std::size_t>(link);
+  const double force_n = impl_->normal_force_n.at(index);
+  if (!(force_n > 0.0)) return Eigen::Vector3d::Zero();
+  return impl_->normal_force_moment_n_m[index] / force_n;
+}
+
 std::span<const std::uint8_t> World::ground_contacts() const {
   return impl_->contact;
 }
@@ -979,6 +994,18 @@ Eigen::Vector3d World::angular_momentum_kg_m2_s() const {
     const Eigen::Vector3d velocity = to_eigen(to_world * s.scratch_velocity[b]);
     momentum +=
         to_eigen(spin) + body.mass_kg * (to_eigen(body.frame.getOrigin()) - com_m).cross(velocity);
+  }
+  return momentum;
+}
+
+Eigen::Vector3d World::linear_momentum_kg_m_s() const {
+  const Impl& s = *impl_;
+  const btMultiBody& mb = *s.multi_body;
+  mb.compTreeLinkVelocities(&s.scratch_omega[0], &s.scratch_velocity[0]);
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+  for (int b = 0; b < s.scratch_velocity.size(); ++b) {
+    const BodyInertia body = body_inertia(mb, b);
+    momentum += body.mass_kg * to_eigen(body.frame.getBasis() * s.scratch_velocity[b]);
   }
   return momentum;
 }

@@ -271,6 +271,10 @@ class World {
   bool link_in_ground_contact(int link) const;
   /// Normal force the ground exerted on link `link` in the last step [N].
   double link_ground_normal_force_n(int link) const;
+  /// Where the ground's normal force on link `link` acted in the last step: the mean of its
+  /// contact points on the ground, weighted by their normal impulses, world frame [m] (3); the
+  /// zero vector when the ground pushed on no point of the link.
+  Eigen::Vector3d link_ground_pressure_centre_m(int link) const;
   /// One flag per link (links().size()): 1 when the link touched the ground in the last step.
   std::span<const std::uint8_t> ground_contacts() const;
 
@@ -279,6 +283,9 @@ class World {
   /// Angular momentum of all bodies about the whole robot's centre of mass, world frame
   /// [kg·m²/s] (3). The rotors' reflected inertia acts in joint space only and carries none.
   Eigen::Vector3d angular_momentum_kg_m2_s() const;
+  /// Linear momentum of all bodies, world frame [kg·m/s] (3); over the total mass it is the
+  /// centre of mass's velocity.
+  Eigen::Vector3d linear_momentum_kg_m_s() const;
 
   /// Kinetic energy of all bodies and rotors [J].
   double kinetic_energy_j() const;

@@ -6,4 +6,7 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME BenchScripts.TraceSlipSumsAConstructedTrace
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_slip_test.py
       --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/trace_slip)
+  add_test(NAME BenchScripts.TipBudgetClosesOnAConstructedTrace
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tip_budget_test.py
+      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/tip_budget)
 endif()

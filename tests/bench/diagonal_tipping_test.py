@@ -10,7 +10,8 @@ import math
 import os
 import sys
 
-from script_test_support import arguments, finish, load, run, write_csv
+from script_test_support import (arguments, check, check_refused, check_refuses_old_trace, finish,
+                                 load, run, write_csv)
 
 LEGS = ("LF", "RF", "LH", "RH")
 
@@ -33,11 +34,6 @@ PAWS_A = {"LF": (0.1, 0.05, 0.01), "RF": (0.1, -0.05, 0.04), "LH": (-0.1, 0.05, 
 # the mirror image: RF + LH stance, RH swinging 10 mm above LH
 PAWS_B = {"LF": (0.1, 0.05, 0.04), "RF": (0.1, -0.05, 0.01), "LH": (-0.1, 0.05, 0.01),
           "RH": (-0.1, -0.05, 0.02)}
-
-
-def check(failures, name, got, want, tol=1e-9):
-    if abs(got - want) > tol:
-        failures.append(f"{name}: got {got}, expected {want}")
 
 
 def main():
@@ -83,15 +79,9 @@ def main():
     code, lines, _ = run(script, path)
     if code != 0 or lines[0] != "2 stances" or "| touchdown frame | +8.9 |" not in lines[3]:
         failures.append(f"command line: exit {code}, output {lines[:4]}")
-    code, _, err = run(script, path, "--from", "0.15")
-    if code != 2 or path not in err:
-        failures.append(f"no-stance window: exit {code}, stderr {err!r}")
+    check_refused(failures, "no-stance window", script, [path, "--from", "0.15"], path)
     # a trace of an older format (no centre of mass) is refused naming the column
-    old = os.path.join(args.tmp, "old.csv")
-    write_csv(old, rows, [k for k in rows[0] if not k.startswith("com_")])
-    code, _, err = run(script, old)
-    if code != 2 or "no column com_x_m" not in err:
-        failures.append(f"old trace: exit {code}, stderr {err!r}")
+    check_refuses_old_trace(failures, script, args.tmp, rows, "com_", "com_x_m")
 
     return finish(failures)
 

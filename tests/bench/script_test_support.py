@@ -44,6 +44,28 @@ def run(script, *args):
     return out.returncode, out.stdout.splitlines(), out.stderr
 
 
+def check(failures, name, got, want, tol=1e-9):
+    """Adds a failure to `failures` when `got` is farther than `tol` from `want`."""
+    if abs(got - want) > tol:
+        failures.append(f"{name}: got {got}, expected {want}")
+
+
+def check_refused(failures, name, script, args, needle):
+    """Runs the script with `args` and adds a failure unless it exits 2 with `needle` on
+    stderr (bad input named)."""
+    code, _, err = run(script, *args)
+    if code != 2 or needle not in err:
+        failures.append(f"{name}: exit {code}, stderr {err!r}")
+
+
+def check_refuses_old_trace(failures, script, tmp, rows, prefix, column):
+    """The script refuses the trace `rows` written without the columns starting with `prefix`
+    (a trace of an older format), naming the first of them, `column`."""
+    old = os.path.join(tmp, "old.csv")
+    write_csv(old, rows, [k for k in rows[0] if not k.startswith(prefix)])
+    check_refused(failures, "old trace", script, [old], f"no column {column}")
+
+
 def finish(failures):
     """Prints each failure and returns the exit code: 0 when there is none, else 1."""
     for f in failures:

@@ -9,7 +9,8 @@ Exit code 0 when every check passes, 1 when one fails.
 import os
 import sys
 
-from script_test_support import arguments, finish, load, run, write_csv
+from script_test_support import (arguments, check_refused, check_refuses_old_trace, finish, load,
+                                 run, write_csv)
 
 LEGS = ("LF", "RF", "LH", "RH")
 
@@ -59,18 +60,10 @@ def main():
         failures.append(f"command line: exit {code}, output {lines}")
     standing = os.path.join(args.tmp, "standing.csv")
     write_csv(standing, rows[:3], list(rows[0]))
-    code, _, err = run(script, standing)
-    if code != 2 or standing not in err:
-        failures.append(f"no stance: exit {code}, stderr {err!r}")
-    old = os.path.join(args.tmp, "old.csv")
-    write_csv(old, rows, [k for k in rows[0] if k != "phase"])
-    code, _, err = run(script, old)
-    if code != 2 or "no column phase" not in err:
-        failures.append(f"old trace: exit {code}, stderr {err!r}")
+    check_refused(failures, "no stance", script, [standing], standing)
+    check_refuses_old_trace(failures, script, args.tmp, rows, "phase", "phase")
     missing = os.path.join(args.tmp, "missing.csv")
-    code, _, err = run(script, missing)
-    if code != 2 or f"{missing}: cannot be read" not in err:
-        failures.append(f"missing file: exit {code}, stderr {err!r}")
+    check_refused(failures, "missing file", script, [missing], f"{missing}: cannot be read")
 
     return finish(failures)
 

@@ -372,6 +372,63 @@ TEST(World, QuadrupedStandsOnItsPaws) {
   EXPECT_TRUE(testing::no_step_warnings(world));
 }
 
+// a robot at rest is in moment balance: the paws' normal forces, each at its pressure centre on
+// the ground (z = 0, under its paw ball), act along the vertical through the centre of mass
+TEST(World, GroundPressureCentreIsUnderTheCentreOfMassAtRest) {
+  const RobotModel model = load_robot_model(data_path("quadruped.urdf"));
+  const std::vector<double> pose = testing::quadruped_pose();
+  World world(
+      model, {},
+      InitialState{.base_position_m = {0.3, -0.1, testing::quadruped_stand_height_m() + 0.002},
+                   .joint_positions = pose});
+  const std::vector<PdServo> servos = testing::make_servos(model, 10.0, 0.05);
+  for (int k = 0; k < 3000; ++k) testing::servo_step(world, servos, pose);
+  double total_n = 0.0;
+  Eigen::Vector3d moment_n_m = Eigen::Vector3d::Zero();
+  for (const char* paw : {"lf_paw", "rf_paw", "lh_paw", "rh_paw"}) {
+    const int link = model.link_index(paw);
+    const Eigen::Vector3d centre_m = world.link_ground_pressure_centre_m(link);
+    EXPECT_NEAR(centre_m.z(), 0.0, 1e-3) << paw;
+    EXPECT_LT((centre_m - world.link_pose(link).translation()).head<2>().norm(), 1e-3) << paw;
+    total_n += world.link_ground_normal_force_n(link);
+    moment_n_m += world.link_ground_normal_force_n(link) * centre_m;
+  }
+  EXPECT_LT((moment_n_m / total_n - world.centre_of_mass_m()).head<2>().norm(), 5e-4);
+  EXPECT_EQ(world.link_ground_pressure_centre_m(model.link_index("trunk")),
+            Eigen::Vector3d::Zero());
+}
+
+// in free fall from rest the only external force is gravity, so the linear momentum is m g t,
+// however the servos swing the legs (their torques and the rotor rows are internal); the
+// joint-space integrator keeps it to a first-order error that halves with the time step
+TEST(World, LinearMomentumIsMGTInFreeFallWhateverTheLegsDo) {
+  const RobotModel model = load_robot_model(data_path("quadruped.urdf"));
+  const std::vector<PdServo> servos = testing::make_servos(model, 10.0, 0.05);
+  const double mass_kg = model.total_mass_kg();
+  // the largest error of the momentum over 0.4 s of legs swinging at 2 Hz [kg m/s]
+  const auto error = [&](double dt_s) {
+    WorldSettings settings{.time_step_s = dt_s};
+    settings.joint_armature_kg_m2.assign(model.num_actuated(), 2e-3);
+    World world(model, settings,
+                InitialState{.base_position_m = {0.0, 0.0, 2.0},
+                             .joint_positions = testing::quadruped_pose(0.2, 0.4)});
+    double largest = 0.0;
+    const int steps = static_cast<int>(std::lround(0.4 / dt_s));
+    for (int n = 1; n <= steps; ++n) {
+      const double phase = 2.0 * std::numbers::pi * 2.0 * world.time_s();
+      testing::servo_step(world, servos, testing::quadruped_pose(0.5 * std::sin(phase), 0.6));
+      const Eigen::Vector3d expected(0.0, 0.0, -mass_kg * kG * world.time_s());
+      largest = std::max(largest, (world.linear_momentum_kg_m_s() - expected).norm());
+    }
+    EXPECT_TRUE(testing::no_step_warnings(world));
+    return largest;
+  };
+  const double coarse = error(kDt);
+  const double fine = error(kDt / 2.0);
+  EXPECT_LT(coarse, 1e-3 * mass_kg * kG * 0.4);
+  EXPECT_NEAR(fine / coarse, 0.5, 0.1);
+}
+
 // the world's centre of mass (from Bullet's bodies) is the URDF links' mass-weighted centres
 // of mass at their poses; in free fall it follows g t² / 2 to the integrator's first-order
 // error, and however the servos swing the legs (internal torques, no external horizontal

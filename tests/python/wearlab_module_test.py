@@ -108,6 +108,15 @@ def test_trace_arrays_cover_the_trial():
     paws_xy = t["paw_position_m"][still][:, :, :2]
     com_xy = t["com_m"][still][:, :2]
     assert np.all(com_xy > paws_xy.min(axis=1)) and np.all(com_xy < paws_xy.max(axis=1))
+    # momentum: over every frame the centre of mass's vertical velocity changes by the ground's
+    # normal impulses less gravity's, over the robot's mass (Newton's second law, vertically)
+    assert t["ground_impulse_n_s"].shape == (n, 5) and t["com_velocity_m_s"].shape == (n, 3)
+    assert t["ground_pressure_centre_m"].shape == (n, 5, 2)
+    assert t["angular_momentum_kg_m2_s"].shape == (n, 3)
+    dt = np.diff(t["time_s"])
+    dvz = np.diff(t["com_velocity_m_s"][:, 2])
+    predicted = t["ground_impulse_n_s"][1:].sum(axis=1) / 1.628 - 9.81 * dt
+    assert np.max(np.abs(dvz - predicted)) < 0.01 * 9.81 * dt.max()
 
 
 def test_servo_and_life_match_cli_json():

@@ -68,6 +68,22 @@ void account_paws(const std::vector<PlausibilityFrame>& frames, Plausibility& ou
   }
 }
 
+void account_non_paw_contact(const std::vector<PlausibilityFrame>& frames, Plausibility& out) {
+  long walking = 0;
+  long touching = 0;
+  double non_paw_n = 0.0;
+  double all_n = 0.0;
+  for (const PlausibilityFrame& f : frames) {
+    if (!f.walking) continue;
+    ++walking;
+    touching += f.non_paw_contact ? 1 : 0;
+    non_paw_n += f.non_paw_normal_force_n;
+    all_n += f.ground_normal_force_n;
+  }
+  out.non_paw_contact_fraction = walking > 0 ? double(touching) / double(walking) : 0.0;
+  out.non_paw_load_fraction = all_n > 0.0 ? non_paw_n / all_n : 0.0;
+}
+
 void account_joints(const std::vector<PlausibilityFrame>& frames, Plausibility& out) {
   long samples = 0;
   long over = 0;
@@ -123,6 +139,7 @@ Plausibility plausibility_of(const std::vector<PlausibilityFrame>& frames, doubl
                              double gravity_m_s2) {
   Plausibility out;
   account_paws(frames, out);
+  account_non_paw_contact(frames, out);
   account_joints(frames, out);
   account_body(frames, mass_kg, gravity_m_s2, out);
   return out;

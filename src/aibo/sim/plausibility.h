@@ -22,6 +22,9 @@ struct PlausibilityFrame {
   /// per paw, the horizontal travel over the frame of the paw ball's material point that was
   /// lowest at the frame's start (`contact_point_travel_m`) [m]: slip, not rolling
   std::array<double, 4> paw_contact_travel_m{};
+  bool non_paw_contact = false;         ///< a lower leg, the body or the head on the ground
+  double non_paw_normal_force_n = 0.0;  ///< the ground's normal force on those links [N]
+  double ground_normal_force_n = 0.0;   ///< the ground's normal force on every link [N]
   wear::PerServo<double> joint_speed_peak_rad_s{};  ///< largest |q̇| within the frame [rad/s]
   wear::PerServo<double> no_load_speed_rad_s{};     ///< each motor's no-load speed now [rad/s]
   int servo_steps = 0;                              ///< servo commands in the frame (12 per step)
@@ -44,6 +47,12 @@ struct Plausibility {
   /// Largest horizontal travel of the paw's contact point while in contact within one stance
   /// (slip; a ball rolling on the ground does not count) [mm].
   double slip_per_stance_mm_max = 0.0;
+  /// Share of walking frames that end with a lower leg, the body or the head on the ground [-]:
+  /// the robot leaning on more than its paws (0 for a walk on its paws alone).
+  double non_paw_contact_fraction = 0.0;
+  /// Share of the ground's normal force, over the walking frames' ends, that those links carry
+  /// [-].
+  double non_paw_load_fraction = 0.0;
   /// Largest |joint speed| in any frame [rad/s].
   double joint_speed_max_rad_s = 0.0;
   /// Share of (frame, joint) samples above the joint motor's no-load speed [-].

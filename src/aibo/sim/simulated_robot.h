@@ -4,6 +4,7 @@
 /// joint drives which servo, which links are paws, body and head). Immutable once built; a
 /// trial builds its own physics world from it.
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <string>
@@ -86,6 +87,10 @@ class SimulatedRobotModel {
   int joint_of_servo(int servo) const { return joint_of_servo_[servo]; }
   /// Link index of the paw of `leg` (LF, RF, LH, RH).
   int paw_link(int leg) const { return paw_links_[leg]; }
+  /// True when `link` is one of the four paw links.
+  bool is_paw_link(int link) const {
+    return std::find(paw_links_.begin(), paw_links_.end(), link) != paw_links_.end();
+  }
   /// Link index of the body.
   int body_link() const { return body_link_; }
 

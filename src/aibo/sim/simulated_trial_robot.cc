@@ -105,6 +105,7 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
   interval_peak_.fill(0.0);
   speed_peak_.fill(0.0);
   frame_limited_steps_ = 0;
+  frame_ground_.fill(GroundImpulse{});
   const std::span<const double> q = world_.joint_positions();
   const std::span<const double> qd = world_.joint_velocities();
   for (int k = 1; k <= steps_per_frame_; ++k) {
@@ -126,6 +127,7 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
       duty_[s] = servo_duty(command.motor_nm, torque_scale * limits.drive_nm);
     }
     world_.step();
+    if (trace_ != nullptr) accumulate_ground_impulse(dt);
     // the servo model at the physics rate
     sample_servo_step(servos_, world_, joint_, step_motor_nm_);
     for (int s = 0; s < wear::kServoCount; ++s) {
@@ -134,6 +136,21 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
   }
   // the servo model over this joint frame, from its physics-step samples
   servos_.advance(frame_s);
+}
+
+// this step's normal impulse of the ground per paw and on the other links, with its moment
+void SimulatedTrialRobot::accumulate_ground_impulse(double dt_s) {
+  const std::span<const std::uint8_t> contacts = world_.ground_contacts();
+  for (int link = 0; link < static_cast<int>(contacts.size()); ++link) {
+    if (contacts[static_cast<std::size_t>(link)] == 0) continue;
+    int slot = kLegCount;  // the other links' slot
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      if (robot_.paw_link(leg) == link) slot = leg;
+    }
+    const double impulse_n_s = world_.link_ground_normal_force_n(link) * dt_s;
+    frame_ground_[slot].impulse_n_s += impulse_n_s;
+    frame_ground_[slot].moment_n_s_m += impulse_n_s * world_.link_ground_pressure_centre_m(link);
+  }
 }
 
 // the servos' peaks and the smallest holding torque after a frame
@@ -157,7 +174,6 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
   p.walking = command.phase == TrialPhase::kWalk || command.phase == TrialPhase::kTurn;
   p.standing = command.phase == TrialPhase::kStand && world_.time_s() >= kSettledAfterS;
   p.intended_stance = command.in_stance;
-  const std::span<const double> q = world_.joint_positions();
   for (int leg = 0; leg < 4; ++leg) {
     p.paw_contact[leg] = world_.link_in_ground_contact(robot_.paw_link(leg));
     const Eigen::Isometry3d paw = world_.link_pose(robot_.paw_link(leg));
@@ -165,6 +181,15 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
       p.paw_contact_travel_m[leg] =
           contact_point_travel_m(last_paw_pose_[leg], paw, paw_radius_m());
     last_paw_pose_[leg] = paw;
+  }
+  const std::span<const std::uint8_t> contacts = world_.ground_contacts();
+  for (int link = 0; link < static_cast<int>(contacts.size()); ++link) {
+    if (contacts[static_cast<std::size_t>(link)] == 0) continue;
+    const double force_n = world_.link_ground_normal_force_n(link);
+    p.ground_normal_force_n += force_n;
+    if (robot_.is_paw_link(link)) continue;
+    p.non_paw_contact = true;
+    p.non_paw_normal_force_n += force_n;
   }
   for (int s = 0; s < wear::kServoCount; ++s) {
     p.joint_speed_peak_rad_s[s] = speed_peak_[s];
@@ -183,8 +208,14 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
                                     pos.y() - plausibility_.back().base_xy_m[1]);
   }
   plausibility_.push_back(p);
-  if (trace_ == nullptr) return;
+  if (trace_ != nullptr) trace_->push_back(trace_row(command, p));
+}
 
+// the frame's trace row, after its plausibility record `p`
+TraceFrame SimulatedTrialRobot::trace_row(const FrameCommand& command,
+                                          const PlausibilityFrame& p) const {
+  const Eigen::Vector3d pos = world_.base_position_m();
+  const std::span<const double> q = world_.joint_positions();
   TraceFrame f;
   f.time_s = world_.time_s();
   const Eigen::Quaterniond o = world_.base_orientation();
@@ -209,8 +240,20 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
   }
   const Eigen::Vector3d com = world_.centre_of_mass_m();
   f.com_m = {com.x(), com.y(), com.z()};
+  for (int slot = 0; slot <= kLegCount; ++slot) {
+    const GroundImpulse& g = frame_ground_[slot];
+    const Eigen::Vector3d centre = g.impulse_n_s > 0.0
+                                       ? Eigen::Vector3d(g.moment_n_s_m / g.impulse_n_s)
+                                       : Eigen::Vector3d::Zero();
+    f.ground_impulse_n_s[slot] = g.impulse_n_s;
+    f.ground_pressure_centre_m[slot] = {centre.x(), centre.y()};
+  }
+  const Eigen::Vector3d velocity = world_.linear_momentum_kg_m_s() / robot_.robot().total_mass_kg();
+  f.com_velocity_m_s = {velocity.x(), velocity.y(), velocity.z()};
+  const Eigen::Vector3d spin = world_.angular_momentum_kg_m2_s();
+  f.angular_momentum_kg_m2_s = {spin.x(), spin.y(), spin.z()};
   f.phase = command.phase;
-  trace_->push_back(f);
+  return f;
 }
 
 SensorReadings SimulatedTrialRobot::readings() const {

@@ -38,6 +38,13 @@ struct SimulatedTrialAccount {
   double walked_m = 0.0;   ///< horizontal path of the body origin [m]
 };
 
+/// The ground's normal impulse on some links over a frame [N·s], and its first moment: the
+/// sum of each step's normal impulse times its pressure centre, world frame [N·s·m].
+struct GroundImpulse {
+  double impulse_n_s = 0.0;
+  Eigen::Vector3d moment_n_s_m = Eigen::Vector3d::Zero();
+};
+
 /// The simulated ERS-7 on the course.
 class SimulatedTrialRobot final : public TrialRobot {
  public:
@@ -64,8 +71,10 @@ class SimulatedTrialRobot final : public TrialRobot {
  private:
   // the physics steps of one joint frame with the servo model's calls in them
   void step_frame_with_servos(const LegJoints& from, const LegJoints& to);
+  void accumulate_ground_impulse(double dt_s);
   void account_frame();
   void record_frame(const FrameCommand& command, double energy_j);
+  TraceFrame trace_row(const FrameCommand& command, const PlausibilityFrame& p) const;
   SensorReadings readings() const;
 
   const SimulatedRobotModel& robot_;
@@ -91,6 +100,9 @@ class SimulatedTrialRobot final : public TrialRobot {
   bool fallen_ = false;  // the last health check found the robot on the ground
   Eigen::Vector3d frame_acceleration_m_s2_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Isometry3d, 4> last_paw_pose_{};  // each paw ball at the last frame
+  // the ground's normal impulse over this frame and its first moment about the world origin,
+  // per paw and for the other links lumped (the trace's momentum budget), when tracing
+  std::array<GroundImpulse, 5> frame_ground_{};
   SimulatedTrialAccount account_;
   std::vector<PlausibilityFrame> plausibility_;
 };

@@ -195,7 +195,13 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
     out << paw << "_stance" << paw << "_x_m" << paw << "_y_m" << paw << "_z_m" << paw << "_force_n"
         << paw << "_slip_m";
   }
-  out << ",com_x_m,com_y_m,com_z_m,phase\n";
+  out << ",com_x_m,com_y_m,com_z_m";
+  for (Leg leg : kAllLegs) {
+    const std::string paw = ",paw_" + leg_code(leg);
+    out << paw << "_impulse_n_s" << paw << "_cop_x_m" << paw << "_cop_y_m";
+  }
+  out << ",other_impulse_n_s,other_cop_x_m,other_cop_y_m,com_vx_m_s,com_vy_m_s,com_vz_m_s"
+      << ",ang_mom_x_kg_m2_s,ang_mom_y_kg_m2_s,ang_mom_z_kg_m2_s,phase\n";
   out << std::setprecision(9);
   for (const TraceFrame& f : trace) {
     out << f.time_s;
@@ -211,6 +217,12 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
       out << "," << f.paw_normal_force_n[leg] << "," << f.paw_slip_m[leg];
     }
     for (double v : f.com_m) out << "," << v;
+    for (int slot = 0; slot <= kLegCount; ++slot) {
+      out << "," << f.ground_impulse_n_s[slot];
+      for (double v : f.ground_pressure_centre_m[slot]) out << "," << v;
+    }
+    for (double v : f.com_velocity_m_s) out << "," << v;
+    for (double v : f.angular_momentum_kg_m2_s) out << "," << v;
     out << "," << static_cast<int>(f.phase) << "\n";
   }
   if (!out) throw std::runtime_error(path.string() + ": write failed");

@@ -131,6 +131,16 @@ struct TraceFrame {
   /// over each intended stance of walk and turn frames, from the stance's second frame on.
   std::array<double, kLegCount> paw_slip_m{};
   std::array<double, 3> com_m{};  ///< the whole robot's centre of mass, world frame [m]
+  /// The ground's normal impulse over the frame [N·s]: on each paw (LF, RF, LH, RH), then on
+  /// every other link that touched the ground, lumped (lower legs, body, head).
+  std::array<double, kLegCount + 1> ground_impulse_n_s{};
+  /// Where that impulse acted: its pressure centres over the frame's steps, weighted by their
+  /// impulses, world frame x, y [m] (0, 0 where the impulse is 0). On a flat ground its moment
+  /// about any horizontal line on the ground is exact from these, whatever the friction did.
+  std::array<std::array<double, 2>, kLegCount + 1> ground_pressure_centre_m{};
+  std::array<double, 3> com_velocity_m_s{};  ///< the centre of mass's velocity, world [m/s]
+  /// Angular momentum of the whole robot about its centre of mass, world frame [kg·m²/s].
+  std::array<double, 3> angular_momentum_kg_m2_s{};
   /// What the protocol was doing; the CSV's `phase` column writes it as its number (0 stand,
   /// 1 walk, 2 settle, 3 turn), so that every field of a trace is a number.
   TrialPhase phase = TrialPhase::kStand;

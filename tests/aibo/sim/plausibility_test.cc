@@ -44,6 +44,30 @@ TEST(Plausibility, SwingContactFractionCountsDraggedSwingFrames) {
                    0.0);
 }
 
+// A shin down in 2 of 5 walking frames is a non-paw contact fraction of 0.4, and carrying 3 N
+// of the 16 + 16 + 16 + 16 + 16 N the ground pushes with over the walking frames, a load
+// fraction of 6/80; a standing frame with the body down does not count.
+TEST(Plausibility, NonPawContactCountsWalkingFramesAndTheirLoad) {
+  std::vector<PlausibilityFrame> frames(6, walking_frame());
+  for (int i = 0; i < 5; ++i) frames[i].ground_normal_force_n = 16.0;
+  for (int i : {1, 3}) {
+    frames[i].non_paw_contact = true;
+    frames[i].non_paw_normal_force_n = 3.0;
+  }
+  frames[5].walking = false;
+  frames[5].standing = true;
+  frames[5].non_paw_contact = true;
+  frames[5].non_paw_normal_force_n = 16.0;
+  frames[5].ground_normal_force_n = 16.0;
+  const Plausibility p = plausibility_of(frames, 2.0);
+  EXPECT_DOUBLE_EQ(p.non_paw_contact_fraction, 0.4);
+  EXPECT_DOUBLE_EQ(p.non_paw_load_fraction, 6.0 / 80.0);
+  const Plausibility clean =
+      plausibility_of(std::vector<PlausibilityFrame>(3, walking_frame()), 2.0);
+  EXPECT_EQ(clean.non_paw_contact_fraction, 0.0);
+  EXPECT_EQ(clean.non_paw_load_fraction, 0.0);
+}
+
 // Contact 1, 1, 0, 1, 1 within one stance is one touchdown too many; a new stance after a
 // swing starts counting again.
 TEST(Plausibility, BounceWithinStanceIsOneDoubleTouchdown) {

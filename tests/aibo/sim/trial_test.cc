@@ -346,6 +346,53 @@ TEST(Trial, TracedSlipSumsToThePlausibilitySlip) {
   EXPECT_EQ(phases, expected);
 }
 
+// About a fixed horizontal line on the flat ground only gravity and the ground's normal forces
+// have a moment (friction acts in the ground's plane), so frame by frame the robot's angular
+// momentum about the line, from the trace's centre of mass, its velocity and the momentum about
+// it, changes by gravity's angular impulse plus the paws' and other links' normal impulses at
+// their pressure centres (Euler's law; bench/tip_budget.py rests on it)
+TEST(Trial, AngularMomentumAboutAGroundLineChangesByTheExternalMoments) {
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  run_trial(robot(), gait_preset("thesis-gen095"), short_protocol(), TrialConditions{}, bank,
+            WearFeedback::kOn, &trace);
+  const double mass_kg = robot().robot().total_mass_kg();
+  const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
+  const Eigen::Vector3d p(0.3, 0.02, 0.0);  // a point of the line, on the ground [m]
+  const Eigen::Vector3d u = Eigen::Vector3d(1.0, 0.9, 0.0).normalized();
+  const auto vec = [](const std::array<double, 3>& a) { return Eigen::Vector3d(a[0], a[1], a[2]); };
+  const auto momentum = [&](const TraceFrame& f) {
+    return u.dot(vec(f.angular_momentum_kg_m2_s) +
+                 mass_kg * (vec(f.com_m) - p).cross(vec(f.com_velocity_m_s)));
+  };
+  const auto gravity_moment = [&](const TraceFrame& f) {
+    return u.dot((vec(f.com_m) - p).cross(mass_kg * gravity));
+  };
+  double change_sq = 0.0;
+  double residual_sq = 0.0;
+  double ground_sq = 0.0;
+  for (std::size_t k = 1; k < trace.size(); ++k) {
+    const TraceFrame& a = trace[k - 1];
+    const TraceFrame& b = trace[k];
+    if (a.time_s < 1.0) continue;  // standing still at first: every term near zero
+    double ground = 0.0;
+    for (int slot = 0; slot <= kLegCount; ++slot) {
+      const auto& c = b.ground_pressure_centre_m[slot];
+      const Eigen::Vector3d impulse(0.0, 0.0, b.ground_impulse_n_s[slot]);
+      ground += u.dot((Eigen::Vector3d(c[0], c[1], 0.0) - p).cross(impulse));
+    }
+    const double gravity_part =
+        0.5 * (b.time_s - a.time_s) * (gravity_moment(a) + gravity_moment(b));
+    const double change = momentum(b) - momentum(a);
+    change_sq += change * change;
+    ground_sq += ground * ground;
+    residual_sq += std::pow(change - gravity_part - ground, 2);
+  }
+  ASSERT_GT(change_sq, 0.0);
+  EXPECT_GT(ground_sq, 0.25 * change_sq);  // the ground's moments are a large part of it
+  EXPECT_LT(std::sqrt(residual_sq / change_sq), 0.03);  // measured 0.009
+}
+
 // A trot stands on one diagonal, and the diagonal sweeps fore and aft under the centre of mass
 // through each stance by about the stroke, so gravity tips the body about it toward the hind
 // swing paw early in every stance (docs/simulated-robot.md, "Why its hind paws drag"). The

@@ -14,6 +14,7 @@
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/validation/calibration.h"
 #include "aibo/validation/lap_log.h"
+#include "cli/command_core.h"
 #include "cli/commands.h"
 #include "study/output_files.h"
 
@@ -22,12 +23,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// the names of the parameters fitted by default, comma-separated
+std::string default_free_list() {
+  std::string list;
+  for (int k = 0; k < aibo::kDefaultFreeCount; ++k) {
+    if (k > 0) list += ",";
+    list += aibo::parameter_name(
+        aibo::default_calibration_bounds()[static_cast<std::size_t>(k)].parameter);
+  }
+  return list;
+}
+
 struct CalibrateOptions {
   std::string log_file;
   std::string out_file;
   std::string params_file;
-  std::string free =
-      "paw_friction,servo_stiffness_scale,torque_scale,gait_timing_factor,motor_speed_scale";
+  std::string free = default_free_list();
   std::string learner = "cmaes";
   std::string urdf;
   std::string servos;
@@ -49,14 +60,6 @@ nlohmann::json stats_json(const aibo::SpeedErrorStats& s) {
           {"bias_cm_s", json_number(s.bias_cm_s)},
           {"rmse_cm_s", json_number(s.rmse_cm_s)},
           {"spearman", json_number(s.spearman)}};
-}
-
-nlohmann::json params_json(const aibo::SimulatorParams& p) {
-  return {{"paw_friction", p.paw_friction},
-          {"servo_stiffness_scale", p.servo_stiffness_scale},
-          {"torque_scale", p.torque_scale},
-          {"gait_timing_factor", p.gait_timing_factor},
-          {"motor_speed_scale", p.motor_speed_scale}};
 }
 
 // a whole-field number of a --free bound
@@ -102,9 +105,9 @@ std::vector<aibo::ParameterBounds> free_parameters(const std::string& list) {
 
 std::string params_text(const aibo::SimulatorParams& p) {
   std::ostringstream out;
-  out << std::setprecision(4) << "paw_friction " << p.paw_friction << ", servo_stiffness_scale "
-      << p.servo_stiffness_scale << ", torque_scale " << p.torque_scale << ", gait_timing_factor "
-      << p.gait_timing_factor << ", motor_speed_scale " << p.motor_speed_scale;
+  out << std::setprecision(4);
+  for (const aibo::SimulatorParamEntry& e : aibo::simulator_param_entries(p))
+    out << (e.key == "paw_friction" ? "" : ", ") << e.key << " " << e.value;
   return out.str();
 }
 
@@ -165,7 +168,7 @@ nlohmann::json leave_one_out_json(const aibo::LeaveOneOutResult& loo) {
                            {"real_speed_cm_s", p.real_speed_cm_s},
                            {"predicted_speed_cm_s", p.predicted_speed_cm_s},
                            {"error_cm_s", p.error_cm_s},
-                           {"params", params_json(p.params)},
+                           {"params", simulator_params_json(p.params)},
                            {"fit_loss_cm2_s2", p.fit_loss_cm2_s2}});
   }
   nlohmann::json l = stats_json(loo.stats);
@@ -198,7 +201,7 @@ nlohmann::json calibration_json(const CalibrateOptions& o,
                         {"budget", settings.budget},
                         {"seed", settings.seed},
                         {"free", free},
-                        {"params", params_json(fit.params)},
+                        {"params", simulator_params_json(fit.params)},
                         {"loss_cm2_s2", fit.loss_cm2_s2},
                         {"mae_cm_s", json_number(fit.fit.mae_cm_s)},
                         {"fit", stats_json(fit.fit)},
@@ -304,7 +307,9 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
                 "also the leave-one-out error: calibrate without each trial, then predict it");
   cmd->add_option("--free", o->free,
                   "comma-separated parameters to fit, each `name` (default bounds) or "
-                  "`name=lower:upper` (default: all five)");
+                  "`name=lower:upper` (default: the first five of paw_friction, "
+                  "servo_stiffness_scale, torque_scale, gait_timing_factor, motor_speed_scale, "
+                  "contact_stiffness_n_m, servo_integral_scale)");
   cmd->add_option("--params", o->params_file,
                   "starting values, and values of the parameters not fitted (TOML)");
   cmd->add_option("--learner", o->learner, "the learner searching the parameters (default cmaes)");

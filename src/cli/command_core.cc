@@ -83,6 +83,13 @@ TrialRun walk_trial(const aibo::GaitGenes& genes, const TrialInputs& inputs,
   return {std::move(result), aibo::clamp_to_safe_range(genes)};
 }
 
+nlohmann::json simulator_params_json(const aibo::SimulatorParams& params) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const aibo::SimulatorParamEntry& e : aibo::simulator_param_entries(params))
+    out[std::string(e.key)] = e.value;
+  return out;
+}
+
 nlohmann::json trial_json(const aibo::TrialResult& r) {
   nlohmann::json servos = nlohmann::json::array();
   for (const auto& s : r.servos) {

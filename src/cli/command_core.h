@@ -44,6 +44,9 @@ TrialRun walk_trial(const aibo::GaitGenes& genes, const TrialInputs& inputs,
 /// The object `wearlab trial --json` prints.
 nlohmann::json trial_json(const aibo::TrialResult& result);
 
+/// Simulator parameters as a JSON object, one key per field (`aibo::simulator_param_entries`).
+nlohmann::json simulator_params_json(const aibo::SimulatorParams& params);
+
 /// The object `wearlab life --json` prints.
 nlohmann::json life_json(const aibo::ServiceLifeRun& run);
 

@@ -15,6 +15,7 @@
 #include "aibo/sim/simulated_robot.h"
 #include "aibo/validation/lap_log.h"
 #include "aibo/validation/validation.h"
+#include "cli/command_core.h"
 #include "cli/commands.h"
 #include "study/output_files.h"
 #include "study/shell_command.h"
@@ -78,25 +79,16 @@ std::string validation_csv(const aibo::ValidationReport& report) {
 std::string summary_csv(const aibo::ValidationReport& report, const std::string& log_file) {
   const aibo::SpeedErrorStats& s = report.stats;
   std::ostringstream out;
-  out << "log,trials,trials_compared,mae_cm_s,bias_cm_s,rmse_cm_s,spearman,paw_friction,"
-         "servo_stiffness_scale,torque_scale,gait_timing_factor,motor_speed_scale,lap_distance\n"
+  const auto params = aibo::simulator_param_entries(report.params);
+  out << "log,trials,trials_compared,mae_cm_s,bias_cm_s,rmse_cm_s,spearman";
+  for (const aibo::SimulatorParamEntry& e : params) out << "," << e.key;
+  out << ",lap_distance\n"
       << study::csv_field(log_file) << "," << report.trials.size() << "," << s.count << ","
       << cell(s.mae_cm_s) << "," << cell(s.bias_cm_s) << "," << cell(s.rmse_cm_s) << ","
-      << cell(s.spearman) << "," << study::format_number(report.params.paw_friction) << ","
-      << study::format_number(report.params.servo_stiffness_scale) << ","
-      << study::format_number(report.params.torque_scale) << ","
-      << study::format_number(report.params.gait_timing_factor) << ","
-      << study::format_number(report.params.motor_speed_scale) << ","
-      << aibo::to_string(report.lap_distance) << "\n";
+      << cell(s.spearman);
+  for (const aibo::SimulatorParamEntry& e : params) out << "," << study::format_number(e.value);
+  out << "," << aibo::to_string(report.lap_distance) << "\n";
   return out.str();
-}
-
-nlohmann::json params_json(const aibo::SimulatorParams& p) {
-  return {{"paw_friction", p.paw_friction},
-          {"servo_stiffness_scale", p.servo_stiffness_scale},
-          {"torque_scale", p.torque_scale},
-          {"gait_timing_factor", p.gait_timing_factor},
-          {"motor_speed_scale", p.motor_speed_scale}};
 }
 
 nlohmann::json report_json(const aibo::ValidationReport& report, const std::string& log_file,
@@ -132,7 +124,7 @@ nlohmann::json report_json(const aibo::ValidationReport& report, const std::stri
   }
   const aibo::SpeedErrorStats& s = report.stats;
   return {{"log", log_file},
-          {"params", params_json(report.params)},
+          {"params", simulator_params_json(report.params)},
           {"lap_distance", std::string(aibo::to_string(report.lap_distance))},
           {"trials_compared", s.count},
           {"mae_cm_s", json_number(s.mae_cm_s)},

@@ -29,15 +29,20 @@ struct SimulatorParamField {
 // motor_speed_scale: wide enough for the no-load speed's prior, 3.8-9.5 rad/s, on either shipped
 // table: 0.46-1.15 x the default's 8.25 rad/s, 0.8-2 x the 4.76 rad/s of servos-1524sr.toml
 // (docs/simulated-robot.md, "No-load speed and stall torque as a calibrated parameter")
-constexpr std::array<SimulatorParamField, 5> kSimulatorParamFields = {{
+// contact_stiffness_n_m: a pad from soft foam to hard rubber on a hard floor, around the
+// assumed 5 kN/m and its band of 2-20 kN/m; servo_integral_scale 0 is a PD servo
+constexpr std::array<SimulatorParamField, kSimulatorParamCount> kSimulatorParamFields = {{
     {"paw_friction", &SimulatorParams::paw_friction, 0.05, 3.0},
     {"servo_stiffness_scale", &SimulatorParams::servo_stiffness_scale, 0.1, 10.0},
     {"torque_scale", &SimulatorParams::torque_scale, 0.1, 10.0},
     {"gait_timing_factor", &SimulatorParams::gait_timing_factor, 0.5, 2.0},
     {"motor_speed_scale", &SimulatorParams::motor_speed_scale, 0.4, 2.0},
+    {"contact_stiffness_n_m", &SimulatorParams::contact_stiffness_n_m, 500.0, 100000.0},
+    {"servo_integral_scale", &SimulatorParams::servo_integral_scale, 0.0, 10.0},
 }};
 constexpr const char* kSimulatorParamNames =
-    "paw_friction, servo_stiffness_scale, torque_scale, gait_timing_factor or motor_speed_scale";
+    "paw_friction, servo_stiffness_scale, torque_scale, gait_timing_factor, motor_speed_scale, "
+    "contact_stiffness_n_m or servo_integral_scale";
 
 int require_link(const physics::RobotModel& robot, std::string_view name) {
   const int index = robot.find_link(name);
@@ -54,11 +59,12 @@ int require_link(const physics::RobotModel& robot, std::string_view name) {
 // ki in Sony's I ratio (J2 half of J1/J3) with an integral time kp/ki of 0.1 s on J1/J3
 // [assumption], which removes a stance's static sag within half a stance; kd equal on every
 // joint as Sony's D = 0x01, critically damping J1's rotor (kd = 2 sqrt(kp A)). A stiffness
-// scale s multiplies kp and ki by s and kd by sqrt(s), keeping the damping ratio.
-ServoGains ers7_gains(double scale, double armature_kg_m2) {
+// scale s multiplies kp and ki by s and kd by sqrt(s), keeping the damping ratio; an integral
+// scale multiplies ki alone (0: PD).
+ServoGains ers7_gains(double scale, double integral_scale, double armature_kg_m2) {
   ServoGains g;
   const double kp = 30.0 * scale;
-  const double ki = kp / 0.1;
+  const double ki = kp / 0.1 * integral_scale;
   const double kd = 2.0 * std::sqrt(kp * armature_kg_m2);
   g.kp_nm_rad = {kp, kp * 20.0 / 28.0, kp};
   g.ki_nm_rad_s = {ki, ki * 4.0 / 8.0, ki};
@@ -139,13 +145,19 @@ std::string simulator_params_toml(const SimulatorParams& params, const std::stri
   out << std::setprecision(17);
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
-  out << "[simulator]\n"
-      << "paw_friction = " << params.paw_friction << "\n"
-      << "servo_stiffness_scale = " << params.servo_stiffness_scale << "\n"
-      << "torque_scale = " << params.torque_scale << "\n"
-      << "gait_timing_factor = " << params.gait_timing_factor << "\n"
-      << "motor_speed_scale = " << params.motor_speed_scale << "\n";
+  out << "[simulator]\n";
+  for (const SimulatorParamEntry& e : simulator_param_entries(params))
+    out << e.key << " = " << e.value << "\n";
   return out.str();
+}
+
+std::array<SimulatorParamEntry, kSimulatorParamCount> simulator_param_entries(
+    const SimulatorParams& params) {
+  std::array<SimulatorParamEntry, kSimulatorParamCount> entries;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    entries[k] = {kSimulatorParamFields[k].key, params.*(kSimulatorParamFields[k].member)};
+  }
+  return entries;
 }
 
 SimulatedRobotModel::SimulatedRobotModel(const std::filesystem::path& urdf,
@@ -154,7 +166,7 @@ SimulatedRobotModel::SimulatedRobotModel(const std::filesystem::path& urdf,
     : robot_(physics::load_robot_model(urdf)),
       servo_table_(scaled_servo_table(servos_toml, params.motor_speed_scale)),
       params_(params) {
-  gains_ = ers7_gains(params.servo_stiffness_scale, armature_kg_m2(0));
+  gains_ = ers7_gains(params.servo_stiffness_scale, params.servo_integral_scale, armature_kg_m2(0));
   for (int servo = 0; servo < wear::kServoCount; ++servo) {
     joint_of_servo_[servo] = robot_.actuated_index(wear::kServoNames[servo]);
   }
@@ -201,11 +213,12 @@ physics::WorldSettings SimulatedRobotModel::world_settings(double friction_scale
   // Bullet's default of 10 iterations: the trot's contacts converge, and the physics default of
   // 20 costs 8 % more instructions per trial (docs/simulated-robot.md, "Speed")
   settings.solver_iterations = 10;
-  // a paw pad on carpet, not a rigid contact: 5 kN/m and 60 N·s/m [assumption, band 2–20 kN/m]
-  // (docs/simulated-robot.md, "Contacts"); rigid paws bounced once per touchdown and flung the
-  // knees to twice their no-load speed
-  settings.contact_stiffness_n_m = 5000.0;
-  settings.contact_damping_n_s_m = 60.0;
+  // a paw pad on carpet, not a rigid contact: by default 5 kN/m and 60 N·s/m [assumption, band
+  // 2–20 kN/m], the damping scaled with the stiffness's root to stay critical (docs/simulated-
+  // robot.md, "Contacts"); rigid paws bounced once per touchdown and flung the knees to twice
+  // their no-load speed
+  settings.contact_stiffness_n_m = params_.contact_stiffness_n_m;
+  settings.contact_damping_n_s_m = 60.0 * std::sqrt(params_.contact_stiffness_n_m / 5000.0);
   // a geared motor's rotor on every leg joint, behind a rigid spur train (no slip clutch is
   // known on the legs, ers7-actuator.md §1.2; docs/simulated-robot.md, "Reflected rotor inertia")
   settings.joint_armature_kg_m2.assign(static_cast<std::size_t>(robot_.num_actuated()), 0.0);

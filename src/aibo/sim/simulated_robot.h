@@ -32,7 +32,27 @@ struct SimulatorParams {
   /// Multiplies the motors' no-load joint speed by dividing every gear ratio (stall torque and
   /// reflected rotor inertia follow: N/s, N/s, (N/s)²): the ERS-7's ratio is unknown [-].
   double motor_speed_scale = 1.0;
+  /// Normal stiffness of the paw pads on the carpet [N/m]; the contact damping follows as
+  /// 60 N·s/m × √(k / 5 kN/m), critical for the same mass (docs/simulated-robot.md, "Contacts").
+  double contact_stiffness_n_m = 5000.0;
+  /// Multiplies the servos' integral gain (0: PD only; 1: an integral time of 0.1 s) [-].
+  double servo_integral_scale = 1.0;
 };
+
+/// Number of fields of SimulatorParams.
+inline constexpr int kSimulatorParamCount = 7;
+
+/// One field of SimulatorParams: its key in a params file and its value.
+struct SimulatorParamEntry {
+  std::string_view key;
+  double value = 0.0;
+};
+
+/// Every field of `params` in params-file order: paw_friction, servo_stiffness_scale,
+/// torque_scale, gait_timing_factor, motor_speed_scale, contact_stiffness_n_m,
+/// servo_integral_scale.
+std::array<SimulatorParamEntry, kSimulatorParamCount> simulator_param_entries(
+    const SimulatorParams& params);
 
 /// The values a params file accepts for one SimulatorParams field.
 struct SimulatorParamRange {

@@ -13,10 +13,11 @@
 namespace wearlab::aibo {
 namespace {
 
-constexpr std::array<CalibratedParameter, 5> kParameters = {
-    CalibratedParameter::kPawFriction, CalibratedParameter::kServoStiffnessScale,
-    CalibratedParameter::kTorqueScale, CalibratedParameter::kGaitTimingFactor,
-    CalibratedParameter::kMotorSpeedScale};
+constexpr std::array<CalibratedParameter, kCalibratedParameterCount> kParameters = {
+    CalibratedParameter::kPawFriction,       CalibratedParameter::kServoStiffnessScale,
+    CalibratedParameter::kTorqueScale,       CalibratedParameter::kGaitTimingFactor,
+    CalibratedParameter::kMotorSpeedScale,   CalibratedParameter::kContactStiffness,
+    CalibratedParameter::kServoIntegralScale};
 
 std::string number(double v) {
   std::ostringstream out;
@@ -54,6 +55,10 @@ std::string_view parameter_name(CalibratedParameter parameter) {
       return "motor_speed_scale";
     case CalibratedParameter::kGaitTimingFactor:
       return "gait_timing_factor";
+    case CalibratedParameter::kContactStiffness:
+      return "contact_stiffness_n_m";
+    case CalibratedParameter::kServoIntegralScale:
+      return "servo_integral_scale";
   }
   return "";
 }
@@ -62,9 +67,13 @@ CalibratedParameter parse_calibrated_parameter(std::string_view name) {
   for (CalibratedParameter p : kParameters) {
     if (parameter_name(p) == name) return p;
   }
+  std::string names;
+  for (CalibratedParameter p : kParameters) {
+    if (!names.empty()) names += p == kParameters.back() ? " or " : ", ";
+    names += parameter_name(p);
+  }
   throw std::invalid_argument("calibration parameter '" + std::string(name) +
-                              "': unknown (expected paw_friction, servo_stiffness_scale, "
-                              "torque_scale, gait_timing_factor or motor_speed_scale)");
+                              "': unknown (expected " + names + ")");
 }
 
 double parameter_value(const SimulatorParams& params, CalibratedParameter parameter) {
@@ -79,6 +88,10 @@ double parameter_value(const SimulatorParams& params, CalibratedParameter parame
       return params.gait_timing_factor;
     case CalibratedParameter::kMotorSpeedScale:
       return params.motor_speed_scale;
+    case CalibratedParameter::kContactStiffness:
+      return params.contact_stiffness_n_m;
+    case CalibratedParameter::kServoIntegralScale:
+      return params.servo_integral_scale;
   }
   return 0.0;
 }
@@ -101,20 +114,29 @@ SimulatorParams with_parameter(SimulatorParams params, CalibratedParameter param
     case CalibratedParameter::kMotorSpeedScale:
       params.motor_speed_scale = value;
       break;
+    case CalibratedParameter::kContactStiffness:
+      params.contact_stiffness_n_m = value;
+      break;
+    case CalibratedParameter::kServoIntegralScale:
+      params.servo_integral_scale = value;
+      break;
   }
   return params;
 }
 
-const std::array<ParameterBounds, 5>& default_calibration_bounds() {
+const std::array<ParameterBounds, kCalibratedParameterCount>& default_calibration_bounds() {
   // docs/calibration.md, "Parameters and bounds", gives the reason for each interval; the motor
   // speed is searched over its whole prior, a no-load speed of 3.8-9.5 rad/s on the default
-  // servo table's 8.25 rad/s
-  static const std::array<ParameterBounds, 5> bounds = {{
+  // servo table's 8.25 rad/s; the pad's stiffness over its band, 2-20 kN/m; the integral scale
+  // over integral times of 0.05-0.4 s
+  static const std::array<ParameterBounds, kCalibratedParameterCount> bounds = {{
       {CalibratedParameter::kPawFriction, 0.4, 1.4},
       {CalibratedParameter::kServoStiffnessScale, 0.5, 2.0},
       {CalibratedParameter::kTorqueScale, 0.6, 1.4},
       {CalibratedParameter::kGaitTimingFactor, 0.8, 1.4},
       {CalibratedParameter::kMotorSpeedScale, 0.46, 1.15},
+      {CalibratedParameter::kContactStiffness, 2000.0, 20000.0},
+      {CalibratedParameter::kServoIntegralScale, 0.25, 2.0},
   }};
   return bounds;
 }

@@ -38,10 +38,16 @@ enum class CalibratedParameter {
   kTorqueScale,          ///< SimulatorParams::torque_scale [-]
   kGaitTimingFactor,     ///< SimulatorParams::gait_timing_factor [-]
   kMotorSpeedScale,      ///< SimulatorParams::motor_speed_scale [-]
+  kContactStiffness,     ///< SimulatorParams::contact_stiffness_n_m [N/m]
+  kServoIntegralScale,   ///< SimulatorParams::servo_integral_scale [-]
 };
 
+/// Number of CalibratedParameter values.
+inline constexpr int kCalibratedParameterCount = 7;
+
 /// The field name: "paw_friction", "servo_stiffness_scale", "torque_scale",
-/// "gait_timing_factor", "motor_speed_scale" (as in the params TOML).
+/// "gait_timing_factor", "motor_speed_scale", "contact_stiffness_n_m", "servo_integral_scale"
+/// (as in the params TOML).
 std::string_view parameter_name(CalibratedParameter parameter);
 
 /// The parameter named `name` (a field name as above); throws std::invalid_argument naming
@@ -57,15 +63,22 @@ SimulatorParams with_parameter(SimulatorParams params, CalibratedParameter param
 /// A fitted parameter and the interval it is searched in.
 struct ParameterBounds {
   CalibratedParameter parameter = CalibratedParameter::kGaitTimingFactor;
-  double lower = 0.0;  ///< [-]
-  double upper = 0.0;  ///< [-], > lower
+  double lower = 0.0;  ///< in the parameter's unit
+  double upper = 0.0;  ///< in the parameter's unit, > lower
 };
 
 /// The default search box, one entry per CalibratedParameter in enum order (docs/calibration.md
 /// gives the reasoning): paw_friction [0.4, 1.4], servo_stiffness_scale [0.5, 2.0],
 /// torque_scale [0.6, 1.4], gait_timing_factor [0.8, 1.4], motor_speed_scale [0.46, 1.15] (the
-/// no-load speed's prior, 3.8-9.5 rad/s, on the default servo table's 8.25 rad/s).
-const std::array<ParameterBounds, 5>& default_calibration_bounds();
+/// no-load speed's prior, 3.8-9.5 rad/s, on the default servo table's 8.25 rad/s),
+/// contact_stiffness_n_m [2000, 20000] N/m (the pad's band), servo_integral_scale [0.25, 2.0]
+/// (integral times of 0.05-0.4 s).
+const std::array<ParameterBounds, kCalibratedParameterCount>& default_calibration_bounds();
+
+/// How many of `default_calibration_bounds()`, from the first, are fitted unless told
+/// otherwise (`CalibrationSettings::free`, `wearlab calibrate --free`): paw_friction to
+/// motor_speed_scale. The pad's stiffness and the integral scale are fitted only on request.
+inline constexpr int kDefaultFreeCount = 5;
 
 struct CalibrationEvaluation;
 
@@ -74,7 +87,7 @@ struct CalibrationSettings {
   /// The free parameters and their bounds (each parameter at most once, bounds inside the
   /// range load_simulator_params accepts); the others keep their values from `start`.
   std::vector<ParameterBounds> free{default_calibration_bounds().begin(),
-                                    default_calibration_bounds().end()};
+                                    default_calibration_bounds().begin() + kDefaultFreeCount};
   SimulatorParams start;                ///< the first candidate (free values clamped into bounds)
                                         ///< and the values of the fixed parameters
   int budget = 40;                      ///< parameter sets evaluated, the start included (>= 1);

@@ -109,6 +109,26 @@ TEST(SimulatedRobot, ServoGainsFollowTheStiffnessScale) {
   EXPECT_EQ(servos[0].speed_limit_rad_s(), std::numeric_limits<double>::infinity());
 }
 
+// the integral scale multiplies ki alone (0: a PD servo), and the pad's stiffness sets the
+// contacts' stiffness with a damping that grows with its root, so that it stays critical:
+// 60 N·s/m at the default 5 kN/m, 120 N·s/m at 20 kN/m
+TEST(SimulatedRobot, IntegralScaleAndPadStiffnessReachTheServosAndTheWorld) {
+  SimulatorParams params;
+  params.servo_integral_scale = 0.0;
+  params.contact_stiffness_n_m = 20000.0;
+  const auto pd = load(params);
+  EXPECT_EQ(pd->gains().ki_nm_rad_s[0], 0.0);
+  EXPECT_EQ(pd->gains().ki_nm_rad_s[1], 0.0);
+  EXPECT_DOUBLE_EQ(pd->gains().kp_nm_rad[0], 30.0);
+  EXPECT_DOUBLE_EQ(pd->world_settings(1.0).contact_stiffness_n_m, 20000.0);
+  EXPECT_DOUBLE_EQ(pd->world_settings(1.0).contact_damping_n_s_m, 120.0);
+  params.servo_integral_scale = 2.0;
+  EXPECT_DOUBLE_EQ(load(params)->gains().ki_nm_rad_s[2], 600.0);
+  const auto nominal = load();
+  EXPECT_EQ(nominal->world_settings(1.0).contact_stiffness_n_m, 5000.0);
+  EXPECT_EQ(nominal->world_settings(1.0).contact_damping_n_s_m, 60.0);
+}
+
 // the motor speed scale divides the gear ratio: no-load speed times s, rotor inertia over s²
 TEST(SimulatedRobot, MotorSpeedScaleDividesTheGearRatio) {
   const auto nominal = load();
@@ -131,14 +151,19 @@ TEST(SimulatedRobot, SimulatorParamsRoundTripThroughToml) {
   params.torque_scale = 0.9;
   params.gait_timing_factor = 1.1;
   params.motor_speed_scale = 1.3579;
+  params.contact_stiffness_n_m = 12345.678;
+  params.servo_integral_scale = 0.0;
   const auto path =
       write_tmp("params_roundtrip.toml", simulator_params_toml(params, "fitted\nby hand"));
   const SimulatorParams back = load_simulator_params(path);
-  EXPECT_EQ(back.paw_friction, params.paw_friction);
-  EXPECT_EQ(back.servo_stiffness_scale, params.servo_stiffness_scale);
-  EXPECT_EQ(back.torque_scale, params.torque_scale);
-  EXPECT_EQ(back.gait_timing_factor, params.gait_timing_factor);
-  EXPECT_EQ(back.motor_speed_scale, params.motor_speed_scale);
+  const auto written = simulator_param_entries(params);
+  const auto read = simulator_param_entries(back);
+  for (std::size_t k = 0; k < written.size(); ++k) {
+    EXPECT_EQ(read[k].key, written[k].key);
+    EXPECT_EQ(read[k].value, written[k].value) << written[k].key;
+  }
+  EXPECT_EQ(back.contact_stiffness_n_m, 12345.678);
+  EXPECT_EQ(written[6].key, "servo_integral_scale");
 }
 
 // Malformed simulator parameters are rejected with messages naming the file, the line and the
@@ -156,6 +181,11 @@ TEST(SimulatedRobot, MalformedParamsNameFileLineAndKey) {
   EXPECT_NE(msg.find("torque_scale"), std::string::npos) << msg;
   EXPECT_NE(msg.find("50"), std::string::npos) << msg;
   EXPECT_NE(msg.find("0.1 to 10"), std::string::npos) << msg;
+
+  path = write_tmp("params_pad.toml", "[simulator]\ncontact_stiffness_n_m = 100\n");
+  msg = error_of([&] { load_simulator_params(path); });
+  EXPECT_NE(msg.find("contact_stiffness_n_m"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("500 to 100000"), std::string::npos) << msg;
 
   path = write_tmp("params_type.toml", "[simulator]\ngait_timing_factor = \"fast\"\n");
   msg = error_of([&] { load_simulator_params(path); });

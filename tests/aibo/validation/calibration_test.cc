@@ -87,6 +87,21 @@ TEST(Calibration, ParameterNamesRoundTripAndUnknownNamesAreRefused) {
   EXPECT_EQ(p.torque_scale, 0.7);
   EXPECT_EQ(parameter_value(p, CalibratedParameter::kTorqueScale), 0.7);
   EXPECT_EQ(p.paw_friction, SimulatorParams{}.paw_friction);
+  // every parameter is the params-file field of its name: setting it moves that field alone
+  const auto defaults_entries = simulator_param_entries({});
+  for (const ParameterBounds& b : default_calibration_bounds()) {
+    const SimulatorParams moved = with_parameter({}, b.parameter, b.upper);
+    EXPECT_EQ(parameter_value(moved, b.parameter), b.upper);
+    const auto entries = simulator_param_entries(moved);
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const bool is_it = entries[k].key == parameter_name(b.parameter);
+      EXPECT_EQ(entries[k].value, is_it ? b.upper : defaults_entries[k].value) << entries[k].key;
+    }
+  }
+  // by default the first five are fitted, not the pad's stiffness or the integral scale
+  const CalibrationSettings defaults;
+  ASSERT_EQ(defaults.free.size(), 5u);
+  EXPECT_EQ(defaults.free.back().parameter, CalibratedParameter::kMotorSpeedScale);
 }
 
 // Settings the params file could not hold (bounds outside its accepted range), a parameter

@@ -284,7 +284,10 @@ TEST(ValidateCommand, WritesCsvAndJsonWithStatistics) {
       << lines[0];
   EXPECT_EQ(lines[1].rfind("a,2,0,ok,1,0.6,1,,30,", 0), 0u) << lines[1];
   const std::string summary = read_text(dir / "out" / "validation_summary.csv");
-  EXPECT_NE(summary.find(",motor_speed_scale,lap_distance\n"), std::string::npos) << summary;
+  EXPECT_NE(
+      summary.find(",motor_speed_scale,contact_stiffness_n_m,servo_integral_scale,lap_distance\n"),
+      std::string::npos)
+      << summary;
   EXPECT_NE(summary.find(",walked\n"), std::string::npos) << summary;
 }
 

@@ -10,7 +10,11 @@ each logged gait.
 
 With --grid TORQUES SPEEDS it walks issue 9's six targets instead, over the grid of
 torque_scale x motor_speed_scale on the default motor, and counts the targets each motor meets;
---urdf replays a copy of the robot (another centre of mass, say).
+with --param NAME VALUES it does the same over one other simulator parameter (the paw pad's
+contact_stiffness_n_m or the servo_integral_scale, say; docs/calibration.md) on the default
+motor; --urdf replays a copy of the robot (another centre of mass, say).
+
+    /usr/bin/python3 bench/motor_band.py --param contact_stiffness_n_m 2000,5000,10000,20000
 
 docs/simulated-robot.md, "The motor against the real robot's speeds" and "Why its hind paws
 drag", holds its output; docs/results/motor-grid.md the whole grid.
@@ -43,17 +47,22 @@ def run_json(command):
     return json.loads(subprocess.run(command, capture_output=True, text=True, check=True).stdout)
 
 
-def evaluate(args, rows, work, servos, torque, speed):
-    """validate's speeds and the trials' plausibility keys for one motor (a dict)."""
-    params = os.path.join(work, f"p_{torque}_{speed}.toml")
+def evaluate(args, rows, work, servos, torque, speed, extra=None):
+    """validate's speeds and the trials' plausibility keys for one motor (a dict), with the
+    further simulator parameters of `extra` (name -> value)."""
+    extra = extra or {}
+    tag = "_".join([str(torque), str(speed)] + [f"{k}{v}" for k, v in extra.items()])
+    params = os.path.join(work, f"p_{tag}.toml")
     with open(params, "w") as p:
         p.write(f"[simulator]\ntorque_scale = {torque}\nmotor_speed_scale = {speed}\n")
+        for key, value in extra.items():
+            p.write(f"{key} = {value}\n")
     servos_path = os.path.join(REPO, servos)
     report = run_json([args.wearlab, "validate", "--log", args.log, "--urdf", args.urdf,
                        "--servos", servos_path,
                        "--params", params, "--json", "--no-figure", "--jobs", str(args.jobs),
                        "--lap-distance", args.lap_distance,
-                       "--out", os.path.join(work, f"validation_{torque}_{speed}")])
+                       "--out", os.path.join(work, f"validation_{tag}")])
     sim = {t["trial_id"]: t["sim_speed_cm_s"] for t in report["trials"]}
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
         trials = list(ex.map(lambda r: run_json(
@@ -71,7 +80,17 @@ def evaluate(args, rows, work, servos, torque, speed):
         "contact": min(p["stance_contact_fraction_min"] for p in plaus),
         "swing_contact": max(p["swing_contact_fraction_max"] for p in plaus),
         "speed_ratio": max(p["joint_speed_max_rad_s"] for p in plaus) / no_load,
+        "non_paw": max(p["non_paw_contact_fraction"] for p in plaus),
+        "sag_mm": max(p["stance_sag_mm"] for p in plaus),
     }
+
+
+def targets_met(e):
+    """issue 9's six targets: every gait within 3 cm/s, MAE <= 3, Spearman > 0, slip <= 2 mm,
+    stance contact >= 0.9, no joint above 1.1x its no-load speed"""
+    worst = max(e["errors"], key=abs)
+    return [abs(worst) <= 3.0, e["mae"] <= 3.0, e["spearman"] > 0.0, e["slip_mm"] <= 2.0,
+            e["contact"] >= 0.9, e["speed_ratio"] <= 1.1]
 
 
 def print_band(args, rows, work):
@@ -106,14 +125,31 @@ def print_grid(args, rows, work):
         for speed in speeds:
             e = evaluate(args, rows, work, REMAX, torque, speed)
             worst = max(e["errors"], key=abs)
-            met = [abs(worst) <= 3.0, e["mae"] <= 3.0, e["spearman"] > 0.0,
-                   e["slip_mm"] <= 2.0, e["contact"] >= 0.9, e["speed_ratio"] <= 1.1]
+            met = targets_met(e)
             print(f"| {torque:g} | {speed:g} | {no_load * speed:.2f} rad/s / "
                   f"{stall * torque / speed:.2f} N·m | {worst:+.1f}"
                   f" | {e['mae']:.1f} / {e['bias']:+.1f} | {e['spearman']:+.2f}"
                   f" | {e['slip_mm']:.1f} | {e['contact']:.2f} | {e['swing_contact']:.2f}"
                   f" | {e['speed_ratio']:.2f}"
                   f" | {sum(met)} of 6 |", flush=True)
+
+
+def print_param(args, rows, work):
+    """issue 9's targets over the values of one simulator parameter on the default motor"""
+    name = args.param[0]
+    values = [float(v) for v in args.param[1].split(",")]
+    print(f"| {name} | " + " | ".join(r["trial_id"] for r in rows)
+          + " | MAE / bias | Spearman | slip max [mm] | stance contact min | swing contact max"
+            " | joint speed max / no-load | lower legs on the ground | stance sag [mm]"
+            " | targets met |")
+    print("|---|" + "---|" * (len(rows) + 9))
+    for value in values:
+        e = evaluate(args, rows, work, REMAX, 1.0, 1.0, {name: value})
+        print(f"| {value:g} | " + " | ".join(f"{v:.2f}" for v in e["speeds"])
+              + f" | {e['mae']:.2f} / {e['bias']:+.2f} | {e['spearman']:+.2f}"
+              + f" | {e['slip_mm']:.1f} | {e['contact']:.2f} | {e['swing_contact']:.2f}"
+              + f" | {e['speed_ratio']:.2f} | {e['non_paw']:.2f} | {e['sag_mm']:.2f}"
+              + f" | {sum(targets_met(e))} of 6 |", flush=True)
 
 
 def main():
@@ -128,11 +164,16 @@ def main():
     ap.add_argument("--grid", nargs=2, metavar=("TORQUE_SCALES", "SPEED_SCALES"),
                     help="comma-separated torque_scale and motor_speed_scale values: the "
                          "targets over their grid on the default motor, instead of the band")
+    ap.add_argument("--param", nargs=2, metavar=("NAME", "VALUES"),
+                    help="a simulator parameter (a key of the params file) and comma-separated "
+                         "values: the targets over them on the default motor")
     args = ap.parse_args()
     with open(args.log, newline="") as f:
         rows = list(csv.DictReader(f))
     work = tempfile.mkdtemp(prefix="wearlab-motor-band-")
-    if args.grid:
+    if args.param:
+        print_param(args, rows, work)
+    elif args.grid:
         print_grid(args, rows, work)
     else:
         print_band(args, rows, work)

@@ -102,7 +102,7 @@ class SimulatedTrialRobot final : public TrialRobot {
   std::array<Eigen::Isometry3d, 4> last_paw_pose_{};  // each paw ball at the last frame
   // the ground's normal impulse over this frame and its first moment about the world origin,
   // per paw and for the other links lumped (the trace's momentum budget), when tracing
-  std::array<GroundImpulse, 5> frame_ground_{};
+  std::array<GroundImpulse, kLegCount + 1> frame_ground_{};
   SimulatedTrialAccount account_;
   std::vector<PlausibilityFrame> plausibility_;
 };

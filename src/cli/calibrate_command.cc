@@ -23,15 +23,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// the names of the parameters fitted by default, comma-separated
-std::string default_free_list() {
+// the names of the first `count` parameters of the default bounds, comma-separated
+std::string parameter_list(int count) {
   std::string list;
-  for (int k = 0; k < aibo::kDefaultFreeCount; ++k) {
+  for (int k = 0; k < count; ++k) {
     if (k > 0) list += ",";
     list += aibo::parameter_name(
         aibo::default_calibration_bounds()[static_cast<std::size_t>(k)].parameter);
   }
   return list;
+}
+
+// the names of the parameters fitted by default
+std::string default_free_list() {
+  return parameter_list(aibo::kDefaultFreeCount);
 }
 
 struct CalibrateOptions {
@@ -307,9 +312,9 @@ void add_calibrate_command(CLI::App& root, CommandStatus& status) {
                 "also the leave-one-out error: calibrate without each trial, then predict it");
   cmd->add_option("--free", o->free,
                   "comma-separated parameters to fit, each `name` (default bounds) or "
-                  "`name=lower:upper` (default: the first five of paw_friction, "
-                  "servo_stiffness_scale, torque_scale, gait_timing_factor, motor_speed_scale, "
-                  "contact_stiffness_n_m, servo_integral_scale)");
+                  "`name=lower:upper`, of " +
+                      parameter_list(aibo::kCalibratedParameterCount) +
+                      " (default: " + default_free_list() + ")");
   cmd->add_option("--params", o->params_file,
                   "starting values, and values of the parameters not fitted (TOML)");
   cmd->add_option("--learner", o->learner, "the learner searching the parameters (default cmaes)");

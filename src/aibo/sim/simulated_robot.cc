@@ -40,9 +40,6 @@ constexpr std::array<SimulatorParamField, kSimulatorParamCount> kSimulatorParamF
     {"contact_stiffness_n_m", &SimulatorParams::contact_stiffness_n_m, 500.0, 100000.0},
     {"servo_integral_scale", &SimulatorParams::servo_integral_scale, 0.0, 10.0},
 }};
-constexpr const char* kSimulatorParamNames =
-    "paw_friction, servo_stiffness_scale, torque_scale, gait_timing_factor, motor_speed_scale, "
-    "contact_stiffness_n_m or servo_integral_scale";
 
 int require_link(const physics::RobotModel& robot, std::string_view name) {
   const int index = robot.find_link(name);
@@ -87,12 +84,21 @@ wear::ServoTable scaled_servo_table(const std::filesystem::path& servos_toml, do
 
 }  // namespace
 
+std::string simulator_param_names() {
+  std::string names;
+  for (std::size_t k = 0; k < kSimulatorParamFields.size(); ++k) {
+    if (k > 0) names += k + 1 == kSimulatorParamFields.size() ? " or " : ", ";
+    names += kSimulatorParamFields[k].key;
+  }
+  return names;
+}
+
 SimulatorParamRange simulator_param_range(std::string_view key) {
   for (const auto& f : kSimulatorParamFields) {
     if (key == f.key) return {f.lower, f.upper};
   }
   throw std::invalid_argument("simulator parameter '" + std::string(key) + "' unknown (expected " +
-                              kSimulatorParamNames + ")");
+                              simulator_param_names() + ")");
 }
 
 SimulatorParams load_simulator_params(const std::filesystem::path& path) {
@@ -125,7 +131,8 @@ SimulatorParams load_simulator_params(const std::filesystem::path& path) {
       if (name == f.key) field = &f;
     }
     if (field == nullptr) {
-      throw std::invalid_argument(where + ": unknown key (expected " + kSimulatorParamNames + ")");
+      throw std::invalid_argument(where + ": unknown key (expected " + simulator_param_names() +
+                                  ")");
     }
     const auto value = node.value<double>();
     if (!value) throw std::invalid_argument(where + ": expected a number");

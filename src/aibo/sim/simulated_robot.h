@@ -54,6 +54,10 @@ struct SimulatorParamEntry {
 std::array<SimulatorParamEntry, kSimulatorParamCount> simulator_param_entries(
     const SimulatorParams& params);
 
+/// The params-file keys as an error message lists them: "paw_friction, ... or
+/// servo_integral_scale".
+std::string simulator_param_names();
+
 /// The values a params file accepts for one SimulatorParams field.
 struct SimulatorParamRange {
   double lower = 0.0;  ///< smallest accepted value
@@ -107,9 +111,10 @@ class SimulatedRobotModel {
   int joint_of_servo(int servo) const { return joint_of_servo_[servo]; }
   /// Link index of the paw of `leg` (LF, RF, LH, RH).
   int paw_link(int leg) const { return paw_links_[leg]; }
-  /// True when `link` is one of the four paw links.
-  bool is_paw_link(int link) const {
-    return std::find(paw_links_.begin(), paw_links_.end(), link) != paw_links_.end();
+  /// The leg (LF, RF, LH, RH) whose paw link is `link`, or -1 when it is no paw.
+  int leg_of_paw_link(int link) const {
+    const auto found = std::find(paw_links_.begin(), paw_links_.end(), link);
+    return found == paw_links_.end() ? -1 : static_cast<int>(found - paw_links_.begin());
   }
   /// Link index of the body.
   int body_link() const { return body_link_; }

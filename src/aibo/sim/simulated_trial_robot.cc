@@ -143,10 +143,8 @@ void SimulatedTrialRobot::accumulate_ground_impulse(double dt_s) {
   const std::span<const std::uint8_t> contacts = world_.ground_contacts();
   for (int link = 0; link < static_cast<int>(contacts.size()); ++link) {
     if (contacts[static_cast<std::size_t>(link)] == 0) continue;
-    int slot = kLegCount;  // the other links' slot
-    for (int leg = 0; leg < kLegCount; ++leg) {
-      if (robot_.paw_link(leg) == link) slot = leg;
-    }
+    const int leg = robot_.leg_of_paw_link(link);
+    const int slot = leg >= 0 ? leg : kLegCount;  // kLegCount: the other links' slot
     const double impulse_n_s = world_.link_ground_normal_force_n(link) * dt_s;
     frame_ground_[slot].impulse_n_s += impulse_n_s;
     frame_ground_[slot].moment_n_s_m += impulse_n_s * world_.link_ground_pressure_centre_m(link);
@@ -187,7 +185,7 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
     if (contacts[static_cast<std::size_t>(link)] == 0) continue;
     const double force_n = world_.link_ground_normal_force_n(link);
     p.ground_normal_force_n += force_n;
-    if (robot_.is_paw_link(link)) continue;
+    if (robot_.leg_of_paw_link(link) >= 0) continue;
     p.non_paw_contact = true;
     p.non_paw_normal_force_n += force_n;
   }

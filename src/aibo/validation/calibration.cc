@@ -67,13 +67,8 @@ CalibratedParameter parse_calibrated_parameter(std::string_view name) {
   for (CalibratedParameter p : kParameters) {
     if (parameter_name(p) == name) return p;
   }
-  std::string names;
-  for (CalibratedParameter p : kParameters) {
-    if (!names.empty()) names += p == kParameters.back() ? " or " : ", ";
-    names += parameter_name(p);
-  }
   throw std::invalid_argument("calibration parameter '" + std::string(name) +
-                              "': unknown (expected " + names + ")");
+                              "': unknown (expected " + simulator_param_names() + ")");
 }
 
 double parameter_value(const SimulatorParams& params, CalibratedParameter parameter) {

@@ -53,10 +53,9 @@ def evaluate(args, rows, work, servos, torque, speed, extra=None):
     extra = extra or {}
     tag = "_".join([str(torque), str(speed)] + [f"{k}{v}" for k, v in extra.items()])
     params = os.path.join(work, f"p_{tag}.toml")
+    values = {"torque_scale": torque, "motor_speed_scale": speed, **extra}
     with open(params, "w") as p:
-        p.write(f"[simulator]\ntorque_scale = {torque}\nmotor_speed_scale = {speed}\n")
-        for key, value in extra.items():
-            p.write(f"{key} = {value}\n")
+        p.write("[simulator]\n" + "".join(f"{k} = {v}\n" for k, v in values.items()))
     servos_path = os.path.join(REPO, servos)
     report = run_json([args.wearlab, "validate", "--log", args.log, "--urdf", args.urdf,
                        "--servos", servos_path,
@@ -82,6 +81,7 @@ def evaluate(args, rows, work, servos, torque, speed, extra=None):
         "speed_ratio": max(p["joint_speed_max_rad_s"] for p in plaus) / no_load,
         "non_paw": max(p["non_paw_contact_fraction"] for p in plaus),
         "sag_mm": max(p["stance_sag_mm"] for p in plaus),
+        "walk_sag_mm": max(p["walk_sag_mm"] for p in plaus),
     }
 
 
@@ -140,15 +140,16 @@ def print_param(args, rows, work):
     values = [float(v) for v in args.param[1].split(",")]
     print(f"| {name} | " + " | ".join(r["trial_id"] for r in rows)
           + " | MAE / bias | Spearman | slip max [mm] | stance contact min | swing contact max"
-            " | joint speed max / no-load | lower legs on the ground | stance sag [mm]"
+            " | joint speed max / no-load | lower legs on the ground | sag standing / walking [mm]"
             " | targets met |")
     print("|---|" + "---|" * (len(rows) + 9))
     for value in values:
-        e = evaluate(args, rows, work, REMAX, 1.0, 1.0, {name: value})
+        e = evaluate(args, rows, work, REMAX, 1.0, 1.0, {name: value})  # name may override a scale
         print(f"| {value:g} | " + " | ".join(f"{v:.2f}" for v in e["speeds"])
               + f" | {e['mae']:.2f} / {e['bias']:+.2f} | {e['spearman']:+.2f}"
               + f" | {e['slip_mm']:.1f} | {e['contact']:.2f} | {e['swing_contact']:.2f}"
-              + f" | {e['speed_ratio']:.2f} | {e['non_paw']:.2f} | {e['sag_mm']:.2f}"
+              + f" | {e['speed_ratio']:.2f} | {e['non_paw']:.2f}"
+              + f" | {e['sag_mm']:.2f} / {e['walk_sag_mm']:.2f}"
               + f" | {sum(targets_met(e))} of 6 |", flush=True)
 
 

@@ -121,10 +121,18 @@ py::array_t<T> frames_array(const std::vector<aibo::TraceFrame>& trace,
   return out;
 }
 
+// a (frames) array of one number of every trace frame
+py::array_t<double> frames_column(const std::vector<aibo::TraceFrame>& trace,
+                                  double aibo::TraceFrame::*field) {
+  py::array_t<double> out(static_cast<py::ssize_t>(trace.size()));
+  auto view = out.mutable_unchecked<1>();
+  for (std::size_t f = 0; f < trace.size(); ++f)
+    view(static_cast<py::ssize_t>(f)) = trace[f].*field;
+  return out;
+}
+
 py::dict trace_arrays(const std::vector<aibo::TraceFrame>& trace) {
-  py::array_t<double> time_s(static_cast<py::ssize_t>(trace.size()));
-  auto t = time_s.mutable_unchecked<1>();
-  for (std::size_t f = 0; f < trace.size(); ++f) t(static_cast<py::ssize_t>(f)) = trace[f].time_s;
+  const py::array_t<double> time_s = frames_column(trace, &aibo::TraceFrame::time_s);
   py::list servos;
   for (const auto name : wear::kServoNames) servos.append(std::string(name));
   py::dict d;
@@ -136,6 +144,7 @@ py::dict trace_arrays(const std::vector<aibo::TraceFrame>& trace) {
   d["torque_nm"] = frames_array(trace, &aibo::TraceFrame::torque_nm);
   d["winding_c"] = frames_array(trace, &aibo::TraceFrame::winding_c);
   d["life_used"] = frames_array(trace, &aibo::TraceFrame::life_used);
+  d["torque_limited_share"] = frames_array(trace, &aibo::TraceFrame::torque_limited_share);
   d["paw_contact"] = frames_array(trace, &aibo::TraceFrame::paw_contact);
   d["paw_stance"] = frames_array(trace, &aibo::TraceFrame::paw_stance);
   py::array_t<double> paw_position_m({trace.size(), std::size_t{aibo::kLegCount}, std::size_t{3}});
@@ -162,6 +171,8 @@ py::dict trace_arrays(const std::vector<aibo::TraceFrame>& trace) {
   d["ground_pressure_centre_m"] = pressure_centre_m;
   d["com_velocity_m_s"] = frames_array(trace, &aibo::TraceFrame::com_velocity_m_s);
   d["angular_momentum_kg_m2_s"] = frames_array(trace, &aibo::TraceFrame::angular_momentum_kg_m2_s);
+  d["commanded_height_m"] = frames_column(trace, &aibo::TraceFrame::commanded_height_m);
+  d["commanded_pitch_rad"] = frames_column(trace, &aibo::TraceFrame::commanded_pitch_rad);
   py::list phase;
   for (const aibo::TraceFrame& f : trace)
     phase.append(std::string(aibo::trial_phase_name(f.phase)));

@@ -33,6 +33,7 @@ nlohmann::json plausibility_json(const aibo::Plausibility& p) {
           {"joint_speed_over_no_load_fraction", p.joint_speed_over_no_load_fraction},
           {"torque_limited_fraction", p.torque_limited_fraction},
           {"stance_sag_mm", p.stance_sag_mm},
+          {"walk_sag_mm", p.walk_sag_mm},
           {"cost_of_transport", p.cost_of_transport}};
 }
 

@@ -54,9 +54,9 @@ void print_text(const aibo::TrialResult& r) {
             << " mm/stance, legs or body on the ground " << 100.0 * p.non_paw_contact_fraction
             << " % of walking frames, joint speed <= " << p.joint_speed_max_rad_s << " rad/s ("
             << 100.0 * p.joint_speed_over_no_load_fraction << " % over no-load), torque-limited "
-            << 100.0 * p.torque_limited_fraction << " %, stance sag " << p.stance_sag_mm
-            << " mm, cost of transport " << p.cost_of_transport << "; realtime x"
-            << r.realtime_factor << "\n"
+            << 100.0 * p.torque_limited_fraction << " %, sag " << p.stance_sag_mm
+            << " mm standing, " << p.walk_sag_mm << " mm walking, cost of transport "
+            << p.cost_of_transport << "; realtime x" << r.realtime_factor << "\n"
             << std::setprecision(2);
   std::cout << "servo    type  winding_peak_c  housing_peak_c  energy_j  peak_torque_nm  life_used"
                "  (gear_wear gear_fatigue bearing brush insulation)\n";

@@ -9,4 +9,7 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME BenchScripts.TipBudgetClosesOnAConstructedTrace
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tip_budget_test.py
       --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/tip_budget)
+  add_test(NAME BenchScripts.StanceSinkSplitsAConstructedTrace
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stance_sink_test.py
+      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/stance_sink)
 endif()

@@ -113,6 +113,10 @@ def test_trace_arrays_cover_the_trial():
     assert t["ground_impulse_n_s"].shape == (n, 5) and t["com_velocity_m_s"].shape == (n, 3)
     assert t["ground_pressure_centre_m"].shape == (n, 5, 2)
     assert t["angular_momentum_kg_m2_s"].shape == (n, 3)
+    # the servos' torque-limited shares per frame average to the trial's clipped share
+    assert t["torque_limited_share"].shape == (n, 12)
+    assert abs(t["torque_limited_share"].mean() - py["plausibility"]["torque_limited_fraction"]) < 1e-9
+    assert t["commanded_height_m"].shape == (n,) and t["commanded_pitch_rad"].shape == (n,)
     dt = np.diff(t["time_s"])
     dvz = np.diff(t["com_velocity_m_s"][:, 2])
     predicted = t["ground_impulse_n_s"][1:].sum(axis=1) / 1.628 - 9.81 * dt

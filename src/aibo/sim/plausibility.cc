@@ -107,6 +107,8 @@ void account_body(const std::vector<PlausibilityFrame>& frames, double mass_kg, 
                   Plausibility& out) {
   double sag_sum_m = 0.0;
   long standing = 0;
+  double walk_sag_sum_m = 0.0;
+  long walking = 0;
   double energy_j = 0.0;
   double walked_m = 0.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -115,6 +117,10 @@ void account_body(const std::vector<PlausibilityFrame>& frames, double mass_kg, 
       sag_sum_m += f.commanded_height_m - f.body_height_m;
       ++standing;
     }
+    if (f.walking) {
+      walk_sag_sum_m += f.commanded_height_m - f.body_height_m;
+      ++walking;
+    }
     energy_j += f.electrical_energy_j;
     if (i > 0 && f.walking) {
       walked_m += std::hypot(f.base_xy_m[0] - frames[i - 1].base_xy_m[0],
@@ -122,6 +128,7 @@ void account_body(const std::vector<PlausibilityFrame>& frames, double mass_kg, 
     }
   }
   out.stance_sag_mm = standing > 0 ? 1000.0 * sag_sum_m / double(standing) : 0.0;
+  out.walk_sag_mm = walking > 0 ? 1000.0 * walk_sag_sum_m / double(walking) : 0.0;
   out.cost_of_transport = walked_m > 0.0 ? energy_j / (mass_kg * g * walked_m) : 0.0;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// Physics plausibility of a simulated trial, as data: how the paws meet the ground, how fast
 /// the joints turn against what their motors can do, how often the torque limit clips, how far
-/// the standing body sags and what the walk costs, each computed from per-frame records
+/// the body sags standing and walking and what the walk costs, each computed from per-frame records
 /// (docs/simulated-robot.md, "Plausibility"). Pure functions of the records; no physics here.
 
 #include <array>
@@ -61,6 +61,9 @@ struct Plausibility {
   double torque_limited_fraction = 0.0;
   /// Commanded less measured body height, mean over standing frames [mm] (+ = sagging).
   double stance_sag_mm = 0.0;
+  /// Commanded less measured body height, mean over walking frames [mm] (+ = sagging): the
+  /// stance legs' sag under a walk's load, which the swing paws' lift must clear.
+  double walk_sag_mm = 0.0;
   /// Electrical energy / (m g × horizontal distance walked) [-]; 0 when nothing was walked.
   double cost_of_transport = 0.0;
 };

@@ -30,6 +30,7 @@ SimulatedTrialRobot::SimulatedTrialRobot(const SimulatedRobotModel& robot, const
              stand_start(robot, engine, conditions)),
       health_(robot.robot(), robot.health_limits()),
       commanded_height_m_(engine.parameters().body_height_m),
+      commanded_pitch_rad_(engine.parameters().body_pitch_rad),
       pd_(robot.make_servos()),
       head_link_(robot.robot().find_link("head")) {
   steps_per_frame_ =
@@ -105,6 +106,7 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
   interval_peak_.fill(0.0);
   speed_peak_.fill(0.0);
   frame_limited_steps_ = 0;
+  frame_limited_per_servo_.fill(0);
   frame_ground_.fill(GroundImpulse{});
   const std::span<const double> q = world_.joint_positions();
   const std::span<const double> qd = world_.joint_velocities();
@@ -118,6 +120,7 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
                                                  from[s] + fraction * (to[s] - from[s]),
                                                  (to[s] - from[s]) / frame_s, q[j], qd[j]);
       frame_limited_steps_ += command.limited ? 1 : 0;
+      frame_limited_per_servo_[s] += command.limited ? 1 : 0;
       world_.set_joint_torque(j, command.joint_nm);
       step_motor_nm_[s] = command.motor_nm;
       // the motor's torque over this step, at the speed it starts the step with
@@ -225,6 +228,7 @@ TraceFrame SimulatedTrialRobot::trace_row(const FrameCommand& command,
     f.torque_nm[s] = interval_torque_[s];
     f.winding_c[s] = servos_.servo(s).winding_k - wear::kZeroCelsiusK;
     f.life_used[s] = servos_.life_used(s);
+    f.torque_limited_share[s] = double(frame_limited_per_servo_[s]) / double(steps_per_frame_);
   }
   f.paw_contact = p.paw_contact;
   f.paw_stance = p.intended_stance;
@@ -250,6 +254,8 @@ TraceFrame SimulatedTrialRobot::trace_row(const FrameCommand& command,
   f.com_velocity_m_s = {velocity.x(), velocity.y(), velocity.z()};
   const Eigen::Vector3d spin = world_.angular_momentum_kg_m2_s();
   f.angular_momentum_kg_m2_s = {spin.x(), spin.y(), spin.z()};
+  f.commanded_height_m = commanded_height_m_;
+  f.commanded_pitch_rad = commanded_pitch_rad_;
   f.phase = command.phase;
   return f;
 }

@@ -84,6 +84,7 @@ class SimulatedTrialRobot final : public TrialRobot {
   physics::World world_;
   physics::HealthMonitor health_;
   double commanded_height_m_ = 0.0;
+  double commanded_pitch_rad_ = 0.0;
   int steps_per_frame_ = 0;
   std::vector<physics::PdServo> pd_;
   wear::PerServo<int> joint_{};
@@ -97,6 +98,7 @@ class SimulatedTrialRobot final : public TrialRobot {
   wear::PerServo<double> speed_peak_{};
   wear::PerServo<double> duty_{};
   int frame_limited_steps_ = 0;
+  wear::PerServo<int> frame_limited_per_servo_{};  // of those, per servo
   bool fallen_ = false;  // the last health check found the robot on the ground
   Eigen::Vector3d frame_acceleration_m_s2_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Isometry3d, 4> last_paw_pose_{};  // each paw ball at the last frame

@@ -186,7 +186,7 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
   if (!out) throw std::invalid_argument(path.string() + ": cannot write the trace");
   out << "time_s,base_x_m,base_y_m,base_z_m,base_qx,base_qy,base_qz,base_qw";
   for (const char* prefix :
-       {"q_rad", "target_rad", "speed_rad_s", "torque_nm", "winding_c", "life_used"}) {
+       {"q_rad", "target_rad", "speed_rad_s", "torque_nm", "winding_c", "life_used", "limited"}) {
     for (std::string_view j : wear::kServoNames) out << "," << j << "_" << prefix;
   }
   for (Leg leg : kAllLegs) out << ",paw_" << leg_code(leg) << "_contact";
@@ -201,13 +201,14 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
     out << paw << "_impulse_n_s" << paw << "_cop_x_m" << paw << "_cop_y_m";
   }
   out << ",other_impulse_n_s,other_cop_x_m,other_cop_y_m,com_vx_m_s,com_vy_m_s,com_vz_m_s"
-      << ",ang_mom_x_kg_m2_s,ang_mom_y_kg_m2_s,ang_mom_z_kg_m2_s,phase\n";
+      << ",ang_mom_x_kg_m2_s,ang_mom_y_kg_m2_s,ang_mom_z_kg_m2_s,body_z_cmd_m,body_pitch_cmd_rad"
+      << ",phase\n";
   out << std::setprecision(9);
   for (const TraceFrame& f : trace) {
     out << f.time_s;
     for (double v : f.base_pose) out << "," << v;
     for (const auto* block : {&f.joint_rad, &f.target_rad, &f.joint_speed_rad_s, &f.torque_nm,
-                              &f.winding_c, &f.life_used}) {
+                              &f.winding_c, &f.life_used, &f.torque_limited_share}) {
       for (double v : *block) out << "," << v;
     }
     for (bool c : f.paw_contact) out << "," << (c ? 1 : 0);
@@ -223,6 +224,7 @@ void write_trace_csv(const std::filesystem::path& path, const std::vector<TraceF
     }
     for (double v : f.com_velocity_m_s) out << "," << v;
     for (double v : f.angular_momentum_kg_m2_s) out << "," << v;
+    out << "," << f.commanded_height_m << "," << f.commanded_pitch_rad;
     out << "," << static_cast<int>(f.phase) << "\n";
   }
   if (!out) throw std::runtime_error(path.string() + ": write failed");

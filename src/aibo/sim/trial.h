@@ -121,6 +121,9 @@ struct TraceFrame {
   wear::PerServo<double> torque_nm{};          ///< applied joint torque [N·m]
   wear::PerServo<double> winding_c{};          ///< winding temperature [°C]
   wear::PerServo<double> life_used{};  ///< servo's cumulative life used, largest mechanism [-]
+  /// Share of the frame's physics steps in which the available torque clipped the servo's
+  /// command: 1 for a joint held at its motor's torque–speed limit all frame [-].
+  wear::PerServo<double> torque_limited_share{};
   std::array<bool, kLegCount> paw_contact{};  ///< paw on the ground (LF, RF, LH, RH)
   std::array<bool, kLegCount> paw_stance{};   ///< the walk's intended stance per paw
   /// Centre of the paw ball per paw, world frame [m] (x, y, z).
@@ -141,6 +144,8 @@ struct TraceFrame {
   std::array<double, 3> com_velocity_m_s{};  ///< the centre of mass's velocity, world [m/s]
   /// Angular momentum of the whole robot about its centre of mass, world frame [kg·m²/s].
   std::array<double, 3> angular_momentum_kg_m2_s{};
+  double commanded_height_m = 0.0;   ///< the walk's body-origin height above the ground [m]
+  double commanded_pitch_rad = 0.0;  ///< the walk's nose-down body pitch [rad]
   /// What the protocol was doing; the CSV's `phase` column writes it as its number (0 stand,
   /// 1 walk, 2 settle, 3 turn), so that every field of a trace is a number.
   TrialPhase phase = TrialPhase::kStand;

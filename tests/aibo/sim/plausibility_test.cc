@@ -146,6 +146,23 @@ TEST(Plausibility, StanceSagIsMeanHeightShortfallWhileStanding) {
   EXPECT_NEAR(plausibility_of(frames, 2.0).stance_sag_mm, 2.0, 1e-9);
 }
 
+// Walk sag: commanded less measured height, mean over walking frames only.
+TEST(Plausibility, WalkSagIsMeanHeightShortfallWhileWalking) {
+  PlausibilityFrame walking = walking_frame();
+  walking.commanded_height_m = 0.108;
+  std::vector<PlausibilityFrame> frames(2, walking);
+  frames[0].body_height_m = 0.105;
+  frames[1].body_height_m = 0.103;
+  PlausibilityFrame stand;
+  stand.standing = true;
+  stand.commanded_height_m = 0.108;
+  stand.body_height_m = 0.108;  // not walking: ignored
+  frames.push_back(stand);
+  const Plausibility p = plausibility_of(frames, 2.0);
+  EXPECT_NEAR(p.walk_sag_mm, 4.0, 1e-9);
+  EXPECT_NEAR(p.stance_sag_mm, 0.0, 1e-9);
+}
+
 // Cost of transport: 10 J over 1 m walked by 2 kg under g = 10 m/s² is 0.5.
 TEST(Plausibility, CostOfTransportIsEnergyOverWeightTimesDistance) {
   std::vector<PlausibilityFrame> frames(3, walking_frame());

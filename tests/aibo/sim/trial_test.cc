@@ -148,6 +148,31 @@ TEST(Trial, TraceLifeUsedGrowsToTheServosLifeUsed) {
   }
 }
 
+// The trace's per-servo torque-limited shares average to the trial's clipped share, and its
+// commanded height, less the body's, averages over the walking frames to the walk sag.
+TEST(Trial, TraceLimitedSharesAndCommandedHeightAgreeWithThePlausibility) {
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  const TrialResult r = run_trial(robot(), gait_preset("thesis-gen002"), short_protocol(),
+                                  TrialConditions{}, bank, WearFeedback::kOn, &trace);
+  ASSERT_GT(trace.size(), 100u);
+  double limited = 0.0;
+  double sag_m = 0.0;
+  int walking = 0;
+  for (const TraceFrame& f : trace) {
+    for (double share : f.torque_limited_share) limited += share;
+    EXPECT_NEAR(f.commanded_height_m, 0.5 * (0.09805 + 0.118087), 1e-12);  // (g01 + g02) / 2
+    EXPECT_NEAR(std::sin(f.commanded_pitch_rad), (0.118087 - 0.09805) / 0.130, 1e-12);
+    if (f.phase != TrialPhase::kWalk && f.phase != TrialPhase::kTurn) continue;
+    sag_m += f.commanded_height_m - f.base_pose[2];
+    ++walking;
+  }
+  EXPECT_GT(r.torque_limited_share, 0.0);
+  EXPECT_NEAR(limited / double(trace.size() * wear::kServoCount), r.torque_limited_share, 1e-12);
+  ASSERT_GT(walking, 0);
+  EXPECT_NEAR(1000.0 * sag_m / walking, r.plausibility.walk_sag_mm, 1e-9);
+}
+
 // The lap ends when the simulated chest ray reads the box at the stop distance: the body has
 // then walked the course's lap distance (plus the 3 confirming frames and the stop blend, a
 // few centimetres at walking speed), and the lap's distance is the geometry's.

@@ -22,7 +22,7 @@ of physics steps at which each joint's command was clipped by its motor (`legXXj
     build/src/cli/wearlab trial --preset thesis-gen002 --trace t.csv
     python3 bench/stance_sink.py t.csv --from 3 --to 6
 
-Standard library only. docs/simulated-robot.md, "Why the hind swing paws drag", holds its output.
+Standard library only. docs/simulated-robot.md, "The hips' heights, measured", holds its output.
 """
 import argparse
 import math

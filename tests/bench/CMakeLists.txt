@@ -12,4 +12,7 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME BenchScripts.StanceSinkSplitsAConstructedTrace
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stance_sink_test.py
       --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/stance_sink)
+  add_test(NAME BenchScripts.JointLagReadsTraceAndTelemetryAlike
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/joint_lag_test.py
+      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/joint_lag)
 endif()

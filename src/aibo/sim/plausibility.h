@@ -1,8 +1,9 @@
 #pragma once
 /// Physics plausibility of a simulated trial, as data: how the paws meet the ground, how fast
 /// the joints turn against what their motors can do, how often the torque limit clips, how far
-/// the body sags standing and walking and what the walk costs, each computed from per-frame records
-/// (docs/simulated-robot.md, "Plausibility"). Pure functions of the records; no physics here.
+/// the body sags standing and walking, and what the walk costs, each computed from per-frame
+/// records (docs/simulated-robot.md, "Plausibility"). Pure functions of the records; no physics
+/// here.
 
 #include <array>
 #include <vector>

@@ -105,8 +105,7 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
   interval_torque_.fill(0.0);
   interval_peak_.fill(0.0);
   speed_peak_.fill(0.0);
-  frame_limited_steps_ = 0;
-  frame_limited_per_servo_.fill(0);
+  frame_limited_steps_.fill(0);
   frame_ground_.fill(GroundImpulse{});
   const std::span<const double> q = world_.joint_positions();
   const std::span<const double> qd = world_.joint_velocities();
@@ -119,8 +118,7 @@ void SimulatedTrialRobot::step_frame_with_servos(const LegJoints& from, const Le
       const ServoCommand command = command_servo(pd_[s], limits, torque_scale, friction_nm_[s],
                                                  from[s] + fraction * (to[s] - from[s]),
                                                  (to[s] - from[s]) / frame_s, q[j], qd[j]);
-      frame_limited_steps_ += command.limited ? 1 : 0;
-      frame_limited_per_servo_[s] += command.limited ? 1 : 0;
+      frame_limited_steps_[s] += command.limited ? 1 : 0;
       world_.set_joint_torque(j, command.joint_nm);
       step_motor_nm_[s] = command.motor_nm;
       // the motor's torque over this step, at the speed it starts the step with
@@ -157,7 +155,7 @@ void SimulatedTrialRobot::accumulate_ground_impulse(double dt_s) {
 // the servos' peaks and the smallest holding torque after a frame
 void SimulatedTrialRobot::account_frame() {
   account_.servo_steps += long{wear::kServoCount} * steps_per_frame_;
-  account_.limited_steps += frame_limited_steps_;
+  for (int steps : frame_limited_steps_) account_.limited_steps += steps;
   for (int s = 0; s < wear::kServoCount; ++s) {
     account_.winding_peak_k[s] = std::max(account_.winding_peak_k[s], servos_.servo(s).winding_k);
     account_.housing_peak_k[s] = std::max(account_.housing_peak_k[s], servos_.servo(s).housing_k);
@@ -198,7 +196,7 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
         wear::no_load_speed_rad_s(servos_.table().params(s), servos_.servo(s).winding_k);
   }
   p.servo_steps = wear::kServoCount * steps_per_frame_;
-  p.torque_limited_steps = frame_limited_steps_;
+  for (int steps : frame_limited_steps_) p.torque_limited_steps += steps;
   p.body_height_m = pos.z();
   p.commanded_height_m = commanded_height_m_;
   p.base_xy_m[0] = pos.x();
@@ -228,7 +226,7 @@ TraceFrame SimulatedTrialRobot::trace_row(const FrameCommand& command,
     f.torque_nm[s] = interval_torque_[s];
     f.winding_c[s] = servos_.servo(s).winding_k - wear::kZeroCelsiusK;
     f.life_used[s] = servos_.life_used(s);
-    f.torque_limited_share[s] = double(frame_limited_per_servo_[s]) / double(steps_per_frame_);
+    f.torque_limited_share[s] = double(frame_limited_steps_[s]) / double(steps_per_frame_);
   }
   f.paw_contact = p.paw_contact;
   f.paw_stance = p.intended_stance;

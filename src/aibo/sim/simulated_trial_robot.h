@@ -97,8 +97,7 @@ class SimulatedTrialRobot final : public TrialRobot {
   wear::PerServo<double> step_motor_nm_{};  // each servo's motor torque in this step [N·m]
   wear::PerServo<double> speed_peak_{};
   wear::PerServo<double> duty_{};
-  int frame_limited_steps_ = 0;
-  wear::PerServo<int> frame_limited_per_servo_{};  // of those, per servo
+  wear::PerServo<int> frame_limited_steps_{};  // steps of this frame the torque limit clipped
   bool fallen_ = false;  // the last health check found the robot on the ground
   Eigen::Vector3d frame_acceleration_m_s2_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Isometry3d, 4> last_paw_pose_{};  // each paw ball at the last frame

@@ -1,18 +1,15 @@
-# the trace analyses in bench/ (standard library only), each against a constructed trace
+# the trace analyses in bench/ (standard library only), each against a constructed trace:
+# bench/SCRIPT.py is driven by tests/bench/SCRIPT_test.py
+function(add_bench_script_test name script)
+  add_test(NAME BenchScripts.${name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script}_test.py
+      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/${script})
+endfunction()
+
 if(EXISTS /usr/bin/python3)
-  add_test(NAME BenchScripts.DiagonalTippingMeasuresAConstructedTrace
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/diagonal_tipping_test.py
-      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/diagonal_tipping)
-  add_test(NAME BenchScripts.TraceSlipSumsAConstructedTrace
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_slip_test.py
-      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/trace_slip)
-  add_test(NAME BenchScripts.TipBudgetClosesOnAConstructedTrace
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tip_budget_test.py
-      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/tip_budget)
-  add_test(NAME BenchScripts.StanceSinkSplitsAConstructedTrace
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stance_sink_test.py
-      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/stance_sink)
-  add_test(NAME BenchScripts.JointLagReadsTraceAndTelemetryAlike
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/joint_lag_test.py
-      --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/joint_lag)
+  add_bench_script_test(DiagonalTippingMeasuresAConstructedTrace diagonal_tipping)
+  add_bench_script_test(TraceSlipSumsAConstructedTrace trace_slip)
+  add_bench_script_test(TipBudgetClosesOnAConstructedTrace tip_budget)
+  add_bench_script_test(StanceSinkSplitsAConstructedTrace stance_sink)
+  add_bench_script_test(JointLagReadsTraceAndTelemetryAlike joint_lag)
 endif()

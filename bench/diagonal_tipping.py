@@ -22,9 +22,8 @@ Standard library only. docs/simulated-robot.md, "Why its hind paws drag", holds 
 import argparse
 import math
 
-from trace_csv import fail, read_trace
+from trace_csv import LEGS, fail, read_trace
 
-LEGS = ("LF", "RF", "LH", "RH")
 DIAGONALS = {("LF", "RH"): "LH", ("RF", "LH"): "RH"}  # stance pair -> its hind swing paw
 PARTNER_HIND = {"LH": "RH", "RH": "LH"}
 

@@ -27,10 +27,8 @@ Standard library only.
 import argparse
 import math
 
-from trace_csv import fail, read_trace
+from trace_csv import LEGS, WALK_PHASE, fail, read_trace
 
-LEGS = ("LF", "RF", "LH", "RH")
-WALK_PHASE = 1
 
 
 def columns(header):

@@ -29,12 +29,10 @@ import math
 import os
 import xml.etree.ElementTree as ET
 
-from trace_csv import fail, read_trace
+from trace_csv import LEGS, WALK_PHASE, fail, read_trace
 
-LEGS = ("LF", "RF", "LH", "RH")
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_URDF = os.path.join(REPO, "robots", "aibo_ers7", "aibo_ers7.urdf")
-WALK_PHASE = 1
 
 
 def mat_mul(a, b):

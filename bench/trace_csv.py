@@ -5,6 +5,9 @@ Bad input exits 2 with the file, the line and what was expected, as the wearlab 
 import csv
 import sys
 
+LEGS = ("LF", "RF", "LH", "RH")  # the trace's leg order (paw_XX_ and legXX columns)
+WALK_PHASE = 1  # the trace's `phase` number of the walk (0 stand, 2 settle, 3 turn)
+
 
 def read_trace(path, needed, columns_meant):
     """The rows of trace `path` as dicts; exits 2 when it cannot be read or a column of `needed`

@@ -16,9 +16,8 @@ Standard library only. docs/simulated-robot.md, "Where the slip is", holds its o
 import argparse
 import math
 
-from trace_csv import fail, read_trace
+from trace_csv import LEGS, fail, read_trace
 
-LEGS = ("LF", "RF", "LH", "RH")
 PHASES = {"1": "walk", "3": "turn"}  # the trace's phase numbers (0 stand, 2 settle)
 
 

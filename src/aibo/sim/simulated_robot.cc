@@ -158,6 +158,18 @@ std::string simulator_params_toml(const SimulatorParams& params, const std::stri
   return out.str();
 }
 
+std::string_view simulator_param_key(int index) {
+  return kSimulatorParamFields.at(static_cast<std::size_t>(index)).key;
+}
+
+double& simulator_param(SimulatorParams& params, int index) {
+  return params.*(kSimulatorParamFields.at(static_cast<std::size_t>(index)).member);
+}
+
+double simulator_param(const SimulatorParams& params, int index) {
+  return params.*(kSimulatorParamFields.at(static_cast<std::size_t>(index)).member);
+}
+
 std::array<SimulatorParamEntry, kSimulatorParamCount> simulator_param_entries(
     const SimulatorParams& params) {
   std::array<SimulatorParamEntry, kSimulatorParamCount> entries;

@@ -58,6 +58,15 @@ std::array<SimulatorParamEntry, kSimulatorParamCount> simulator_param_entries(
 /// servo_integral_scale".
 std::string simulator_param_names();
 
+/// The params-file key of field `index` (0 .. kSimulatorParamCount - 1, in the order of
+/// `simulator_param_entries`); throws std::out_of_range for another index.
+std::string_view simulator_param_key(int index);
+
+/// Field `index` of `params` (the order of `simulator_param_entries`); throws
+/// std::out_of_range for another index.
+double& simulator_param(SimulatorParams& params, int index);
+double simulator_param(const SimulatorParams& params, int index);
+
 /// The values a params file accepts for one SimulatorParams field.
 struct SimulatorParamRange {
   double lower = 0.0;  ///< smallest accepted value

@@ -43,24 +43,11 @@ double squared_error_sum(const std::vector<double>& real, const std::vector<doub
 
 }  // namespace
 
+// CalibratedParameter numbers the SimulatorParams fields in params-file order
+static_assert(kCalibratedParameterCount == kSimulatorParamCount);
+
 std::string_view parameter_name(CalibratedParameter parameter) {
-  switch (parameter) {
-    case CalibratedParameter::kPawFriction:
-      return "paw_friction";
-    case CalibratedParameter::kServoStiffnessScale:
-      return "servo_stiffness_scale";
-    case CalibratedParameter::kTorqueScale:
-      return "torque_scale";
-    case CalibratedParameter::kMotorSpeedScale:
-      return "motor_speed_scale";
-    case CalibratedParameter::kGaitTimingFactor:
-      return "gait_timing_factor";
-    case CalibratedParameter::kContactStiffness:
-      return "contact_stiffness_n_m";
-    case CalibratedParameter::kServoIntegralScale:
-      return "servo_integral_scale";
-  }
-  return "";
+  return simulator_param_key(static_cast<int>(parameter));
 }
 
 CalibratedParameter parse_calibrated_parameter(std::string_view name) {
@@ -72,50 +59,12 @@ CalibratedParameter parse_calibrated_parameter(std::string_view name) {
 }
 
 double parameter_value(const SimulatorParams& params, CalibratedParameter parameter) {
-  switch (parameter) {
-    case CalibratedParameter::kPawFriction:
-      return params.paw_friction;
-    case CalibratedParameter::kServoStiffnessScale:
-      return params.servo_stiffness_scale;
-    case CalibratedParameter::kTorqueScale:
-      return params.torque_scale;
-    case CalibratedParameter::kGaitTimingFactor:
-      return params.gait_timing_factor;
-    case CalibratedParameter::kMotorSpeedScale:
-      return params.motor_speed_scale;
-    case CalibratedParameter::kContactStiffness:
-      return params.contact_stiffness_n_m;
-    case CalibratedParameter::kServoIntegralScale:
-      return params.servo_integral_scale;
-  }
-  return 0.0;
+  return simulator_param(params, static_cast<int>(parameter));
 }
 
 SimulatorParams with_parameter(SimulatorParams params, CalibratedParameter parameter,
                                double value) {
-  switch (parameter) {
-    case CalibratedParameter::kPawFriction:
-      params.paw_friction = value;
-      break;
-    case CalibratedParameter::kServoStiffnessScale:
-      params.servo_stiffness_scale = value;
-      break;
-    case CalibratedParameter::kTorqueScale:
-      params.torque_scale = value;
-      break;
-    case CalibratedParameter::kGaitTimingFactor:
-      params.gait_timing_factor = value;
-      break;
-    case CalibratedParameter::kMotorSpeedScale:
-      params.motor_speed_scale = value;
-      break;
-    case CalibratedParameter::kContactStiffness:
-      params.contact_stiffness_n_m = value;
-      break;
-    case CalibratedParameter::kServoIntegralScale:
-      params.servo_integral_scale = value;
-      break;
-  }
+  simulator_param(params, static_cast<int>(parameter)) = value;
   return params;
 }
 

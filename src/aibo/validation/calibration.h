@@ -31,7 +31,8 @@
 
 namespace wearlab::aibo {
 
-/// A simulator parameter the calibration may fit (a field of SimulatorParams).
+/// A simulator parameter the calibration may fit: a field of SimulatorParams, numbered in
+/// params-file order (`simulator_param_entries`).
 enum class CalibratedParameter {
   kPawFriction,          ///< SimulatorParams::paw_friction [-]
   kServoStiffnessScale,  ///< SimulatorParams::servo_stiffness_scale [-]

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -164,6 +166,31 @@ TEST(SimulatedRobot, SimulatorParamsRoundTripThroughToml) {
   }
   EXPECT_EQ(back.contact_stiffness_n_m, 12345.678);
   EXPECT_EQ(written[6].key, "servo_integral_scale");
+}
+
+// Each field index names the field its key sets in a params file: a file setting only that key
+// to the middle of its accepted range is read back with field k there and every other field at
+// its default.
+TEST(SimulatedRobot, FieldIndexAndKeyNameTheSameParameter) {
+  const SimulatorParams defaults;
+  for (int k = 0; k < kSimulatorParamCount; ++k) {
+    const std::string key(simulator_param_key(k));
+    const SimulatorParamRange range = simulator_param_range(key);
+    const double value = 0.5 * (range.lower + range.upper);
+    std::ostringstream text;
+    text << std::setprecision(17) << "[simulator]\n" << key << " = " << value << "\n";
+    const SimulatorParams read =
+        load_simulator_params(write_tmp("params_field_" + key + ".toml", text.str()));
+    for (int other = 0; other < kSimulatorParamCount; ++other) {
+      EXPECT_EQ(simulator_param(read, other), other == k ? value : simulator_param(defaults, other))
+          << key << " field " << other;
+    }
+  }
+  SimulatorParams params;
+  simulator_param(params, 1) = 1.5;
+  EXPECT_EQ(params.servo_stiffness_scale, 1.5);
+  EXPECT_THROW(simulator_param_key(kSimulatorParamCount), std::out_of_range);
+  EXPECT_THROW(simulator_param(params, -1), std::out_of_range);
 }
 
 // Malformed simulator parameters are rejected with messages naming the file, the line and the

@@ -8,11 +8,13 @@ import subprocess
 import sys
 
 
-def arguments():
-    """--source REPO and --tmp DIR (created)."""
+def arguments(wearlab=False):
+    """--source REPO and --tmp DIR (created); with `wearlab`, --wearlab BINARY too."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--source", required=True)
     parser.add_argument("--tmp", required=True)
+    if wearlab:
+        parser.add_argument("--wearlab", required=True)
     args = parser.parse_args()
     os.makedirs(args.tmp, exist_ok=True)
     return args

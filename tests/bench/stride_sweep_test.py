@@ -7,32 +7,20 @@ Usage: python3 tests/bench/stride_sweep_test.py --source REPO --tmp DIR --wearla
 Exit code 0 when every check passes, 1 when one fails.
 """
 
-import argparse
 import csv
 import json
 import os
 import subprocess
 import sys
 
-from script_test_support import check, check_refused, finish, load, run
+from script_test_support import arguments, check, check_refused, finish, load, run
 
 LOG_FIELDS = ["robot", "trial_id", "generation", "laps", "lap_distance_m", "speed_cm_s"] + [
     f"g{i:02d}" for i in range(1, 21)]
 
 
-def arguments():
-    """--source REPO, --tmp DIR (created) and --wearlab BINARY."""
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--tmp", required=True)
-    parser.add_argument("--wearlab", required=True)
-    args = parser.parse_args()
-    os.makedirs(args.tmp, exist_ok=True)
-    return args
-
-
 def main():
-    args = arguments()
+    args = arguments(wearlab=True)
     sweep, script = load(args.source, "stride_sweep")
     failures = []
 

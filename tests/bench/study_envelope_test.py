@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+"""ctest driver for bench/study_envelope.py: the envelope of a constructed lap log (a fallen
+trial left out), the incumbents of a constructed study's trials, each placed against it, the
+printed shares against hand-counted ones, and its errors.
+
+Usage: python3 tests/bench/study_envelope_test.py --source REPO --tmp DIR
+Exit code 0 when every check passes, 1 when one fails.
+"""
+
+import os
+import sys
+
+from script_test_support import arguments, check, check_refused, finish, load, run, write_csv
+
+GENES = [f"g{i:02d}" for i in range(1, 21)]
+
+
+def gait(g09, g10):
+    """Every gene 1, except g09 and g10."""
+    return {**{g: "1" for g in GENES}, "g09": str(g09), "g10": str(g10)}
+
+
+def main():
+    args = arguments()
+    envelope, script = load(args.source, "study_envelope")
+    failures = []
+
+    # the log: two ok rows span g09 2.2-2.6 and g10 13.0-13.5; the fallen row lies outside
+    log = [{"trial_id": "a", "status": "ok", **gait(2.2, 13.5)},
+           {"trial_id": "b", "status": "ok", **gait(2.6, 13.0)},
+           {"trial_id": "c", "status": "fell", **gait(3.0, 10.0)}]
+    env = envelope.envelope(log)
+    check(failures, "g09 low", env["g09"][0], 2.2)
+    check(failures, "g09 high", env["g09"][1], 2.6)
+    check(failures, "g10 low", env["g10"][0], 13.0)
+    check(failures, "g10 high", env["g10"][1], 13.5)
+    if [envelope.side(v, env["g10"]) for v in (12.9, 13.2, 14.5)] != [-1, 0, 1]:
+        failures.append("side of 12.9 / 13.2 / 14.5 against 13.0-13.5")
+
+    # the study: run x/1's fastest observed trial (31) is its incumbent, not the unevaluated one
+    # (40) nor the faster true speed (trial 1); run y/1 has one evaluated trial
+    def trial(learner, speed, evaluated, best_true, g09, g10):
+        return {"learner": learner, "seed": "1", "evaluated": evaluated, "speed_cm_s": str(speed),
+                "best_true_speed_cm_s": str(best_true), **gait(g09, g10)}
+    trials = [trial("x", 30.0, "true", 33.0, 2.4, 13.2),
+              trial("x", 31.0, "true", 32.5, 2.9, 14.5),
+              trial("x", 40.0, "false", 32.5, 1.0, 1.0),
+              trial("y", 28.0, "true", 28.5, 2.1, 12.0)]
+    runs = envelope.incumbents(trials)
+    got = [(l, s, b["g09"], t) for l, s, b, t in runs]
+    if got != [("x", "1", "2.9", 32.5), ("y", "1", "2.1", 28.5)]:
+        failures.append(f"incumbents {got}")
+
+    # the script's tables: x above on both genes, y below on both; of the three evaluated
+    # trials one lies below and one above on each gene (33 %)
+    study = os.path.join(args.tmp, "study")
+    os.makedirs(study, exist_ok=True)
+    write_csv(os.path.join(study, "trials.csv"), trials, list(trials[0]))
+    write_csv(os.path.join(args.tmp, "log.csv"), log, list(log[0]))
+    code, lines, err = run(script, study, "--log", os.path.join(args.tmp, "log.csv"))
+    if code != 0:
+        failures.append(f"exit {code}: {err}")
+    for want in ("| x | 1 | 32.50 | 2.900 (above) | 14.500 (above) |",
+                 "| y | 1 | 28.50 | 2.100 (below) | 12.000 (below) |",
+                 "| g09 | 2.2–2.6 | 1 / 1 | 33 % / 33 % |",
+                 "| g10 | 13–13.5 | 1 / 1 | 33 % / 33 % |"):
+        if want not in lines:
+            failures.append(f"no line {want!r} in {lines}")
+
+    # bad input: no trials.csv, a gene that is not one, a log without a gene column
+    check_refused(failures, "no study", script, [os.path.join(args.tmp, "none")], "no such file")
+    check_refused(failures, "bad gene", script, [study, "--genes", "g21"], "g21 is not a gene")
+    write_csv(os.path.join(args.tmp, "short.csv"), log, ["trial_id", "status", "g01"])
+    check_refused(failures, "short log", script,
+                  [study, "--log", os.path.join(args.tmp, "short.csv")], "no column g02")
+    return finish(failures)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

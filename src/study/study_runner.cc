@@ -314,6 +314,12 @@ StudyContext::StudyContext(StudySpec spec, ExternalLearners external)
   space_.lower = genes.lower;
   space_.upper = genes.upper;
   space_.step = genes.initial_step;
+  // [search] narrows genes inside their safe range; a step stays within half the new width
+  for (const GeneLimit& limit : spec_.search_limits) {
+    space_.lower[limit.gene] = limit.lower;
+    space_.upper[limit.gene] = limit.upper;
+    space_.step[limit.gene] = std::min(space_.step[limit.gene], 0.5 * (limit.upper - limit.lower));
+  }
   space_.validate();
   // DEAL's prior: the thesis's deviation reference over its seven static-reference individuals;
   // the thesis prints no mean, so the mean of the logged individuals stands in for it

@@ -224,6 +224,35 @@ void parse_robot_table(const std::string& src, const toml::table& t, StudySpec& 
   if (const auto* v = t.get("params")) spec.params = path_of(src, *v, "robot.params", base_dir);
 }
 
+// [search] gNN = [lower, upper]: each inside the gene's safe range, lower < upper
+void parse_search_table(const std::string& src, const toml::table& t, StudySpec& spec) {
+  std::set<std::string> ids;
+  for (const auto& info : aibo::gene_table()) ids.insert(std::string(info.id));
+  check_keys(src, t, "search.", ids);
+  const auto& genes = aibo::gene_table();
+  for (int g = 0; g < aibo::kGeneCount; ++g) {
+    const aibo::GeneInfo& info = genes[static_cast<std::size_t>(g)];
+    const std::string key = "search." + std::string(info.id);
+    const auto* node = t.get(info.id);
+    if (node == nullptr) continue;
+    const auto* range = node->as_array();
+    if (range == nullptr || range->size() != 2) {
+      fail(src, *node, key, "expected [lower, upper] in " + std::string(info.unit));
+    }
+    GeneLimit limit;
+    limit.gene = g;
+    limit.lower = number_in(src, *range->get(0), key + "[0]", info.safe_lower, info.safe_upper);
+    limit.upper = number_in(src, *range->get(1), key + "[1]", info.safe_lower, info.safe_upper);
+    if (!(limit.upper > limit.lower)) {
+      std::ostringstream msg;
+      msg << "upper " << limit.upper << " is not above lower " << limit.lower
+          << " (expected lower < upper)";
+      fail(src, *node, key, msg.str());
+    }
+    spec.search_limits.push_back(limit);
+  }
+}
+
 HistoryMode history_mode_of(const std::string& src, const toml::node& node,
                             const std::string& key) {
   const std::string mode = string_of(src, node, key);
@@ -305,7 +334,7 @@ StudySpec parse_study_spec(const std::string& toml_text, const std::string& sour
   spec.history_individuals = base_dir / "data/thesis/thesis_laps.csv";
 
   check_keys(source_name, root, "",
-             {"study", "target", "noise", "protocol", "robot", "history", "learner"});
+             {"study", "target", "noise", "protocol", "robot", "history", "search", "learner"});
   if (const auto* n = root.get("study"))
     parse_study_table(source_name, table_of(source_name, *n, "study"), spec);
   if (const auto* n = root.get("target"))
@@ -318,6 +347,8 @@ StudySpec parse_study_spec(const std::string& toml_text, const std::string& sour
     parse_robot_table(source_name, table_of(source_name, *n, "robot"), spec, base_dir);
   if (const auto* n = root.get("history"))
     parse_history_table(source_name, table_of(source_name, *n, "history"), spec, base_dir);
+  if (const auto* n = root.get("search"))
+    parse_search_table(source_name, table_of(source_name, *n, "search"), spec);
 
   const auto* learners = root.get("learner");
   if (learners == nullptr) {

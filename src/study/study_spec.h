@@ -34,6 +34,13 @@ struct LearnerEntry {
 inline const std::vector<double> kDefaultTargetsCmS = {28.0, 30.0, 32.0, 34.0};
 
 /// The whole study.
+/// A narrower search range for one gene, `[search] gNN = [lower, upper]` [the gene's unit].
+struct GeneLimit {
+  int gene = 0;        ///< 0..19 (g01..g20)
+  double lower = 0.0;  ///< at or above the gene's safe lower bound
+  double upper = 0.0;  ///< above `lower`, at or below the gene's safe upper bound
+};
+
 struct StudySpec {
   std::string name = "study";     ///< safe as a file name (letters, digits, '.', '_', '-')
   std::uint64_t seed = 1;         ///< master seed; run seeds derive from it
@@ -61,6 +68,9 @@ struct StudySpec {
   std::filesystem::path servos;  ///< servo parameter table
   std::filesystem::path params;  ///< calibrated simulator parameters (optional)
   std::vector<LearnerEntry> learners;
+  /// [search]: genes whose search range is narrowed inside their safe range, in gene order
+  /// (say, to the logged gaits' range, where the simulator was validated; docs/study.md)
+  std::vector<GeneLimit> search_limits;
   std::string source_text;            ///< the spec as read, for meta.json and its hash
   std::filesystem::path source_path;  ///< where it came from ("<embedded>" for the default)
 };

@@ -1,5 +1,6 @@
 #include "study/study.h"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aibo/walk/gait_genes.h"
 #include "deal/learner_factory.h"
 #include "study/folder_lock.h"
 #include "study/journal.h"
@@ -95,6 +97,45 @@ TEST_F(TinyStudy, WritesEveryFile) {
     const int code = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     EXPECT_TRUE(code == 0 || code == 77) << "check_csv.py exit code " << code;
   }
+}
+
+// [search] narrows the learners' box: the context's space carries the limits (steps within
+// half the new width), and every proposal of a run, walked or not, lies inside them
+TEST(StudyRunner, SearchLimitsKeepEveryProposalInsideTheNarrowedBox) {
+  const std::string text =
+      std::string(kTinySpec) + "[search]\ng09 = [2.3, 2.5]\ng10 = [12.0, 13.3]\n";
+  const StudySpec spec = parse_study_spec(text, "tiny.toml", WEARLAB_DATA_DIR);
+  const StudyContext context(spec);
+  EXPECT_EQ(context.space().lower[8], 2.3);
+  EXPECT_EQ(context.space().upper[8], 2.5);
+  EXPECT_EQ(context.space().lower[9], 12.0);
+  EXPECT_EQ(context.space().upper[9], 13.3);
+  const aibo::GeneSearchSpace safe = aibo::gene_search_space();
+  EXPECT_EQ(context.space().step[8], std::min(safe.initial_step[8], 0.5 * (2.5 - 2.3)));
+  EXPECT_EQ(context.space().step[9], std::min(safe.initial_step[9], 0.5 * (13.3 - 12.0)));
+  EXPECT_EQ(context.space().lower[0], safe.lower[0]);  // the other genes keep their safe box
+  EXPECT_EQ(context.space().upper[0], safe.upper[0]);
+
+  StudyOptions options;
+  options.out_dir = tmp("search-limits-" + std::to_string(getpid()));
+  options.jobs = 2;
+  std::ostringstream log;
+  const StudyOutcome outcome = run_study(spec, options, log);
+  ASSERT_TRUE(outcome.complete);
+  int proposals = 0;
+  bool moved = false;
+  for (const RunRecord& run : outcome.runs) {
+    for (const ProposalRecord& p : run.proposals) {
+      ++proposals;
+      EXPECT_GE(p.genes[8], 2.3);
+      EXPECT_LE(p.genes[8], 2.5);
+      EXPECT_GE(p.genes[9], 12.0);
+      EXPECT_LE(p.genes[9], 13.3);
+      moved = moved || p.genes[8] != run.proposals.front().genes[8];
+    }
+  }
+  EXPECT_GE(proposals, 4 * 5);
+  EXPECT_TRUE(moved) << "no proposal searched g09 inside its narrowed range";
 }
 
 // the CSVs are byte-identical whatever the number of threads

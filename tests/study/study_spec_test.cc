@@ -211,6 +211,38 @@ TEST(StudySpec, ErrorsNameLineAndKey) {
          "spec.toml:1: key 'protocol'");
 }
 
+// [search] narrows genes inside their safe range, read back in gene order
+TEST(StudySpec, SearchLimitsReadBackInGeneOrder) {
+  const StudySpec spec =
+      parse("[search]\ng10 = [13.164, 13.314]\ng09 = [2.2, 2.6]\n[[learner]]\nname = \"ga\"\n");
+  ASSERT_EQ(spec.search_limits.size(), 2U);
+  EXPECT_EQ(spec.search_limits[0].gene, 8);  // g09
+  EXPECT_EQ(spec.search_limits[0].lower, 2.2);
+  EXPECT_EQ(spec.search_limits[0].upper, 2.6);
+  EXPECT_EQ(spec.search_limits[1].gene, 9);  // g10
+  EXPECT_EQ(spec.search_limits[1].lower, 13.164);
+  EXPECT_EQ(spec.search_limits[1].upper, 13.314);
+  EXPECT_TRUE(parse("[[learner]]\nname = \"ga\"\n").search_limits.empty());
+}
+
+// a search range outside the gene's safe range (g09: 1 to 3 Hz), reversed, not a pair, or for
+// no gene is an error naming the line, the key and what was expected
+TEST(StudySpec, BadSearchLimitsNameLineKeyAndExpectation) {
+  const auto expect = [](const std::string& search, const std::string& wanted) {
+    const std::string e =
+        error_of([&] { parse("[search]\n" + search + "\n[[learner]]\nname = \"ga\"\n"); });
+    EXPECT_NE(e.find(wanted), std::string::npos) << "expected '" << wanted << "' in: " << e;
+  };
+  expect("g09 = [0.5, 2.6]",
+         "spec.toml:2: key 'search.g09[0]': value 0.5 out of range "
+         "(expected 1 to 3)");
+  expect("g09 = [2.2, 3.5]", "key 'search.g09[1]': value 3.5 out of range");
+  expect("g10 = [13, 12]", "spec.toml:2: key 'search.g10': upper 12 is not above lower 13");
+  expect("g09 = 2.4", "key 'search.g09': expected [lower, upper] in Hz");
+  expect("g09 = [2.2, 2.4, 2.6]", "expected [lower, upper]");
+  expect("g21 = [1, 2]", "key 'search.g21': unknown key");
+}
+
 // true and false are not numbers, in settings or anywhere a number is expected
 TEST(StudySpec, BooleansAreNotNumbers) {
   const std::string e =

@@ -33,7 +33,6 @@ struct LearnerEntry {
 /// The default convergence targets [cm/s] when a spec has no [target] table.
 inline const std::vector<double> kDefaultTargetsCmS = {28.0, 30.0, 32.0, 34.0};
 
-/// The whole study.
 /// A narrower search range for one gene, `[search] gNN = [lower, upper]` [the gene's unit].
 struct GeneLimit {
   int gene = 0;        ///< 0..19 (g01..g20)
@@ -41,6 +40,7 @@ struct GeneLimit {
   double upper = 0.0;  ///< above `lower`, at or below the gene's safe upper bound
 };
 
+/// The whole study.
 struct StudySpec {
   std::string name = "study";     ///< safe as a file name (letters, digits, '.', '_', '-')
   std::uint64_t seed = 1;         ///< master seed; run seeds derive from it

@@ -296,6 +296,21 @@ TEST(StudySpec, ShippedSpecsHaveFixedTargetsAndTheirLearners) {
   EXPECT_TRUE(pays_first_phase(thesis, thesis.learners[1]));
   EXPECT_EQ(thesis.learners[2].settings,
             (std::vector<std::pair<std::string, double>>{{"screening", 0.0}}));
+  // the default study inside the logged range: quick's learners, seed and budget, five seeds,
+  // g09 and g10 narrowed
+  const StudySpec logged = load_study_spec(root / "studies/logged-range.toml", root);
+  EXPECT_EQ(logged.learners.size(), quick.learners.size());
+  EXPECT_EQ(logged.seed, quick.seed);
+  EXPECT_EQ(logged.budget, quick.budget);
+  EXPECT_EQ(logged.seeds, 5);
+  ASSERT_EQ(logged.search_limits.size(), 2u);
+  EXPECT_EQ(logged.search_limits[0].gene, 8);
+  EXPECT_EQ(logged.search_limits[0].lower, 2.2);
+  EXPECT_EQ(logged.search_limits[0].upper, 2.6);
+  EXPECT_EQ(logged.search_limits[1].gene, 9);
+  EXPECT_EQ(logged.search_limits[1].lower, 13.1);
+  EXPECT_EQ(logged.search_limits[1].upper, 13.4);
+  EXPECT_TRUE(quick.search_limits.empty());
   const StudySpec baselines = load_study_spec(root / "studies/baselines.toml", root);
   EXPECT_EQ(baselines.learners.size(), 4u);
   EXPECT_EQ(baselines.seeds, thesis.seeds);

@@ -226,10 +226,10 @@ void parse_robot_table(const std::string& src, const toml::table& t, StudySpec& 
 
 // [search] gNN = [lower, upper]: each inside the gene's safe range, lower < upper
 void parse_search_table(const std::string& src, const toml::table& t, StudySpec& spec) {
-  std::set<std::string> ids;
-  for (const auto& info : aibo::gene_table()) ids.insert(std::string(info.id));
-  check_keys(src, t, "search.", ids);
   const auto& genes = aibo::gene_table();
+  std::set<std::string> ids;
+  for (const auto& info : genes) ids.insert(std::string(info.id));
+  check_keys(src, t, "search.", ids);
   for (int g = 0; g < aibo::kGeneCount; ++g) {
     const aibo::GeneInfo& info = genes[static_cast<std::size_t>(g)];
     const std::string key = "search." + std::string(info.id);

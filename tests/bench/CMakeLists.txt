@@ -18,4 +18,6 @@ if(EXISTS /usr/bin/python3)
   add_bench_script_test(StudyEnvelopePlacesAConstructedStudy study_envelope)
   add_bench_script_test(StrideSweepWalksTheLoggedGaitAtItsOwnStride stride_sweep
     --wearlab $<TARGET_FILE:wearlab>)
+  add_bench_script_test(PlausibilityBandCountsTouchdownsAsTheTrialDoes plausibility_band
+    --wearlab $<TARGET_FILE:wearlab>)
 endif()

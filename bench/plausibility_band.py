@@ -1,0 +1,187 @@
+#!/usr/bin/env python3
+"""Issue 9's plausibility targets over the trial's noise: walks every gait of a lap log once
+under the nominal conditions and once per seed under seeded noisy ones (`wearlab trial --seed`:
+start pose, lap timing, friction), and prints each plausibility key's noise-free value, its
+median and range over the seeds, and in how many seeded trials it meets its target.
+
+    /usr/bin/python3 bench/plausibility_band.py --wearlab build/src/cli/wearlab \
+        --log ../shared/data/thesis_laps.csv --seeds 8
+
+A verdict drawn from one noise-free trial holds only if the seeded trials agree with it.
+
+With --touchdowns TRACE it lists instead the extra touchdowns of one traced trial (`wearlab trial
+--trace`), counted as the trial's `double_touchdowns` counts them: per stance of the walk and
+turn, every touchdown after the first, a paw already down when its stance begins counting as
+one. Each line gives the paw, the stance's start, the frames of the stance the paw was off the
+ground, whether it was already down at the stance's start (carried down from a dragged swing),
+and the frame of the stance in which its diagonal partner first touched the ground (0: on time).
+
+docs/fidelity.md, "Against physics", holds its output.
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+from motor_band import REMAX, REPO, no_load_speed_rad_s
+from trace_csv import LEGS, fail, read_trace
+
+WALKING_PHASES = ("1", "3")  # the trace's walk and turn, the frames the plausibility keys count
+
+# (key, label, target as text, test of the target); the joint speed is over the no-load speed
+TARGETS = [
+    ("stance_contact_fraction_min", "stance contact min", ">= 0.9", lambda v: v >= 0.9),
+    ("double_touchdowns", "double touchdowns", "0", lambda v: v == 0),
+    ("slip_per_stance_mm_max", "slip per stance max [mm]", "<= 2", lambda v: v <= 2.0),
+    ("joint_speed_over_no_load", "joint speed max / no-load", "<= 1.1", lambda v: v <= 1.1),
+    ("stance_sag_mm", "sag standing [mm]", "<= 1", lambda v: v <= 1.0),
+    ("walk_sag_mm", "sag walking [mm]", "<= 1", lambda v: v <= 1.0),
+    ("swing_contact_fraction_max", "swing paw on the ground max", "0", lambda v: v == 0.0),
+]
+
+
+def trial_keys(report, no_load_rad_s):
+    """The plausibility keys of one `wearlab trial --json` report, the fastest joint taken over
+    the no-load speed, and the trial's speed."""
+    keys = dict(report["plausibility"])
+    keys["joint_speed_over_no_load"] = keys["joint_speed_max_rad_s"] / no_load_rad_s
+    keys["speed_cm_s"] = report["speed_cm_s"]
+    return keys
+
+
+def band(values):
+    """(median, smallest, largest) of a list of numbers."""
+    return statistics.median(values), min(values), max(values)
+
+
+def number(value):
+    """A count as a whole number (a median may be half one), anything else to two places."""
+    return f"{value:g}" if float(value).is_integer() and abs(value) >= 1 else f"{value:.2f}"
+
+
+DIAGONAL = {"LF": "RH", "RH": "LF", "RF": "LH", "LH": "RF"}  # the trot's pairs
+
+
+def extra_touchdowns(rows):
+    """The extra touchdowns of a trace's rows, as the trial counts them: a list of dicts with
+    the paw, the stance's first time [s], the 0-based frames of the stance the paw was off the
+    ground, whether it was down at the stance's start, and the frame of that stance in which the
+    diagonal partner paw first touched the ground (None: not in it)."""
+    found = []
+    for leg in LEGS:
+        stance, contact = f"paw_{leg}_stance", f"paw_{leg}_contact"
+        partner = f"paw_{DIAGONAL[leg]}_contact"
+        current = None  # the open stance: its start, its contact pattern, its partner's
+        for row in rows + [None]:
+            walking = row is not None and row["phase"] in WALKING_PHASES
+            in_stance = walking and float(row[stance]) > 0.5
+            if current is not None and not in_stance:
+                pattern = current["pattern"]
+                downs = sum(1 for i, c in enumerate(pattern) if c and (i == 0 or not pattern[i - 1]))
+                lands = next((i for i, c in enumerate(current["partner"]) if c), None)
+                for _ in range(max(0, downs - 1)):
+                    found.append({"paw": leg, "start_s": current["start_s"],
+                                  "off_frames": [i for i, c in enumerate(pattern) if not c],
+                                  "down_at_start": pattern[0], "partner_lands": lands})
+                current = None
+            if in_stance:
+                if current is None:
+                    current = {"start_s": float(row["time_s"]), "pattern": [], "partner": []}
+                current["pattern"].append(float(row[contact]) > 0.5)
+                current["partner"].append(float(row[partner]) > 0.5)
+    return found
+
+
+def print_touchdowns(path):
+    columns = ["time_s", "phase"] + [f"paw_{l}_{k}" for l in LEGS for k in ("stance", "contact")]
+    rows = read_trace(path, columns, "paw stance, contact and phase columns")
+    found = extra_touchdowns(rows)
+    print(f"{len(found)} extra touchdowns")
+    print("| paw | stance from [s] | stance frames off the ground | down at the stance's start"
+          " | diagonal paw lands in frame |")
+    print("|---|---|---|---|---|")
+    for t in found:
+        lands = "—" if t["partner_lands"] is None else t["partner_lands"]
+        print(f"| {t['paw']} | {t['start_s']:.3f} | {' '.join(map(str, t['off_frames']))}"
+              f" | {'yes' if t['down_at_start'] else 'no'} | {lands} |")
+
+
+def run_trials(args, rows):
+    """{trial_id: [noise-free keys, seed 1 keys, ...]}"""
+    no_load = no_load_speed_rad_s(args.servos)
+    jobs = [(r["trial_id"], seed) for r in rows for seed in [None] + list(range(1, args.seeds + 1))]
+
+    def walk(job):
+        trial_id, seed = job
+        command = [args.wearlab, "trial", "--log", args.log, "--trial-id", trial_id,
+                   "--urdf", args.urdf, "--servos", args.servos, "--json"]
+        if args.params:
+            command += ["--params", args.params]
+        if seed is not None:
+            command += ["--seed", str(seed)]
+        out = subprocess.run(command, capture_output=True, text=True)
+        if out.returncode != 0:
+            fail(f"wearlab trial --trial-id {trial_id} exited {out.returncode}: "
+                 f"{out.stderr.strip()}")
+        return trial_keys(json.loads(out.stdout), no_load)
+
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
+        results = list(ex.map(walk, jobs))
+    per_trial = {}
+    for (trial_id, _), keys in zip(jobs, results):
+        per_trial.setdefault(trial_id, []).append(keys)
+    return per_trial
+
+
+def print_band(args, rows):
+    per_trial = run_trials(args, rows)
+    ids = [r["trial_id"] for r in rows]
+    print(f"noise-free value; median [smallest–largest] over {args.seeds} seeds")
+    print("| key | target | " + " | ".join(ids) + " | seeded trials meeting it |")
+    print("|---|---|" + "---|" * (len(ids) + 1))
+    for key, label, target, meets in [("speed_cm_s", "speed [cm/s]", "", None)] + TARGETS:
+        cells = []
+        met = 0
+        for trial_id in ids:
+            nominal, seeded = per_trial[trial_id][0], per_trial[trial_id][1:]
+            values = [k[key] for k in seeded]
+            median, low, high = band(values)
+            cells.append(f"{number(nominal[key])}; {number(median)} [{number(low)}–{number(high)}]")
+            met += sum(1 for v in values if meets and meets(v))
+        count = f"{met} of {len(ids) * args.seeds}" if meets else ""
+        print(f"| {label} | {target} | " + " | ".join(cells) + f" | {count} |", flush=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--wearlab", default="build/src/cli/wearlab")
+    ap.add_argument("--log", default="../shared/data/thesis_laps.csv")
+    ap.add_argument("--seeds", type=int, default=8, help="seeded noisy trials per gait (>= 1)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--params", help="simulator parameters (TOML), as `wearlab trial --params`")
+    ap.add_argument("--urdf", default=os.path.join(REPO, "robots/aibo_ers7/aibo_ers7.urdf"))
+    ap.add_argument("--servos", default=os.path.join(REPO, REMAX))
+    ap.add_argument("--touchdowns", metavar="TRACE",
+                    help="list the extra touchdowns of this trace instead")
+    args = ap.parse_args()
+    if args.touchdowns:
+        print_touchdowns(args.touchdowns)
+        return
+    if args.seeds < 1:
+        fail(f"--seeds {args.seeds}; expected at least 1")
+    try:
+        with open(args.log, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        fail(f"{args.log}: cannot be read ({e.strerror}); expected a lap log")
+    if not rows or "trial_id" not in rows[0]:
+        fail(f"{args.log}: line 1: no column trial_id; expected a lap log")
+    print_band(args, rows)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,108 @@
+#!/usr/bin/python3
+"""ctest driver for bench/plausibility_band.py: the extra touchdowns of a constructed trace
+against a hand count, of a real trace against the trial's own `double_touchdowns`, one gait's
+band against `wearlab trial` itself, and its errors.
+
+Usage: python3 tests/bench/plausibility_band_test.py --source REPO --tmp DIR --wearlab BINARY
+Exit code 0 when every check passes, 1 when one fails.
+"""
+
+import csv
+import json
+import os
+import subprocess
+
+from script_test_support import arguments, check, check_refused, finish, load, run, write_csv
+
+LEGS = ("LF", "RF", "LH", "RH")
+LOG_FIELDS = ["robot", "trial_id", "generation", "laps", "lap_distance_m", "speed_cm_s"] + [
+    f"g{i:02d}" for i in range(1, 21)]
+
+
+def frames(phase, stance, contact, t0=0.0):
+    """Trace rows, one per character of `contact` (a dict leg -> '1'/'0' string); the legs in
+    `stance` in intended stance throughout."""
+    count = len(next(iter(contact.values())))
+    rows = []
+    for i in range(count):
+        r = {"time_s": f"{t0 + 0.008 * i:.3f}", "phase": str(phase)}
+        for leg in LEGS:
+            r[f"paw_{leg}_stance"] = "1" if leg in stance else "0"
+            r[f"paw_{leg}_contact"] = contact.get(leg, "0" * count)[i]
+        rows.append(r)
+    return rows
+
+
+def trial_json(wearlab, *args):
+    out = subprocess.run([wearlab, "trial", *args, "--json"], capture_output=True, text=True)
+    return json.loads(out.stdout) if out.returncode == 0 else None
+
+
+def main():
+    args = arguments(wearlab=True)
+    band, script = load(args.source, "plausibility_band")
+    failures = []
+
+    # by hand: a stand stance is not counted; in the walk LF is down at its stance's start and
+    # off in frame 2 (one extra), RH lands twice after a late start (one extra, not down at the
+    # start), RF lands once; the walk's stance of LF closes at the settle (phase 2), whose own
+    # bounce is not counted; in the turn LH lands three times (two extra)
+    rows = frames(0, LEGS, {leg: "1010" for leg in LEGS})
+    rows += frames(1, ("LF", "RF", "RH"), {"LF": "11011", "RF": "01111", "RH": "01010"}, 0.032)
+    rows += frames(2, ("LF",), {"LF": "101"}, 0.072)
+    rows += frames(3, ("LH",), {"LH": "101010"}, 0.096)
+    found = band.extra_touchdowns(rows)
+    got = sorted((t["paw"], t["start_s"], tuple(t["off_frames"]), t["down_at_start"]) for t in found)
+    want = sorted([("LF", 0.032, (2,), True), ("RH", 0.032, (0, 2, 4), False),
+                   ("LH", 0.096, (1, 3, 5), True), ("LH", 0.096, (1, 3, 5), True)])
+    if got != want:
+        failures.append(f"constructed touchdowns {got}, expected {want}")
+
+    # a real trial: the script's count of its trace equals the trial's own double_touchdowns
+    trace = os.path.join(args.tmp, "t050.csv")
+    report = trial_json(args.wearlab, "--preset", "thesis-gen050", "--trace", trace)
+    if report is None:
+        failures.append("wearlab trial --trace failed")
+    else:
+        code, lines, err = run(script, "--touchdowns", trace)
+        want = report["plausibility"]["double_touchdowns"]
+        if code != 0 or not lines or lines[0] != f"{want} extra touchdowns":
+            failures.append(f"trace count {lines[:1]}, trial's {want}; exit {code} {err!r}")
+
+    # one gait, one seed: the band's cells are wearlab trial's own keys, noise-free and seeded
+    with open(os.path.join(args.source, "data/thesis/thesis_laps.csv"), newline="") as f:
+        logged = [r for r in csv.DictReader(f) if r["trial_id"] == "thesis-gen002"]
+    log = os.path.join(args.tmp, "one.csv")
+    write_csv(log, logged, LOG_FIELDS)
+    nominal = trial_json(args.wearlab, "--log", log, "--trial-id", "thesis-gen002")
+    seeded = trial_json(args.wearlab, "--log", log, "--trial-id", "thesis-gen002", "--seed", "1")
+    code, lines, err = run(script, "--wearlab", args.wearlab, "--log", log, "--seeds", "1",
+                           "--jobs", "1")
+    table = {line.split("|")[1].strip(): line for line in lines if line.startswith("| ")}
+    if nominal is None or seeded is None or code != 0 or "slip per stance max [mm]" not in table:
+        failures.append(f"band exit {code}, stderr {err!r}")
+    else:
+        cells = [c.strip() for c in table["slip per stance max [mm]"].split("|")]
+        a = nominal["plausibility"]["slip_per_stance_mm_max"]
+        b = seeded["plausibility"]["slip_per_stance_mm_max"]
+        if cells[3] != f"{a:.2f}; {b:.2f} [{b:.2f}–{b:.2f}]":
+            failures.append(f"slip cell {cells[3]!r} against {a:.2f} and {b:.2f}")
+        if cells[4] != f"{1 if b <= 2.0 else 0} of 1":
+            failures.append(f"slip count {cells[4]!r} for a seeded slip of {b:.2f} mm")
+        cells = [c.strip() for c in table["joint speed max / no-load"].split("|")]
+        # the no-load speed of the shipped motor at 22 °C: 8.250 rad/s (servos.toml's header)
+        ratio = nominal["plausibility"]["joint_speed_max_rad_s"] / 8.250
+        check(failures, "joint speed over no-load", float(cells[3].split(";")[0]), ratio, 0.006)
+
+    # bad input: no seeds, a missing log, a trace without the contact columns
+    check_refused(failures, "no seeds", script, ["--log", log, "--seeds", "0"], "--seeds 0")
+    missing = os.path.join(args.tmp, "missing.csv")
+    check_refused(failures, "missing log", script, ["--log", missing], missing)
+    old = os.path.join(args.tmp, "old.csv")
+    write_csv(old, rows, ["time_s", "phase", "paw_LF_stance"])
+    check_refused(failures, "old trace", script, ["--touchdowns", old], "no column paw_LF_contact")
+    return finish(failures)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -13,8 +13,9 @@ With --touchdowns TRACE it lists instead the extra touchdowns of one traced tria
 --trace`), counted as the trial's `double_touchdowns` counts them: per stance of the walk and
 turn, every touchdown after the first, a paw already down when its stance begins counting as
 one. Each line gives the paw, the stance's start, the frames of the stance the paw was off the
-ground, whether it was already down at the stance's start (carried down from a dragged swing),
-and the frame of the stance in which its diagonal partner first touched the ground (0: on time).
+ground before it, how far its ball's lowest point rose in them, whether it was already down at the
+stance's start (dragged through its swing, or lowered early), and the frame of the stance in
+which its diagonal partner first touched the ground (0: on time).
 
 docs/fidelity.md, "Against physics", holds its output.
 """
@@ -32,10 +33,12 @@ from trace_csv import LEGS, fail, read_trace
 
 WALKING_PHASES = ("1", "3")  # the trace's walk and turn, the frames the plausibility keys count
 
-# (key, label, target as text, test of the target); the joint speed is over the no-load speed
+# (key, label, target as text, test of the target or None); the joint speed is over the no-load
+# speed
 TARGETS = [
     ("stance_contact_fraction_min", "stance contact min", ">= 0.9", lambda v: v >= 0.9),
     ("double_touchdowns", "double touchdowns", "0", lambda v: v == 0),
+    ("double_touchdown_rise_mm_max", "their highest rise [mm]", "", None),
     ("slip_per_stance_mm_max", "slip per stance max [mm]", "<= 2", lambda v: v <= 2.0),
     ("joint_speed_over_no_load", "joint speed max / no-load", "<= 1.1", lambda v: v <= 1.1),
     ("stance_sag_mm", "sag standing [mm]", "<= 1", lambda v: v <= 1.0),
@@ -58,56 +61,82 @@ def band(values):
     return statistics.median(values), min(values), max(values)
 
 
-def number(value):
+def number(key, value):
     """A count as a whole number (a median may be half one), anything else to two places."""
-    return f"{value:g}" if float(value).is_integer() and abs(value) >= 1 else f"{value:.2f}"
+    return f"{value:g}" if key == "double_touchdowns" else f"{value:.2f}"
 
 
 DIAGONAL = {"LF": "RH", "RH": "LF", "RF": "LH", "LH": "RF"}  # the trot's pairs
+PAW_RADIUS_M = 0.0117165  # the paw balls of robots/aibo_ers7/aibo_ers7.urdf; the trace's
+# paw_XX_z_m is the ball's centre
 
 
-def extra_touchdowns(rows):
-    """The extra touchdowns of a trace's rows, as the trial counts them: a list of dicts with
-    the paw, the stance's first time [s], the 0-based frames of the stance the paw was off the
-    ground, whether it was down at the stance's start, and the frame of that stance in which the
-    diagonal partner paw first touched the ground (None: not in it)."""
+def extra_touchdowns(rows, paw_radius_m=PAW_RADIUS_M):
+    """The extra touchdowns of a trace's rows, as the trial counts them: one dict per touchdown
+    after a stance's first, with the paw, the stance's first time [s], the 0-based frames of
+    the stance it was off the ground before it (since it last left it), the most its ball's
+    lowest point rose in them [m] (a ball of `paw_radius_m`), whether the paw was down at the
+    stance's start, and the frame of the stance in which its diagonal partner first touched the
+    ground (None: not in it)."""
     found = []
     for leg in LEGS:
         stance, contact = f"paw_{leg}_stance", f"paw_{leg}_contact"
         partner = f"paw_{DIAGONAL[leg]}_contact"
-        current = None  # the open stance: its start, its contact pattern, its partner's
+        current = None  # the open stance: its start and, per frame, contact, height, partner's
         for row in rows + [None]:
             walking = row is not None and row["phase"] in WALKING_PHASES
             in_stance = walking and float(row[stance]) > 0.5
             if current is not None and not in_stance:
-                pattern = current["pattern"]
-                downs = sum(1 for i, c in enumerate(pattern) if c and (i == 0 or not pattern[i - 1]))
-                lands = next((i for i, c in enumerate(current["partner"]) if c), None)
-                for _ in range(max(0, downs - 1)):
-                    found.append({"paw": leg, "start_s": current["start_s"],
-                                  "off_frames": [i for i, c in enumerate(pattern) if not c],
-                                  "down_at_start": pattern[0], "partner_lands": lands})
+                found += stance_touchdowns(leg, current, paw_radius_m)
                 current = None
             if in_stance:
                 if current is None:
-                    current = {"start_s": float(row["time_s"]), "pattern": [], "partner": []}
+                    current = {"start_s": float(row["time_s"]), "pattern": [], "partner": [],
+                               "z_m": []}
                 current["pattern"].append(float(row[contact]) > 0.5)
+                current["z_m"].append(float(row[f"paw_{leg}_z_m"]))
                 current["partner"].append(float(row[partner]) > 0.5)
     return found
 
 
-def print_touchdowns(path):
-    columns = ["time_s", "phase"] + [f"paw_{l}_{k}" for l in LEGS for k in ("stance", "contact")]
-    rows = read_trace(path, columns, "paw stance, contact and phase columns")
-    found = extra_touchdowns(rows)
-    print(f"{len(found)} extra touchdowns")
-    print("| paw | stance from [s] | stance frames off the ground | down at the stance's start"
-          " | diagonal paw lands in frame |")
-    print("|---|---|---|---|---|")
+def stance_touchdowns(leg, stance, paw_radius_m):
+    """The extra touchdowns of one closed stance of paw `leg` (see extra_touchdowns)."""
+    pattern = stance["pattern"]
+    lands = next((i for i, c in enumerate(stance["partner"]) if c), None)
+    found = []
+    touchdowns = 0
+    off = []  # the frames since the paw last left the ground
+    for i, down in enumerate(pattern):
+        if not down:
+            off.append(i)
+            continue
+        if i == 0 or not pattern[i - 1]:
+            touchdowns += 1
+            if touchdowns > 1:
+                found.append({"paw": leg, "start_s": stance["start_s"], "off_frames": off,
+                              "lift_m": max(stance["z_m"][k] - paw_radius_m for k in off),
+                              "down_at_start": pattern[0], "partner_lands": lands})
+        off = []
+    return found
+
+
+def print_touchdowns(path, paw_radius_m):
+    columns = ["time_s", "phase"] + [f"paw_{l}_{k}" for l in LEGS
+                                     for k in ("stance", "contact", "z_m")]
+    rows = read_trace(path, columns, "paw stance, contact, height and phase columns")
+    found = extra_touchdowns(rows, paw_radius_m)
+    lifts = [1000 * t["lift_m"] for t in found]
+    print(f"{len(found)} extra touchdowns" + (
+        f"; the paw rose a median {statistics.median(lifts):.2f} mm, at most {max(lifts):.2f} mm"
+        if found else ""))
+    print("| paw | stance from [s] | stance frames off the ground | rose [mm]"
+          " | down at the stance's start | diagonal paw lands in frame |")
+    print("|---|---|---|---|---|---|")
     for t in found:
         lands = "—" if t["partner_lands"] is None else t["partner_lands"]
         print(f"| {t['paw']} | {t['start_s']:.3f} | {' '.join(map(str, t['off_frames']))}"
-              f" | {'yes' if t['down_at_start'] else 'no'} | {lands} |")
+              f" | {1000 * t['lift_m']:.2f} | {'yes' if t['down_at_start'] else 'no'}"
+              f" | {lands} |")
 
 
 def run_trials(args, rows):
@@ -150,7 +179,8 @@ def print_band(args, rows):
             nominal, seeded = per_trial[trial_id][0], per_trial[trial_id][1:]
             values = [k[key] for k in seeded]
             median, low, high = band(values)
-            cells.append(f"{number(nominal[key])}; {number(median)} [{number(low)}–{number(high)}]")
+            cells.append(f"{number(key, nominal[key])}; {number(key, median)}"
+                         f" [{number(key, low)}–{number(key, high)}]")
             met += sum(1 for v in values if meets and meets(v))
         count = f"{met} of {len(ids) * args.seeds}" if meets else ""
         print(f"| {label} | {target} | " + " | ".join(cells) + f" | {count} |", flush=True)
@@ -167,9 +197,11 @@ def main():
     ap.add_argument("--servos", default=os.path.join(REPO, REMAX))
     ap.add_argument("--touchdowns", metavar="TRACE",
                     help="list the extra touchdowns of this trace instead")
+    ap.add_argument("--paw-radius-mm", type=float, default=1000 * PAW_RADIUS_M,
+                    help="the paw ball's radius, for how far a paw rose (default: the ERS-7's)")
     args = ap.parse_args()
     if args.touchdowns:
-        print_touchdowns(args.touchdowns)
+        print_touchdowns(args.touchdowns, args.paw_radius_mm / 1000)
         return
     if args.seeds < 1:
         fail(f"--seeds {args.seeds}; expected at least 1")

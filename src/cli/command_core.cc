@@ -26,6 +26,7 @@ nlohmann::json plausibility_json(const aibo::Plausibility& p) {
   return {{"stance_contact_fraction_min", p.stance_contact_fraction_min},
           {"swing_contact_fraction_max", p.swing_contact_fraction_max},
           {"double_touchdowns", p.double_touchdowns},
+          {"double_touchdown_rise_mm_max", p.double_touchdown_rise_mm_max},
           {"slip_per_stance_mm_max", p.slip_per_stance_mm_max},
           {"non_paw_contact_fraction", p.non_paw_contact_fraction},
           {"non_paw_load_fraction", p.non_paw_load_fraction},

@@ -50,7 +50,8 @@ void print_text(const aibo::TrialResult& r) {
   std::cout << std::setprecision(3)
             << "plausibility: stance contact >= " << p.stance_contact_fraction_min
             << ", swing contact <= " << p.swing_contact_fraction_max << ", double touchdowns "
-            << p.double_touchdowns << ", slip <= " << p.slip_per_stance_mm_max
+            << p.double_touchdowns << " (rising <= " << p.double_touchdown_rise_mm_max
+            << " mm), slip <= " << p.slip_per_stance_mm_max
             << " mm/stance, legs or body on the ground " << 100.0 * p.non_paw_contact_fraction
             << " % of walking frames, joint speed <= " << p.joint_speed_max_rad_s << " rad/s ("
             << 100.0 * p.joint_speed_over_no_load_fraction << " % over no-load), torque-limited "

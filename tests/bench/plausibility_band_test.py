@@ -19,9 +19,13 @@ LOG_FIELDS = ["robot", "trial_id", "generation", "laps", "lap_distance_m", "spee
     f"g{i:02d}" for i in range(1, 21)]
 
 
+PAW_RADIUS_M = 0.0117165  # the ERS-7's paw balls (robots/aibo_ers7/aibo_ers7.urdf)
+
+
 def frames(phase, stance, contact, t0=0.0):
     """Trace rows, one per character of `contact` (a dict leg -> '1'/'0' string); the legs in
-    `stance` in intended stance throughout."""
+    `stance` in intended stance throughout. A paw in contact has its ball's centre 0.7 mm into
+    the ground; off it, (i + 1) / 10 mm above, i the frame's index in the block."""
     count = len(next(iter(contact.values())))
     rows = []
     for i in range(count):
@@ -29,6 +33,8 @@ def frames(phase, stance, contact, t0=0.0):
         for leg in LEGS:
             r[f"paw_{leg}_stance"] = "1" if leg in stance else "0"
             r[f"paw_{leg}_contact"] = contact.get(leg, "0" * count)[i]
+            up_m = -0.0007 if r[f"paw_{leg}_contact"] == "1" else 0.0001 * (i + 1)
+            r[f"paw_{leg}_z_m"] = repr(PAW_RADIUS_M + up_m)
         rows.append(r)
     return rows
 
@@ -46,15 +52,19 @@ def main():
     # by hand: a stand stance is not counted; in the walk LF is down at its stance's start and
     # off in frame 2 (one extra), RH lands twice after a late start (one extra, not down at the
     # start), RF lands once; the walk's stance of LF closes at the settle (phase 2), whose own
-    # bounce is not counted; in the turn LH lands three times (two extra)
+    # bounce is not counted; in the turn LH lands three times (two extra). Before each extra
+    # touchdown the paw was off the ground in one frame: LF 0.3 mm up in frame 2, RH 0.3 mm in
+    # frame 2 (its frames 0 and 4 come before its first touchdown and after its last), LH 0.2
+    # and 0.4 mm in frames 1 and 3
     rows = frames(0, LEGS, {leg: "1010" for leg in LEGS})
     rows += frames(1, ("LF", "RF", "RH"), {"LF": "11011", "RF": "01111", "RH": "01010"}, 0.032)
     rows += frames(2, ("LF",), {"LF": "101"}, 0.072)
     rows += frames(3, ("LH",), {"LH": "101010"}, 0.096)
     found = band.extra_touchdowns(rows)
-    got = sorted((t["paw"], t["start_s"], tuple(t["off_frames"]), t["down_at_start"]) for t in found)
-    want = sorted([("LF", 0.032, (2,), True), ("RH", 0.032, (0, 2, 4), False),
-                   ("LH", 0.096, (1, 3, 5), True), ("LH", 0.096, (1, 3, 5), True)])
+    got = sorted((t["paw"], t["start_s"], tuple(t["off_frames"]), round(1e3 * t["lift_m"], 9),
+                  t["down_at_start"]) for t in found)
+    want = sorted([("LF", 0.032, (2,), 0.3, True), ("RH", 0.032, (2,), 0.3, False),
+                   ("LH", 0.096, (1,), 0.2, True), ("LH", 0.096, (3,), 0.4, True)])
     if got != want:
         failures.append(f"constructed touchdowns {got}, expected {want}")
 
@@ -66,8 +76,13 @@ def main():
     else:
         code, lines, err = run(script, "--touchdowns", trace)
         want = report["plausibility"]["double_touchdowns"]
-        if code != 0 or not lines or lines[0] != f"{want} extra touchdowns":
+        if code != 0 or not lines or not lines[0].startswith(f"{want} extra touchdowns"):
             failures.append(f"trace count {lines[:1]}, trial's {want}; exit {code} {err!r}")
+        else:
+            # and the highest rise it reads from the paw heights is the trial's own
+            rise = float(lines[0].split("at most ")[1].split(" mm")[0])
+            check(failures, "highest rise [mm]", rise,
+                  report["plausibility"]["double_touchdown_rise_mm_max"], 0.006)
 
     # one gait, one seed: the band's cells are wearlab trial's own keys, noise-free and seeded
     with open(os.path.join(args.source, "data/thesis/thesis_laps.csv"), newline="") as f:
@@ -99,7 +114,7 @@ def main():
     missing = os.path.join(args.tmp, "missing.csv")
     check_refused(failures, "missing log", script, ["--log", missing], missing)
     old = os.path.join(args.tmp, "old.csv")
-    write_csv(old, rows, ["time_s", "phase", "paw_LF_stance"])
+    write_csv(old, rows, ["time_s", "phase", "paw_LF_stance"])  # no contact, no height
     check_refused(failures, "old trace", script, ["--touchdowns", old], "no column paw_LF_contact")
     return finish(failures)
 

@@ -14,6 +14,7 @@ struct StanceAccount {
   long swing_contact_frames = 0;
   int touchdowns = 0;   // in the current stance
   double slip_m = 0.0;  // in the current stance
+  double rise_m = 0.0;  // since the paw last left the ground in the current stance
   bool in_stance = false;
   bool was_in_contact = false;
 };
@@ -24,6 +25,7 @@ void close_stance(StanceAccount& a, Plausibility& out) {
   out.slip_per_stance_mm_max = std::max(out.slip_per_stance_mm_max, 1000.0 * a.slip_m);
   a.touchdowns = 0;
   a.slip_m = 0.0;
+  a.rise_m = 0.0;
   a.in_stance = false;
 }
 
@@ -49,7 +51,15 @@ void account_paws(const std::vector<PlausibilityFrame>& frames, Plausibility& ou
       }
       ++a.stance_frames;
       if (contact) ++a.contact_frames;
-      if (contact && !a.was_in_contact) ++a.touchdowns;
+      if (!contact) a.rise_m = std::max(a.rise_m, f.paw_clearance_m[leg]);
+      if (contact && !a.was_in_contact) {
+        ++a.touchdowns;
+        if (a.touchdowns > 1) {
+          out.double_touchdown_rise_mm_max =
+              std::max(out.double_touchdown_rise_mm_max, 1000.0 * a.rise_m);
+        }
+        a.rise_m = 0.0;
+      }
       if (contact && a.was_in_contact) a.slip_m += f.paw_contact_travel_m[leg];
       a.was_in_contact = contact;
     }

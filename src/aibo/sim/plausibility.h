@@ -23,6 +23,9 @@ struct PlausibilityFrame {
   /// per paw, the horizontal travel over the frame of the paw ball's material point that was
   /// lowest at the frame's start (`contact_point_travel_m`) [m]: slip, not rolling
   std::array<double, 4> paw_contact_travel_m{};
+  /// per paw, the height of the paw ball's lowest point above the ground at the frame's end
+  /// [m] (negative: pressed into the pad)
+  std::array<double, 4> paw_clearance_m{};
   bool non_paw_contact = false;         ///< a lower leg, the body or the head on the ground
   double non_paw_normal_force_n = 0.0;  ///< the ground's normal force on those links [N]
   double ground_normal_force_n = 0.0;   ///< the ground's normal force on every link [N]
@@ -43,8 +46,13 @@ struct Plausibility {
   /// Largest, over the paws, share of intended-swing walking frames with the paw in contact [-]:
   /// a paw dragged along the ground instead of carried (0 for a walk that lifts every paw).
   double swing_contact_fraction_max = 0.0;
-  /// Touchdowns beyond the first within one intended stance (a paw that bounces), all paws.
+  /// Touchdowns beyond the first within one intended stance, all paws: a paw that left the
+  /// ground within its stance and came back, whether it bounced or was unloaded for a frame.
   int double_touchdowns = 0;
+  /// Largest height the paw ball's lowest point rose above the ground between two touchdowns
+  /// of one stance [mm] (0 without a double touchdown): how far off the ground a double
+  /// touchdown went, a bounce clearing the carpet, an unloaded paw hardly leaving it.
+  double double_touchdown_rise_mm_max = 0.0;
   /// Largest horizontal travel of the paw's contact point while in contact within one stance
   /// (slip; a ball rolling on the ground does not count) [mm].
   double slip_per_stance_mm_max = 0.0;

@@ -178,6 +178,7 @@ void SimulatedTrialRobot::record_frame(const FrameCommand& command, double energ
   for (int leg = 0; leg < 4; ++leg) {
     p.paw_contact[leg] = world_.link_in_ground_contact(robot_.paw_link(leg));
     const Eigen::Isometry3d paw = world_.link_pose(robot_.paw_link(leg));
+    p.paw_clearance_m[leg] = paw.translation().z() - paw_radius_m();
     if (!plausibility_.empty())
       p.paw_contact_travel_m[leg] =
           contact_point_travel_m(last_paw_pose_[leg], paw, paw_radius_m());

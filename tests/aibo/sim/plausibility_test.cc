@@ -82,6 +82,35 @@ TEST(Plausibility, BounceWithinStanceIsOneDoubleTouchdown) {
   EXPECT_EQ(p.double_touchdowns, 1);
 }
 
+// A paw that leaves the ground twice in one stance, its ball rising 0.3 then 0.8 mm (frames
+// 2-3) and 0.2 mm (frame 5), rose 0.8 mm at most; a swing frame 5 mm up is no double
+// touchdown's, nor is the last stance's lift-off that never comes back; without a double
+// touchdown the rise is 0.
+TEST(Plausibility, DoubleTouchdownRiseIsTheHighestLiftBetweenTwoTouchdowns) {
+  std::vector<PlausibilityFrame> frames(7, walking_frame());
+  const double off_m[7] = {-0.0007, -0.0005, 0.0003, 0.0008, -0.0004, 0.0002, -0.0006};
+  for (int i = 0; i < 7; ++i) {
+    frames[i].paw_clearance_m[1] = off_m[i];
+    frames[i].paw_contact[1] = off_m[i] <= 0.0;
+  }
+  PlausibilityFrame swing = walking_frame();
+  swing.intended_stance[1] = false;
+  swing.paw_contact[1] = false;
+  swing.paw_clearance_m[1] = 0.005;
+  frames.push_back(swing);
+  PlausibilityFrame late = walking_frame();
+  late.paw_contact[1] = false;  // the next stance: down, then up 2 mm and never back
+  late.paw_clearance_m[1] = 0.002;
+  frames.push_back(walking_frame());
+  frames.push_back(late);
+  const Plausibility p = plausibility_of(frames, 2.0);
+  EXPECT_EQ(p.double_touchdowns, 2);
+  EXPECT_NEAR(p.double_touchdown_rise_mm_max, 0.8, 1e-9);
+  EXPECT_EQ(plausibility_of(std::vector<PlausibilityFrame>(3, walking_frame()), 2.0)
+                .double_touchdown_rise_mm_max,
+            0.0);
+}
+
 // A paw whose contact point travels 1 mm per frame over 5 frames in contact slips 4 mm (the
 // first frame's travel precedes the stance's first contact); the largest stance counts.
 TEST(Plausibility, SlipIsContactPointTravelWhileInContact) {

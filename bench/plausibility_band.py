@@ -28,30 +28,27 @@ import statistics
 import subprocess
 import sys
 
-from motor_band import REMAX, REPO, no_load_speed_rad_s
+from motor_band import REMAX, REPO
 from trace_csv import LEGS, fail, read_trace
 
 WALKING_PHASES = ("1", "3")  # the trace's walk and turn, the frames the plausibility keys count
 
-# (key, label, target as text, test of the target or None); the joint speed is over the no-load
-# speed
+# (key, label, target as text, test of the target or None)
 TARGETS = [
     ("stance_contact_fraction_min", "stance contact min", ">= 0.9", lambda v: v >= 0.9),
     ("double_touchdowns", "double touchdowns", "0", lambda v: v == 0),
     ("double_touchdown_rise_mm_max", "their highest rise [mm]", "", None),
     ("slip_per_stance_mm_max", "slip per stance max [mm]", "<= 2", lambda v: v <= 2.0),
-    ("joint_speed_over_no_load", "joint speed max / no-load", "<= 1.1", lambda v: v <= 1.1),
+    ("joint_speed_over_no_load_max", "joint speed max / no-load", "<= 1.1", lambda v: v <= 1.1),
     ("stance_sag_mm", "sag standing [mm]", "<= 1", lambda v: v <= 1.0),
     ("walk_sag_mm", "sag walking [mm]", "<= 1", lambda v: v <= 1.0),
     ("swing_contact_fraction_max", "swing paw on the ground max", "0", lambda v: v == 0.0),
 ]
 
 
-def trial_keys(report, no_load_rad_s):
-    """The plausibility keys of one `wearlab trial --json` report, the fastest joint taken over
-    the no-load speed, and the trial's speed."""
+def trial_keys(report):
+    """The plausibility keys of one `wearlab trial --json` report, and the trial's speed."""
     keys = dict(report["plausibility"])
-    keys["joint_speed_over_no_load"] = keys["joint_speed_max_rad_s"] / no_load_rad_s
     keys["speed_cm_s"] = report["speed_cm_s"]
     return keys
 
@@ -141,7 +138,6 @@ def print_touchdowns(path, paw_radius_m):
 
 def run_trials(args, rows):
     """{trial_id: [noise-free keys, seed 1 keys, ...]}"""
-    no_load = no_load_speed_rad_s(args.servos)
     jobs = [(r["trial_id"], seed) for r in rows for seed in [None] + list(range(1, args.seeds + 1))]
 
     def walk(job):
@@ -156,7 +152,7 @@ def run_trials(args, rows):
         if out.returncode != 0:
             fail(f"wearlab trial --trial-id {trial_id} exited {out.returncode}: "
                  f"{out.stderr.strip()}")
-        return trial_keys(json.loads(out.stdout), no_load)
+        return trial_keys(json.loads(out.stdout))
 
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as ex:
         results = list(ex.map(walk, jobs))

@@ -32,6 +32,7 @@ nlohmann::json plausibility_json(const aibo::Plausibility& p) {
           {"non_paw_load_fraction", p.non_paw_load_fraction},
           {"joint_speed_max_rad_s", p.joint_speed_max_rad_s},
           {"joint_speed_over_no_load_fraction", p.joint_speed_over_no_load_fraction},
+          {"joint_speed_over_no_load_max", p.joint_speed_over_no_load_max},
           {"torque_limited_fraction", p.torque_limited_fraction},
           {"stance_sag_mm", p.stance_sag_mm},
           {"walk_sag_mm", p.walk_sag_mm},

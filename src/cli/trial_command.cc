@@ -54,7 +54,8 @@ void print_text(const aibo::TrialResult& r) {
             << " mm), slip <= " << p.slip_per_stance_mm_max
             << " mm/stance, legs or body on the ground " << 100.0 * p.non_paw_contact_fraction
             << " % of walking frames, joint speed <= " << p.joint_speed_max_rad_s << " rad/s ("
-            << 100.0 * p.joint_speed_over_no_load_fraction << " % over no-load), torque-limited "
+            << 100.0 * p.joint_speed_over_no_load_fraction << " % over no-load, at most "
+            << p.joint_speed_over_no_load_max << "x), torque-limited "
             << 100.0 * p.torque_limited_fraction << " %, sag " << p.stance_sag_mm
             << " mm standing, " << p.walk_sag_mm << " mm walking, cost of transport "
             << p.cost_of_transport << "; realtime x" << r.realtime_factor << "\n"

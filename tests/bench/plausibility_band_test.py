@@ -105,9 +105,12 @@ def main():
         if cells[4] != f"{1 if b <= 2.0 else 0} of 1":
             failures.append(f"slip count {cells[4]!r} for a seeded slip of {b:.2f} mm")
         cells = [c.strip() for c in table["joint speed max / no-load"].split("|")]
-        # the no-load speed of the shipped motor at 22 °C: 8.250 rad/s (servos.toml's header)
-        ratio = nominal["plausibility"]["joint_speed_max_rad_s"] / 8.250
+        # every joint of the shipped table has the same motor, 8.250 rad/s at 22 °C (servos.toml's
+        # header), and its winding warms by a few kelvin: the fastest joint over 8.25 is the key
+        ratio = nominal["plausibility"]["joint_speed_over_no_load_max"]
         check(failures, "joint speed over no-load", float(cells[3].split(";")[0]), ratio, 0.006)
+        check(failures, "joint speed over 8.25 rad/s", ratio,
+              nominal["plausibility"]["joint_speed_max_rad_s"] / 8.250, 0.002)
 
     # bad input: no seeds, a missing log, a trace without the contact columns
     check_refused(failures, "no seeds", script, ["--log", log, "--seeds", "0"], "--seeds 0")

@@ -104,6 +104,10 @@ void account_joints(const std::vector<PlausibilityFrame>& frames, Plausibility& 
       const double speed = std::abs(f.joint_speed_peak_rad_s[j]);
       out.joint_speed_max_rad_s = std::max(out.joint_speed_max_rad_s, speed);
       over += speed > f.no_load_speed_rad_s[j] ? 1 : 0;
+      if (f.no_load_speed_rad_s[j] > 0.0) {
+        out.joint_speed_over_no_load_max =
+            std::max(out.joint_speed_over_no_load_max, speed / f.no_load_speed_rad_s[j]);
+      }
       ++samples;
     }
     servo_steps += f.servo_steps;

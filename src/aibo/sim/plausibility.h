@@ -66,6 +66,9 @@ struct Plausibility {
   double joint_speed_max_rad_s = 0.0;
   /// Share of (frame, joint) samples above the joint motor's no-load speed [-].
   double joint_speed_over_no_load_fraction = 0.0;
+  /// Largest ratio, over frames and joints, of a joint's peak |q̇| to its own motor's no-load
+  /// speed at its winding temperature then [-]: issue 9's joint-speed target reads it (<= 1.1).
+  double joint_speed_over_no_load_max = 0.0;
   /// Share of servo commands clipped by the available torque [-].
   double torque_limited_fraction = 0.0;
   /// Commanded less measured body height, mean over standing frames [mm] (+ = sagging).

@@ -141,7 +141,9 @@ TEST(Plausibility, SlidingBallContactPointTravelsWithItsCentre) {
   EXPECT_NEAR(contact_point_travel_m(from, to, 0.012), 0.005, 1e-15);
 }
 
-// Joint speed: the largest peak, and the share of (frame, joint) samples over no-load.
+// Joint speed: the largest peak, the share of (frame, joint) samples over no-load, and the
+// largest peak over its own joint's no-load speed: 9 rad/s against a warm motor's 6 rad/s is
+// 1.5, more than the fastest joint's 12 against 10.
 TEST(Plausibility, JointSpeedsAgainstNoLoadSpeed) {
   std::vector<PlausibilityFrame> frames(4, walking_frame());
   frames[1].joint_speed_peak_rad_s[3] = -12.0;  // over the 10 rad/s no-load speed
@@ -150,6 +152,9 @@ TEST(Plausibility, JointSpeedsAgainstNoLoadSpeed) {
   const Plausibility p = plausibility_of(frames, 2.0);
   EXPECT_DOUBLE_EQ(p.joint_speed_max_rad_s, 12.0);
   EXPECT_DOUBLE_EQ(p.joint_speed_over_no_load_fraction, 2.0 / 48.0);
+  EXPECT_DOUBLE_EQ(p.joint_speed_over_no_load_max, 1.2);
+  frames[3].no_load_speed_rad_s[7] = 6.0;
+  EXPECT_DOUBLE_EQ(plausibility_of(frames, 2.0).joint_speed_over_no_load_max, 1.5);
 }
 
 // Torque-limited share: clipped commands over all commands.

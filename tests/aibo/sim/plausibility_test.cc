@@ -82,30 +82,34 @@ TEST(Plausibility, BounceWithinStanceIsOneDoubleTouchdown) {
   EXPECT_EQ(p.double_touchdowns, 1);
 }
 
-// A paw that leaves the ground twice in one stance, its ball rising 0.3 then 0.8 mm (frames
-// 2-3) and 0.2 mm (frame 5), rose 0.8 mm at most; a swing frame 5 mm up is no double
-// touchdown's, nor is the last stance's lift-off that never comes back; without a double
-// touchdown the rise is 0.
+// A paw that lands 3 mm late, then leaves the ground twice in its stance, its ball rising 0.3
+// then 0.8 mm (frames 2-3) and 0.2 mm (frame 5), rose 0.8 mm at most: the height before its
+// first touchdown is no double touchdown's. Nor is a swing's 5 mm: after it, a stance that
+// lands and rises 0.1 mm once rose 0.1 mm. Without a double touchdown the rise is 0.
 TEST(Plausibility, DoubleTouchdownRiseIsTheHighestLiftBetweenTwoTouchdowns) {
-  std::vector<PlausibilityFrame> frames(7, walking_frame());
-  const double off_m[7] = {-0.0007, -0.0005, 0.0003, 0.0008, -0.0004, 0.0002, -0.0006};
-  for (int i = 0; i < 7; ++i) {
-    frames[i].paw_clearance_m[1] = off_m[i];
-    frames[i].paw_contact[1] = off_m[i] <= 0.0;
-  }
+  // frames with paw RF's clearance as given [m], in contact where it is not above the ground
+  auto stance = [](std::vector<double> clearance_m) {
+    std::vector<PlausibilityFrame> frames(clearance_m.size(), walking_frame());
+    for (std::size_t i = 0; i < clearance_m.size(); ++i) {
+      frames[i].paw_clearance_m[1] = clearance_m[i];
+      frames[i].paw_contact[1] = clearance_m[i] <= 0.0;
+    }
+    return frames;
+  };
+  const Plausibility p =
+      plausibility_of(stance({0.003, -0.0007, 0.0003, 0.0008, -0.0004, 0.0002, -0.0006}), 2.0);
+  EXPECT_EQ(p.double_touchdowns, 2);
+  EXPECT_NEAR(p.double_touchdown_rise_mm_max, 0.8, 1e-9);
+
   PlausibilityFrame swing = walking_frame();
   swing.intended_stance[1] = false;
   swing.paw_contact[1] = false;
   swing.paw_clearance_m[1] = 0.005;
-  frames.push_back(swing);
-  PlausibilityFrame late = walking_frame();
-  late.paw_contact[1] = false;  // the next stance: down, then up 2 mm and never back
-  late.paw_clearance_m[1] = 0.002;
-  frames.push_back(walking_frame());
-  frames.push_back(late);
-  const Plausibility p = plausibility_of(frames, 2.0);
-  EXPECT_EQ(p.double_touchdowns, 2);
-  EXPECT_NEAR(p.double_touchdown_rise_mm_max, 0.8, 1e-9);
+  std::vector<PlausibilityFrame> frames{swing, swing};
+  for (const PlausibilityFrame& f : stance({-0.0005, 0.0001, -0.0005})) frames.push_back(f);
+  const Plausibility after_swing = plausibility_of(frames, 2.0);
+  EXPECT_EQ(after_swing.double_touchdowns, 1);
+  EXPECT_NEAR(after_swing.double_touchdown_rise_mm_max, 0.1, 1e-9);
   EXPECT_EQ(plausibility_of(std::vector<PlausibilityFrame>(3, walking_frame()), 2.0)
                 .double_touchdown_rise_mm_max,
             0.0);

@@ -21,7 +21,6 @@ docs/fidelity.md, "Against physics", holds its output.
 """
 import argparse
 import concurrent.futures
-import csv
 import json
 import os
 import statistics
@@ -29,7 +28,7 @@ import subprocess
 import sys
 
 from motor_band import REMAX, REPO
-from trace_csv import LEGS, fail, read_trace
+from trace_csv import LEGS, fail, read_rows, read_trace, stance_runs
 
 WALKING_PHASES = ("1", "3")  # the trace's walk and turn, the frames the plausibility keys count
 
@@ -77,29 +76,17 @@ def extra_touchdowns(rows, paw_radius_m=PAW_RADIUS_M):
     ground (None: not in it)."""
     found = []
     for leg in LEGS:
-        stance, contact = f"paw_{leg}_stance", f"paw_{leg}_contact"
-        partner = f"paw_{DIAGONAL[leg]}_contact"
-        current = None  # the open stance: its start and, per frame, contact, height, partner's
-        for row in rows + [None]:
-            walking = row is not None and row["phase"] in WALKING_PHASES
-            in_stance = walking and float(row[stance]) > 0.5
-            if current is not None and not in_stance:
-                found += stance_touchdowns(leg, current, paw_radius_m)
-                current = None
-            if in_stance:
-                if current is None:
-                    current = {"start_s": float(row["time_s"]), "pattern": [], "partner": [],
-                               "z_m": []}
-                current["pattern"].append(float(row[contact]) > 0.5)
-                current["z_m"].append(float(row[f"paw_{leg}_z_m"]))
-                current["partner"].append(float(row[partner]) > 0.5)
+        for run in stance_runs(rows, leg, WALKING_PHASES):
+            found += stance_touchdowns(leg, run, paw_radius_m)
     return found
 
 
-def stance_touchdowns(leg, stance, paw_radius_m):
-    """The extra touchdowns of one closed stance of paw `leg` (see extra_touchdowns)."""
-    pattern = stance["pattern"]
-    lands = next((i for i, c in enumerate(stance["partner"]) if c), None)
+def stance_touchdowns(leg, run, paw_radius_m):
+    """The extra touchdowns of one stance of paw `leg`, its trace rows `run` (see
+    extra_touchdowns)."""
+    pattern = [float(row[f"paw_{leg}_contact"]) > 0.5 for row in run]
+    partner = f"paw_{DIAGONAL[leg]}_contact"
+    lands = next((i for i, row in enumerate(run) if float(row[partner]) > 0.5), None)
     found = []
     touchdowns = 0
     off = []  # the frames since the paw last left the ground
@@ -110,9 +97,10 @@ def stance_touchdowns(leg, stance, paw_radius_m):
         if i == 0 or not pattern[i - 1]:
             touchdowns += 1
             if touchdowns > 1:
-                found.append({"paw": leg, "start_s": stance["start_s"], "off_frames": off,
-                              "lift_m": max(stance["z_m"][k] - paw_radius_m for k in off),
-                              "down_at_start": pattern[0], "partner_lands": lands})
+                lift_m = max(float(run[k][f"paw_{leg}_z_m"]) - paw_radius_m for k in off)
+                found.append({"paw": leg, "start_s": float(run[0]["time_s"]), "off_frames": off,
+                              "lift_m": lift_m, "down_at_start": pattern[0],
+                              "partner_lands": lands})
         off = []
     return found
 
@@ -201,13 +189,9 @@ def main():
         return
     if args.seeds < 1:
         fail(f"--seeds {args.seeds}; expected at least 1")
-    try:
-        with open(args.log, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        fail(f"{args.log}: cannot be read ({e.strerror}); expected a lap log")
-    if not rows or "trial_id" not in rows[0]:
-        fail(f"{args.log}: line 1: no column trial_id; expected a lap log")
+    rows = read_rows(args.log, ["trial_id"], "a lap log")
+    if not rows:
+        fail(f"{args.log}: no trial rows; expected a lap log")
     print_band(args, rows)
 
 

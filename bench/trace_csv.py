@@ -10,6 +10,22 @@ LEGS = ("LF", "RF", "LH", "RH")  # the trace's leg order (paw_XX_ and legXX colu
 WALK_PHASE = 1  # the trace's `phase` number of the walk (0 stand, 2 settle, 3 turn)
 
 
+def stance_runs(rows, leg, phases, split_at_phase_change=False):
+    """The runs of consecutive rows in which paw `leg` is in its intended stance
+    (`paw_XX_stance`) and the row's `phase` is one of `phases`, each a list of rows; with
+    `split_at_phase_change`, a run also ends where the phase changes."""
+    run = []
+    for row in rows:
+        standing = row["phase"] in phases and float(row[f"paw_{leg}_stance"]) > 0.5
+        if run and (not standing or (split_at_phase_change and row["phase"] != run[0]["phase"])):
+            yield run
+            run = []
+        if standing:
+            run.append(row)
+    if run:
+        yield run
+
+
 def read_trace(path, needed, columns_meant):
     """The rows of trace `path` as dicts; exits 2 when it cannot be read or a column of `needed`
     is missing.

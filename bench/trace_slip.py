@@ -16,7 +16,7 @@ Standard library only. docs/simulated-robot.md, "Where the slip is", holds its o
 import argparse
 import math
 
-from trace_csv import LEGS, fail, read_trace
+from trace_csv import LEGS, fail, read_trace, stance_runs
 
 PHASES = {"1": "walk", "3": "turn"}  # the trace's phase numbers (0 stand, 2 settle)
 
@@ -25,22 +25,15 @@ def stances(rows, light_n):
     """Per phase name, the list of (slip_mm, light_mm, leg, start_s) of every stance."""
     out = {name: [] for name in PHASES.values()}
     for leg in LEGS:
-        current = None  # [phase, slip_m, light_m, start_s, frames]
-        for row in rows + [None]:
-            phase = PHASES.get(row["phase"]) if row else None
-            standing = row is not None and phase is not None and row[f"paw_{leg}_stance"] == "1"
-            if current and (not standing or phase != current[0]):
-                out[current[0]].append((1000 * current[1], 1000 * current[2], leg, current[3]))
-                current = None
-            if not standing:
-                continue
-            if current is None:
-                current = [phase, 0.0, 0.0, float(row["time_s"])]
-                continue  # the stance's first frame does not count
-            slip_m = float(row[f"paw_{leg}_slip_m"])
-            current[1] += slip_m
-            if float(row[f"paw_{leg}_force_n"]) < light_n:
-                current[2] += slip_m
+        for run in stance_runs(rows, leg, PHASES, split_at_phase_change=True):
+            slip_m = light_m = 0.0
+            for row in run[1:]:  # the stance's first frame does not count
+                slip = float(row[f"paw_{leg}_slip_m"])
+                slip_m += slip
+                if float(row[f"paw_{leg}_force_n"]) < light_n:
+                    light_m += slip
+            out[PHASES[run[0]["phase"]]].append(
+                (1000 * slip_m, 1000 * light_m, leg, float(run[0]["time_s"])))
     return out
 
 

@@ -184,14 +184,21 @@ py::object trial(const std::optional<std::string>& preset, const py::object& gen
                  std::optional<std::uint64_t> seed, const py::object& params, bool trace,
                  const py::object& urdf, const py::object& servos, bool wear_feedback,
                  std::optional<int> laps, std::optional<double> box_gap_m,
-                 std::optional<double> turn_rad_per_cycle, std::optional<double> time_step_s) {
+                 std::optional<double> start_gap_m, std::optional<double> lap_time_limit_s,
+                 std::optional<double> turn_rad_per_cycle, std::optional<double> turn_efficiency,
+                 std::optional<double> steering_trim, std::optional<double> time_step_s) {
   const aibo::GaitGenes g = genes_from(genes, preset);
   cli::TrialInputs inputs;
-  // the protocol settings `wearlab trial` takes as --laps, --box-gap-m, --turn-rad-per-cycle
-  // and --time-step-s; None keeps the default
+  // the protocol settings `wearlab trial` takes as --laps, --box-gap-m, --start-gap-m,
+  // --lap-time-limit-s, --turn-rad-per-cycle, --turn-efficiency, --steering-trim and
+  // --time-step-s; None keeps the default
   if (laps) inputs.protocol.laps = *laps;
   if (box_gap_m) inputs.protocol.course.box_gap_m = *box_gap_m;
+  if (start_gap_m) inputs.protocol.course.start_gap_m = *start_gap_m;
+  if (lap_time_limit_s) inputs.protocol.lap_time_limit_s = *lap_time_limit_s;
   if (turn_rad_per_cycle) inputs.protocol.turn_rad_per_cycle = *turn_rad_per_cycle;
+  if (turn_efficiency) inputs.protocol.turn_efficiency = *turn_efficiency;
+  if (steering_trim) inputs.protocol.steering_trim_rad_per_cycle = *steering_trim;
   if (time_step_s) inputs.physics_time_step_s = *time_step_s;
   inputs.params_file = path_or_empty(params);
   inputs.urdf = path_or_empty(urdf);
@@ -578,11 +585,14 @@ void def_commands(py::module_& m) {
         py::arg("genes") = py::none(), py::arg("seed") = py::none(), py::arg("params") = py::none(),
         py::arg("trace") = false, py::arg("urdf") = py::none(), py::arg("servos") = py::none(),
         py::arg("wear_feedback") = true, py::arg("laps") = py::none(),
-        py::arg("box_gap_m") = py::none(), py::arg("turn_rad_per_cycle") = py::none(),
+        py::arg("box_gap_m") = py::none(), py::arg("start_gap_m") = py::none(),
+        py::arg("lap_time_limit_s") = py::none(), py::arg("turn_rad_per_cycle") = py::none(),
+        py::arg("turn_efficiency") = py::none(), py::arg("steering_trim") = py::none(),
         py::arg("time_step_s") = py::none(),
         "Walks one gait through the two-lap trial; returns the fields of `wearlab trial --json` "
         "as a dict, with trace=True also 'trace': per-frame NumPy arrays. laps, box_gap_m, "
-        "turn_rad_per_cycle and time_step_s are `wearlab trial`'s options of those names.");
+        "start_gap_m, lap_time_limit_s, turn_rad_per_cycle, turn_efficiency, steering_trim and "
+        "time_step_s are `wearlab trial`'s options of those names.");
   m.def("servo", &servo, py::kw_only(), py::arg("torque_nm"), py::arg("speed_rad_s"),
         py::arg("duration_s"), py::arg("joint") = "legLF1", py::arg("servos") = py::none(),
         py::arg("ambient_c") = py::none(), py::arg("sample_s") = 0.1, py::arg("trajectory") = false,

@@ -228,7 +228,6 @@ aibo::RobotTrialOptions robot_trial_options(const TrialCommandOptions& o) {
   options.watchdog_s = o.no_watchdog ? 0.0 : 1.0;
   if (o.no_battery) options.battery_device.clear();
   options.min_battery = o.min_battery;
-  options.protocol.turn_until_aimed = options.vision;
   options.motors_off_at_end = !o.keep_motors_on;
   return options;
 }

@@ -91,6 +91,21 @@ def test_protocol_settings_match_the_cli_options():
         wearlab.trial(time_step_s=0.003)
 
 
+def test_course_and_steering_settings_match_the_cli_options():
+    # start gap, lap time limit, turn efficiency and steering trim are `wearlab trial`'s
+    # options too: the same bits
+    args = ("--start-gap-m", "0.3", "--lap-time-limit-s", "25", "--turn-efficiency", "0.8",
+            "--steering-trim", "0.01")
+    cli = cli_json("trial", "--preset", "thesis-gen002", *args)
+    py = wearlab.trial(preset="thesis-gen002", start_gap_m=0.3, lap_time_limit_s=25,
+                       turn_efficiency=0.8, steering_trim=0.01)
+    assert bits(py, WALL_CLOCK_KEYS) == bits(cli, WALL_CLOCK_KEYS)
+    # lap 1 starts 0.1 m nearer the far box: 2.2 - 0.3 - 0.25 - 0.109136
+    assert py["lap_distances_m"][0] == pytest.approx(2.2 - 0.3 - 0.25 - 0.109136, abs=1e-12)
+    with pytest.raises(ValueError, match="turn_efficiency"):
+        wearlab.trial(turn_efficiency=0.0)
+
+
 def test_trace_arrays_cover_the_trial():
     # trace=True adds per-frame arrays whose last time is the simulated time and whose shapes
     # match twelve servos and four paws; life used per servo grows to the result's

@@ -94,6 +94,7 @@ class ProtocolRun {
       ++result_.frames;
       last_targets_ = command.targets;
       last_ = *reading;
+      seen_box_ = seen_box_ || last_.box_bearing_rad.has_value();
       if (auto fall = check_fall()) return end(TrialEndReason::kFell, *fall, true);
       if (auto broken = advance_phase()) return end(broken->first, broken->second, true);
       if (done_) return end(TrialEndReason::kCompleted, "", false);
@@ -271,12 +272,13 @@ class ProtocolRun {
     return "";
   }
 
-  // the turn ends by dead reckoning, or aimed at the box on a robot that sees it
+  // the turn ends aimed at the box on a robot that has seen one in this trial, by dead
+  // reckoning on one that has not
   std::optional<Broken> advance_turn() {
     const double turned_rad = heading_rad_ * p_.turn_efficiency;
     const bool aimed = last_.box_bearing_rad && turned_rad >= 0.5 * p_.turn_angle_rad &&
                        std::abs(*last_.box_bearing_rad) <= p_.turn_aim_tolerance_rad;
-    const bool reckoned = !p_.turn_until_aimed && turned_rad >= p_.turn_angle_rad;
+    const bool reckoned = !seen_box_ && turned_rad >= p_.turn_angle_rad;
     if (aimed || reckoned) {
       after_settle_ = TrialPhase::kWalk;
       start_phase(TrialPhase::kSettle);
@@ -355,6 +357,7 @@ class ProtocolRun {
   LegJoints phase_from_{};
   WalkState engine_state_{};
   double heading_rad_ = 0.0;  // commanded heading change of this turn [rad]
+  bool seen_box_ = false;     // a reading of this trial carried the box's bearing
   int below_count_ = 0;
   double box_seen_s_ = 0.0;
   std::vector<double> standing_;            // chest readings standing before a turn [m]

@@ -10,13 +10,14 @@
 /// reading is walked again in the next lap); the trial's speed is the distance of its laps
 /// over their time.
 ///
-/// The turn ends by dead reckoning (the walk engine's commanded heading change times the turn
-/// efficiency reaching the turn angle) or, on a robot that sees the boxes, once more than half
-/// turned, when the box ahead is centred within turn_aim_tolerance_rad. With turn_until_aimed
-/// the dead reckoning only says when to start looking: the turn goes on until the box is
-/// centred (a closed-loop turn, bounded by turn_time_limit_s), so a turn that slips on the
-/// carpet cannot leave the robot aimed past the box. On a seeing robot the laps steer toward
-/// the box; on one that does not, by the steering trim alone.
+/// On a robot that sees the boxes (a reading of this trial carried the box's bearing: the
+/// simulated robot, and the real one with its colour recognition) the turn is closed loop: dead
+/// reckoning (the walk engine's commanded heading change times the turn efficiency) only says
+/// when half the turn is done, and the turn goes on until the box ahead is centred within
+/// turn_aim_tolerance_rad (bounded by turn_time_limit_s), so a turn that slips on the carpet
+/// ends aimed at the box, as it does on the real robot. A robot that has seen no box turns by
+/// dead reckoning alone, to the turn angle. On a seeing robot the laps steer toward the box; on
+/// one that does not, by the steering trim alone.
 ///
 /// The walk engine is stepped to keep up with the robot's clock: one frame per exchange when
 /// the robot advances one frame per exchange (the simulation, a lock-step loopback robot),
@@ -58,8 +59,6 @@ struct TrialProtocol {
                                          ///< carpet) [-]
   double turn_aim_tolerance_rad = 0.05;  ///< a seeing robot's turn ends with the box this
                                          ///< close to its heading [rad]
-  bool turn_until_aimed = false;         ///< the turn ends only with the box centred, never by dead
-                                         ///< reckoning alone (robots that see the boxes)
   double steering_trim_rad_per_cycle = 0.0;  ///< steering while walking a lap [rad per cycle]
   double steering_gain = 1.5;        ///< steering per rad of box bearing (seeing robots) [-]
   double lap_time_limit_s = 30.0;    ///< a lap without the box for this long ends the trial [s]

@@ -1,6 +1,7 @@
 #include "aibo/protocol/trial_protocol.h"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,10 @@ constexpr double kFrameS = 0.008;
 
 // A scripted robot on the course: it walks at a constant speed in walk frames, stands still
 // otherwise, faces about when its turn is over, and reads its chest distance to the box
-// ahead from the course geometry. It may fault or tip over at a given frame.
+// ahead from the course geometry. It may fault or tip over at a given frame. A robot that
+// sees the boxes reports the bearing of the box ahead (0 on the straight); one that yaws at a
+// scripted rate in its turn frames reports, while turning, the bearing of the box it turns to
+// face, when that box is within its camera's half field of view.
 class ScriptedRobot final : public TrialRobot {
  public:
   std::optional<SensorReadings> start(RobotFault&) override { return readings(); }
@@ -24,13 +28,21 @@ class ScriptedRobot final : public TrialRobot {
       return std::nullopt;
     }
     if (c.phase == TrialPhase::kWalk) x_m_ += heading_ * speed_m_s * kFrameS;
-    if (c.phase == TrialPhase::kSettle && last_phase_ == TrialPhase::kTurn) heading_ = -heading_;
+    if (c.phase == TrialPhase::kTurn) yaw_rad_ += yaw_per_turn_frame_rad;
+    if (c.phase == TrialPhase::kSettle && last_phase_ == TrialPhase::kTurn) {
+      heading_ = -heading_;
+      turned_rad.push_back(yaw_rad_);
+      yaw_rad_ = 0.0;
+    }
     last_phase_ = c.phase;
     return readings();
   }
   void stop(bool) override { ++stops; }
 
   double speed_m_s = 0.25;
+  bool sees_boxes = false;
+  double yaw_per_turn_frame_rad = 0.0;  // the robot's own yaw in each turn frame [rad]
+  std::vector<double> turned_rad;       // what it yawed in each turn [rad]
   long fault_at_frame = -1;
   bool numerical_fault = false;  // the fault is the simulation's own (NaN, runaway motion)
   long tip_at_frame = -1;
@@ -48,10 +60,17 @@ class ScriptedRobot final : public TrialRobot {
     const double face_x =
         heading_ > 0 ? course.box_gap_m - course.start_gap_m : -course.start_gap_m;
     r.ir_chest_m = std::clamp(heading_ * (face_x - chest_x), 0.1, 0.9);
+    if (sees_boxes && last_phase_ != TrialPhase::kTurn) r.box_bearing_rad = 0.0;
+    const double to_box_rad = std::numbers::pi - yaw_rad_;  // the box behind, turned toward
+    if (sees_boxes && last_phase_ == TrialPhase::kTurn && std::abs(to_box_rad) <= kHalfFovRad) {
+      r.box_bearing_rad = to_box_rad;
+    }
     return r;
   }
+  static constexpr double kHalfFovRad = 0.4966;  // ERS-7 camera, 56.9° across (aibo-ers7.md §2)
   long frames_ = 0;
   double x_m_ = 0.0;
+  double yaw_rad_ = 0.0;
   double heading_ = 1.0;
   TrialPhase last_phase_ = TrialPhase::kStand;
 };
@@ -121,6 +140,61 @@ TEST(TrialProtocol, LapWithoutBoxTimesOut) {
   const ProtocolResult r = run_protocol(protocol, gait_preset("thesis-gen002"), robot);
   EXPECT_EQ(r.end, TrialEndReason::kTimeout);
   EXPECT_EQ(r.reason, "lap 1: no box within 2 s");
+}
+
+// A robot that has seen the boxes turns closed loop: whether it yaws at 0.6 or 1.5 times the
+// commanded rate, its turn ends with the box centred within the aim tolerance, the yaw between
+// pi - 0.05 and that plus one frame's yaw. A robot that sees no box turns by dead reckoning:
+// its turn takes as many frames whatever it really yaws, and at 0.6 times the commanded rate
+// it is left short of pi.
+TEST(TrialProtocol, SeeingRobotTurnsUntilAimedBlindRobotByDeadReckoning) {
+  const TrialProtocol protocol;
+  const GaitGenes genes = gait_preset("thesis-gen002");
+  // the commanded yaw per frame at full amplitude: 0.2 rad per cycle at 2.451 cycles per s
+  const double commanded_rad = protocol.turn_rad_per_cycle * genes[Gene::kStepsPerSecond] * kFrameS;
+  const auto turn_frames = [](const ProtocolResult& r) {
+    double from_s = 0.0;
+    for (const ProtocolEvent& e : r.events) {
+      if (e.what == "turn") from_s = e.time_s;
+      if (e.what == "settle" && from_s > 0.0) return std::lround((e.time_s - from_s) / kFrameS);
+    }
+    return -1L;
+  };
+  for (double scale : {0.6, 1.5}) {
+    ScriptedRobot seeing;
+    seeing.sees_boxes = true;
+    seeing.yaw_per_turn_frame_rad = scale * commanded_rad;
+    const ProtocolResult r = run_protocol(protocol, genes, seeing);
+    ASSERT_EQ(r.end, TrialEndReason::kCompleted) << r.reason;
+    ASSERT_EQ(seeing.turned_rad.size(), 1u);
+    const double aimed_from_rad = std::numbers::pi - protocol.turn_aim_tolerance_rad;
+    EXPECT_GE(seeing.turned_rad[0], aimed_from_rad) << "scale " << scale;
+    EXPECT_LE(seeing.turned_rad[0], aimed_from_rad + seeing.yaw_per_turn_frame_rad + 1e-12)
+        << "scale " << scale;
+  }
+  ScriptedRobot slow;
+  slow.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
+  ScriptedRobot fast;
+  fast.yaw_per_turn_frame_rad = 1.5 * commanded_rad;
+  const ProtocolResult slow_r = run_protocol(protocol, genes, slow);
+  const ProtocolResult fast_r = run_protocol(protocol, genes, fast);
+  ASSERT_EQ(slow_r.end, TrialEndReason::kCompleted) << slow_r.reason;
+  EXPECT_EQ(turn_frames(slow_r), turn_frames(fast_r));
+  EXPECT_GT(turn_frames(slow_r), 0);
+  ASSERT_EQ(slow.turned_rad.size(), 1u);
+  EXPECT_LT(slow.turned_rad[0], 0.65 * std::numbers::pi);
+}
+
+// A seeing robot whose turn never centres the box ends at the turn's time limit, as the real
+// robot does, instead of setting off aimed past it.
+TEST(TrialProtocol, SeeingRobotThatCannotAimTimesOutInItsTurn) {
+  ScriptedRobot robot;
+  robot.sees_boxes = true;
+  robot.yaw_per_turn_frame_rad = 1e-4;  // 2.5 rad in the 20 s limit
+  const ProtocolResult r = run_protocol(TrialProtocol{}, gait_preset("thesis-gen002"), robot);
+  EXPECT_EQ(r.end, TrialEndReason::kTimeout);
+  EXPECT_EQ(r.reason, "turn before lap 2: not done within 20 s");
+  EXPECT_EQ(r.lap_times_s.size(), 1u);
 }
 
 // Settings that cannot make a trial are refused before the robot moves.

@@ -674,7 +674,6 @@ TEST(RobotDriver, LoopbackLapDistancesMatchCourseGeometry) {
   SimulationBackend backend(simulation);
   Running running(backend, {});
   RobotTrialOptions o = loopback_options(running.server.port());
-  o.protocol.turn_until_aimed = true;
   std::atomic<bool> stop{false};
   const RobotTrialResult r = run_robot_trial(genes(), o, stop);
   ASSERT_EQ(r.status, TrialStatus::kOk) << r.abort_reason;

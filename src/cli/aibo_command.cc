@@ -291,8 +291,7 @@ void run_trial_command(const TrialCommandOptions& o, CommandStatus& status) {
 
   const std::string telemetry = write_trial_telemetry(o, result, telemetry_dir, trial_id, out);
   log.append(aibo::robot_trial_row(result, clamp.genes, trial_id, source.generation,
-                                   aibo::lap_distance_m(options.protocol.course, 1), telemetry,
-                                   o.floor_marks_m));
+                                   options.protocol, telemetry, o.floor_marks_m));
 
   if (o.json) {
     std::cout << to_json(result, trial_id, telemetry).dump(2) << "\n";

@@ -444,14 +444,18 @@ RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions
 }
 
 LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes,
-                          const std::string& trial_id, int generation, double lap_distance_m,
-                          const std::string& telemetry, const std::vector<double>& floor_marks_m) {
+                          const std::string& trial_id, int generation,
+                          const TrialProtocol& protocol, const std::string& telemetry,
+                          const std::vector<double>& floor_marks_m) {
   LapLogRow row;
   row.robot = "ERS-7";
   row.trial_id = trial_id;
   row.generation = generation;
   row.laps = static_cast<int>(result.lap_times_s.size());
-  row.lap_distance_m = lap_distance_m;
+  row.lap_distance_m = lap_distance_m(protocol.course, 1);
+  row.protocol = LoggedProtocol{protocol.course.box_gap_m, protocol.course.start_gap_m,
+                                protocol.turn_rad_per_cycle, protocol.turn_efficiency,
+                                protocol.steering_trim_rad_per_cycle};
   row.speed_cm_s = result.speed_cm_s;
   row.lap_distances_m = result.lap_distances_m;
   row.distance_source = kDistanceFromGeometry;

@@ -146,16 +146,17 @@ class UrbiTrialRobot final : public TrialRobot {
 RobotTrialResult run_robot_trial(const GaitGenes& genes, const RobotTrialOptions& options,
                                  const std::atomic<bool>& stop_requested);
 
-/// The lap-log row of a trial: `trial_id`, `generation`, the genes and the result; `telemetry`
-/// is the telemetry file's path relative to the log's folder (empty if none was written). Each
-/// completed lap's distance is logged: the one the operator measured between floor marks,
-/// `floor_marks_m[k]` (source floor-marks; the speed is then recomputed from them), or else
-/// the result's, from the course geometry (source geometry). The row's lap distance is their
-/// mean (`lap_distance_m` when no lap was completed). Throws std::invalid_argument when
-/// floor marks are given but fewer than the completed laps, or not all > 0.
+/// The lap-log row of a trial walked under `protocol`: `trial_id`, `generation`, the genes, the
+/// result and the protocol's settings (LoggedProtocol); `telemetry` is the telemetry file's
+/// path relative to the log's folder (empty if none was written). Each completed lap's
+/// distance is logged: the one the operator measured between floor marks, `floor_marks_m[k]`
+/// (source floor-marks; the speed is then recomputed from them), or else the result's, from
+/// the course geometry (source geometry). The row's lap distance is their mean (the course's
+/// first lap when no lap was completed). Throws std::invalid_argument when floor marks are
+/// given but fewer than the completed laps, or not all > 0.
 LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes,
-                          const std::string& trial_id, int generation, double lap_distance_m,
-                          const std::string& telemetry,
+                          const std::string& trial_id, int generation,
+                          const TrialProtocol& protocol, const std::string& telemetry,
                           const std::vector<double>& floor_marks_m = {});
 
 }  // namespace wearlab::aibo

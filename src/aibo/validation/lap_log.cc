@@ -337,8 +337,27 @@ void check_speed_agrees(const LapLogRow& row, double distance_m, double total_s,
   }
 }
 
+// the protocol settings (format version 3): each one a value a trial can be walked with
+void check_protocol(const LapLogRow& row, const FieldError& fail) {
+  if (!row.protocol) return;
+  const LoggedProtocol& p = *row.protocol;
+  const auto require = [&](bool ok, const char* column, double value, const char* expected) {
+    if (!ok) fail(column, format_number(value) + " (expected " + expected + ")");
+  };
+  require(std::isfinite(p.box_gap_m) && p.box_gap_m > 0.0, "box_gap_m", p.box_gap_m, "a gap > 0 m");
+  require(std::isfinite(p.start_gap_m) && p.start_gap_m >= 0.0, "start_gap_m", p.start_gap_m,
+          "a gap >= 0 m");
+  require(std::isfinite(p.turn_rad_per_cycle) && p.turn_rad_per_cycle != 0.0, "turn_rad_per_cycle",
+          p.turn_rad_per_cycle, "a finite, non-zero rad per cycle");
+  require(std::isfinite(p.turn_efficiency) && p.turn_efficiency > 0.0, "turn_efficiency",
+          p.turn_efficiency, "a ratio > 0");
+  require(std::isfinite(p.steering_trim_rad_per_cycle), "steering_trim_rad_per_cycle",
+          p.steering_trim_rad_per_cycle, "a finite rad per cycle");
+}
+
 void check_row(const LapLogRow& row, int lap_columns, const FieldError& fail) {
   check_row_fields(row, fail);
+  check_protocol(row, fail);
   if (lap_columns > 0) {
     const double total_s = check_lap_times(row, lap_columns, fail);
     const double distance_m = check_lap_distances(row, fail);
@@ -361,6 +380,12 @@ void check_telemetry_exists(const std::filesystem::path& log_path, const std::st
     fail("telemetry",
          "file " + quote_for_message(telemetry) + " not found (looked for " + file.string() + ")");
   }
+}
+
+// the protocol settings in the order of kLapLogProtocolColumns
+std::array<double, kLapLogProtocolColumns.size()> protocol_values(const LoggedProtocol& p) {
+  return {p.box_gap_m, p.start_gap_m, p.turn_rad_per_cycle, p.turn_efficiency,
+          p.steering_trim_rad_per_cycle};
 }
 
 std::string format_row(const LapLogRow& row, int lap_columns, const std::string& where) {
@@ -387,6 +412,9 @@ std::string format_row(const LapLogRow& row, int lap_columns, const std::string&
     }
   }
   append_field(line, text(row.distance_source, "distance_source"));
+  for (std::size_t k = 0; k < kLapLogProtocolColumns.size(); ++k) {
+    append_field(line, row.protocol ? format_number(protocol_values(*row.protocol)[k]) : "");
+  }
   append_field(line, row.battery_start ? format_number(*row.battery_start) : std::string());
   append_field(line, row.battery_end ? format_number(*row.battery_end) : std::string());
   append_field(line, text(row.telemetry, "telemetry"));
@@ -456,6 +484,9 @@ struct LapLogColumns {
   std::map<int, std::size_t> lap_distance;   // lap number -> distance column
   std::optional<std::size_t> status, abort_reason, telemetry, format_version, distance_source,
       battery_start, battery_end;
+  std::array<std::size_t, kLapLogProtocolColumns.size()> protocol{};  // format version 3
+  bool has_protocol = false;
+  int version = 1;  // the rich format's version the header declares
 
   int lap_columns() const { return static_cast<int>(lap_time.size()); }
 };
@@ -491,6 +522,10 @@ void classify_columns(const std::filesystem::path& path, const CsvLine& header,
         name == "battery_end") {
       continue;
     }
+    if (std::find(kLapLogProtocolColumns.begin(), kLapLogProtocolColumns.end(), name) !=
+        kLapLogProtocolColumns.end()) {
+      continue;
+    }
     if (const int k = lap_number_of(name, "_s"); k > 0) {
       columns.lap_time[k] = c;
       continue;
@@ -504,7 +539,9 @@ void classify_columns(const std::filesystem::path& path, const CsvLine& header,
                                 "): unknown column (expected format_version, robot, "
                                 "trial_id, generation, laps, lap_distance_m, speed_cm_s, g01..g20, "
                                 "status, abort_reason, lap1_s..lapK_s, lap1_m..lapK_m, "
-                                "distance_source, battery_start, battery_end, telemetry)");
+                                "distance_source, box_gap_m, start_gap_m, turn_rad_per_cycle, "
+                                "turn_efficiency, steering_trim_rad_per_cycle, battery_start, "
+                                "battery_end, telemetry)");
   }
 }
 
@@ -536,7 +573,7 @@ void check_distance_columns(const std::filesystem::path& path, const LapLogColum
   if (!columns.format_version) {
     throw std::invalid_argument(path.string() +
                                 ":1: lap distances without a format_version "
-                                "column (expected format_version " +
+                                "column (expected format_version 2 or " +
                                 std::to_string(kLapLogFormatVersion) + ")");
   }
   for (int k = 1; k <= lap_columns; ++k) {
@@ -560,6 +597,35 @@ void check_distance_columns(const std::filesystem::path& path, const LapLogColum
   }
 }
 
+// the protocol columns (format version 3) come all together, with a format version; the
+// header's version follows from them
+void check_protocol_columns(const std::filesystem::path& path, LapLogColumns& columns) {
+  std::size_t found = 0;
+  for (std::size_t k = 0; k < kLapLogProtocolColumns.size(); ++k) {
+    const auto it = columns.index.find(kLapLogProtocolColumns[k]);
+    if (it == columns.index.end()) continue;
+    columns.protocol[k] = it->second;
+    ++found;
+  }
+  if (found != 0 && found != kLapLogProtocolColumns.size()) {
+    for (const char* name : kLapLogProtocolColumns) {
+      if (!columns.index.count(name)) {
+        throw std::invalid_argument(path.string() + ":1: missing column '" + name +
+                                    "' (the protocol columns box_gap_m..steering_trim_rad_per_"
+                                    "cycle are all present or all absent)");
+      }
+    }
+  }
+  columns.has_protocol = found != 0;
+  if (columns.has_protocol && !columns.format_version) {
+    throw std::invalid_argument(path.string() +
+                                ":1: protocol columns without a format_version column "
+                                "(expected format_version " +
+                                std::to_string(kLapLogFormatVersion) + ")");
+  }
+  columns.version = !columns.format_version ? 1 : columns.has_protocol ? 3 : 2;
+}
+
 // a lap log's header: every column known, the required ones present, the lap columns complete
 LapLogColumns read_lap_log_header(const std::filesystem::path& path, const CsvLine& header) {
   LapLogColumns columns;
@@ -580,6 +646,7 @@ LapLogColumns read_lap_log_header(const std::filesystem::path& path, const CsvLi
   columns.battery_start = optional_column("battery_start");
   columns.battery_end = optional_column("battery_end");
   check_distance_columns(path, columns);
+  check_protocol_columns(path, columns);
   return columns;
 }
 
@@ -591,6 +658,26 @@ std::optional<double> read_battery(const RowReader& r, const std::optional<std::
     r.fail_column(*column, format_number(*level) + " (expected a charge from 0 to 1)");
   }
   return level;
+}
+
+// the protocol settings of a version-3 row: all five filled, or all five empty (not recorded)
+std::optional<LoggedProtocol> read_protocol(const RowReader& r, const LapLogColumns& columns) {
+  std::array<std::optional<double>, kLapLogProtocolColumns.size()> v;
+  std::size_t filled = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    v[k] = r.optional_number(columns.protocol[k], "a protocol setting");
+    if (v[k]) ++filled;
+  }
+  if (filled == 0) return std::nullopt;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!v[k]) {
+      r.fail_column(columns.protocol[k],
+                    "empty while other protocol settings are filled (expected all five of "
+                    "box_gap_m..steering_trim_rad_per_cycle, or none)");
+    }
+  }
+  const LoggedProtocol p{*v[0], *v[1], *v[2], *v[3], *v[4]};
+  return p;
 }
 
 // lap times: filled for completed laps, empty after them
@@ -655,12 +742,19 @@ LapLogRow read_lap_log_row(const RowReader& r, const LapLogColumns& columns) {
   }
   if (columns.format_version) {
     const std::string version = r.text(*columns.format_version);
-    if (version != std::to_string(kLapLogFormatVersion)) {
-      r.fail_column(*columns.format_version, quote_for_message(version) + " (expected " +
-                                                 std::to_string(kLapLogFormatVersion) +
-                                                 ", the version this wearlab reads)");
+    if (version != "2" && version != "3") {
+      r.fail_column(*columns.format_version, quote_for_message(version) +
+                                                 " (expected 2 or 3, the versions this "
+                                                 "wearlab reads)");
+    }
+    if (version != std::to_string(columns.version)) {
+      r.fail_column(*columns.format_version,
+                    quote_for_message(version) + " (expected " + std::to_string(columns.version) +
+                        (columns.has_protocol ? ": the header has the protocol columns)"
+                                              : ": the header has no protocol columns)"));
     }
   }
+  if (columns.has_protocol) row.protocol = read_protocol(r, columns);
   if (columns.distance_source) row.distance_source = r.text(*columns.distance_source);
   row.battery_start = read_battery(r, columns.battery_start);
   row.battery_end = read_battery(r, columns.battery_end);
@@ -809,7 +903,9 @@ std::string rich_lap_log_header(int lap_columns) {
   header += ",status,abort_reason";
   for (int k = 1; k <= lap_columns; ++k) append_field(header, lap_column(k));
   for (int k = 1; k <= lap_columns; ++k) append_field(header, lap_distance_column(k));
-  header += ",distance_source,battery_start,battery_end,telemetry";
+  header += ",distance_source";
+  for (const char* c : kLapLogProtocolColumns) append_field(header, c);
+  header += ",battery_start,battery_end,telemetry";
   return header;
 }
 
@@ -821,7 +917,7 @@ LapLog read_lap_log(const std::filesystem::path& path) {
   LapLog log;
   log.path = path;
   log.lap_columns = columns.lap_columns();
-  log.format_version = columns.format_version ? kLapLogFormatVersion : 1;
+  log.format_version = columns.version;
   log.format = (log.lap_columns > 0 || columns.status || columns.abort_reason ||
                 columns.telemetry || columns.format_version)
                    ? LapLogFormat::kRich

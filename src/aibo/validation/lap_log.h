@@ -4,11 +4,13 @@
 /// docs/lap-log-format.md:
 ///  - minimal: exactly ../shared/data/thesis_laps.csv — robot, trial_id, generation, laps,
 ///    lap_distance_m, speed_cm_s, g01..g20;
-///  - rich (what the driver writes): format_version (2), the minimal columns, then status,
+///  - rich (what the driver writes): format_version (3), the minimal columns, then status,
 ///    abort_reason, lap1_s..lapK_s (one time per lap), lap1_m..lapK_m (one distance per lap),
-///    distance_source and telemetry (a per-trial CSV of frames, by a path relative to the
-///    log's folder). Rich logs without format_version (version 1: no per-lap distances) are
-///    still read.
+///    distance_source, the protocol settings the trial was walked with (box_gap_m,
+///    start_gap_m, turn_rad_per_cycle, turn_efficiency, steering_trim_rad_per_cycle), the
+///    battery and telemetry (a per-trial CSV of frames, by a path relative to the log's
+///    folder). Rich logs of version 2 (no protocol settings) and of version 1 (no
+///    format_version, no per-lap distances) are still read.
 /// Columns are found by name, in any order. A malformed log throws std::invalid_argument whose
 /// message starts `<file>:<line>:` and names the column (number and name), the bad text and
 /// what was expected; no row or column is skipped or ignored.
@@ -26,8 +28,29 @@
 namespace wearlab::aibo {
 
 /// The rich format's version, written in every row's format_version column (version 1, the
-/// rich format before per-lap distances, had no such column).
-inline constexpr int kLapLogFormatVersion = 2;
+/// rich format before per-lap distances, had no such column; version 2 had no protocol
+/// settings).
+inline constexpr int kLapLogFormatVersion = 3;
+
+/// The protocol settings a logged trial was walked with (format version 3): the options of
+/// `wearlab aibo trial` that shape a trial besides its laps, so that `wearlab validate`
+/// replays the trial under them (docs/lap-log-format.md, "Protocol settings").
+struct LoggedProtocol {
+  double box_gap_m = 0.0;           ///< between the boxes' facing sides [m] (> 0)
+  double start_gap_m = 0.0;         ///< first box to the body origin at the start [m] (>= 0)
+  double turn_rad_per_cycle = 0.0;  ///< steering of the turn on the spot [rad per trot cycle]
+                                    ///< (finite, non-zero)
+  double turn_efficiency = 0.0;     ///< achieved / commanded yaw the turn reckoned with [-] (> 0)
+  double steering_trim_rad_per_cycle = 0.0;  ///< steering while walking a lap [rad per cycle]
+
+  bool operator==(const LoggedProtocol&) const = default;
+};
+
+/// The protocol columns of format version 3, in the order they are written (the fields of
+/// LoggedProtocol).
+inline constexpr std::array<const char*, 5> kLapLogProtocolColumns = {
+    "box_gap_m", "start_gap_m", "turn_rad_per_cycle", "turn_efficiency",
+    "steering_trim_rad_per_cycle"};
 
 /// Where a logged lap distance came from (the distance_source column).
 inline constexpr const char* kDistanceFromGeometry = "geometry";       ///< course.h, per lap
@@ -75,9 +98,11 @@ struct LapLogRow {
                                         ///< lap_distance_m
   std::string distance_source;          ///< kDistanceFromGeometry or kDistanceFromFloorMarks when
                                         ///< lap_distances_m is given, else empty
-  std::optional<double> battery_start;  ///< the robot's charge left at connect [0, 1] (format
-                                        ///< version 2, optional columns; empty when not read)
-  std::optional<double> battery_end;    ///< the charge left at the stop [0, 1]
+  std::optional<LoggedProtocol> protocol;  ///< the settings it was walked with (format version
+                                           ///< 3); empty when not recorded
+  std::optional<double> battery_start;     ///< the robot's charge left at connect [0, 1] (format
+                                           ///< version 2, optional columns; empty when not read)
+  std::optional<double> battery_end;       ///< the charge left at the stop [0, 1]
   std::string telemetry;  ///< telemetry CSV path relative to the log's folder; empty if none
   int line = 0;           ///< line in the file it was read from (0 when built in memory)
 };
@@ -88,7 +113,8 @@ struct LapLog {
   LapLogFormat format = LapLogFormat::kRich;  ///< layout it was read in
   int lap_columns = 0;  ///< number of lapK_s columns (0 in the minimal format)
   int format_version = kLapLogFormatVersion;  ///< rich format version it was read in (1: no
-                                              ///< format_version column)
+                                              ///< format_version column; 2: no protocol
+                                              ///< columns)
   std::vector<LapLogRow> rows;                ///< in file order
 
   /// The row with this trial id; throws std::invalid_argument naming the log and the id.
@@ -123,7 +149,7 @@ void write_lap_log(const std::filesystem::path& path, const LapLog& log);
 /// Appends rows to a rich lap log one at a time, each flushed to disk before `append` returns,
 /// so an interrupted session keeps every trial logged so far. A new (or empty) file gets the
 /// header first; an existing one is read with `read_lap_log` and must have exactly the rich
-/// header for `lap_columns`, else std::invalid_argument.
+/// header (version kLapLogFormatVersion) for `lap_columns`, else std::invalid_argument.
 class LapLogAppender {
  public:
   /// Opens (or creates) `path` for appending rows with `lap_columns` lap-time columns (>= 1).

@@ -1,7 +1,8 @@
 #pragma once
 /// Validation of the simulator against logged laps (docs/calibration.md, "Validation"): every
 /// trial of a lap log is walked again in the simulator under the protocol of its row (the row's
-/// laps and lap distances, the rest of TrialProtocol at its defaults) with the row's genes, in
+/// laps, lap distances and logged protocol settings, the rest of TrialProtocol at its defaults)
+/// with the row's genes, in
 /// nominal conditions (no noise, no start error) on a new robot (fresh servos, no wear), and
 /// the simulated speed, computed by the row's own rule, is set against the logged one. Where the
 /// row links telemetry, the logged joint angles are set against the simulated ones, aligned by time
@@ -94,9 +95,12 @@ std::string_view to_string(LapDistanceReading reading);
 /// bad text and the two names.
 LapDistanceReading parse_lap_distance_reading(std::string_view text);
 
-/// The protocol a row is replayed under: TrialProtocol's defaults with the row's laps, on the
-/// course whose first lap is the row's logged lap 1 (format version 2, per-lap distances), or
-/// else as `reading` says. Throws std::invalid_argument (naming the row's line) when laps < 1.
+/// The protocol a row is replayed under: TrialProtocol's defaults with the row's laps and the
+/// row's logged protocol settings (format version 3: box and start gaps, turn rate, turn
+/// efficiency, steering trim), on the course whose first lap is the row's logged lap 1 (format
+/// version 2 and later, per-lap distances), or else as `reading` says. Throws
+/// std::invalid_argument (naming the row's line) when laps < 1 or the settings cannot make a
+/// trial.
 TrialProtocol replay_protocol(const LapLogRow& row,
                               LapDistanceReading reading = LapDistanceReading::kNominal);
 

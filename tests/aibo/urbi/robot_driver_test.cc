@@ -397,25 +397,41 @@ TEST(RobotDriver, RejectsBadOptions) {
 }
 
 // A row logs each lap's geometric distance, or the operator's floor marks instead, with the
-// speed recomputed from the marks: 1.6 + 1.5 m in 6 + 6 s is 25.833... cm/s.
+// speed recomputed from the marks: 1.6 + 1.5 m in 6 + 6 s is 25.833... cm/s. It logs the
+// protocol settings the trial was walked with, and a trial that completed no lap the course's
+// first lap, 2.2 - 0.3 - 0.25 - 0.109136 m from a start 0.3 m before the box.
 TEST(RobotDriver, TrialRowLogsGeometryOrFloorMarks) {
   RobotTrialResult r;
   r.status = TrialStatus::kOk;
   r.lap_times_s = {6.0, 6.0};
   r.lap_distances_m = {1.640864, 1.53};
   r.speed_cm_s = speed_cm_s(r.lap_distances_m, r.lap_times_s);
-  const LapLogRow geometry = robot_trial_row(r, genes(), "g", 0, 1.7, "");
+  TrialProtocol protocol;
+  protocol.course.start_gap_m = 0.3;
+  protocol.turn_rad_per_cycle = 0.35;
+  protocol.turn_efficiency = 0.8;
+  protocol.steering_trim_rad_per_cycle = -0.01;
+  const LapLogRow geometry = robot_trial_row(r, genes(), "g", 0, protocol, "");
   EXPECT_EQ(geometry.distance_source, "geometry");
   EXPECT_EQ(geometry.lap_distances_m, r.lap_distances_m);
   EXPECT_NEAR(geometry.lap_distance_m, (1.640864 + 1.53) / 2.0, 1e-12);
-  const LapLogRow marks = robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6, 1.5});
+  ASSERT_TRUE(geometry.protocol);
+  EXPECT_EQ(*geometry.protocol, (LoggedProtocol{2.2, 0.3, 0.35, 0.8, -0.01}));
+  RobotTrialResult none;
+  none.status = TrialStatus::kAborted;
+  none.abort_reason = "operator interrupt";
+  const LapLogRow aborted = robot_trial_row(none, genes(), "a", 0, protocol, "");
+  EXPECT_NEAR(aborted.lap_distance_m, 2.2 - 0.3 - 0.25 - 0.109136, 1e-12);
+  const LapLogRow marks = robot_trial_row(r, genes(), "m", 0, TrialProtocol{}, "", {1.6, 1.5});
   EXPECT_EQ(marks.distance_source, "floor-marks");
   EXPECT_EQ(marks.lap_distances_m, (std::vector<double>{1.6, 1.5}));
   EXPECT_NEAR(marks.lap_distance_m, 1.55, 1e-12);
   EXPECT_NEAR(*marks.speed_cm_s, 310.0 / 12.0, 1e-9);
   validate_lap_log_row(marks, 2, "marks");
-  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6}), std::invalid_argument);
-  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, 1.7, "", {1.6, -1.0}), std::invalid_argument);
+  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, TrialProtocol{}, "", {1.6}),
+               std::invalid_argument);
+  EXPECT_THROW(robot_trial_row(r, genes(), "m", 0, TrialProtocol{}, "", {1.6, -1.0}),
+               std::invalid_argument);
 }
 
 // ---- paced, wall-clock tests: the path a real robot takes -------------------------------
@@ -573,8 +589,8 @@ TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
   write_telemetry(dir / "telemetry" / "t1.csv", ok.telemetry);
   {
     LapLogAppender log(dir / "laps.csv", 2);
-    log.append(robot_trial_row(ok, genes(), "t1", 2, 1.8, "telemetry/t1.csv"));
-    log.append(robot_trial_row(aborted, genes(), "t2", 2, 1.8, ""));
+    log.append(robot_trial_row(ok, genes(), "t1", 2, TrialProtocol{}, "telemetry/t1.csv"));
+    log.append(robot_trial_row(aborted, genes(), "t2", 2, TrialProtocol{}, ""));
   }
   const LapLog log = read_lap_log(dir / "laps.csv");
   ASSERT_EQ(log.rows.size(), 2u);
@@ -585,6 +601,8 @@ TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
   EXPECT_NEAR(row.lap_times_s[0], ok.lap_times_s[0], 1e-6);
   EXPECT_NEAR(*row.speed_cm_s, *ok.speed_cm_s, 1e-6);
   EXPECT_DOUBLE_EQ(row.genes[8], genes().value(8));
+  ASSERT_TRUE(row.protocol);
+  EXPECT_EQ(*row.protocol, (LoggedProtocol{2.2, 0.2, 0.2, 1.0, 0.0}));  // TrialProtocol's
   const LapLogRow& bad = log.find("t2");
   EXPECT_EQ(bad.status, TrialStatus::kAborted);
   EXPECT_EQ(bad.abort_reason, "lap 1: no box within 1 s");
@@ -651,7 +669,7 @@ TEST(RobotDriver, WalksTrialOnSimulatedRobotAndLogsIt) {
   write_telemetry(dir / "sim1.csv", r.telemetry);
   {
     LapLogAppender log(dir / "laps.csv", 1);
-    log.append(robot_trial_row(r, genes(), "sim1", 0, 1.8, "sim1.csv"));
+    log.append(robot_trial_row(r, genes(), "sim1", 0, TrialProtocol{}, "sim1.csv"));
   }
   const LapLog log = read_lap_log(dir / "laps.csv");
   ASSERT_EQ(log.rows.size(), 1u);

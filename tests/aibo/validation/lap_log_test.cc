@@ -1,5 +1,6 @@
 #include "aibo/validation/lap_log.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -361,8 +363,9 @@ TEST(LapLog, BatteryLevelsRoundTripAndAreChecked) {
   }
 }
 
-// Format version 2 logs each lap's distance and its source; the speed rule then sums the lap
-// distances: laps of 1.640864 and 1.531728 m in 6.5 s and 6.0 s are 25.380736 cm/s (by hand).
+// Format versions 2 and 3 log each lap's distance and its source; the speed rule then sums the
+// lap distances: laps of 1.640864 and 1.531728 m in 6.5 s and 6.0 s are 25.380736 cm/s (by
+// hand). The writer writes version 3.
 TEST(LapLog, PerLapDistancesRoundTripWithFormatVersion) {
   const fs::path dir = test_dir("per_lap");
   LapLog log;
@@ -373,9 +376,9 @@ TEST(LapLog, PerLapDistancesRoundTripWithFormatVersion) {
   write_lap_log(path, log);
   const std::vector<std::string> header = split(read_lines(path)[0]);
   EXPECT_EQ(header.front(), "format_version");
-  EXPECT_EQ(split(read_lines(path)[1]).front(), "2");
+  EXPECT_EQ(split(read_lines(path)[1]).front(), "3");
   const LapLog back = read_lap_log(path);
-  EXPECT_EQ(back.format_version, 2);
+  EXPECT_EQ(back.format_version, 3);
   ASSERT_EQ(back.rows.size(), 1u);
   EXPECT_EQ(back.rows[0].lap_distances_m, row.lap_distances_m);
   EXPECT_EQ(back.rows[0].distance_source, "geometry");
@@ -394,16 +397,22 @@ TEST(LapLog, PerLapDistancesRoundTripWithFormatVersion) {
   EXPECT_THROW(write_lap_log(dir / "bad_source.csv", bad_source), std::invalid_argument);
 }
 
-// A rich log written before format version 2 (no format_version, no lap distances) still reads,
-// as version 1 with 1.8 m laps.
-TEST(LapLog, VersionOneRichLogStillReads) {
-  const fs::path dir = test_dir("version_one");
+// the minimal columns' header and a row of them: `lead` for robot..speed_cm_s, every gene 1
+std::pair<std::string, std::string> minimal_columns_and_fields(const std::string& lead) {
   std::string header = "robot,trial_id,generation,laps,lap_distance_m,speed_cm_s";
-  std::string values = "ERS-7,old,0,2,1.8,30";
+  std::string values = lead;
   for (int g = 1; g <= 20; ++g) {
     header += g < 10 ? ",g0" + std::to_string(g) : ",g" + std::to_string(g);
     values += ",1";
   }
+  return {header, values};
+}
+
+// A rich log written before format version 2 (no format_version, no lap distances) still reads,
+// as version 1 with 1.8 m laps.
+TEST(LapLog, VersionOneRichLogStillReads) {
+  const fs::path dir = test_dir("version_one");
+  const auto [header, values] = minimal_columns_and_fields("ERS-7,old,0,2,1.8,30");
   write_lines(dir / "old.csv",
               {header + ",status,abort_reason,lap1_s,lap2_s,telemetry", values + ",ok,,6,6,"});
   const LapLog log = read_lap_log(dir / "old.csv");
@@ -415,8 +424,84 @@ TEST(LapLog, VersionOneRichLogStillReads) {
   write_lines(dir / "future.csv", {"format_version," + header +
                                        ",status,abort_reason,lap1_s,"
                                        "lap2_s,lap1_m,lap2_m,distance_source,telemetry",
-                                   "3," + values + ",ok,,6,6,1.8,1.8,geometry,"});
-  EXPECT_TRUE(contains(read_error(dir / "future.csv"), "(format_version): '3' (expected 2"));
+                                   "4," + values + ",ok,,6,6,1.8,1.8,geometry,"});
+  EXPECT_TRUE(contains(read_error(dir / "future.csv"), "(format_version): '4' (expected 2 or 3"));
+}
+
+// A version-2 log (per-lap distances, no protocol columns) still reads, with no protocol
+// settings; a row claiming version 3 in it is named, since its header has no protocol columns.
+TEST(LapLog, VersionTwoLogStillReads) {
+  const fs::path dir = test_dir("version_two");
+  auto [header, values] = minimal_columns_and_fields("ERS-7,v2,0,2,1.586296,25.380736");
+  header = "format_version," + header +
+           ",status,abort_reason,lap1_s,lap2_s,lap1_m,lap2_m,distance_source,telemetry";
+  values += ",ok,,6.5,6,1.640864,1.531728,geometry,";
+  write_lines(dir / "v2.csv", {header, "2," + values});
+  const LapLog log = read_lap_log(dir / "v2.csv");
+  EXPECT_EQ(log.format_version, 2);
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_FALSE(log.rows[0].protocol.has_value());
+  EXPECT_EQ(log.rows[0].lap_distances_m, (std::vector<double>{1.640864, 1.531728}));
+  write_lines(dir / "mixed.csv", {header, "3," + values});
+  EXPECT_TRUE(contains(read_error(dir / "mixed.csv"),
+                       "(format_version): '3' (expected 2: the header has no protocol columns)"));
+  // and a version-2 log takes no new rows: the appender writes version 3 only
+  EXPECT_THROW(LapLogAppender(dir / "v2.csv", 2), std::invalid_argument);
+}
+
+// Format version 3 logs the protocol settings a trial was walked with: they round-trip, a row
+// without them stays without; a setting no trial can be walked with, a row with only some of
+// them, and a header with only some of the columns are errors naming the file, line or column.
+TEST(LapLog, ProtocolSettingsRoundTripAndAreChecked) {
+  const fs::path dir = test_dir("protocol");
+  LapLog log;
+  log.lap_columns = 2;
+  LapLogRow walked = measured_row("walked");
+  walked.protocol = LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01};
+  LapLogRow unrecorded = measured_row("unrecorded");
+  log.rows = {walked, unrecorded};
+  const fs::path path = dir / "laps.csv";
+  write_lap_log(path, log);
+  const LapLog back = read_lap_log(path);
+  EXPECT_EQ(back.format_version, 3);
+  ASSERT_EQ(back.rows.size(), 2u);
+  EXPECT_EQ(back.rows[0].protocol, walked.protocol);
+  EXPECT_FALSE(back.rows[1].protocol.has_value());
+  const std::vector<std::string> header = split(read_lines(path)[0]);
+  const auto at = std::find(header.begin(), header.end(), "box_gap_m");
+  ASSERT_NE(at, header.end());
+  EXPECT_EQ(std::vector<std::string>(at, at + 5),
+            (std::vector<std::string>{"box_gap_m", "start_gap_m", "turn_rad_per_cycle",
+                                      "turn_efficiency", "steering_trim_rad_per_cycle"}));
+  EXPECT_EQ(*(at - 1), "distance_source");
+
+  LapLog stalled = log;
+  stalled.rows[0].protocol->turn_efficiency = 0.0;
+  try {
+    write_lap_log(dir / "stalled.csv", stalled);
+    FAIL() << "a turn efficiency of 0 was written";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_TRUE(contains(e.what(), "turn_efficiency: 0 (expected a ratio > 0)")) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "stalled.csv"));
+
+  // line 2 with its start gap emptied: the other four are filled
+  std::vector<std::string> lines = read_lines(path);
+  std::vector<std::string> fields = split(lines[1]);
+  fields.resize(header.size());  // split drops the empty telemetry field at the end
+  const std::size_t start_gap = static_cast<std::size_t>(at - header.begin()) + 1;
+  fields[start_gap].clear();
+  write_lines(dir / "partial.csv", {lines[0], join(fields)});
+  const std::string err = read_error(dir / "partial.csv");
+  EXPECT_TRUE(contains(err, "partial.csv:2: column " + std::to_string(start_gap + 1) +
+                                " (start_gap_m): empty while other protocol settings are filled"))
+      << err;
+
+  // a header with the protocol columns but the turn efficiency
+  std::vector<std::string> short_header = header;
+  short_header.erase(short_header.begin() + (at - header.begin()) + 3);
+  write_lines(dir / "cut.csv", {join(short_header)});
+  EXPECT_TRUE(contains(read_error(dir / "cut.csv"), "missing column 'turn_efficiency'"));
 }
 
 // a write that fails validation leaves the previous file as it was

@@ -322,6 +322,49 @@ TEST(Validation, NominalReadingWalksTheThesisCourseAndTimesLapsByTheRowsDistance
   }
 }
 
+// A version-3 row is replayed under the protocol settings it logged: its gaps, turn rate,
+// turn efficiency and steering trim. Its course keeps the logged start gap and meets the logged
+// first lap: from geometry, the logged box gap (2.0 - 0.3 - 0.25 - 0.109136 = 1.340864 m);
+// from floor marks of 1.30 m, a box gap of 1.30 + 0.3 + 0.359136 m (by hand). Settings that
+// leave no lap to walk are refused, naming the row.
+TEST(Validation, ReplayWalksTheRowsLoggedProtocol) {
+  LapLogRow row = row_for("thesis-gen002", "v3", 2, 1.320432);
+  row.protocol = LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01};
+  row.lap_distances_m = {1.340864, 1.3};
+  row.distance_source = kDistanceFromGeometry;
+  const TrialProtocol p = replay_protocol(row);
+  EXPECT_NEAR(p.course.box_gap_m, 2.0, 1e-12);
+  EXPECT_EQ(p.course.start_gap_m, 0.3);
+  EXPECT_EQ(p.turn_rad_per_cycle, 0.35);
+  EXPECT_EQ(p.turn_efficiency, 0.8);
+  EXPECT_EQ(p.steering_trim_rad_per_cycle, -0.01);
+  EXPECT_EQ(p.laps, 2);
+  // what a version-2 row of the same trial would have walked: the defaults
+  LapLogRow v2 = row;
+  v2.protocol.reset();
+  EXPECT_EQ(replay_protocol(v2).turn_rad_per_cycle, TrialProtocol{}.turn_rad_per_cycle);
+  EXPECT_EQ(replay_protocol(v2).course.start_gap_m, Course{}.start_gap_m);
+
+  LapLogRow marked = row;
+  marked.lap_distances_m = {1.30, 1.25};
+  marked.distance_source = kDistanceFromFloorMarks;
+  const Course course = replay_protocol(marked).course;
+  EXPECT_NEAR(course.box_gap_m, 1.30 + 0.3 + 0.25 + 0.109136, 1e-12);
+  EXPECT_NEAR(lap_distance_m(course, 1), 1.30, 1e-12);
+
+  LapLogRow cramped = row_for("thesis-gen002", "cramped", 2, 1.8);
+  cramped.line = 7;
+  cramped.protocol = LoggedProtocol{0.5, 0.3, 0.2, 1.0, 0.0};
+  try {
+    replay_protocol(cramped);
+    FAIL() << "a 0.5 m course was replayed";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("lap log line 7: trial 'cramped' cannot be replayed"), std::string::npos)
+        << what;
+  }
+}
+
 // The readings' names read back to them; another name is refused, naming it and the two names.
 TEST(Validation, LapDistanceReadingNamesRoundTripAndUnknownNamesAreRefused) {
   for (LapDistanceReading reading : {LapDistanceReading::kNominal, LapDistanceReading::kWalked}) {

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the command tests: run the wearlab binary as a user does.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -21,16 +22,23 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-// runs `wearlab <arguments>` with stdout and stderr captured in a file of the folder `scratch`
+// runs `wearlab <arguments>` with stdout and stderr captured in a file of the folder `scratch`,
+// one file per call and test process, so that tests run in parallel (ctest -j) never write one
+// file together
 inline Outcome run_wearlab(const std::string& arguments, const std::filesystem::path& scratch) {
+  static int calls = 0;
   std::filesystem::create_directories(scratch);
-  const std::filesystem::path log = scratch / "output.txt";
+  const std::filesystem::path log =
+      scratch / ("output-" + std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt");
   const std::string command =
       std::string(WEARLAB_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
-  std::ifstream in(log);
   std::ostringstream text;
-  text << in.rdbuf();
+  {
+    std::ifstream in(log);
+    text << in.rdbuf();
+  }
+  std::filesystem::remove(log);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
 }
 

@@ -453,9 +453,7 @@ LapLogRow robot_trial_row(const RobotTrialResult& result, const GaitGenes& genes
   row.generation = generation;
   row.laps = static_cast<int>(result.lap_times_s.size());
   row.lap_distance_m = lap_distance_m(protocol.course, 1);
-  row.protocol = LoggedProtocol{protocol.course.box_gap_m, protocol.course.start_gap_m,
-                                protocol.turn_rad_per_cycle, protocol.turn_efficiency,
-                                protocol.steering_trim_rad_per_cycle};
+  row.protocol = logged_protocol(protocol);
   row.speed_cm_s = result.speed_cm_s;
   row.lap_distances_m = result.lap_distances_m;
   row.distance_source = kDistanceFromGeometry;

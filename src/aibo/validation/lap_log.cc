@@ -412,8 +412,10 @@ std::string format_row(const LapLogRow& row, int lap_columns, const std::string&
     }
   }
   append_field(line, text(row.distance_source, "distance_source"));
-  for (std::size_t k = 0; k < kLapLogProtocolColumns.size(); ++k) {
-    append_field(line, row.protocol ? format_number(protocol_values(*row.protocol)[k]) : "");
+  if (row.protocol) {
+    for (double v : protocol_values(*row.protocol)) append_field(line, format_number(v));
+  } else {
+    for (std::size_t k = 0; k < kLapLogProtocolColumns.size(); ++k) line += ",";
   }
   append_field(line, row.battery_start ? format_number(*row.battery_start) : std::string());
   append_field(line, row.battery_end ? format_number(*row.battery_end) : std::string());
@@ -485,8 +487,7 @@ struct LapLogColumns {
   std::optional<std::size_t> status, abort_reason, telemetry, format_version, distance_source,
       battery_start, battery_end;
   std::array<std::size_t, kLapLogProtocolColumns.size()> protocol{};  // format version 3
-  bool has_protocol = false;
-  int version = 1;  // the rich format's version the header declares
+  int version = 1;  // the rich format's version the header declares: 3 with protocol columns
 
   int lap_columns() const { return static_cast<int>(lap_time.size()); }
 };
@@ -601,29 +602,29 @@ void check_distance_columns(const std::filesystem::path& path, const LapLogColum
 // header's version follows from them
 void check_protocol_columns(const std::filesystem::path& path, LapLogColumns& columns) {
   std::size_t found = 0;
+  const char* missing = nullptr;
   for (std::size_t k = 0; k < kLapLogProtocolColumns.size(); ++k) {
     const auto it = columns.index.find(kLapLogProtocolColumns[k]);
-    if (it == columns.index.end()) continue;
+    if (it == columns.index.end()) {
+      if (missing == nullptr) missing = kLapLogProtocolColumns[k];
+      continue;
+    }
     columns.protocol[k] = it->second;
     ++found;
   }
-  if (found != 0 && found != kLapLogProtocolColumns.size()) {
-    for (const char* name : kLapLogProtocolColumns) {
-      if (!columns.index.count(name)) {
-        throw std::invalid_argument(path.string() + ":1: missing column '" + name +
-                                    "' (the protocol columns box_gap_m..steering_trim_rad_per_"
-                                    "cycle are all present or all absent)");
-      }
-    }
+  const bool has_protocol = found != 0;
+  if (has_protocol && missing != nullptr) {
+    throw std::invalid_argument(path.string() + ":1: missing column '" + missing +
+                                "' (the protocol columns box_gap_m..steering_trim_rad_per_"
+                                "cycle are all present or all absent)");
   }
-  columns.has_protocol = found != 0;
-  if (columns.has_protocol && !columns.format_version) {
+  if (has_protocol && !columns.format_version) {
     throw std::invalid_argument(path.string() +
                                 ":1: protocol columns without a format_version column "
                                 "(expected format_version " +
                                 std::to_string(kLapLogFormatVersion) + ")");
   }
-  columns.version = !columns.format_version ? 1 : columns.has_protocol ? 3 : 2;
+  columns.version = !columns.format_version ? 1 : has_protocol ? 3 : 2;
 }
 
 // a lap log's header: every column known, the required ones present, the lap columns complete
@@ -750,11 +751,11 @@ LapLogRow read_lap_log_row(const RowReader& r, const LapLogColumns& columns) {
     if (version != std::to_string(columns.version)) {
       r.fail_column(*columns.format_version,
                     quote_for_message(version) + " (expected " + std::to_string(columns.version) +
-                        (columns.has_protocol ? ": the header has the protocol columns)"
+                        (columns.version == 3 ? ": the header has the protocol columns)"
                                               : ": the header has no protocol columns)"));
     }
   }
-  if (columns.has_protocol) row.protocol = read_protocol(r, columns);
+  if (columns.version == 3) row.protocol = read_protocol(r, columns);
   if (columns.distance_source) row.distance_source = r.text(*columns.distance_source);
   row.battery_start = read_battery(r, columns.battery_start);
   row.battery_end = read_battery(r, columns.battery_end);
@@ -894,6 +895,19 @@ void validate_lap_log_row(const LapLogRow& row, int lap_columns, const std::stri
   check_row(row, lap_columns, [&](const std::string& field, const std::string& message) {
     throw std::invalid_argument(where + ": " + field + ": " + message);
   });
+}
+
+LoggedProtocol logged_protocol(const TrialProtocol& protocol) {
+  return {protocol.course.box_gap_m, protocol.course.start_gap_m, protocol.turn_rad_per_cycle,
+          protocol.turn_efficiency, protocol.steering_trim_rad_per_cycle};
+}
+
+void apply_logged_protocol(const LoggedProtocol& logged, TrialProtocol& protocol) {
+  protocol.course.box_gap_m = logged.box_gap_m;
+  protocol.course.start_gap_m = logged.start_gap_m;
+  protocol.turn_rad_per_cycle = logged.turn_rad_per_cycle;
+  protocol.turn_efficiency = logged.turn_efficiency;
+  protocol.steering_trim_rad_per_cycle = logged.steering_trim_rad_per_cycle;
 }
 
 std::string rich_lap_log_header(int lap_columns) {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "aibo/protocol/trial_protocol.h"
 #include "aibo/walk/leg_kinematics.h"
 #include "wear/servo_layout.h"
 
@@ -45,6 +46,12 @@ struct LoggedProtocol {
 
   bool operator==(const LoggedProtocol&) const = default;
 };
+
+/// The settings of `protocol` that a lap log records.
+LoggedProtocol logged_protocol(const TrialProtocol& protocol);
+
+/// Puts the logged settings into `protocol`, leaving its other settings as they are.
+void apply_logged_protocol(const LoggedProtocol& logged, TrialProtocol& protocol);
 
 /// The protocol columns of format version 3, in the order they are written (the fields of
 /// LoggedProtocol).

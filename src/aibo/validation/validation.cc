@@ -198,13 +198,7 @@ TrialProtocol replay_protocol(const LapLogRow& row, LapDistanceReading reading) 
   TrialProtocol protocol;
   protocol.laps = row.laps;
   // the settings the trial was walked with, when the log recorded them (format version 3)
-  if (row.protocol) {
-    protocol.course.box_gap_m = row.protocol->box_gap_m;
-    protocol.course.start_gap_m = row.protocol->start_gap_m;
-    protocol.turn_rad_per_cycle = row.protocol->turn_rad_per_cycle;
-    protocol.turn_efficiency = row.protocol->turn_efficiency;
-    protocol.steering_trim_rad_per_cycle = row.protocol->steering_trim_rad_per_cycle;
-  }
+  if (row.protocol) apply_logged_protocol(*row.protocol, protocol);
   // the logged first lap when the log has per-lap distances (later laps depend on how far the
   // robot coasted past each stop, which the replay walks itself); else the thesis's course, or
   // one whose laps average the row's distance

@@ -449,6 +449,29 @@ TEST(LapLog, VersionTwoLogStillReads) {
   EXPECT_THROW(LapLogAppender(dir / "v2.csv", 2), std::invalid_argument);
 }
 
+// A protocol's five logged settings put into another protocol give it those settings and
+// leave its own others (laps, stand time) as they were.
+TEST(LapLog, LoggedProtocolCarriesItsFiveSettingsAndNoOther) {
+  TrialProtocol walked;
+  walked.course.box_gap_m = 2.0;
+  walked.course.start_gap_m = 0.3;
+  walked.turn_rad_per_cycle = 0.35;
+  walked.turn_efficiency = 0.8;
+  walked.steering_trim_rad_per_cycle = -0.01;
+  walked.laps = 3;
+  EXPECT_EQ(logged_protocol(walked), (LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01}));
+  TrialProtocol replay;
+  replay.stand_s = 2.0;
+  apply_logged_protocol(logged_protocol(walked), replay);
+  EXPECT_EQ(replay.course.box_gap_m, 2.0);
+  EXPECT_EQ(replay.course.start_gap_m, 0.3);
+  EXPECT_EQ(replay.turn_rad_per_cycle, 0.35);
+  EXPECT_EQ(replay.turn_efficiency, 0.8);
+  EXPECT_EQ(replay.steering_trim_rad_per_cycle, -0.01);
+  EXPECT_EQ(replay.laps, TrialProtocol{}.laps);
+  EXPECT_EQ(replay.stand_s, 2.0);
+}
+
 // Format version 3 logs the protocol settings a trial was walked with: they round-trip, a row
 // without them stays without; a setting no trial can be walked with, a row with only some of
 // them, and a header with only some of the columns are errors naming the file, line or column.

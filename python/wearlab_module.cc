@@ -186,12 +186,13 @@ py::object trial(const std::optional<std::string>& preset, const py::object& gen
                  std::optional<int> laps, std::optional<double> box_gap_m,
                  std::optional<double> start_gap_m, std::optional<double> lap_time_limit_s,
                  std::optional<double> turn_rad_per_cycle, std::optional<double> turn_efficiency,
-                 std::optional<double> steering_trim, std::optional<double> time_step_s) {
+                 std::optional<double> steering_trim, std::optional<double> time_step_s,
+                 bool vision) {
   const aibo::GaitGenes g = genes_from(genes, preset);
   cli::TrialInputs inputs;
   // the protocol settings `wearlab trial` takes as --laps, --box-gap-m, --start-gap-m,
-  // --lap-time-limit-s, --turn-rad-per-cycle, --turn-efficiency, --steering-trim and
-  // --time-step-s; None keeps the default
+  // --lap-time-limit-s, --turn-rad-per-cycle, --turn-efficiency, --steering-trim,
+  // --time-step-s and --no-vision; None keeps the default
   if (laps) inputs.protocol.laps = *laps;
   if (box_gap_m) inputs.protocol.course.box_gap_m = *box_gap_m;
   if (start_gap_m) inputs.protocol.course.start_gap_m = *start_gap_m;
@@ -200,6 +201,7 @@ py::object trial(const std::optional<std::string>& preset, const py::object& gen
   if (turn_efficiency) inputs.protocol.turn_efficiency = *turn_efficiency;
   if (steering_trim) inputs.protocol.steering_trim_rad_per_cycle = *steering_trim;
   if (time_step_s) inputs.physics_time_step_s = *time_step_s;
+  inputs.protocol.vision = vision;
   inputs.params_file = path_or_empty(params);
   inputs.urdf = path_or_empty(urdf);
   inputs.servos = path_or_empty(servos);
@@ -588,11 +590,12 @@ void def_commands(py::module_& m) {
         py::arg("box_gap_m") = py::none(), py::arg("start_gap_m") = py::none(),
         py::arg("lap_time_limit_s") = py::none(), py::arg("turn_rad_per_cycle") = py::none(),
         py::arg("turn_efficiency") = py::none(), py::arg("steering_trim") = py::none(),
-        py::arg("time_step_s") = py::none(),
+        py::arg("time_step_s") = py::none(), py::arg("vision") = true,
         "Walks one gait through the two-lap trial; returns the fields of `wearlab trial --json` "
         "as a dict, with trace=True also 'trace': per-frame NumPy arrays. laps, box_gap_m, "
         "start_gap_m, lap_time_limit_s, turn_rad_per_cycle, turn_efficiency, steering_trim and "
-        "time_step_s are `wearlab trial`'s options of those names.");
+        "time_step_s are `wearlab trial`'s options of those names; vision=False is its "
+        "--no-vision.");
   m.def("servo", &servo, py::kw_only(), py::arg("torque_nm"), py::arg("speed_rad_s"),
         py::arg("duration_s"), py::arg("joint") = "legLF1", py::arg("servos") = py::none(),
         py::arg("ambient_c") = py::none(), py::arg("sample_s") = 0.1, py::arg("trajectory") = false,

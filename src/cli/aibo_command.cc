@@ -90,7 +90,6 @@ struct TrialCommandOptions {
   // the simulated trial's protocol, so that both robots walk it with the same defaults
   aibo::TrialProtocol protocol;
   std::string pwm_attribute;
-  bool no_vision = false;
   bool no_watchdog = false;
   bool no_battery = false;
   double min_battery = 0.2;
@@ -224,7 +223,6 @@ aibo::RobotTrialOptions robot_trial_options(const TrialCommandOptions& o) {
   options.pace_s = o.pace_s;
   options.read_pwm = !o.pwm_attribute.empty();
   if (options.read_pwm) options.pwm_attribute = o.pwm_attribute;
-  options.vision = !o.no_vision;
   options.watchdog_s = o.no_watchdog ? 0.0 : 1.0;
   if (o.no_battery) options.battery_device.clear();
   options.min_battery = o.min_battery;
@@ -339,9 +337,6 @@ void add_trial(CLI::App& aibo, CommandStatus& status) {
   cmd->add_flag("--no-watchdog", o->no_watchdog,
                 "load no watchdog on the robot (it turns the motors off 1 s after the last frame, "
                 "should this PC die)");
-  cmd->add_flag("--no-vision", o->no_vision,
-                "do not read the colour recognition (ball.visible, ball.x): laps by the steering "
-                "trim, the turn by dead reckoning");
   cmd->add_flag("--keep-motors-on", o->keep_motors_on,
                 "leave the motors powered after a completed trial");
   cmd->add_flag("--json", o->json, "machine-readable result on stdout");

@@ -67,6 +67,10 @@ void add_protocol_options(CLI::App& cmd, aibo::TrialProtocol& protocol) {
   cmd.add_option("--steering-trim", protocol.steering_trim_rad_per_cycle,
                  with_default("steering while walking a lap, against drift [rad per trot cycle]",
                               protocol.steering_trim_rad_per_cycle));
+  cmd.add_flag_callback(
+      "--no-vision", [&protocol] { protocol.vision = false; },
+      "walk without the colour recognition's bearing of the box: laps by the steering trim, "
+      "the turn by dead reckoning");
 }
 
 }  // namespace wearlab::cli

@@ -41,8 +41,8 @@ void add_course_options(CLI::App& cmd, aibo::Course& course);
 
 /// The trial protocol's options on `cmd`, the same for the simulated trial (`wearlab trial`)
 /// and the real robot's driver (`wearlab aibo trial`): --laps, the course's options,
-/// --lap-time-limit-s, --turn-rad-per-cycle, --turn-efficiency and --steering-trim, each
-/// starting from (and showing in its help) the value `protocol` holds. `protocol` must outlive
+/// --lap-time-limit-s, --turn-rad-per-cycle, --turn-efficiency, --steering-trim and --no-vision,
+/// each starting from (and showing in its help) the value `protocol` holds. `protocol` must outlive
 /// the parse.
 void add_protocol_options(CLI::App& cmd, aibo::TrialProtocol& protocol);
 

@@ -1,7 +1,12 @@
 // `wearlab trial` end to end: the simulated trial walks the protocol options it is given, the
 // same options with the same defaults as the real robot's driver, and bad values exit with 2.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -52,6 +57,43 @@ TEST(TrialCommand, AFasterTurnRateShortensTheTrialByTheTurnsTime) {
   ASSERT_FALSE(fast.is_null());
   const double saved_s = slow["sim_time_s"].get<double>() - fast["sim_time_s"].get<double>();
   EXPECT_NEAR(saved_s, 3.14159265 / 2.451 * (1 / 0.2 - 1 / 0.35), 1.0);
+}
+
+// the frames of a `--trace` CSV in the protocol's turn phase (its `phase` column reads 3)
+int turn_frames(const std::filesystem::path& trace_csv) {
+  std::ifstream in(trace_csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
+  const auto phase = std::find(header.begin(), header.end(), "phase") - header.begin();
+  EXPECT_LT(phase, static_cast<long>(header.size())) << "no phase column in " << trace_csv;
+  int frames = 0;
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string field;
+    for (long c = 0; c <= phase && std::getline(fields, field, ','); ++c) {}
+    if (field == "3") ++frames;
+  }
+  return frames;
+}
+
+// --no-vision walks the protocol blind, as the driver's flag does: the half turn ends by dead
+// reckoning, pi / (0.2 rad per cycle x 2.451 Hz) = 6.409 s of full-rate steering plus half the
+// 1 s start ramp, 6.909 s (by hand; within two frames), where the seeing robot turns until the
+// far box is centred
+TEST(TrialCommand, NoVisionTurnsByDeadReckoning) {
+  std::filesystem::create_directories(kScratch);
+  const std::filesystem::path blind_csv = kScratch / "blind_trace.csv";
+  const std::filesystem::path seeing_csv = kScratch / "seeing_trace.csv";
+  const nlohmann::json blind = trial("--no-vision --trace " + blind_csv.string());
+  const nlohmann::json seeing = trial("--trace " + seeing_csv.string());
+  ASSERT_FALSE(blind.is_null());
+  ASSERT_FALSE(seeing.is_null());
+  EXPECT_NEAR(0.008 * turn_frames(blind_csv), 3.14159265 / (0.2 * 2.451) + 0.5, 0.016);
+  EXPECT_NE(turn_frames(seeing_csv), turn_frames(blind_csv));
+  EXPECT_GT(turn_frames(seeing_csv), 0);
 }
 
 // a turn that never turns and no laps are refused with the value and what was expected

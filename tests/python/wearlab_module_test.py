@@ -106,6 +106,16 @@ def test_course_and_steering_settings_match_the_cli_options():
         wearlab.trial(turn_efficiency=0.0)
 
 
+def test_vision_false_is_the_no_vision_option():
+    # vision=False walks the protocol blind, as `wearlab trial --no-vision` does: the same bits,
+    # and a trial other than the seeing one (the turn ends by dead reckoning)
+    cli = cli_json("trial", "--preset", "thesis-gen002", "--laps", "2", "--no-vision")
+    py = wearlab.trial(preset="thesis-gen002", laps=2, vision=False)
+    assert bits(py, WALL_CLOCK_KEYS) == bits(cli, WALL_CLOCK_KEYS)
+    seeing = wearlab.trial(preset="thesis-gen002", laps=2)
+    assert py["sim_time_s"] != seeing["sim_time_s"]
+
+
 def test_trace_arrays_cover_the_trial():
     # trace=True adds per-frame arrays whose last time is the simulated time and whose shapes
     # match twelve servos and four paws; life used per servo grows to the result's

@@ -80,6 +80,7 @@ class ProtocolRun {
     std::optional<SensorReadings> first = robot_.start(result_.fault);
     if (!first) return end(TrialEndReason::kRobotFault, result_.fault.reason, false);
     last_ = *first;
+    forget_bearing_without_vision();
     first_time_s_ = last_.time_s;
     initial_pose_ = last_.joint_rad;
     last_targets_ = initial_pose_;
@@ -94,6 +95,7 @@ class ProtocolRun {
       ++result_.frames;
       last_targets_ = command.targets;
       last_ = *reading;
+      forget_bearing_without_vision();
       seen_box_ = seen_box_ || last_.box_bearing_rad.has_value();
       if (auto fall = check_fall()) return end(TrialEndReason::kFell, *fall, true);
       if (auto broken = advance_phase()) return end(broken->first, broken->second, true);
@@ -104,6 +106,10 @@ class ProtocolRun {
  private:
   using Broken = std::pair<TrialEndReason, std::string>;
 
+  // a protocol without vision walks on the steering trim and dead reckoning alone
+  void forget_bearing_without_vision() {
+    if (!p_.vision) last_.box_bearing_rad.reset();
+  }
   double phase_elapsed_s() const { return last_.time_s - phase_start_s_; }
   int lap_number() const { return static_cast<int>(result_.lap_times_s.size()) + 1; }
   void note(double time_s, const std::string& what) {

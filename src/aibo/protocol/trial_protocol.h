@@ -17,7 +17,9 @@
 /// turn_aim_tolerance_rad (bounded by turn_time_limit_s), so a turn that slips on the carpet
 /// ends aimed at the box, as it does on the real robot. A robot that has seen no box turns by
 /// dead reckoning alone, to the turn angle. On a seeing robot the laps steer toward the box; on
-/// one that does not, by the steering trim alone.
+/// one that does not, by the steering trim alone. With `vision` off the protocol ignores every
+/// bearing a robot reads, so a robot that sees walks as a blind one (the real driver's
+/// `--no-vision`, and its replay).
 ///
 /// The walk engine is stepped to keep up with the robot's clock: one frame per exchange when
 /// the robot advances one frame per exchange (the simulation, a lock-step loopback robot),
@@ -61,6 +63,9 @@ struct TrialProtocol {
                                          ///< close to its heading [rad]
   double steering_trim_rad_per_cycle = 0.0;  ///< steering while walking a lap [rad per cycle]
   double steering_gain = 1.5;        ///< steering per rad of box bearing (seeing robots) [-]
+  bool vision = true;                ///< steer the laps and aim the turn by the box's bearing
+                                     ///< when the robot reads one (false: by the steering trim
+                                     ///< and dead reckoning alone)
   double lap_time_limit_s = 30.0;    ///< a lap without the box for this long ends the trial [s]
   double turn_time_limit_s = 20.0;   ///< a turn longer than this ends the trial [s]
   double fall_tilt_rad = 1.0;        ///< accelerometer this far from its standing direction

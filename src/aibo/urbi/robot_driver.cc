@@ -44,7 +44,7 @@ struct Sample {
 SampleLayout sample_layout(const RobotTrialOptions& o) {
   SampleLayout layout;
   layout.pwm = o.read_pwm;
-  layout.vision = o.vision;
+  layout.vision = o.protocol.vision;
   auto& refs = layout.refs;
   for (auto j : wear::kServoNames) refs.push_back({std::string(j), "val"});
   if (layout.pwm) {

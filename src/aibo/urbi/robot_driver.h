@@ -69,10 +69,10 @@ struct RobotTrialOptions {
   double watchdog_s = 1.0;  ///< the watchdog loaded on the robot at connect turns the
                             ///< motors off when no frame arrived for this long
                             ///< (0: none) [s]
-  bool vision = true;       ///< read the colour recognition's bearing of the box
-                            ///< (kUrbiVisionObject): laps steer toward the box and the
-                            ///< turn ends with it centred (closed loop)
-  TrialProtocol protocol;   ///< the trial, as the simulated robot walks it
+  TrialProtocol protocol;   ///< the trial, as the simulated robot walks it; with
+                            ///< `protocol.vision` the driver reads the colour recognition's
+                            ///< bearing of the box (kUrbiVisionObject): laps steer toward the
+                            ///< box and the turn ends with it centred (closed loop)
 };
 
 /// A step of the protocol, on the robot's clock.

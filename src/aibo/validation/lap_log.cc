@@ -337,7 +337,7 @@ void check_speed_agrees(const LapLogRow& row, double distance_m, double total_s,
   }
 }
 
-// the protocol settings (format version 3): each one a value a trial can be walked with
+// the protocol settings (format versions 3 and 4): each one a value a trial can be walked with
 void check_protocol(const LapLogRow& row, const FieldError& fail) {
   if (!row.protocol) return;
   const LoggedProtocol& p = *row.protocol;
@@ -382,10 +382,14 @@ void check_telemetry_exists(const std::filesystem::path& log_path, const std::st
   }
 }
 
-// the protocol settings in the order of kLapLogProtocolColumns
+// the protocol settings in the order of kLapLogProtocolColumns (vision as 1 or 0)
 std::array<double, kLapLogProtocolColumns.size()> protocol_values(const LoggedProtocol& p) {
-  return {p.box_gap_m, p.start_gap_m, p.turn_rad_per_cycle, p.turn_efficiency,
-          p.steering_trim_rad_per_cycle};
+  return {p.box_gap_m,
+          p.start_gap_m,
+          p.turn_rad_per_cycle,
+          p.turn_efficiency,
+          p.steering_trim_rad_per_cycle,
+          p.vision ? 1.0 : 0.0};
 }
 
 std::string format_row(const LapLogRow& row, int lap_columns, const std::string& where) {
@@ -486,8 +490,16 @@ struct LapLogColumns {
   std::map<int, std::size_t> lap_distance;   // lap number -> distance column
   std::optional<std::size_t> status, abort_reason, telemetry, format_version, distance_source,
       battery_start, battery_end;
-  std::array<std::size_t, kLapLogProtocolColumns.size()> protocol{};  // format version 3
-  int version = 1;  // the rich format's version the header declares: 3 with protocol columns
+  std::array<std::size_t, kLapLogProtocolColumns.size()> protocol{};  // format versions 3, 4
+  int version = 1;  // the rich format's version the header declares: 3 with protocol columns,
+                    // 4 with vision among them
+
+  // protocol columns in the header: the first five in version 3, all six in version 4
+  std::size_t protocol_columns() const {
+    return version == 4   ? kLapLogProtocolColumns.size()
+           : version == 3 ? kLapLogProtocolColumns.size() - 1
+                          : 0;
+  }
 
   int lap_columns() const { return static_cast<int>(lap_time.size()); }
 };
@@ -541,8 +553,8 @@ void classify_columns(const std::filesystem::path& path, const CsvLine& header,
                                 "trial_id, generation, laps, lap_distance_m, speed_cm_s, g01..g20, "
                                 "status, abort_reason, lap1_s..lapK_s, lap1_m..lapK_m, "
                                 "distance_source, box_gap_m, start_gap_m, turn_rad_per_cycle, "
-                                "turn_efficiency, steering_trim_rad_per_cycle, battery_start, "
-                                "battery_end, telemetry)");
+                                "turn_efficiency, steering_trim_rad_per_cycle, vision, "
+                                "battery_start, battery_end, telemetry)");
   }
 }
 
@@ -574,7 +586,7 @@ void check_distance_columns(const std::filesystem::path& path, const LapLogColum
   if (!columns.format_version) {
     throw std::invalid_argument(path.string() +
                                 ":1: lap distances without a format_version "
-                                "column (expected format_version 2 or " +
+                                "column (expected format_version 2, 3 or " +
                                 std::to_string(kLapLogFormatVersion) + ")");
   }
   for (int k = 1; k <= lap_columns; ++k) {
@@ -598,8 +610,8 @@ void check_distance_columns(const std::filesystem::path& path, const LapLogColum
   }
 }
 
-// the protocol columns (format version 3) come all together, with a format version; the
-// header's version follows from them
+// the protocol columns come all together, with a format version: the five of version 3, or
+// those and vision (version 4); the header's version follows from them
 void check_protocol_columns(const std::filesystem::path& path, LapLogColumns& columns) {
   std::size_t found = 0;
   const char* missing = nullptr;
@@ -612,11 +624,15 @@ void check_protocol_columns(const std::filesystem::path& path, LapLogColumns& co
     columns.protocol[k] = it->second;
     ++found;
   }
+  const bool has_vision = columns.index.count(kLapLogProtocolColumns.back()) != 0;
+  const std::size_t expected =
+      has_vision ? kLapLogProtocolColumns.size() : kLapLogProtocolColumns.size() - 1;
   const bool has_protocol = found != 0;
-  if (has_protocol && missing != nullptr) {
+  if (has_protocol && found != expected) {
     throw std::invalid_argument(path.string() + ":1: missing column '" + missing +
                                 "' (the protocol columns box_gap_m..steering_trim_rad_per_"
-                                "cycle are all present or all absent)");
+                                "cycle are all present or all absent, and vision only with "
+                                "them)");
   }
   if (has_protocol && !columns.format_version) {
     throw std::invalid_argument(path.string() +
@@ -624,7 +640,7 @@ void check_protocol_columns(const std::filesystem::path& path, LapLogColumns& co
                                 "(expected format_version " +
                                 std::to_string(kLapLogFormatVersion) + ")");
   }
-  columns.version = !columns.format_version ? 1 : has_protocol ? 3 : 2;
+  columns.version = !columns.format_version ? 1 : !has_protocol ? 2 : has_vision ? 4 : 3;
 }
 
 // a lap log's header: every column known, the required ones present, the lap columns complete
@@ -661,23 +677,36 @@ std::optional<double> read_battery(const RowReader& r, const std::optional<std::
   return level;
 }
 
-// the protocol settings of a version-3 row: all five filled, or all five empty (not recorded)
+// the protocol settings of a version-3 or -4 row: all of the header's filled, or all empty
+// (not recorded); vision 1 or 0, and true in a version-3 row, which has no such column
 std::optional<LoggedProtocol> read_protocol(const RowReader& r, const LapLogColumns& columns) {
+  const std::size_t n = columns.protocol_columns();
   std::array<std::optional<double>, kLapLogProtocolColumns.size()> v;
   std::size_t filled = 0;
-  for (std::size_t k = 0; k < v.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     v[k] = r.optional_number(columns.protocol[k], "a protocol setting");
     if (v[k]) ++filled;
   }
   if (filled == 0) return std::nullopt;
-  for (std::size_t k = 0; k < v.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     if (!v[k]) {
       r.fail_column(columns.protocol[k],
-                    "empty while other protocol settings are filled (expected all five of "
-                    "box_gap_m..steering_trim_rad_per_cycle, or none)");
+                    std::string("empty while other protocol settings are filled (expected all ") +
+                        (n == kLapLogProtocolColumns.size()
+                             ? "six of box_gap_m..vision"
+                             : "five of box_gap_m..steering_trim_rad_per_cycle") +
+                        ", or none)");
     }
   }
-  const LoggedProtocol p{*v[0], *v[1], *v[2], *v[3], *v[4]};
+  LoggedProtocol p{*v[0], *v[1], *v[2], *v[3], *v[4]};
+  if (n == kLapLogProtocolColumns.size()) {
+    const double vision = *v[5];
+    if (vision != 0.0 && vision != 1.0) {
+      r.fail_column(columns.protocol[5],
+                    format_number(vision) + " (expected 1: the box's bearing was read, or 0)");
+    }
+    p.vision = vision == 1.0;
+  }
   return p;
 }
 
@@ -743,19 +772,21 @@ LapLogRow read_lap_log_row(const RowReader& r, const LapLogColumns& columns) {
   }
   if (columns.format_version) {
     const std::string version = r.text(*columns.format_version);
-    if (version != "2" && version != "3") {
+    if (version != "2" && version != "3" && version != "4") {
       r.fail_column(*columns.format_version, quote_for_message(version) +
-                                                 " (expected 2 or 3, the versions this "
+                                                 " (expected 2, 3 or 4, the versions this "
                                                  "wearlab reads)");
     }
     if (version != std::to_string(columns.version)) {
-      r.fail_column(*columns.format_version,
-                    quote_for_message(version) + " (expected " + std::to_string(columns.version) +
-                        (columns.version == 3 ? ": the header has the protocol columns)"
-                                              : ": the header has no protocol columns)"));
+      const char* why = columns.version == 4 ? ": the header has the protocol columns with vision)"
+                        : columns.version == 3 ? ": the header has the protocol columns without "
+                                                 "vision)"
+                                               : ": the header has no protocol columns)";
+      r.fail_column(*columns.format_version, quote_for_message(version) + " (expected " +
+                                                 std::to_string(columns.version) + why);
     }
   }
-  if (columns.version == 3) row.protocol = read_protocol(r, columns);
+  if (columns.version >= 3) row.protocol = read_protocol(r, columns);
   if (columns.distance_source) row.distance_source = r.text(*columns.distance_source);
   row.battery_start = read_battery(r, columns.battery_start);
   row.battery_end = read_battery(r, columns.battery_end);
@@ -898,8 +929,9 @@ void validate_lap_log_row(const LapLogRow& row, int lap_columns, const std::stri
 }
 
 LoggedProtocol logged_protocol(const TrialProtocol& protocol) {
-  return {protocol.course.box_gap_m, protocol.course.start_gap_m, protocol.turn_rad_per_cycle,
-          protocol.turn_efficiency, protocol.steering_trim_rad_per_cycle};
+  return {
+      protocol.course.box_gap_m, protocol.course.start_gap_m,          protocol.turn_rad_per_cycle,
+      protocol.turn_efficiency,  protocol.steering_trim_rad_per_cycle, protocol.vision};
 }
 
 void apply_logged_protocol(const LoggedProtocol& logged, TrialProtocol& protocol) {
@@ -908,6 +940,7 @@ void apply_logged_protocol(const LoggedProtocol& logged, TrialProtocol& protocol
   protocol.turn_rad_per_cycle = logged.turn_rad_per_cycle;
   protocol.turn_efficiency = logged.turn_efficiency;
   protocol.steering_trim_rad_per_cycle = logged.steering_trim_rad_per_cycle;
+  protocol.vision = logged.vision;
 }
 
 std::string rich_lap_log_header(int lap_columns) {

@@ -4,13 +4,14 @@
 /// docs/lap-log-format.md:
 ///  - minimal: exactly ../shared/data/thesis_laps.csv — robot, trial_id, generation, laps,
 ///    lap_distance_m, speed_cm_s, g01..g20;
-///  - rich (what the driver writes): format_version (3), the minimal columns, then status,
+///  - rich (what the driver writes): format_version (4), the minimal columns, then status,
 ///    abort_reason, lap1_s..lapK_s (one time per lap), lap1_m..lapK_m (one distance per lap),
 ///    distance_source, the protocol settings the trial was walked with (box_gap_m,
-///    start_gap_m, turn_rad_per_cycle, turn_efficiency, steering_trim_rad_per_cycle), the
-///    battery and telemetry (a per-trial CSV of frames, by a path relative to the log's
-///    folder). Rich logs of version 2 (no protocol settings) and of version 1 (no
-///    format_version, no per-lap distances) are still read.
+///    start_gap_m, turn_rad_per_cycle, turn_efficiency, steering_trim_rad_per_cycle, vision),
+///    the battery and telemetry (a per-trial CSV of frames, by a path relative to the log's
+///    folder). Rich logs of version 3 (no vision column: read as walked with vision), of
+///    version 2 (no protocol settings) and of version 1 (no format_version, no per-lap
+///    distances) are still read.
 /// Columns are found by name, in any order. A malformed log throws std::invalid_argument whose
 /// message starts `<file>:<line>:` and names the column (number and name), the bad text and
 /// what was expected; no row or column is skipped or ignored.
@@ -30,11 +31,11 @@ namespace wearlab::aibo {
 
 /// The rich format's version, written in every row's format_version column (version 1, the
 /// rich format before per-lap distances, had no such column; version 2 had no protocol
-/// settings).
-inline constexpr int kLapLogFormatVersion = 3;
+/// settings; version 3 had them without `vision`).
+inline constexpr int kLapLogFormatVersion = 4;
 
-/// The protocol settings a logged trial was walked with (format version 3): the options of
-/// `wearlab aibo trial` that shape a trial besides its laps, so that `wearlab validate`
+/// The protocol settings a logged trial was walked with (format versions 3 and 4): the options
+/// of `wearlab aibo trial` that shape a trial besides its laps, so that `wearlab validate`
 /// replays the trial under them (docs/lap-log-format.md, "Protocol settings").
 struct LoggedProtocol {
   double box_gap_m = 0.0;           ///< between the boxes' facing sides [m] (> 0)
@@ -43,6 +44,8 @@ struct LoggedProtocol {
                                     ///< (finite, non-zero)
   double turn_efficiency = 0.0;     ///< achieved / commanded yaw the turn reckoned with [-] (> 0)
   double steering_trim_rad_per_cycle = 0.0;  ///< steering while walking a lap [rad per cycle]
+  bool vision = true;  ///< the laps and the turn used the box's bearing (TrialProtocol::vision;
+                       ///< logged 1 or 0 from version 4, true for a version-3 row)
 
   bool operator==(const LoggedProtocol&) const = default;
 };
@@ -53,11 +56,14 @@ LoggedProtocol logged_protocol(const TrialProtocol& protocol);
 /// Puts the logged settings into `protocol`, leaving its other settings as they are.
 void apply_logged_protocol(const LoggedProtocol& logged, TrialProtocol& protocol);
 
-/// The protocol columns of format version 3, in the order they are written (the fields of
-/// LoggedProtocol).
-inline constexpr std::array<const char*, 5> kLapLogProtocolColumns = {
-    "box_gap_m", "start_gap_m", "turn_rad_per_cycle", "turn_efficiency",
-    "steering_trim_rad_per_cycle"};
+/// The protocol columns of format version 4, in the order they are written (the fields of
+/// LoggedProtocol); version 3 has all but the last, `vision`.
+inline constexpr std::array<const char*, 6> kLapLogProtocolColumns = {"box_gap_m",
+                                                                      "start_gap_m",
+                                                                      "turn_rad_per_cycle",
+                                                                      "turn_efficiency",
+                                                                      "steering_trim_rad_per_cycle",
+                                                                      "vision"};
 
 /// Where a logged lap distance came from (the distance_source column).
 inline constexpr const char* kDistanceFromGeometry = "geometry";       ///< course.h, per lap
@@ -105,8 +111,8 @@ struct LapLogRow {
                                         ///< lap_distance_m
   std::string distance_source;          ///< kDistanceFromGeometry or kDistanceFromFloorMarks when
                                         ///< lap_distances_m is given, else empty
-  std::optional<LoggedProtocol> protocol;  ///< the settings it was walked with (format version
-                                           ///< 3); empty when not recorded
+  std::optional<LoggedProtocol> protocol;  ///< the settings it was walked with (format versions
+                                           ///< 3 and 4); empty when not recorded
   std::optional<double> battery_start;     ///< the robot's charge left at connect [0, 1] (format
                                            ///< version 2, optional columns; empty when not read)
   std::optional<double> battery_end;       ///< the charge left at the stop [0, 1]
@@ -121,7 +127,7 @@ struct LapLog {
   int lap_columns = 0;  ///< number of lapK_s columns (0 in the minimal format)
   int format_version = kLapLogFormatVersion;  ///< rich format version it was read in (1: no
                                               ///< format_version column; 2: no protocol
-                                              ///< columns)
+                                              ///< columns; 3: no vision column)
   std::vector<LapLogRow> rows;                ///< in file order
 
   /// The row with this trial id; throws std::invalid_argument naming the log and the id.

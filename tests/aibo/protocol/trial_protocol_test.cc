@@ -185,6 +185,34 @@ TEST(TrialProtocol, SeeingRobotTurnsUntilAimedBlindRobotByDeadReckoning) {
   EXPECT_LT(slow.turned_rad[0], 0.65 * std::numbers::pi);
 }
 
+// A protocol without vision ignores the bearings a seeing robot reads: the robot slowed to 0.6
+// times the commanded yaw turns by dead reckoning, for as many frames as a blind robot, and is
+// left short of pi as that one is; with vision the same robot turns on until aimed.
+TEST(TrialProtocol, ProtocolWithoutVisionWalksASeeingRobotAsABlindOne) {
+  TrialProtocol without_vision;
+  without_vision.vision = false;
+  const GaitGenes genes = gait_preset("thesis-gen002");
+  const double commanded_rad =
+      without_vision.turn_rad_per_cycle * genes[Gene::kStepsPerSecond] * kFrameS;
+  ScriptedRobot seeing;
+  seeing.sees_boxes = true;
+  seeing.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
+  ScriptedRobot blind;
+  blind.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
+  const ProtocolResult seeing_r = run_protocol(without_vision, genes, seeing);
+  const ProtocolResult blind_r = run_protocol(without_vision, genes, blind);
+  ASSERT_EQ(seeing_r.end, TrialEndReason::kCompleted) << seeing_r.reason;
+  EXPECT_EQ(seeing_r.frames, blind_r.frames);
+  ASSERT_EQ(seeing.turned_rad.size(), 1u);
+  EXPECT_EQ(seeing.turned_rad[0], blind.turned_rad.at(0));
+  EXPECT_LT(seeing.turned_rad[0], 0.65 * std::numbers::pi);
+  ScriptedRobot aimed;
+  aimed.sees_boxes = true;
+  aimed.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
+  ASSERT_EQ(run_protocol(TrialProtocol{}, genes, aimed).end, TrialEndReason::kCompleted);
+  EXPECT_GE(aimed.turned_rad.at(0), std::numbers::pi - TrialProtocol{}.turn_aim_tolerance_rad);
+}
+
 // A seeing robot whose turn never centres the box ends at the turn's time limit, as the real
 // robot does, instead of setting off aimed past it.
 TEST(TrialProtocol, SeeingRobotThatCannotAimTimesOutInItsTurn) {

@@ -223,6 +223,40 @@ TEST(Trial, ASlippingTurnStillEndsFacingTheFarBox) {
   EXPECT_LT(std::abs(r.lateral_drift_m), 0.1);
 }
 
+// The same slipping gait walked without vision (the driver's --no-vision, and a replay of a
+// row logged so) turns by dead reckoning: its turn ends when the commanded yaw reaches pi,
+// pi / (turn rate × cadence) plus half the start ramp (the smoothstep's mean is one half, so
+// the ramped yaw lags the full rate's by half the ramp), and leaves the body short of pi, turned
+// by what the slipping paws achieved.
+TEST(Trial, WithoutVisionASlippingTurnEndsShortByDeadReckoning) {
+  GeneVector values;
+  values << 99.478574, 121.481578, 15.309921, 6.390896, 11.154505, 3.153634, 54.218167, 27.957842,
+      2.179272, 14.364574, 0.0, 8.517207, 24.937159, 112.950006, 115.620915, 107.436409, 113.966360,
+      4.415186, 1.598577, 2.319242;
+  TrialProtocol protocol = short_protocol();
+  protocol.laps = 2;
+  protocol.vision = false;
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  run_trial(robot(), GaitGenes(values), protocol, TrialConditions{}, bank, WearFeedback::kOn,
+            &trace);
+  const auto yaw_rad = [](const TraceFrame& f) {
+    const Eigen::Quaterniond q(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
+    const Eigen::Vector3d heading = q * Eigen::Vector3d::UnitX();
+    return std::atan2(heading.y(), heading.x());
+  };
+  double turned_rad = 0.0;
+  double turn_s = 0.0;
+  for (std::size_t k = 1; k < trace.size(); ++k) {
+    if (trace[k].phase != TrialPhase::kTurn) continue;
+    turned_rad += std::remainder(yaw_rad(trace[k]) - yaw_rad(trace[k - 1]), 2.0 * std::numbers::pi);
+    turn_s += trace[k].time_s - trace[k - 1].time_s;
+  }
+  const double reckoned_s = std::numbers::pi / (protocol.turn_rad_per_cycle * values[8]);
+  EXPECT_NEAR(turn_s, reckoned_s + 0.5 * protocol.walk.start_ramp_s, 0.02);
+  EXPECT_LT(turned_rad, 0.6 * std::numbers::pi);
+}
+
 // The per-frame plausibility records agree with the trial's own account of clipped servo
 // commands, and the realtime factor is measured.
 TEST(Trial, PlausibilityAgreesWithTheTrialsAccount) {

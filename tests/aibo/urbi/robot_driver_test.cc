@@ -411,12 +411,13 @@ TEST(RobotDriver, TrialRowLogsGeometryOrFloorMarks) {
   protocol.turn_rad_per_cycle = 0.35;
   protocol.turn_efficiency = 0.8;
   protocol.steering_trim_rad_per_cycle = -0.01;
+  protocol.vision = false;
   const LapLogRow geometry = robot_trial_row(r, genes(), "g", 0, protocol, "");
   EXPECT_EQ(geometry.distance_source, "geometry");
   EXPECT_EQ(geometry.lap_distances_m, r.lap_distances_m);
   EXPECT_NEAR(geometry.lap_distance_m, (1.640864 + 1.53) / 2.0, 1e-12);
   ASSERT_TRUE(geometry.protocol);
-  EXPECT_EQ(*geometry.protocol, (LoggedProtocol{2.2, 0.3, 0.35, 0.8, -0.01}));
+  EXPECT_EQ(*geometry.protocol, (LoggedProtocol{2.2, 0.3, 0.35, 0.8, -0.01, false}));
   RobotTrialResult none;
   none.status = TrialStatus::kAborted;
   none.abort_reason = "operator interrupt";
@@ -602,7 +603,7 @@ TEST(RobotDriver, TrialRowAndTelemetryRoundTripThroughLapLog) {
   EXPECT_NEAR(*row.speed_cm_s, *ok.speed_cm_s, 1e-6);
   EXPECT_DOUBLE_EQ(row.genes[8], genes().value(8));
   ASSERT_TRUE(row.protocol);
-  EXPECT_EQ(*row.protocol, (LoggedProtocol{2.2, 0.2, 0.2, 1.0, 0.0}));  // TrialProtocol's
+  EXPECT_EQ(*row.protocol, (LoggedProtocol{2.2, 0.2, 0.2, 1.0, 0.0, true}));  // TrialProtocol's
   const LapLogRow& bad = log.find("t2");
   EXPECT_EQ(bad.status, TrialStatus::kAborted);
   EXPECT_EQ(bad.abort_reason, "lap 1: no box within 1 s");

@@ -376,9 +376,9 @@ TEST(LapLog, PerLapDistancesRoundTripWithFormatVersion) {
   write_lap_log(path, log);
   const std::vector<std::string> header = split(read_lines(path)[0]);
   EXPECT_EQ(header.front(), "format_version");
-  EXPECT_EQ(split(read_lines(path)[1]).front(), "3");
+  EXPECT_EQ(split(read_lines(path)[1]).front(), "4");
   const LapLog back = read_lap_log(path);
-  EXPECT_EQ(back.format_version, 3);
+  EXPECT_EQ(back.format_version, 4);
   ASSERT_EQ(back.rows.size(), 1u);
   EXPECT_EQ(back.rows[0].lap_distances_m, row.lap_distances_m);
   EXPECT_EQ(back.rows[0].distance_source, "geometry");
@@ -424,8 +424,9 @@ TEST(LapLog, VersionOneRichLogStillReads) {
   write_lines(dir / "future.csv", {"format_version," + header +
                                        ",status,abort_reason,lap1_s,"
                                        "lap2_s,lap1_m,lap2_m,distance_source,telemetry",
-                                   "4," + values + ",ok,,6,6,1.8,1.8,geometry,"});
-  EXPECT_TRUE(contains(read_error(dir / "future.csv"), "(format_version): '4' (expected 2 or 3"));
+                                   "5," + values + ",ok,,6,6,1.8,1.8,geometry,"});
+  EXPECT_TRUE(
+      contains(read_error(dir / "future.csv"), "(format_version): '5' (expected 2, 3 or 4"));
 }
 
 // A version-2 log (per-lap distances, no protocol columns) still reads, with no protocol
@@ -445,21 +446,22 @@ TEST(LapLog, VersionTwoLogStillReads) {
   write_lines(dir / "mixed.csv", {header, "3," + values});
   EXPECT_TRUE(contains(read_error(dir / "mixed.csv"),
                        "(format_version): '3' (expected 2: the header has no protocol columns)"));
-  // and a version-2 log takes no new rows: the appender writes version 3 only
+  // and a version-2 log takes no new rows: the appender writes version 4 only
   EXPECT_THROW(LapLogAppender(dir / "v2.csv", 2), std::invalid_argument);
 }
 
-// A protocol's five logged settings put into another protocol give it those settings and
+// A protocol's six logged settings put into another protocol give it those settings and
 // leave its own others (laps, stand time) as they were.
-TEST(LapLog, LoggedProtocolCarriesItsFiveSettingsAndNoOther) {
+TEST(LapLog, LoggedProtocolCarriesItsSixSettingsAndNoOther) {
   TrialProtocol walked;
   walked.course.box_gap_m = 2.0;
   walked.course.start_gap_m = 0.3;
   walked.turn_rad_per_cycle = 0.35;
   walked.turn_efficiency = 0.8;
   walked.steering_trim_rad_per_cycle = -0.01;
+  walked.vision = false;
   walked.laps = 3;
-  EXPECT_EQ(logged_protocol(walked), (LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01}));
+  EXPECT_EQ(logged_protocol(walked), (LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01, false}));
   TrialProtocol replay;
   replay.stand_s = 2.0;
   apply_logged_protocol(logged_protocol(walked), replay);
@@ -468,35 +470,43 @@ TEST(LapLog, LoggedProtocolCarriesItsFiveSettingsAndNoOther) {
   EXPECT_EQ(replay.turn_rad_per_cycle, 0.35);
   EXPECT_EQ(replay.turn_efficiency, 0.8);
   EXPECT_EQ(replay.steering_trim_rad_per_cycle, -0.01);
+  EXPECT_FALSE(replay.vision);
   EXPECT_EQ(replay.laps, TrialProtocol{}.laps);
   EXPECT_EQ(replay.stand_s, 2.0);
 }
 
-// Format version 3 logs the protocol settings a trial was walked with: they round-trip, a row
+// Format version 4 logs the protocol settings a trial was walked with: they round-trip, a row
 // without them stays without; a setting no trial can be walked with, a row with only some of
-// them, and a header with only some of the columns are errors naming the file, line or column.
+// them, a vision other than 1 or 0, and a header with only some of the columns are errors
+// naming the file, line or column.
 TEST(LapLog, ProtocolSettingsRoundTripAndAreChecked) {
   const fs::path dir = test_dir("protocol");
   LapLog log;
   log.lap_columns = 2;
   LapLogRow walked = measured_row("walked");
-  walked.protocol = LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01};
+  walked.protocol = LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01, true};
   LapLogRow unrecorded = measured_row("unrecorded");
-  log.rows = {walked, unrecorded};
+  LapLogRow blind = measured_row("blind");
+  blind.protocol = LoggedProtocol{2.2, 0.2, 0.2, 0.7, 0.02, false};
+  log.rows = {walked, unrecorded, blind};
   const fs::path path = dir / "laps.csv";
   write_lap_log(path, log);
   const LapLog back = read_lap_log(path);
-  EXPECT_EQ(back.format_version, 3);
-  ASSERT_EQ(back.rows.size(), 2u);
+  EXPECT_EQ(back.format_version, 4);
+  ASSERT_EQ(back.rows.size(), 3u);
   EXPECT_EQ(back.rows[0].protocol, walked.protocol);
   EXPECT_FALSE(back.rows[1].protocol.has_value());
+  EXPECT_EQ(back.rows[2].protocol, blind.protocol);
   const std::vector<std::string> header = split(read_lines(path)[0]);
   const auto at = std::find(header.begin(), header.end(), "box_gap_m");
   ASSERT_NE(at, header.end());
-  EXPECT_EQ(std::vector<std::string>(at, at + 5),
+  EXPECT_EQ(std::vector<std::string>(at, at + 6),
             (std::vector<std::string>{"box_gap_m", "start_gap_m", "turn_rad_per_cycle",
-                                      "turn_efficiency", "steering_trim_rad_per_cycle"}));
+                                      "turn_efficiency", "steering_trim_rad_per_cycle", "vision"}));
   EXPECT_EQ(*(at - 1), "distance_source");
+  const std::size_t vision = static_cast<std::size_t>(at - header.begin()) + 5;
+  EXPECT_EQ(split(read_lines(path)[1])[vision], "1");
+  EXPECT_EQ(split(read_lines(path)[3])[vision], "0");
 
   LapLog stalled = log;
   stalled.rows[0].protocol->turn_efficiency = 0.0;
@@ -520,11 +530,47 @@ TEST(LapLog, ProtocolSettingsRoundTripAndAreChecked) {
                                 " (start_gap_m): empty while other protocol settings are filled"))
       << err;
 
+  // vision is a yes or a no
+  fields[start_gap] = "0.3";
+  fields[vision] = "2";
+  write_lines(dir / "maybe.csv", {lines[0], join(fields)});
+  const std::string maybe = read_error(dir / "maybe.csv");
+  EXPECT_TRUE(contains(maybe, "maybe.csv:2: column " + std::to_string(vision + 1) +
+                                  " (vision): 2 (expected 1: the box's bearing was read, or 0)"))
+      << maybe;
+
   // a header with the protocol columns but the turn efficiency
   std::vector<std::string> short_header = header;
   short_header.erase(short_header.begin() + (at - header.begin()) + 3);
   write_lines(dir / "cut.csv", {join(short_header)});
   EXPECT_TRUE(contains(read_error(dir / "cut.csv"), "missing column 'turn_efficiency'"));
+}
+
+// A version-3 log (the protocol columns without vision) still reads, its rows walked with
+// vision, as the driver walked them by default; a row claiming version 4 in it is named, and
+// vision without the other protocol columns is an error.
+TEST(LapLog, VersionThreeLogStillReadsAsWalkedWithVision) {
+  const fs::path dir = test_dir("version_three");
+  auto [header, values] = minimal_columns_and_fields("ERS-7,v3,0,2,1.586296,25.380736");
+  header = "format_version," + header +
+           ",status,abort_reason,lap1_s,lap2_s,lap1_m,lap2_m,distance_source,box_gap_m,"
+           "start_gap_m,turn_rad_per_cycle,turn_efficiency,steering_trim_rad_per_cycle,telemetry";
+  values += ",ok,,6.5,6,1.640864,1.531728,geometry,2.2,0.2,0.2,0.7,0.02,";
+  write_lines(dir / "v3.csv", {header, "3," + values});
+  const LapLog log = read_lap_log(dir / "v3.csv");
+  EXPECT_EQ(log.format_version, 3);
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_EQ(log.rows[0].protocol, (LoggedProtocol{2.2, 0.2, 0.2, 0.7, 0.02, true}));
+  write_lines(dir / "mixed.csv", {header, "4," + values});
+  EXPECT_TRUE(contains(read_error(dir / "mixed.csv"),
+                       "(format_version): '4' (expected 3: the header has the protocol columns "
+                       "without vision)"));
+  auto [bare_header, bare_values] = minimal_columns_and_fields("ERS-7,bare,0,2,1.8,30");
+  write_lines(dir / "bare.csv",
+              {"format_version," + bare_header + ",status,abort_reason,lap1_s,lap2_s,vision",
+               "4," + bare_values + ",ok,,6,6,1"});
+  EXPECT_TRUE(contains(read_error(dir / "bare.csv"), "missing column 'box_gap_m'"));
+  EXPECT_THROW(LapLogAppender(dir / "v3.csv", 2), std::invalid_argument);
 }
 
 // a write that fails validation leaves the previous file as it was

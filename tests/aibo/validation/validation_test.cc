@@ -322,14 +322,14 @@ TEST(Validation, NominalReadingWalksTheThesisCourseAndTimesLapsByTheRowsDistance
   }
 }
 
-// A version-3 row is replayed under the protocol settings it logged: its gaps, turn rate,
-// turn efficiency and steering trim. Its course keeps the logged start gap and meets the logged
-// first lap: from geometry, the logged box gap (2.0 - 0.3 - 0.25 - 0.109136 = 1.340864 m);
+// A version-4 row is replayed under the protocol settings it logged: its gaps, turn rate,
+// turn efficiency, steering trim and vision. Its course keeps the logged start gap and meets the
+// logged first lap: from geometry, the logged box gap (2.0 - 0.3 - 0.25 - 0.109136 = 1.340864 m);
 // from floor marks of 1.30 m, a box gap of 1.30 + 0.3 + 0.359136 m (by hand). Settings that
 // leave no lap to walk are refused, naming the row.
 TEST(Validation, ReplayWalksTheRowsLoggedProtocol) {
-  LapLogRow row = row_for("thesis-gen002", "v3", 2, 1.320432);
-  row.protocol = LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01};
+  LapLogRow row = row_for("thesis-gen002", "v4", 2, 1.320432);
+  row.protocol = LoggedProtocol{2.0, 0.3, 0.35, 0.8, -0.01, false};
   row.lap_distances_m = {1.340864, 1.3};
   row.distance_source = kDistanceFromGeometry;
   const TrialProtocol p = replay_protocol(row);
@@ -338,12 +338,14 @@ TEST(Validation, ReplayWalksTheRowsLoggedProtocol) {
   EXPECT_EQ(p.turn_rad_per_cycle, 0.35);
   EXPECT_EQ(p.turn_efficiency, 0.8);
   EXPECT_EQ(p.steering_trim_rad_per_cycle, -0.01);
+  EXPECT_FALSE(p.vision);
   EXPECT_EQ(p.laps, 2);
   // what a version-2 row of the same trial would have walked: the defaults
   LapLogRow v2 = row;
   v2.protocol.reset();
   EXPECT_EQ(replay_protocol(v2).turn_rad_per_cycle, TrialProtocol{}.turn_rad_per_cycle);
   EXPECT_EQ(replay_protocol(v2).course.start_gap_m, Course{}.start_gap_m);
+  EXPECT_TRUE(replay_protocol(v2).vision);
 
   LapLogRow marked = row;
   marked.lap_distances_m = {1.30, 1.25};

@@ -12,13 +12,24 @@ or above it. A study's speeds and wear outside the envelope are the simulator's 
 
     /usr/bin/python3 bench/study_envelope.py wearlab-out/quick [--genes g04,g09,g10]
 
+With --plausibility it also walks every incumbent, and every gait of the log, once noise-free
+(`wearlab trial --log ... --trial-id ... --json`, --jobs at a time) and prints, per physics
+plausibility key, its target, its range over the log's gaits, its median and range over the
+incumbents and how many incumbents meet the target: what the simulator does with the gaits a
+study hands over, beside what it does with the gaits it was validated on.
+
+    /usr/bin/python3 bench/study_envelope.py wearlab-out/thesis --plausibility --jobs 2
+
 Standard library only.
 """
 import argparse
+import concurrent.futures
 import os
 import sys
+import tempfile
 
-from trace_csv import read_rows
+from plausibility_band import TARGETS, band, number, trial_keys
+from trace_csv import read_rows, run_json
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GENES = [f"g{i:02d}" for i in range(1, 21)]
@@ -64,18 +75,82 @@ def side(value, bounds):
     return -1 if value < lo else (1 if value > hi else 0)
 
 
+# the keys --plausibility reports: the walked speed, issue 9's targets, and where the ground
+# carries the robot by other links than its paws (key, label, target as text, test or None)
+PLAUSIBILITY = [("speed_cm_s", "walked speed [cm/s]", "", None)] + [
+    t for t in TARGETS if t[0] != "stance_sag_mm"] + [
+    ("non_paw_contact_fraction", "lower legs, body or head on the ground", "0",
+     lambda v: v == 0.0),
+    ("non_paw_load_fraction", "their share of the ground's load", "", None),
+    ("torque_limited_fraction", "servo commands the motor clipped", "", None),
+    ("cost_of_transport", "cost of transport", "", None)]
+LOG_LEAD = ["robot", "trial_id", "generation", "laps", "lap_distance_m", "speed_cm_s"]
+
+
+def walk_gaits(wearlab, log_path, trial_ids, jobs):
+    """trial id -> the plausibility keys and speed of `wearlab trial --log LOG --trial-id ID
+    --json` (plausibility_band.trial_keys), each gait walked once, noise-free."""
+    def walk(trial_id):
+        report = run_json([wearlab, "trial", "--log", log_path, "--trial-id", trial_id, "--json"])
+        return trial_id, trial_keys(report)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        return dict(pool.map(walk, trial_ids))
+
+
+def incumbent_log(runs, path):
+    """Writes the incumbents of `runs` (incumbents()) as a minimal lap log (one two-lap row per
+    run, its observed speed as the logged one) and returns their trial ids; a run whose best
+    observed speed is not above 0 is left out, as no lap log can hold it."""
+    ids = []
+    with open(path, "w") as f:
+        f.write(",".join(LOG_LEAD + GENES) + "\n")
+        for learner, seed, best, _ in runs:
+            if float(best["speed_cm_s"]) <= 0.0:
+                continue
+            ids.append(f"{learner}-s{seed}")
+            lead = ["ERS-7", ids[-1], "0", "2", "1.8", best["speed_cm_s"]]
+            f.write(",".join(lead + [best[g] for g in GENES]) + "\n")
+    return ids
+
+
+def plausibility_table(logged, walked):
+    """The lines of the --plausibility table: per key of PLAUSIBILITY, the range over the
+    `logged` gaits' keys, the median and range over the `walked` incumbents' keys and how many
+    of those meet the key's target."""
+    lines = [f"| key | target | the log's {len(logged)} gaits | incumbents: median [range] |"
+             f" incumbents meeting it (of {len(walked)}) |", "|---|---|---|---|---|"]
+    for key, label, target, test in PLAUSIBILITY:
+        log_values = [k[key] for k in logged]
+        mid, lo, hi = band([k[key] for k in walked])
+        meeting = f"{sum(1 for k in walked if test(k[key]))}" if test else ""
+        lines.append(f"| {label} | {target} | {number(key, min(log_values))}–"
+                     f"{number(key, max(log_values))} | {number(key, mid)} "
+                     f"[{number(key, lo)}–{number(key, hi)}] | {meeting} |")
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("study", help="a study's output folder (its trials.csv)")
     ap.add_argument("--log", default=os.path.join(REPO, "data/thesis/thesis_laps.csv"),
                     help="the lap log whose gaits the simulator was validated on")
     ap.add_argument("--genes", default="g09,g10", help="comma-separated genes to place")
+    ap.add_argument("--plausibility", action="store_true",
+                    help="walk the incumbents and the log's gaits and compare their physics")
+    ap.add_argument("--wearlab", default=os.path.join(REPO, "build/src/cli/wearlab"),
+                    help="the wearlab binary (--plausibility)")
+    ap.add_argument("--jobs", type=int, default=2, help="trials walked at once (--plausibility)")
     args = ap.parse_args()
+    if args.jobs < 1:
+        fail(f"--jobs: {args.jobs} (expected at least 1)")
+    if args.plausibility and not os.access(args.wearlab, os.X_OK):
+        fail(f"--wearlab: {args.wearlab} is not an executable (build wearlab first)")
     genes = args.genes.split(",")
     unknown = [g for g in genes if g not in GENES]
     if unknown:
         fail(f"--genes: {unknown[0]} is not a gene (expected g01..g20)")
-    env = envelope(read_csv(args.log, GENES, "a lap log with genes g01..g20"))
+    log_rows = read_csv(args.log, GENES, "a lap log with genes g01..g20")
+    env = envelope(log_rows)
     trials = read_csv(os.path.join(args.study, "trials.csv"),
                       ["learner", "seed", "evaluated", "speed_cm_s", "best_true_speed_cm_s"]
                       + GENES, "a study's trials.csv (`wearlab study --out DIR`)")
@@ -99,6 +174,14 @@ def main():
         share = (lambda n: f"{100 * n / len(all_):.0f} %") if all_ else (lambda n: "—")
         print(f"| {g} | {lo:g}–{hi:g} | {sum(v < lo for v in inc)} / {sum(v > hi for v in inc)}"
               f" | {share(sum(v < lo for v in all_))} / {share(sum(v > hi for v in all_))} |")
+    if args.plausibility:
+        logged_ids = [r["trial_id"] for r in log_rows if r.get("status", "ok") == "ok"]
+        logged = walk_gaits(args.wearlab, args.log, logged_ids, args.jobs)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "incumbents.csv")
+            walked = walk_gaits(args.wearlab, path, incumbent_log(runs, path), args.jobs)
+        print()
+        print("\n".join(plausibility_table(list(logged.values()), list(walked.values()))))
 
 
 if __name__ == "__main__":

@@ -15,7 +15,8 @@ if(EXISTS /usr/bin/python3)
   add_bench_script_test(GripBudgetSumsAConstructedTrace grip_budget)
   add_bench_script_test(RunswiftNormalWalkWritesTheShippedLogs runswift_normalwalk)
   add_bench_script_test(SpeedShapeFitsAConstructedValidation speed_shape)
-  add_bench_script_test(StudyEnvelopePlacesAConstructedStudy study_envelope)
+  add_bench_script_test(StudyEnvelopePlacesAConstructedStudy study_envelope
+    --wearlab $<TARGET_FILE:wearlab>)
   add_bench_script_test(StrideSweepWalksTheLoggedGaitAtItsOwnStride stride_sweep
     --wearlab $<TARGET_FILE:wearlab>)
   add_bench_script_test(PlausibilityBandCountsTouchdownsAsTheTrialDoes plausibility_band

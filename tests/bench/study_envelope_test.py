@@ -1,16 +1,19 @@
 #!/usr/bin/python3
 """ctest driver for bench/study_envelope.py: the envelope of a constructed lap log (a fallen
 trial left out), the incumbents of a constructed study's trials, each placed against it, the
-printed shares against hand-counted ones, and its errors.
+printed shares against hand-counted ones, with --plausibility the keys of the walked gaits
+against `wearlab trial` itself, and its errors.
 
-Usage: python3 tests/bench/study_envelope_test.py --source REPO --tmp DIR
+Usage: python3 tests/bench/study_envelope_test.py --source REPO --tmp DIR --wearlab BINARY
 Exit code 0 when every check passes, 1 when one fails.
 """
 
+import csv
 import os
 import sys
 
-from script_test_support import arguments, check, check_refused, finish, load, run, write_csv
+from script_test_support import (arguments, check, check_refused, finish, load, run, trial_json,
+                                 write_csv)
 
 GENES = [f"g{i:02d}" for i in range(1, 21)]
 
@@ -21,7 +24,7 @@ def gait(g09, g10):
 
 
 def main():
-    args = arguments()
+    args = arguments(wearlab=True)
     envelope, script = load(args.source, "study_envelope")
     failures = []
 
@@ -67,9 +70,46 @@ def main():
         if want not in lines:
             failures.append(f"no line {want!r} in {lines}")
 
+    # --plausibility: a log of thesis-gen002 alone and a study whose one incumbent walks
+    # thesis-gen047's genes; each table cell is that gait's own `wearlab trial` key (the
+    # incumbents' median and range of one value are that value), and thesis-gen047's stance
+    # contact, 0.94, meets the 0.9 target
+    with open(os.path.join(args.source, "data/thesis/thesis_laps.csv")) as f:
+        thesis = {r["trial_id"]: r for r in csv.DictReader(f)}
+    write_csv(os.path.join(args.tmp, "gen002.csv"), [thesis["thesis-gen002"]],
+              list(thesis["thesis-gen002"]))
+    walked = os.path.join(args.tmp, "walked")
+    os.makedirs(walked, exist_ok=True)
+    row = {"learner": "z", "seed": "1", "evaluated": "true", "speed_cm_s": "30",
+           "best_true_speed_cm_s": "30", **{g: thesis["thesis-gen047"][g] for g in GENES}}
+    write_csv(os.path.join(walked, "trials.csv"), [row], list(row))
+    code, lines, err = run(script, walked, "--log", os.path.join(args.tmp, "gen002.csv"),
+                           "--plausibility", "--wearlab", args.wearlab, "--jobs", "1")
+    logged = trial_json(args.wearlab, "--preset", "thesis-gen002")
+    own = trial_json(args.wearlab, "--preset", "thesis-gen047")
+    if code != 0 or logged is None or own is None:
+        failures.append(f"--plausibility exit {code}: {err}")
+    else:
+        def cell(value):
+            return f"{value:.2f}"
+        speed = (f"| walked speed [cm/s] |  | {cell(logged['speed_cm_s'])}–"
+                 f"{cell(logged['speed_cm_s'])} | {cell(own['speed_cm_s'])} "
+                 f"[{cell(own['speed_cm_s'])}–{cell(own['speed_cm_s'])}] |  |")
+        contact_own = own["plausibility"]["stance_contact_fraction_min"]
+        contact = (f"| stance contact min | >= 0.9 | "
+                   f"{cell(logged['plausibility']['stance_contact_fraction_min'])}–"
+                   f"{cell(logged['plausibility']['stance_contact_fraction_min'])} | "
+                   f"{cell(contact_own)} [{cell(contact_own)}–{cell(contact_own)}] | 1 |")
+        for want in (speed, contact):
+            if want not in lines:
+                failures.append(f"no line {want!r} in {lines}")
+
     # bad input: no trials.csv, a gene that is not one, a log without a gene column
     check_refused(failures, "no study", script, [os.path.join(args.tmp, "none")], "no such file")
     check_refused(failures, "bad gene", script, [study, "--genes", "g21"], "g21 is not a gene")
+    check_refused(failures, "no binary", script,
+                  [study, "--plausibility", "--wearlab", os.path.join(args.tmp, "none")],
+                  "is not an executable")
     write_csv(os.path.join(args.tmp, "short.csv"), log, ["trial_id", "status", "g01"])
     check_refused(failures, "short log", script,
                   [study, "--log", os.path.join(args.tmp, "short.csv")], "no column g02")

@@ -14,7 +14,8 @@ or above it. A study's speeds and wear outside the envelope are the simulator's 
 
 With --plausibility it also walks every incumbent, and every gait of the log, once noise-free
 (`wearlab trial --log ... --trial-id ... --json`, --jobs at a time) and prints, per physics
-plausibility key, its target, its range over the log's gaits, its median and range over the
+plausibility key, its target, its range over the log's gaits (with --urdf, all on that robot
+description), its median and range over the
 incumbents and how many incumbents meet the target: what the simulator does with the gaits a
 study hands over, beside what it does with the gaits it was validated on.
 
@@ -87,11 +88,13 @@ PLAUSIBILITY = [("speed_cm_s", "walked speed [cm/s]", "", None)] + [
 LOG_LEAD = ["robot", "trial_id", "generation", "laps", "lap_distance_m", "speed_cm_s"]
 
 
-def walk_gaits(wearlab, log_path, trial_ids, jobs):
+def walk_gaits(wearlab, log_path, trial_ids, jobs, extra=()):
     """trial id -> the plausibility keys and speed of `wearlab trial --log LOG --trial-id ID
-    --json` (plausibility_band.trial_keys), each gait walked once, noise-free."""
+    --json` with the options `extra` (plausibility_band.trial_keys), each gait walked once,
+    noise-free."""
     def walk(trial_id):
-        report = run_json([wearlab, "trial", "--log", log_path, "--trial-id", trial_id, "--json"])
+        report = run_json([wearlab, "trial", "--log", log_path, "--trial-id", trial_id, "--json",
+                           *extra])
         return trial_id, trial_keys(report)
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         return dict(pool.map(walk, trial_ids))
@@ -140,6 +143,8 @@ def main():
     ap.add_argument("--wearlab", default=os.path.join(REPO, "build/src/cli/wearlab"),
                     help="the wearlab binary (--plausibility)")
     ap.add_argument("--jobs", type=int, default=2, help="trials walked at once (--plausibility)")
+    ap.add_argument("--urdf", help="walk them on this robot description (--plausibility; "
+                    "default: wearlab's)")
     args = ap.parse_args()
     if args.jobs < 1:
         fail(f"--jobs: {args.jobs} (expected at least 1)")
@@ -176,10 +181,11 @@ def main():
               f" | {share(sum(v < lo for v in all_))} / {share(sum(v > hi for v in all_))} |")
     if args.plausibility:
         logged_ids = [r["trial_id"] for r in log_rows if r.get("status", "ok") == "ok"]
-        logged = walk_gaits(args.wearlab, args.log, logged_ids, args.jobs)
+        extra = ["--urdf", args.urdf] if args.urdf else []
+        logged = walk_gaits(args.wearlab, args.log, logged_ids, args.jobs, extra)
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "incumbents.csv")
-            walked = walk_gaits(args.wearlab, path, incumbent_log(runs, path), args.jobs)
+            walked = walk_gaits(args.wearlab, path, incumbent_log(runs, path), args.jobs, extra)
         print()
         print("\n".join(plausibility_table(list(logged.values()), list(walked.values()))))
 

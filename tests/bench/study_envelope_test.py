@@ -103,6 +103,13 @@ def main():
         for want in (speed, contact):
             if want not in lines:
                 failures.append(f"no line {want!r} in {lines}")
+        # --urdf walks both on the robot description given: the shipped one gives the same table
+        code, urdf_lines, err = run(script, walked, "--log", os.path.join(args.tmp, "gen002.csv"),
+                                    "--plausibility", "--wearlab", args.wearlab, "--jobs", "1",
+                                    "--urdf", os.path.join(args.source,
+                                                           "robots/aibo_ers7/aibo_ers7.urdf"))
+        if code != 0 or urdf_lines != lines:
+            failures.append(f"--urdf with the shipped robot: exit {code}, {err}, {urdf_lines}")
 
     # bad input: no trials.csv, a gene that is not one, a log without a gene column
     check_refused(failures, "no study", script, [os.path.join(args.tmp, "none")], "no such file")

@@ -75,6 +75,14 @@ class ScriptedRobot final : public TrialRobot {
   TrialPhase last_phase_ = TrialPhase::kStand;
 };
 
+// a scripted robot that yaws `yaw_per_turn_frame_rad` in each turn frame, seeing the boxes or not
+ScriptedRobot turning_robot(double yaw_per_turn_frame_rad, bool sees_boxes) {
+  ScriptedRobot robot;
+  robot.yaw_per_turn_frame_rad = yaw_per_turn_frame_rad;
+  robot.sees_boxes = sees_boxes;
+  return robot;
+}
+
 std::vector<std::string> event_names(const ProtocolResult& r) {
   std::vector<std::string> names;
   for (const auto& e : r.events) names.push_back(e.what);
@@ -161,9 +169,7 @@ TEST(TrialProtocol, SeeingRobotTurnsUntilAimedBlindRobotByDeadReckoning) {
     return -1L;
   };
   for (double scale : {0.6, 1.5}) {
-    ScriptedRobot seeing;
-    seeing.sees_boxes = true;
-    seeing.yaw_per_turn_frame_rad = scale * commanded_rad;
+    ScriptedRobot seeing = turning_robot(scale * commanded_rad, true);
     const ProtocolResult r = run_protocol(protocol, genes, seeing);
     ASSERT_EQ(r.end, TrialEndReason::kCompleted) << r.reason;
     ASSERT_EQ(seeing.turned_rad.size(), 1u);
@@ -172,10 +178,8 @@ TEST(TrialProtocol, SeeingRobotTurnsUntilAimedBlindRobotByDeadReckoning) {
     EXPECT_LE(seeing.turned_rad[0], aimed_from_rad + seeing.yaw_per_turn_frame_rad + 1e-12)
         << "scale " << scale;
   }
-  ScriptedRobot slow;
-  slow.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
-  ScriptedRobot fast;
-  fast.yaw_per_turn_frame_rad = 1.5 * commanded_rad;
+  ScriptedRobot slow = turning_robot(0.6 * commanded_rad, false);
+  ScriptedRobot fast = turning_robot(1.5 * commanded_rad, false);
   const ProtocolResult slow_r = run_protocol(protocol, genes, slow);
   const ProtocolResult fast_r = run_protocol(protocol, genes, fast);
   ASSERT_EQ(slow_r.end, TrialEndReason::kCompleted) << slow_r.reason;
@@ -194,11 +198,8 @@ TEST(TrialProtocol, ProtocolWithoutVisionWalksASeeingRobotAsABlindOne) {
   const GaitGenes genes = gait_preset("thesis-gen002");
   const double commanded_rad =
       without_vision.turn_rad_per_cycle * genes[Gene::kStepsPerSecond] * kFrameS;
-  ScriptedRobot seeing;
-  seeing.sees_boxes = true;
-  seeing.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
-  ScriptedRobot blind;
-  blind.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
+  ScriptedRobot seeing = turning_robot(0.6 * commanded_rad, true);
+  ScriptedRobot blind = turning_robot(0.6 * commanded_rad, false);
   const ProtocolResult seeing_r = run_protocol(without_vision, genes, seeing);
   const ProtocolResult blind_r = run_protocol(without_vision, genes, blind);
   ASSERT_EQ(seeing_r.end, TrialEndReason::kCompleted) << seeing_r.reason;
@@ -206,9 +207,7 @@ TEST(TrialProtocol, ProtocolWithoutVisionWalksASeeingRobotAsABlindOne) {
   ASSERT_EQ(seeing.turned_rad.size(), 1u);
   EXPECT_EQ(seeing.turned_rad[0], blind.turned_rad.at(0));
   EXPECT_LT(seeing.turned_rad[0], 0.65 * std::numbers::pi);
-  ScriptedRobot aimed;
-  aimed.sees_boxes = true;
-  aimed.yaw_per_turn_frame_rad = 0.6 * commanded_rad;
+  ScriptedRobot aimed = turning_robot(0.6 * commanded_rad, true);
   ASSERT_EQ(run_protocol(TrialProtocol{}, genes, aimed).end, TrialEndReason::kCompleted);
   EXPECT_GE(aimed.turned_rad.at(0), std::numbers::pi - TrialProtocol{}.turn_aim_tolerance_rad);
 }
@@ -216,9 +215,7 @@ TEST(TrialProtocol, ProtocolWithoutVisionWalksASeeingRobotAsABlindOne) {
 // A seeing robot whose turn never centres the box ends at the turn's time limit, as the real
 // robot does, instead of setting off aimed past it.
 TEST(TrialProtocol, SeeingRobotThatCannotAimTimesOutInItsTurn) {
-  ScriptedRobot robot;
-  robot.sees_boxes = true;
-  robot.yaw_per_turn_frame_rad = 1e-4;  // 2.5 rad in the 20 s limit
+  ScriptedRobot robot = turning_robot(1e-4, true);  // 2.5 rad in the 20 s limit
   const ProtocolResult r = run_protocol(TrialProtocol{}, gait_preset("thesis-gen002"), robot);
   EXPECT_EQ(r.end, TrialEndReason::kTimeout);
   EXPECT_EQ(r.reason, "turn before lap 2: not done within 20 s");

@@ -186,40 +186,54 @@ TEST(Trial, ChestRayEndsTheLapAtTheCourseDistance) {
   EXPECT_NEAR(r.speed_cm_s, 100.0 * r.lap_distances_m[0] / r.lap_times_s[0], 1e-9);
 }
 
-// A gait whose turn on the spot slips to under half its commanded yaw (one the default study
-// walked: 0.2 rad per cycle at 2.18 Hz commands 0.44 rad/s) still turns until it faces the far
-// box, as the real robot's driver does: the turn lasts more than twice its dead reckoning, the
-// body turns within 0.2 rad of pi, and the second lap walks straight to the box.
-TEST(Trial, ASlippingTurnStillEndsFacingTheFarBox) {
+// a gait whose turn on the spot slips to under half its commanded yaw (one the default study
+// walked: 0.2 rad per cycle at 2.18 Hz commands 0.44 rad/s)
+GeneVector slipping_turn_gait() {
   GeneVector values;
   values << 99.478574, 121.481578, 15.309921, 6.390896, 11.154505, 3.153634, 54.218167, 27.957842,
       2.179272, 14.364574, 0.0, 8.517207, 24.937159, 112.950006, 115.620915, 107.436409, 113.966360,
       4.415186, 1.598577, 2.319242;
-  const GaitGenes genes(values);
-  TrialProtocol protocol = short_protocol();
-  protocol.laps = 2;
-  wear::ServoBank bank(robot().servo_table());
-  std::vector<TraceFrame> trace;
-  const TrialResult r =
-      run_trial(robot(), genes, protocol, TrialConditions{}, bank, WearFeedback::kOn, &trace);
-  ASSERT_EQ(trial_end_reason_name(r.end_reason), "completed");
+  return values;
+}
+
+// the body's yaw turned through the trace's turn frames [rad] and their duration [s]
+struct TurnTaken {
+  double turned_rad = 0.0;
+  double turn_s = 0.0;
+};
+
+TurnTaken turn_taken(const std::vector<TraceFrame>& trace) {
   const auto yaw_rad = [](const TraceFrame& f) {
     const Eigen::Quaterniond q(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
     const Eigen::Vector3d heading = q * Eigen::Vector3d::UnitX();
     return std::atan2(heading.y(), heading.x());
   };
-  double turned_rad = 0.0;
-  double turn_s = 0.0;
+  TurnTaken turn;
   for (std::size_t k = 1; k < trace.size(); ++k) {
     if (trace[k].phase != TrialPhase::kTurn) continue;
-    double step = yaw_rad(trace[k]) - yaw_rad(trace[k - 1]);
-    step = std::remainder(step, 2.0 * std::numbers::pi);
-    turned_rad += step;
-    turn_s += trace[k].time_s - trace[k - 1].time_s;
+    turn.turned_rad +=
+        std::remainder(yaw_rad(trace[k]) - yaw_rad(trace[k - 1]), 2.0 * std::numbers::pi);
+    turn.turn_s += trace[k].time_s - trace[k - 1].time_s;
   }
+  return turn;
+}
+
+// The slipping gait still turns until it faces the far box, as the real robot's driver does:
+// the turn lasts more than twice its dead reckoning, the body turns within 0.2 rad of pi, and
+// the second lap walks straight to the box.
+TEST(Trial, ASlippingTurnStillEndsFacingTheFarBox) {
+  const GeneVector values = slipping_turn_gait();
+  TrialProtocol protocol = short_protocol();
+  protocol.laps = 2;
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  const TrialResult r = run_trial(robot(), GaitGenes(values), protocol, TrialConditions{}, bank,
+                                  WearFeedback::kOn, &trace);
+  ASSERT_EQ(trial_end_reason_name(r.end_reason), "completed");
+  const TurnTaken turn = turn_taken(trace);
   const double reckoned_s = std::numbers::pi / (protocol.turn_rad_per_cycle * values[8]);
-  EXPECT_GT(turn_s, 2.0 * reckoned_s);
-  EXPECT_NEAR(turned_rad, std::numbers::pi, 0.2);
+  EXPECT_GT(turn.turn_s, 2.0 * reckoned_s);
+  EXPECT_NEAR(turn.turned_rad, std::numbers::pi, 0.2);
   EXPECT_LT(std::abs(r.lateral_drift_m), 0.1);
 }
 
@@ -229,10 +243,7 @@ TEST(Trial, ASlippingTurnStillEndsFacingTheFarBox) {
 // the ramped yaw lags the full rate's by half the ramp), and leaves the body short of pi, turned
 // by what the slipping paws achieved.
 TEST(Trial, WithoutVisionASlippingTurnEndsShortByDeadReckoning) {
-  GeneVector values;
-  values << 99.478574, 121.481578, 15.309921, 6.390896, 11.154505, 3.153634, 54.218167, 27.957842,
-      2.179272, 14.364574, 0.0, 8.517207, 24.937159, 112.950006, 115.620915, 107.436409, 113.966360,
-      4.415186, 1.598577, 2.319242;
+  const GeneVector values = slipping_turn_gait();
   TrialProtocol protocol = short_protocol();
   protocol.laps = 2;
   protocol.vision = false;
@@ -240,21 +251,10 @@ TEST(Trial, WithoutVisionASlippingTurnEndsShortByDeadReckoning) {
   std::vector<TraceFrame> trace;
   run_trial(robot(), GaitGenes(values), protocol, TrialConditions{}, bank, WearFeedback::kOn,
             &trace);
-  const auto yaw_rad = [](const TraceFrame& f) {
-    const Eigen::Quaterniond q(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
-    const Eigen::Vector3d heading = q * Eigen::Vector3d::UnitX();
-    return std::atan2(heading.y(), heading.x());
-  };
-  double turned_rad = 0.0;
-  double turn_s = 0.0;
-  for (std::size_t k = 1; k < trace.size(); ++k) {
-    if (trace[k].phase != TrialPhase::kTurn) continue;
-    turned_rad += std::remainder(yaw_rad(trace[k]) - yaw_rad(trace[k - 1]), 2.0 * std::numbers::pi);
-    turn_s += trace[k].time_s - trace[k - 1].time_s;
-  }
+  const TurnTaken turn = turn_taken(trace);
   const double reckoned_s = std::numbers::pi / (protocol.turn_rad_per_cycle * values[8]);
-  EXPECT_NEAR(turn_s, reckoned_s + 0.5 * protocol.walk.start_ramp_s, 0.02);
-  EXPECT_LT(turned_rad, 0.6 * std::numbers::pi);
+  EXPECT_NEAR(turn.turn_s, reckoned_s + 0.5 * protocol.walk.start_ramp_s, 0.02);
+  EXPECT_LT(turn.turned_rad, 0.6 * std::numbers::pi);
 }
 
 // The per-frame plausibility records agree with the trial's own account of clipped servo

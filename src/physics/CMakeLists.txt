@@ -2,6 +2,7 @@
 add_library(wearlab_physics STATIC
   mesh_loader.cc
   robot_model.cc
+  heading_friction_solver.cc
   world.cc
   joint_limit_constraint.cc
   rotor_constraint.cc

@@ -24,6 +24,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <Eigen/Eigenvalues>
 
+#include "physics/heading_friction_solver.h"
 #include "physics/joint_limit_constraint.h"
 #include "physics/rotor_constraint.h"
 
@@ -164,8 +165,8 @@ struct World::Impl {
         settings(world_settings),
         collision_config(pool_sizes()),
         dispatcher(&collision_config),
-        solver(),
-        dynamics(&dispatcher, &broadphase, &solver, &collision_config) {}
+        solver(make_solver(world_settings.friction_rows)),
+        dynamics(&dispatcher, &broadphase, solver.get(), &collision_config) {}
 
   ~Impl() {
     for (std::size_t j = 0; j < rotors.size(); ++j) {
@@ -189,6 +190,12 @@ struct World::Impl {
     info.m_defaultMaxPersistentManifoldPoolSize = 256;
     info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
     return info;
+  }
+
+  // Bullet's solver, or one whose friction rows turn with the robot (WorldSettings::friction_rows)
+  static std::unique_ptr<btMultiBodyConstraintSolver> make_solver(FrictionRows rows) {
+    if (rows == FrictionRows::kHeading) return std::make_unique<HeadingFrictionSolver>();
+    return std::make_unique<btMultiBodyConstraintSolver>();
   }
 
   // building, in order (build lists the stages)
@@ -217,7 +224,7 @@ struct World::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher;
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
   btMultiBodyDynamicsWorld dynamics;
 
   // the ground and the robot

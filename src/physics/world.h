@@ -31,6 +31,14 @@ enum class SelfCollision {
   kUnrelated,
 };
 
+/// How a contact's two friction rows lie in its tangent plane.
+enum class FrictionRows {
+  kWorldAxes,  ///< Bullet's: along the world's axes (btPlaneSpace1 of the normal), whatever the
+               ///< robot's heading
+  kHeading,    ///< along the robot's heading and across it (HeadingFrictionSolver): the same
+               ///< friction at every heading
+};
+
 /// Settings of a `World`; docs/physics.md gives the reason for every default.
 struct WorldSettings {
   /// Fixed time step [s]; every `World::step` advances exactly this much.
@@ -51,6 +59,9 @@ struct WorldSettings {
   double solver_residual_threshold = 1e-12;
   /// Error reduction parameter of contacts: the fraction of a penetration removed per step.
   double contact_erp = 0.2;
+  /// How each contact's friction rows lie: along the robot's heading, so that the physics is
+  /// the same at every heading, or Bullet's world axes (docs/physics.md, "Friction rows").
+  FrictionRows friction_rows = FrictionRows::kHeading;
   /// Normal stiffness of every link–ground contact [N/m] (> 0), or 0 for Bullet's rigid contact
   /// with `contact_erp`; a compliant contact (a paw pad on carpet) then follows
   /// erp = dt·k/(dt·k + d), cfm = 1/(dt·k + d) (physics-performance.md §3.5).

@@ -3,6 +3,7 @@ wearlab_add_test_suite(physics_tests
     mesh_loader_test.cc
     robot_model_test.cc
     world_test.cc
+    heading_friction_solver_test.cc
     pd_servo_test.cc
     rotor_constraint_test.cc
     joint_limit_constraint_test.cc

@@ -257,6 +257,44 @@ TEST(Trial, WithoutVisionASlippingTurnEndsShortByDeadReckoning) {
   EXPECT_LT(turn.turned_rad, 0.6 * std::numbers::pi);
 }
 
+// the heading [rad] and position [m] of the body at the end of a blind one-lap trial on a
+// long course, in the frame of its start turned by `start_yaw_rad`
+Eigen::Vector3d blind_walk_end(double start_yaw_rad) {
+  TrialProtocol protocol;
+  protocol.laps = 1;
+  protocol.course.box_gap_m = 30.0;
+  protocol.lap_time_limit_s = 20.0;
+  protocol.vision = false;
+  TrialConditions conditions;
+  conditions.start_yaw_rad = start_yaw_rad;
+  wear::ServoBank bank(robot().servo_table());
+  std::vector<TraceFrame> trace;
+  run_trial(robot(), gait_preset("thesis-gen002"), protocol, conditions, bank, WearFeedback::kOn,
+            &trace);
+  const TraceFrame& f = trace.back();
+  const Eigen::Quaterniond q(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
+  const Eigen::Vector3d heading = q * Eigen::Vector3d::UnitX();
+  const Eigen::Vector2d at =
+      Eigen::Rotation2Dd(-start_yaw_rad) * Eigen::Vector2d(f.base_pose[0], f.base_pose[1]);
+  return {
+      std::remainder(std::atan2(heading.y(), heading.x()) - start_yaw_rad, 2.0 * std::numbers::pi),
+      at.x(), at.y()};
+}
+
+// The simulated robot walks the same whichever way it faces the world's axes: a blind walk of
+// 20 s started facing 0, 30° or -45° ends with the same heading change and at the same place in
+// its start's frame (to 0.1 mrad and 0.1 mm; measured: to rounding). With Bullet's friction
+// rows along the world's axes it did not: in 40 s the walk started at 0 turned 47° right, the
+// one at 30° 12° left, each toward a diagonal of the axes.
+TEST(Trial, AStartTurnedByAnyAngleWalksTheSamePath) {
+  const Eigen::Vector3d straight = blind_walk_end(0.0);
+  for (double start_yaw_rad : {std::numbers::pi / 6, -std::numbers::pi / 4}) {
+    const Eigen::Vector3d turned = blind_walk_end(start_yaw_rad);
+    EXPECT_NEAR(turned.x(), straight.x(), 1e-4) << start_yaw_rad;
+    EXPECT_NEAR((turned.tail<2>() - straight.tail<2>()).norm(), 0.0, 1e-4) << start_yaw_rad;
+  }
+}
+
 // The per-frame plausibility records agree with the trial's own account of clipped servo
 // commands, and the realtime factor is measured.
 TEST(Trial, PlausibilityAgreesWithTheTrialsAccount) {

@@ -19,7 +19,8 @@ namespace wearlab::physics {
 /// A btMultiBodyConstraintSolver whose contact rows are Bullet's, but whose friction rows lie
 /// along the heading of the multibody in the contact (its base's x axis projected onto the
 /// contact plane) and across it; the warm start's friction impulse is carried from the rows of
-/// the step before to the new ones.
+/// the step before to the new ones. Rolling and spinning friction rows are not built: wearlab
+/// gives no collider a rolling or spinning friction coefficient.
 class HeadingFrictionSolver final : public btMultiBodyConstraintSolver {
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count,

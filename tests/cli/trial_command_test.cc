@@ -2,9 +2,7 @@
 // same options with the same defaults as the real robot's driver, and bad values exit with 2.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +12,7 @@
 #include "aibo/protocol/course.h"
 #include "aibo/protocol/trial_protocol.h"
 #include "cli_test_support.h"
+#include "view/trace_table.h"
 
 namespace {
 
@@ -60,23 +59,9 @@ TEST(TrialCommand, AFasterTurnRateShortensTheTrialByTheTurnsTime) {
 }
 
 // the frames of a `--trace` CSV in the protocol's turn phase (its `phase` column reads 3)
-int turn_frames(const std::filesystem::path& trace_csv) {
-  std::ifstream in(trace_csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream names(line);
-  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
-  const auto phase = std::find(header.begin(), header.end(), "phase") - header.begin();
-  EXPECT_LT(phase, static_cast<long>(header.size())) << "no phase column in " << trace_csv;
-  int frames = 0;
-  while (std::getline(in, line)) {
-    std::stringstream fields(line);
-    std::string field;
-    for (long c = 0; c <= phase && std::getline(fields, field, ','); ++c) {}
-    if (field == "3") ++frames;
-  }
-  return frames;
+long turn_frames(const std::filesystem::path& trace_csv) {
+  const std::vector<double>& phase = wearlab::view::read_trace_table(trace_csv).column("phase");
+  return std::count(phase.begin(), phase.end(), 3.0);
 }
 
 // --no-vision walks the protocol blind, as the driver's flag does: the half turn ends by dead

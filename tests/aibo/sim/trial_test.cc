@@ -196,6 +196,13 @@ GeneVector slipping_turn_gait() {
   return values;
 }
 
+// the body's heading in a trace frame, from the world's x axis [rad]
+double yaw_rad(const TraceFrame& f) {
+  const Eigen::Quaterniond q(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
+  const Eigen::Vector3d heading = q * Eigen::Vector3d::UnitX();
+  return std::atan2(heading.y(), heading.x());
+}
+
 // the body's yaw turned through the trace's turn frames [rad] and their duration [s]
 struct TurnTaken {
   double turned_rad = 0.0;
@@ -203,11 +210,6 @@ struct TurnTaken {
 };
 
 TurnTaken turn_taken(const std::vector<TraceFrame>& trace) {
-  const auto yaw_rad = [](const TraceFrame& f) {
-    const Eigen::Quaterniond q(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
-    const Eigen::Vector3d heading = q * Eigen::Vector3d::UnitX();
-    return std::atan2(heading.y(), heading.x());
-  };
   TurnTaken turn;
   for (std::size_t k = 1; k < trace.size(); ++k) {
     if (trace[k].phase != TrialPhase::kTurn) continue;
@@ -272,13 +274,9 @@ Eigen::Vector3d blind_walk_end(double start_yaw_rad) {
   run_trial(robot(), gait_preset("thesis-gen002"), protocol, conditions, bank, WearFeedback::kOn,
             &trace);
   const TraceFrame& f = trace.back();
-  const Eigen::Quaterniond q(f.base_pose[6], f.base_pose[3], f.base_pose[4], f.base_pose[5]);
-  const Eigen::Vector3d heading = q * Eigen::Vector3d::UnitX();
   const Eigen::Vector2d at =
       Eigen::Rotation2Dd(-start_yaw_rad) * Eigen::Vector2d(f.base_pose[0], f.base_pose[1]);
-  return {
-      std::remainder(std::atan2(heading.y(), heading.x()) - start_yaw_rad, 2.0 * std::numbers::pi),
-      at.x(), at.y()};
+  return {std::remainder(yaw_rad(f) - start_yaw_rad, 2.0 * std::numbers::pi), at.x(), at.y()};
 }
 
 // The simulated robot walks the same whichever way it faces the world's axes: a blind walk of

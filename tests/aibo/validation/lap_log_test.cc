@@ -408,6 +408,21 @@ std::pair<std::string, std::string> minimal_columns_and_fields(const std::string
   return {header, values};
 }
 
+// the header of an older rich log and its row `id` without the leading format_version value:
+// a completed trial of laps 1.640864 and 1.531728 m from geometry in 6.5 s and 6 s, with
+// `protocol_columns` and `protocol_values` (each empty or starting with a comma) after
+// distance_source
+std::pair<std::string, std::string> two_lap_rich_row(const std::string& id,
+                                                     const std::string& protocol_columns,
+                                                     const std::string& protocol_values) {
+  auto [header, values] = minimal_columns_and_fields("ERS-7," + id + ",0,2,1.586296,25.380736");
+  header = "format_version," + header +
+           ",status,abort_reason,lap1_s,lap2_s,lap1_m,lap2_m,distance_source" + protocol_columns +
+           ",telemetry";
+  values += ",ok,,6.5,6,1.640864,1.531728,geometry" + protocol_values + ",";
+  return {header, values};
+}
+
 // A rich log written before format version 2 (no format_version, no lap distances) still reads,
 // as version 1 with 1.8 m laps.
 TEST(LapLog, VersionOneRichLogStillReads) {
@@ -433,10 +448,7 @@ TEST(LapLog, VersionOneRichLogStillReads) {
 // settings; a row claiming version 3 in it is named, since its header has no protocol columns.
 TEST(LapLog, VersionTwoLogStillReads) {
   const fs::path dir = test_dir("version_two");
-  auto [header, values] = minimal_columns_and_fields("ERS-7,v2,0,2,1.586296,25.380736");
-  header = "format_version," + header +
-           ",status,abort_reason,lap1_s,lap2_s,lap1_m,lap2_m,distance_source,telemetry";
-  values += ",ok,,6.5,6,1.640864,1.531728,geometry,";
+  const auto [header, values] = two_lap_rich_row("v2", "", "");
   write_lines(dir / "v2.csv", {header, "2," + values});
   const LapLog log = read_lap_log(dir / "v2.csv");
   EXPECT_EQ(log.format_version, 2);
@@ -551,11 +563,9 @@ TEST(LapLog, ProtocolSettingsRoundTripAndAreChecked) {
 // vision without the other protocol columns is an error.
 TEST(LapLog, VersionThreeLogStillReadsAsWalkedWithVision) {
   const fs::path dir = test_dir("version_three");
-  auto [header, values] = minimal_columns_and_fields("ERS-7,v3,0,2,1.586296,25.380736");
-  header = "format_version," + header +
-           ",status,abort_reason,lap1_s,lap2_s,lap1_m,lap2_m,distance_source,box_gap_m,"
-           "start_gap_m,turn_rad_per_cycle,turn_efficiency,steering_trim_rad_per_cycle,telemetry";
-  values += ",ok,,6.5,6,1.640864,1.531728,geometry,2.2,0.2,0.2,0.7,0.02,";
+  const auto [header, values] = two_lap_rich_row(
+      "v3", ",box_gap_m,start_gap_m,turn_rad_per_cycle,turn_efficiency,steering_trim_rad_per_cycle",
+      ",2.2,0.2,0.2,0.7,0.02");
   write_lines(dir / "v3.csv", {header, "3," + values});
   const LapLog log = read_lap_log(dir / "v3.csv");
   EXPECT_EQ(log.format_version, 3);

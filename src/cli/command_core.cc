@@ -23,20 +23,9 @@ std::string number(double v) {
 }
 
 nlohmann::json plausibility_json(const aibo::Plausibility& p) {
-  return {{"stance_contact_fraction_min", p.stance_contact_fraction_min},
-          {"swing_contact_fraction_max", p.swing_contact_fraction_max},
-          {"double_touchdowns", p.double_touchdowns},
-          {"double_touchdown_rise_mm_max", p.double_touchdown_rise_mm_max},
-          {"slip_per_stance_mm_max", p.slip_per_stance_mm_max},
-          {"non_paw_contact_fraction", p.non_paw_contact_fraction},
-          {"non_paw_load_fraction", p.non_paw_load_fraction},
-          {"joint_speed_max_rad_s", p.joint_speed_max_rad_s},
-          {"joint_speed_over_no_load_fraction", p.joint_speed_over_no_load_fraction},
-          {"joint_speed_over_no_load_max", p.joint_speed_over_no_load_max},
-          {"torque_limited_fraction", p.torque_limited_fraction},
-          {"stance_sag_mm", p.stance_sag_mm},
-          {"walk_sag_mm", p.walk_sag_mm},
-          {"cost_of_transport", p.cost_of_transport}};
+  nlohmann::json out = nlohmann::json::object();
+  aibo::visit_plausibility(p, [&out](const char* key, const auto& value) { out[key] = value; });
+  return out;
 }
 
 // every warning kind by name: how often, and where first (null when never)

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "aibo/sim/plausibility.h"
 #include "aibo/walk/gait_genes.h"
 
 namespace wearlab::study {
@@ -77,6 +78,12 @@ void visit_fields(State& s, Visit&& visit) {
   visit("rainflow", s.rainflow);
 }
 
+// a walked trial's plausibility measures, under their keys in `wearlab trial --json`
+template <RecordOf<aibo::Plausibility> Plausibility, class Visit>
+void visit_fields(Plausibility& p, Visit&& visit) {
+  aibo::visit_plausibility(p, visit);
+}
+
 template <RecordOf<wear::ServoBankState> Bank, class Visit>
 void visit_fields(Bank& b, Visit&& visit) {
   visit("time_s", b.time_s);
@@ -116,6 +123,9 @@ json json_value(double v) {
   return v;
 }
 json json_value(long v) {
+  return v;
+}
+json json_value(int v) {
   return v;
 }
 json json_value(bool v) {
@@ -220,6 +230,10 @@ void read_value(const json& j, double& v) {
 // counters and the candidate index
 void read_value(const json& j, long& v) {
   v = integer(j, 0, kMaxCount);
+}
+// a count of events within one trial
+void read_value(const json& j, int& v) {
+  v = static_cast<int>(integer(j, 0, std::numeric_limits<int>::max()));
 }
 void read_value(const json& j, bool& v) {
   if (!j.is_boolean()) throw std::invalid_argument("expected true or false, got " + j.dump());
@@ -391,6 +405,16 @@ JournalEntry entry_from_json(const json& j, const wear::ServoTable& table) {
     e.bank.emplace();
     read_fields(j.at("bank"), *e.bank, "bank");
   }
+  // a walked proposal's plausibility; a journal from before it was recorded has none
+  if (j.contains("plausibility")) {
+    if (!r.trial) throw std::invalid_argument("plausibility: present for a rejected proposal");
+    r.plausibility.emplace();
+    try {
+      read_fields(j.at("plausibility"), *r.plausibility, "plausibility");
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(std::string("plausibility: ") + err.what());
+    }
+  }
   return e;
 }
 
@@ -409,6 +433,7 @@ std::string journal_line(const ProposalRecord& r, const wear::ServoBankState& ba
   json servos = json::array();
   for (const aibo::ServoTrialSummary& s : r.servos) servos.push_back(write_fields(s));
   j["servos"] = servos;
+  if (r.plausibility) j["plausibility"] = write_fields(*r.plausibility);
   if (r.trial) j["bank"] = write_fields(bank);
   return j.dump();
 }

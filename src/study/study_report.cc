@@ -5,8 +5,10 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <sstream>
 
+#include "aibo/sim/plausibility.h"
 #include "aibo/walk/gait_genes.h"
 #include "deal/random.h"
 #include "study/output_files.h"
@@ -30,6 +32,27 @@ std::string prefix(const StudySpec& spec, const RunRecord& run) {
 std::string gene_header() {
   std::string out;
   for (int g = 1; g <= aibo::kGeneCount; ++g) out += (g < 10 ? ",g0" : ",g") + std::to_string(g);
+  return out;
+}
+
+// ",stance_contact_fraction_min,...": the plausibility measures' keys, in their order
+std::string plausibility_header() {
+  std::string out;
+  const aibo::Plausibility any;
+  aibo::visit_plausibility(any,
+                           [&out](const char* key, const auto&) { out += std::string(",") + key; });
+  return out;
+}
+
+// the plausibility measures' cells: empty for a proposal that was not walked, or a trial whose
+// journal line predates them
+std::string plausibility_cells(const std::optional<aibo::Plausibility>& p) {
+  std::string out;
+  const aibo::Plausibility measures = p.value_or(aibo::Plausibility{});
+  aibo::visit_plausibility(measures, [&](const char*, const auto& value) {
+    out += ",";
+    if (p) out += format_number(static_cast<double>(value));
+  });
   return out;
 }
 
@@ -104,7 +127,8 @@ std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
          "best_speed_cm_s,best_true_speed_cm_s,fell,energy_j,life_used_max,life_used_sum,"
          "winding_peak_c"
       << gene_header()
-      << ",phase,origin,clamped,true_speed_cm_s,end_reason,life_used_max_low,life_used_max_high\n";
+      << ",phase,origin,clamped,true_speed_cm_s,end_reason,life_used_max_low,life_used_max_high"
+      << plausibility_header() << "\n";
   for (const RunRecord& run : runs) {
     for (const ProposalRecord& p : run.proposals) {
       const bool evaluated = p.trial.has_value();
@@ -123,7 +147,7 @@ std::string trials_csv(const StudySpec& spec, const std::vector<RunRecord>& runs
           << (evaluated ? format_number(p.true_speed_cm_s) : "") << ","
           << (p.end_reason ? aibo::trial_end_reason_name(*p.end_reason) : "") << ","
           << format_number(p.life_used_max_low) << "," << format_number(p.life_used_max_high)
-          << "\n";
+          << plausibility_cells(p.plausibility) << "\n";
     }
   }
   return out.str();

@@ -264,6 +264,7 @@ class RunExecutor {
       r.life_used_sum = t.life_used_sum;
       r.winding_peak_c = t.winding_peak_c;
       r.servos = t.servos;
+      r.plausibility = t.plausibility;
       fill_best(stage, r);
     }
     append_line_durably(journal, journal_line(r, bank_.snapshot()));

@@ -61,6 +61,9 @@ struct ProposalRecord {
   double life_used_sum = 0.0;       ///< sum of the servos' life used after this proposal [-]
   double winding_peak_c = 0.0;      ///< hottest winding in this trial [°C]
   std::vector<aibo::ServoTrialSummary> servos;  ///< per servo (evaluated only)
+  /// The trial's physics plausibility measures (`aibo::Plausibility`); empty when not walked,
+  /// and for a trial read from a journal written before they were recorded.
+  std::optional<aibo::Plausibility> plausibility;
 
   /// Whether its trial ended in a fall.
   bool fell() const { return end_reason == aibo::TrialEndReason::kFell; }

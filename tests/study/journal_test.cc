@@ -7,11 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "aibo/sim/plausibility.h"
 #include "wear/servo_params.h"
 
 namespace wearlab::study {
@@ -354,6 +356,55 @@ TEST(Journal, MissingKeyIsNamed) {
   nlohmann::json c = j;
   c["phase"] = "warmup";
   EXPECT_NE(message(c).find("warmup"), std::string::npos) << message(c);
+}
+
+// a walked trial's plausibility measures read back one by one; a line from before they were
+// recorded reads as none; on a rejected proposal, or with a measure missing, a line is refused
+TEST(Journal, PlausibilityReadsBackMeasureByMeasure) {
+  ProposalRecord r = walked(0, 1);
+  r.plausibility.emplace();
+  // the n-th measure is n, or n + 0.25 where it is not a count
+  const auto nth = []<class T>(int n, const T&) {
+    return std::is_integral_v<T> ? T(n) : T(n + 0.25);
+  };
+  int index = 0;
+  aibo::visit_plausibility(*r.plausibility,
+                           [&](const char*, auto& value) { value = nth(++index, value); });
+  const std::string line = journal_line(r, {});
+  const JournalEntry e = parse_journal_line(line, table());
+  ASSERT_TRUE(e.record.plausibility.has_value());
+  int checked = 0;
+  aibo::visit_plausibility(*e.record.plausibility, [&](const char* key, const auto& value) {
+    EXPECT_EQ(value, nth(++checked, value)) << key;
+  });
+  EXPECT_EQ(checked, 14);
+  EXPECT_EQ(e.record.plausibility->double_touchdowns, 3);
+  EXPECT_EQ(e.record.plausibility->cost_of_transport, 14.25);
+
+  nlohmann::json older = nlohmann::json::parse(line);
+  older.erase("plausibility");
+  EXPECT_FALSE(parse_journal_line(older.dump(), table()).record.plausibility.has_value());
+
+  const auto message = [](const nlohmann::json& bad) {
+    try {
+      parse_journal_line(bad.dump(), table());
+    } catch (const std::invalid_argument& err) {
+      return std::string(err.what());
+    }
+    return std::string("accepted");
+  };
+  nlohmann::json on_rejected = nlohmann::json::parse(journal_line(rejected(1), {}));
+  on_rejected["plausibility"] = nlohmann::json::parse(line)["plausibility"];
+  EXPECT_NE(message(on_rejected).find("plausibility: present for a rejected proposal"),
+            std::string::npos)
+      << message(on_rejected);
+  nlohmann::json missing = nlohmann::json::parse(line);
+  missing["plausibility"].erase("walk_sag_mm");
+  EXPECT_NE(message(missing).find("plausibility: missing key 'walk_sag_mm'"), std::string::npos)
+      << message(missing);
+  nlohmann::json negative = nlohmann::json::parse(line);
+  negative["plausibility"]["double_touchdowns"] = -1;
+  EXPECT_NE(message(negative).find("double_touchdowns"), std::string::npos) << message(negative);
 }
 
 }  // namespace

@@ -206,5 +206,39 @@ TEST(StudyReport, TrialsCsvHasDesignColumnsAndRows) {
   EXPECT_TRUE(saw_rejected);
 }
 
+// trials.csv ends with the plausibility measures under their `wearlab trial --json` keys: a
+// walked trial's values in their columns, empty cells for a rejected proposal
+TEST(StudyReport, TrialsCsvEndsWithThePlausibilityMeasures) {
+  RunRecord run{0, 1, 11, true, {walked(1, 30, 30, 0.1)}};
+  run.proposals[0].plausibility.emplace();
+  run.proposals[0].plausibility->double_touchdowns = 7;
+  run.proposals[0].plausibility->slip_per_stance_mm_max = 2.5;
+  run.proposals[0].plausibility->cost_of_transport = 4.25;
+  run.proposals.push_back(rejected_after(run.proposals[0]));
+  run.proposals[1].plausibility.reset();
+  std::istringstream lines(trials_csv(two_learner_spec(), {run}));
+  std::string header;
+  std::string walked_row;
+  std::string rejected_row;
+  std::getline(lines, header);
+  std::getline(lines, walked_row);
+  std::getline(lines, rejected_row);
+  const std::string keys =
+      ",life_used_max_high,stance_contact_fraction_min,swing_contact_fraction_max,"
+      "double_touchdowns,double_touchdown_rise_mm_max,slip_per_stance_mm_max,"
+      "non_paw_contact_fraction,non_paw_load_fraction,joint_speed_max_rad_s,"
+      "joint_speed_over_no_load_fraction,joint_speed_over_no_load_max,torque_limited_fraction,"
+      "stance_sag_mm,walk_sag_mm,cost_of_transport";
+  ASSERT_GE(header.size(), keys.size());
+  EXPECT_EQ(header.substr(header.size() - keys.size()), keys);
+  // the last fourteen cells: stance contact 1 (the default), 7 touchdowns, 2.5 mm, 4.25
+  const std::string walked_tail = ",1,0,7,0,2.5,0,0,0,0,0,0,0,0,4.25";
+  ASSERT_GE(walked_row.size(), walked_tail.size());
+  EXPECT_EQ(walked_row.substr(walked_row.size() - walked_tail.size()), walked_tail) << walked_row;
+  const std::string empty_tail(14, ',');
+  EXPECT_EQ(rejected_row.substr(rejected_row.size() - empty_tail.size() - 1), "0" + empty_tail)
+      << rejected_row;
+}
+
 }  // namespace
 }  // namespace wearlab::study

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include <sys/wait.h>
@@ -15,8 +16,10 @@
 
 #include <gtest/gtest.h>
 
+#include "aibo/sim/trial.h"
 #include "aibo/walk/gait_genes.h"
 #include "deal/learner_factory.h"
+#include "deal/random.h"
 #include "study/folder_lock.h"
 #include "study/journal.h"
 #include "study/study_runner.h"
@@ -97,6 +100,39 @@ TEST_F(TinyStudy, WritesEveryFile) {
     const int code = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     EXPECT_TRUE(code == 0 || code == 77) << "check_csv.py exit code " << code;
   }
+}
+
+// a run's first trial carries the plausibility measures of the same trial walked by hand: the
+// same genes, the conditions drawn from the run's seed, an unworn bank; trials.csv names them
+TEST_F(TinyStudy, TrialCarriesThePlausibilityOfItsWalk) {
+  const StudySpec spec = parse_study_spec(kTinySpec, "tiny.toml", WEARLAB_DATA_DIR);
+  const StudyContext context(spec);
+  const RunRecord& run = outcome_->runs.at(1);
+  const ProposalRecord& first = run.proposals.at(0);
+  ASSERT_EQ(first.trial, 1);
+  ASSERT_TRUE(first.plausibility.has_value());
+  deal::Rng noise(deal::derive_seed(context.run_seed(run.seed), "trial-1"));
+  const aibo::TrialConditions conditions =
+      aibo::draw_conditions(spec.noise, context.protocol().laps, noise);
+  wear::ServoBank bank(context.robot().servo_table());
+  const aibo::TrialResult by_hand = aibo::run_trial(
+      context.robot(), aibo::GaitGenes::from_vector(first.genes), context.protocol(), conditions,
+      bank, spec.wear_feedback ? aibo::WearFeedback::kOn : aibo::WearFeedback::kOff);
+  EXPECT_EQ(first.speed_cm_s, by_hand.speed_cm_s);
+  int measures = 0;
+  aibo::visit_plausibility(by_hand.plausibility, [&](const char* key, const auto& value) {
+    ++measures;
+    aibo::visit_plausibility(*first.plausibility, [&](const char* k, const auto& recorded) {
+      if (std::string_view(k) == key) {
+        EXPECT_EQ(recorded, value) << key;
+      }
+    });
+  });
+  EXPECT_EQ(measures, 14);
+  EXPECT_GT(first.plausibility->joint_speed_max_rad_s, 0.0);
+  const std::string trials = slurp(*out_ / "trials.csv");
+  EXPECT_NE(trials.substr(0, trials.find('\n')).find(",stance_contact_fraction_min,"),
+            std::string::npos);
 }
 
 // [search] narrows the learners' box: the context's space carries the limits (steps within

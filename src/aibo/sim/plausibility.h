@@ -6,6 +6,8 @@
 /// here.
 
 #include <array>
+#include <concepts>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -79,6 +81,28 @@ struct Plausibility {
   /// Electrical energy / (m g × horizontal distance walked) [-]; 0 when nothing was walked.
   double cost_of_transport = 0.0;
 };
+
+/// Calls `visit(key, field)` for every measure of `p` (a Plausibility, const or not), under
+/// its key in `wearlab trial --json` "plausibility": the one list of the measures that the
+/// trial's JSON, the study's journal and the study's trials.csv columns are written from.
+template <class P, class Visit>
+requires std::same_as<std::remove_const_t<P>, Plausibility>
+void visit_plausibility(P& p, Visit&& visit) {
+  visit("stance_contact_fraction_min", p.stance_contact_fraction_min);
+  visit("swing_contact_fraction_max", p.swing_contact_fraction_max);
+  visit("double_touchdowns", p.double_touchdowns);
+  visit("double_touchdown_rise_mm_max", p.double_touchdown_rise_mm_max);
+  visit("slip_per_stance_mm_max", p.slip_per_stance_mm_max);
+  visit("non_paw_contact_fraction", p.non_paw_contact_fraction);
+  visit("non_paw_load_fraction", p.non_paw_load_fraction);
+  visit("joint_speed_max_rad_s", p.joint_speed_max_rad_s);
+  visit("joint_speed_over_no_load_fraction", p.joint_speed_over_no_load_fraction);
+  visit("joint_speed_over_no_load_max", p.joint_speed_over_no_load_max);
+  visit("torque_limited_fraction", p.torque_limited_fraction);
+  visit("stance_sag_mm", p.stance_sag_mm);
+  visit("walk_sag_mm", p.walk_sag_mm);
+  visit("cost_of_transport", p.cost_of_transport);
+}
 
 /// Horizontal travel [m] of the material point of a ball of radius `radius_m` that is its lowest
 /// point (world −z) in pose `from`, when the ball moves to pose `to`. A ball rolling without

@@ -21,11 +21,20 @@ study hands over, beside what it does with the gaits it was validated on.
 
     /usr/bin/python3 bench/study_envelope.py wearlab-out/thesis --plausibility --jobs 2
 
+With --walked it reads instead the plausibility keys that trials.csv carries for every
+evaluated trial, as the study walked it (under its noise, on its worn robot; docs/study.md),
+and prints per learner how many of its trials meet each target and the median share of
+walking frames with a lower leg, the body or the head on the ground: where each learner's
+search went in the simulator's physics, not only where it ended.
+
+    /usr/bin/python3 bench/study_envelope.py wearlab-out/baselines --walked
+
 Standard library only.
 """
 import argparse
 import concurrent.futures
 import os
+import statistics
 import sys
 import tempfile
 
@@ -132,6 +141,39 @@ def plausibility_table(logged, walked):
     return lines
 
 
+# the keys --walked counts trials against: every key with a target but the standing sag, which
+# is the stand before the walk and hardly varies between gaits
+WALKED = [t for t in PLAUSIBILITY if t[3] is not None]
+
+
+def walked_table(evaluated):
+    """The lines of the --walked table: per learner, in first-seen order, its evaluated trials
+    that carry the plausibility keys, the share of them meeting each target of WALKED, and
+    their median `non_paw_contact_fraction`. Trials without the keys (a study resumed from a
+    journal written before they were recorded) are counted apart."""
+    missing = [k for k, *_ in WALKED if evaluated and k not in evaluated[0]]
+    if missing:
+        fail(f"trials.csv has no column '{missing[0]}': a study written before trials.csv "
+             "carried the plausibility keys (docs/study.md); --walked needs them")
+    learners = {}
+    for t in evaluated:
+        learners.setdefault(t["learner"], []).append(t)
+    head = " | ".join(f"{label} {target}" for _, label, target, _ in WALKED)
+    lines = [f"| learner | trials | {head} | lower legs, body or head on the ground, median |"
+             f" trials without the keys |", "|---|---|" + "---|" * (len(WALKED) + 2)]
+    for learner, rows in learners.items():
+        known = [r for r in rows if r[WALKED[0][0]] != ""]
+        cells = []
+        for key, _, _, test in WALKED:
+            meeting = sum(1 for r in known if test(float(r[key])))
+            cells.append(f"{100 * meeting / len(known):.0f} %" if known else "—")
+        ground = (f"{statistics.median(float(r['non_paw_contact_fraction']) for r in known):.2f}"
+                  if known else "—")
+        lines.append(f"| {learner} | {len(known)} | " + " | ".join(cells) +
+                     f" | {ground} | {len(rows) - len(known)} |")
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("study", help="a study's output folder (its trials.csv)")
@@ -145,6 +187,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=2, help="trials walked at once (--plausibility)")
     ap.add_argument("--urdf", help="walk them on this robot description (--plausibility; "
                     "default: wearlab's)")
+    ap.add_argument("--walked", action="store_true",
+                    help="count each learner's trials against the targets, from the "
+                    "plausibility keys in trials.csv")
     args = ap.parse_args()
     if args.jobs < 1:
         fail(f"--jobs: {args.jobs} (expected at least 1)")
@@ -188,6 +233,9 @@ def main():
             walked = walk_gaits(args.wearlab, path, incumbent_log(runs, path), args.jobs, extra)
         print()
         print("\n".join(plausibility_table(list(logged.values()), list(walked.values()))))
+    if args.walked:
+        print()
+        print("\n".join(walked_table(evaluated)))
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
 """ctest driver for bench/study_envelope.py: the envelope of a constructed lap log (a fallen
 trial left out), the incumbents of a constructed study's trials, each placed against it, the
 printed shares against hand-counted ones, with --plausibility the keys of the walked gaits
-against `wearlab trial` itself, and its errors.
+against `wearlab trial` itself, with --walked the shares of a constructed study's trials that
+meet each target, and its errors.
 
 Usage: python3 tests/bench/study_envelope_test.py --source REPO --tmp DIR --wearlab BINARY
 Exit code 0 when every check passes, 1 when one fails.
@@ -110,6 +111,40 @@ def main():
                                                            "robots/aibo_ers7/aibo_ers7.urdf"))
         if code != 0 or urdf_lines != lines:
             failures.append(f"--urdf with the shipped robot: exit {code}, {err}, {urdf_lines}")
+
+    # --walked: learner x walks two trials with the keys, one meeting every target, one
+    # meeting only the stance contact, and one resumed from an old journal without them;
+    # learner y walks one trial with a lower leg on the ground in 40 % of its frames
+    good = {"stance_contact_fraction_min": "0.95", "double_touchdowns": "0",
+            "double_touchdown_rise_mm_max": "0", "slip_per_stance_mm_max": "1.5",
+            "joint_speed_over_no_load_max": "1.05", "walk_sag_mm": "0.8",
+            "swing_contact_fraction_max": "0", "non_paw_contact_fraction": "0",
+            "non_paw_load_fraction": "0", "torque_limited_fraction": "0.1",
+            "cost_of_transport": "3"}
+    poor = {**good, "double_touchdowns": "3", "slip_per_stance_mm_max": "9",
+            "joint_speed_over_no_load_max": "1.4", "walk_sag_mm": "2.5",
+            "swing_contact_fraction_max": "0.3", "non_paw_contact_fraction": "0.2"}
+    unknown = {k: "" for k in good}
+    leaning = {**good, "non_paw_contact_fraction": "0.4"}
+    keyed = [{**trial("x", 30.0, "true", 30.0, 2.4, 13.2), **good},
+             {**trial("x", 31.0, "true", 31.0, 2.4, 13.2), **poor},
+             {**trial("x", 32.0, "true", 31.0, 2.4, 13.2), **unknown},
+             {**trial("x", 33.0, "false", 31.0, 2.4, 13.2), **unknown},
+             {**trial("y", 28.0, "true", 28.0, 2.1, 12.0), **leaning}]
+    keyed_study = os.path.join(args.tmp, "keyed")
+    os.makedirs(keyed_study, exist_ok=True)
+    write_csv(os.path.join(keyed_study, "trials.csv"), keyed, list(keyed[0]))
+    code, lines, err = run(script, keyed_study, "--log", os.path.join(args.tmp, "log.csv"),
+                           "--walked")
+    if code != 0:
+        failures.append(f"--walked exit {code}: {err}")
+    for want in ("| x | 2 | 100 % | 50 % | 50 % | 50 % | 50 % | 50 % | 50 % | 0.10 | 1 |",
+                 "| y | 1 | 100 % | 100 % | 100 % | 100 % | 100 % | 100 % | 0 % | 0.40 | 0 |"):
+        if want not in lines:
+            failures.append(f"--walked: no line {want!r} in {lines}")
+    check_refused(failures, "--walked without the keys", script,
+                  [study, "--log", os.path.join(args.tmp, "log.csv"), "--walked"],
+                  "no column 'stance_contact_fraction_min'")
 
     # bad input: no trials.csv, a gene that is not one, a log without a gene column
     check_refused(failures, "no study", script, [os.path.join(args.tmp, "none")], "no such file")

@@ -82,6 +82,16 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// the error parsing the line `bad` throws, or "accepted"
+std::string message(const nlohmann::json& bad) {
+  try {
+    parse_journal_line(bad.dump(), table());
+  } catch (const std::invalid_argument& e) {
+    return std::string(e.what());
+  }
+  return std::string("accepted");
+}
+
 // a line reads back to the record that wrote it, field by field
 TEST(Journal, LineReadsBackToTheRecordThatWroteIt) {
   wear::ServoBankState bank;
@@ -339,14 +349,6 @@ TEST(Journal, OtherVersionIsRefusedEvenOnTheLastLine) {
 // a missing field is named by its key, in a proposal and in a servo state
 TEST(Journal, MissingKeyIsNamed) {
   const nlohmann::json j = nlohmann::json::parse(journal_line(walked(0, 1), {}));
-  const auto message = [](const nlohmann::json& bad) {
-    try {
-      parse_journal_line(bad.dump(), table());
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   nlohmann::json a = j;
   a.erase("energy_j");
   EXPECT_NE(message(a).find("'energy_j'"), std::string::npos) << message(a);
@@ -385,14 +387,6 @@ TEST(Journal, PlausibilityReadsBackMeasureByMeasure) {
   older.erase("plausibility");
   EXPECT_FALSE(parse_journal_line(older.dump(), table()).record.plausibility.has_value());
 
-  const auto message = [](const nlohmann::json& bad) {
-    try {
-      parse_journal_line(bad.dump(), table());
-    } catch (const std::invalid_argument& err) {
-      return std::string(err.what());
-    }
-    return std::string("accepted");
-  };
   nlohmann::json on_rejected = nlohmann::json::parse(journal_line(rejected(1), {}));
   on_rejected["plausibility"] = nlohmann::json::parse(line)["plausibility"];
   EXPECT_NE(message(on_rejected).find("plausibility: present for a rejected proposal"),

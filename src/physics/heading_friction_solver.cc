@@ -7,12 +7,15 @@
 namespace wearlab::physics {
 namespace {
 
-// the friction rows of a contact with normal `n` on multibody `body`: along its heading
-// projected onto the contact plane, and across it (Bullet's btPlaneSpace1 where the heading
-// is normal to the plane)
-void heading_rows(const btMultiBody& body, const btVector3& n, btVector3& along,
+// the heading of multibody `body` in the world: its base's x axis
+btVector3 base_heading(const btMultiBody& body) {
+  return quatRotate(body.getWorldToBaseRot().inverse(), btVector3(1, 0, 0));
+}
+
+// the friction rows of a contact with normal `n`: along `heading` projected onto the contact
+// plane, and across it (Bullet's btPlaneSpace1 where the heading is normal to the plane)
+void heading_rows(const btVector3& heading, const btVector3& n, btVector3& along,
                   btVector3& across) {
-  const btVector3 heading = quatRotate(body.getWorldToBaseRot().inverse(), btVector3(1, 0, 0));
   along = heading - n * heading.dot(n);
   if (along.length2() < btScalar(1e-12)) {
     btPlaneSpace1(n, along, across);
@@ -45,7 +48,8 @@ void HeadingFrictionSolver::convert_manifold(btPersistentManifold* manifold,
   auto* object_b = const_cast<btCollisionObject*>(manifold->getBody1());
   const int solver_a = body_a != nullptr ? -1 : getOrInitSolverBody(*object_a, info.m_timeStep);
   const int solver_b = body_b != nullptr ? -1 : getOrInitSolverBody(*object_b, info.m_timeStep);
-  const btMultiBody& robot = body_a != nullptr ? *body_a : *body_b;
+  // one heading for every point of the manifold: the base does not move within the conversion
+  const btVector3 heading = base_heading(body_a != nullptr ? *body_a : *body_b);
 
   for (int p = 0; p < manifold->getNumContacts(); ++p) {
     btManifoldPoint& cp = manifold->getContactPoint(p);
@@ -76,7 +80,7 @@ void HeadingFrictionSolver::convert_manifold(btPersistentManifold* manifold,
     // the two friction rows along and across the heading, warm-started with last step's
     // friction impulse resolved onto them (a new point has none)
     btVector3 along, across;
-    heading_rows(robot, cp.m_normalWorldOnB, along, across);
+    heading_rows(heading, cp.m_normalWorldOnB, along, across);
     const btVector3 lateral_n_s = cp.m_appliedImpulseLateral1 * cp.m_lateralFrictionDir1 +
                                   cp.m_appliedImpulseLateral2 * cp.m_lateralFrictionDir2;
     cp.m_lateralFrictionDir1 = along;

@@ -25,4 +25,6 @@ if(EXISTS /usr/bin/python3)
     --wearlab $<TARGET_FILE:wearlab>)
   add_bench_script_test(TimeStepWalksEachStepAsTheTrialDoes time_step
     --wearlab $<TARGET_FILE:wearlab>)
+  add_bench_script_test(StudyBandRunsTheSpecOnEachVariantOfTheRobot study_band
+    --wearlab $<TARGET_FILE:wearlab>)
 endif()

@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """A study across a band of robots: runs one study spec on several variants of the robot (a
-simulator parameter's values, or the lower legs' collision boxes) with the same seeds, and
-prints, per learner, the median best true speed and the median life used at the end on each
-variant, each variant's order of the learners by speed and by wear, and whether each order
-holds across the band. A ranking that changes inside the band of an unmeasured number is not a
+simulator parameter's values, a servo table key's values, or the lower legs' collision boxes)
+with the same seeds, and prints, per learner, the median best true speed and the median life
+used at the end on each variant; then each variant's order of the learners by speed, by wear,
+and by wear at the servo table's own least-damage and most-damage band ends, and whether each
+order holds across the band. A ranking that changes inside the band of an unmeasured number is not a
 finding about the learners (docs/fidelity.md, "What the checks say together").
 
     /usr/bin/python3 bench/study_band.py studies/quick.toml --seeds 5 --out DIR \
         --param torque_scale 1,1.4,2
+    /usr/bin/python3 bench/study_band.py studies/quick.toml --seeds 5 --out DIR \
+        --servos-param fatigue_safety_factor 1.25,1.5
     /usr/bin/python3 bench/study_band.py studies/quick.toml --seeds 5 --out DIR \
         --lower-legs shipped,none,long
 
@@ -131,22 +134,55 @@ def derived_spec(spec_text, name_suffix, seeds, robot):
     return out
 
 
-def variants(args, work):
-    """(value, label, [robot] table) for each variant of the band; writes the files they need."""
+def numbers(option, name, values):
+    """The comma-separated `values` of `option NAME VALUES`, each checked to be a number."""
+    values = values.split(",")
+    for value in values:
+        try:
+            float(value)
+        except ValueError:
+            fail(f"{option} {name}: '{value}' is not a number")
+    return values
+
+
+def servo_table_with(table_text, key, value):
+    """The servo table's text with the one line `key = ...` given `value` (its comment kept)."""
+    line = re.compile(rf"^(\s*{re.escape(key)}\s*=\s*)([^#\n]*?)([ \t]*(#.*)?)$", re.M)
+    found = line.findall(table_text)
+    if len(found) != 1:
+        raise ValueError(f"servo table key '{key}': found on {len(found)} lines, expected 1")
+    return line.sub(lambda m: m.group(1) + value + m.group(3), table_text)
+
+
+def variants(args, work, spec_robot):
+    """(value, label, [robot] table) for each variant of the band; writes the files they need.
+    `spec_robot` is the spec's own [robot] table (its servo table is the one --servos-param
+    edits; relative paths are the repository's, as wearlab reads them)."""
     if args.param:
         name, values = args.param
-        values = values.split(",")
-        for value in values:
-            try:
-                float(value)
-            except ValueError:
-                fail(f"--param {name}: '{value}' is not a number")
         out = []
-        for value in values:
+        for value in numbers("--param", name, values):
             path = os.path.join(work, f"params-{name}-{value}.toml")
             with open(path, "w") as f:
                 f.write(f"[simulator]\n{name} = {value}\n")
             out.append((value, f"{name}={value}", {"params": path}))
+        return out
+    if args.servos_param:
+        key, values = args.servos_param
+        source = os.path.join(REPO, spec_robot.get("servos", SERVOS))
+        try:
+            with open(source) as f:
+                table = f.read()
+            tables = [(v, servo_table_with(table, key, v))
+                      for v in numbers("--servos-param", key, values)]
+        except (OSError, ValueError) as e:
+            fail(f"--servos-param: {source}: {e}")
+        out = []
+        for value, text in tables:
+            path = os.path.join(work, f"servos-{key}-{value}.toml")
+            with open(path, "w") as f:
+                f.write(text)
+            out.append((value, f"{key}={value}", {"servos": path}))
         return out
     with open(URDF) as f:
         shipped = f.read()
@@ -164,7 +200,7 @@ def variants(args, work):
         if not os.path.exists(meshes):
             os.symlink(os.path.join(REPO, "robots/aibo_ers7/meshes"), meshes)
         out.append((variant, f"lower-legs={variant}",
-                    {"urdf": os.path.join(folder, "aibo_ers7.urdf"), "servos": SERVOS}))
+                    {"urdf": os.path.join(folder, "aibo_ers7.urdf")}))
     return out
 
 
@@ -192,18 +228,34 @@ def check_reused(folder, derived_text):
 
 
 def learner_medians(study_dir):
-    """learner -> (median best true speed [cm/s], median life used at the end [%], median
-    share of walking frames with a lower leg, the body or the head on the ground over its
-    walked trials, or None without trials.csv's plausibility columns), in summary.csv's order."""
+    """learner -> its medians over the study's runs, in summary.csv's order: `speed`, the best
+    true speed [cm/s]; `life`, the life used at the end [%]; `life_low` and `life_high`, the same
+    with the servo table's least-damage and most-damage band (runs.csv) [%]; `ground`, the share
+    of walking frames with a lower leg, the body or the head on the ground, over the learner's
+    walked trials (None without trials.csv's plausibility columns)."""
     summary = os.path.join(study_dir, "summary.csv")
-    if not os.path.exists(summary):
-        fail(f"{summary}: missing; the study did not finish")
+    runs_path = os.path.join(study_dir, "runs.csv")
+    for path in (summary, runs_path):
+        if not os.path.exists(path):
+            fail(f"{path}: missing; the study did not finish")
     out = {}
     with open(summary, newline="") as f:
         for row in csv.DictReader(f):
             if row["learner"] not in out:
-                out[row["learner"]] = [float(row["best_true_speed_cm_s_median"]),
-                                       100.0 * float(row["life_used_final_median"]), None]
+                out[row["learner"]] = {"speed": float(row["best_true_speed_cm_s_median"]),
+                                       "life": 100.0 * float(row["life_used_final_median"]),
+                                       "ground": None}
+    bands = {}
+    with open(runs_path, newline="") as f:
+        for row in csv.DictReader(f):  # a run's rows (one per target) repeat its final wear
+            bands.setdefault(row["learner"], {})[row["seed"]] = (
+                float(row["life_used_max_low"]), float(row["life_used_max_high"]))
+    for learner, medians in out.items():
+        runs = list(bands.get(learner, {}).values())
+        if not runs:
+            fail(f"{runs_path}: no run of learner {learner}")
+        medians["life_low"] = 100.0 * statistics.median(low for low, _ in runs)
+        medians["life_high"] = 100.0 * statistics.median(high for _, high in runs)
     trials = os.path.join(study_dir, "trials.csv")
     if os.path.exists(trials):
         shares = {}
@@ -213,17 +265,25 @@ def learner_medians(study_dir):
                 if value and row["learner"] in out:
                     shares.setdefault(row["learner"], []).append(float(value))
         for learner, values in shares.items():
-            out[learner][2] = statistics.median(values)
-    return {k: tuple(v) for k, v in out.items()}
+            out[learner]["ground"] = statistics.median(values)
+    return out
 
 
-def order(medians, index, reverse):
-    """The learners sorted by medians[learner][index] (fastest first with reverse)."""
-    return [k for k, _ in sorted(medians.items(), key=lambda kv: kv[1][index], reverse=reverse)]
+# the orders the report gives: (what, field, largest first, the medians' format)
+ORDERS = (("speed (fastest first)", "speed", True, ".2f"),
+          ("wear (least first)", "life", False, ".3g"),
+          ("wear at the servo table's least-damage end (least first)", "life_low", False, ".3g"),
+          ("wear at the servo table's most-damage end (least first)", "life_high", False, ".3g"))
+
+
+def order(medians, field, reverse):
+    """The learners sorted by medians[learner][field] (largest first with reverse)."""
+    return sorted(medians, key=lambda learner: medians[learner][field], reverse=reverse)
 
 
 def band_report(labels, medians):
-    """The printed lines: the medians table, each variant's orders and whether they hold."""
+    """The printed lines: the medians table, each variant's orders (with the medians) and
+    whether each order holds across the band."""
     learners = list(medians[0])
     for m, label in zip(medians, labels):
         if list(m) != learners:
@@ -233,17 +293,17 @@ def band_report(labels, medians):
              f"| lower leg, body or head on the ground [median share of frames], {head} |",
              "|---|---|---|---|"]
     for learner in learners:
-        speed = " / ".join(f"{m[learner][0]:.2f}" for m in medians)
-        life = " / ".join(f"{m[learner][1]:.4f}" for m in medians)
-        ground = " / ".join("—" if m[learner][2] is None else f"{m[learner][2]:.2f}"
+        speed = " / ".join(f"{m[learner]['speed']:.2f}" for m in medians)
+        life = " / ".join(f"{m[learner]['life']:.4f}" for m in medians)
+        ground = " / ".join("—" if m[learner]["ground"] is None else f"{m[learner]['ground']:.2f}"
                             for m in medians)
         lines.append(f"| {learner} | {speed} | {life} | {ground} |")
-    lines.append("")
-    for what, index, reverse in (("speed (fastest first)", 0, True),
-                                 ("wear (least first)", 1, False)):
-        orders = [order(m, index, reverse) for m in medians]
-        for label, o in zip(labels, orders):
-            lines.append(f"order by {what} at {label}: {', '.join(o)}")
+    for what, field, reverse, form in ORDERS:
+        lines.append("")
+        orders = [order(m, field, reverse) for m in medians]
+        for label, o, m in zip(labels, orders, medians):
+            ranked = ", ".join(f"{learner} {m[learner][field]:{form}}" for learner in o)
+            lines.append(f"order by {what} at {label}: {ranked}")
         held = all(o == orders[0] for o in orders)
         lines.append(f"order by {what}: {'the same' if held else 'not the same'} "
                      f"across the band")
@@ -257,6 +317,9 @@ def main():
     band = ap.add_mutually_exclusive_group(required=True)
     band.add_argument("--param", nargs=2, metavar=("NAME", "VALUES"),
                       help="a simulator parameter (docs/calibration.md) and comma-separated values")
+    band.add_argument("--servos-param", nargs=2, metavar=("KEY", "VALUES"),
+                      help="a servo table key (robots/aibo_ers7/servos.toml) and comma-separated "
+                           "values")
     band.add_argument("--lower-legs", help=f"comma-separated: {', '.join(LOWER_LEG_VARIANTS)}")
     ap.add_argument("--seeds", type=int, help="seeds per learner (default: the spec's)")
     ap.add_argument("--reuse", action="append", default=[], metavar="VALUE=FOLDER",
@@ -281,7 +344,7 @@ def main():
             fail(f"--reuse '{item}'; expected VALUE=FOLDER")
         reuse[label] = folder
     labels, medians = [], []
-    for value, label, robot in variants(args, args.out):
+    for value, label, robot in variants(args, args.out, tomllib.loads(spec_text).get("robot", {})):
         suffix = "-" + label.replace("=", "-")
         try:
             text = derived_spec(spec_text, suffix, args.seeds, robot)

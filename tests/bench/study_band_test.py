@@ -73,6 +73,23 @@ def main():
     except ValueError:
         pass
 
+    # a servo table with one key's value replaced: that line's value alone changes, its comment
+    # stays; a key on no line is refused
+    with open(os.path.join(args.source, "robots/aibo_ers7/servos.toml")) as f:
+        servos = f.read()
+    edited = band.servo_table_with(servos, "fatigue_safety_factor", "1.5")
+    changed = [(a, b) for a, b in zip(servos.splitlines(), edited.splitlines()) if a != b]
+    if (len(changed) != 1 or tomllib.loads(edited)["common"]["fatigue_safety_factor"] != 1.5
+            or changed[0][0].split("#")[1] != changed[0][1].split("#")[1]):
+        failures.append(f"servo table edit {changed}")
+    if tomllib.loads(edited)["common"]["fatigue_safety_factor_low"] != 1.0:
+        failures.append("servo table edit moved the band's low end")
+    try:
+        band.servo_table_with(servos, "no_such_key", "1")
+        failures.append("a servo key on no line accepted")
+    except ValueError:
+        pass
+
     # a derived spec: the name suffixed, the seeds replaced, [robot] set, the rest as it was;
     # a [robot] key the band does not set (servos here) is kept
     with open(os.path.join(args.source, "studies/quick.toml")) as f:
@@ -97,34 +114,54 @@ def main():
         pass
 
     # the table and the orders, on constructed medians: a and b swap places by speed at the
-    # second variant, the order by wear holds
-    medians = [{"a": (36.0, 0.02, 0.30), "b": (35.0, 0.03, None)},
-               {"a": (34.0, 0.01, 0.10), "b": (35.5, 0.02, 0.05)}]
-    lines = band.band_report(["v=1", "v=2"], medians)
+    # second variant, the order by wear holds, and at the band's least-damage end they swap
+    def medians(speed, life, low, high, ground):
+        return {"speed": speed, "life": life, "life_low": low, "life_high": high, "ground": ground}
+    constructed = [{"a": medians(36.0, 0.02, 0.001, 0.5, 0.30),
+                    "b": medians(35.0, 0.03, 0.002, 0.6, None)},
+                   {"a": medians(34.0, 0.01, 0.003, 0.2, 0.10),
+                    "b": medians(35.5, 0.02, 0.002, 0.4, 0.05)}]
+    lines = band.band_report(["v=1", "v=2"], constructed)
     for want in ("| a | 36.00 / 34.00 | 0.0200 / 0.0100 | 0.30 / 0.10 |",
                  "| b | 35.00 / 35.50 | 0.0300 / 0.0200 | — / 0.05 |",
-                 "order by speed (fastest first) at v=2: b, a",
+                 "order by speed (fastest first) at v=2: b 35.50, a 34.00",
                  "order by speed (fastest first): not the same across the band",
-                 "order by wear (least first) at v=1: a, b",
-                 "order by wear (least first): the same across the band"):
+                 "order by wear (least first) at v=1: a 0.02, b 0.03",
+                 "order by wear (least first): the same across the band",
+                 "order by wear at the servo table's least-damage end (least first) at v=2: "
+                 "b 0.002, a 0.003",
+                 "order by wear at the servo table's least-damage end (least first): not the same "
+                 "across the band",
+                 "order by wear at the servo table's most-damage end (least first): the same "
+                 "across the band"):
         if want not in lines:
             failures.append(f"no line {want!r} in {lines}")
 
     # a study folder's medians: summary.csv's first row per learner (life as a fraction there,
-    # in % here) and the median share over the trials that carry it
+    # in % here), runs.csv's band once per run (its rows repeat per target) and the median
+    # share over the trials that carry it
     study = os.path.join(args.tmp, "constructed")
     os.makedirs(study, exist_ok=True)
     fields = ["learner", "best_true_speed_cm_s_median", "life_used_final_median"]
     write_csv(os.path.join(study, "summary.csv"),
               [dict(zip(fields, row)) for row in (("a", "36", "0.0002"), ("a", "36", "0.0002"),
                                                   ("b", "35", "0.0003"))], fields)
+    fields = ["learner", "seed", "life_used_max_low", "life_used_max_high"]
+    write_csv(os.path.join(study, "runs.csv"),
+              [dict(zip(fields, row)) for row in (
+                  ("a", "1", "0.00001", "0.004"), ("a", "1", "0.00001", "0.004"),
+                  ("a", "2", "0.00002", "0.006"), ("a", "3", "0.00009", "0.008"),
+                  ("b", "1", "0.00003", "0.001"))], fields)
     write_csv(os.path.join(study, "trials.csv"),
               [{"learner": "a", "non_paw_contact_fraction": v} for v in ("0.1", "0.5", "0.2", "")],
               ["learner", "non_paw_contact_fraction"])
     got = band.learner_medians(study)
-    if list(got) != ["a", "b"] or got["a"][2] != 0.2 or got["b"][2] is not None:
+    if list(got) != ["a", "b"] or got["a"]["ground"] != 0.2 or got["b"]["ground"] is not None:
         failures.append(f"medians {got}")
-    check(failures, "a's life used [%]", got["a"][1], 0.02)
+    check(failures, "a's life used [%]", got["a"]["life"], 0.02)
+    check(failures, "a's least-damage life used [%]", got["a"]["life_low"], 0.002, 1e-12)
+    check(failures, "a's most-damage life used [%]", got["a"]["life_high"], 0.6, 1e-12)
+    check(failures, "b's most-damage life used [%]", got["b"]["life_high"], 0.1, 1e-12)
 
     # a band of a tiny study through wearlab: two torque scales, hill-climbing, one seed, three
     # trials each; each variant's study finishes and its learner appears in the table
@@ -150,7 +187,23 @@ def main():
     if code2 != 0 or lines2 != lines:
         failures.append(f"tiny band read again: exit {code2}, {lines2} against {lines}")
 
+    # a one-variant band of the servo table's safety factor, run through wearlab: the table
+    # it wrote is the one the study read
+    code, lines, err = run(script, tiny, "--out", out, "--servos-param", "fatigue_safety_factor",
+                           "1.5", "--wearlab", args.wearlab, "--jobs", "1")
+    spec = os.path.join(out, "fatigue_safety_factor-1.5", "spec.toml")
+    if code != 0 or not os.path.exists(spec):
+        failures.append(f"servo band: exit {code}: {err}")
+    else:
+        with open(spec) as f:
+            table = tomllib.loads(f.read())["robot"]["servos"]
+        with open(table) as f:
+            if tomllib.loads(f.read())["common"]["fatigue_safety_factor"] != 1.5:
+                failures.append(f"servo band: {table} is not the edited table")
+
     # refusals, each naming what was wrong
+    check_refused(failures, "a servo key on no line", script,
+                  [tiny, "--out", out, "--servos-param", "no_such_key", "1"], "'no_such_key'")
     check_refused(failures, "reused folder of another spec", script,
                   [os.path.join(args.source, "studies/quick.toml"), "--out", out,
                    "--param", "torque_scale", "1",

@@ -27,4 +27,6 @@ if(EXISTS /usr/bin/python3)
     --wearlab $<TARGET_FILE:wearlab>)
   add_bench_script_test(StudyBandRunsTheSpecOnEachVariantOfTheRobot study_band
     --wearlab $<TARGET_FILE:wearlab>)
+  add_bench_script_test(LifeBandWalksEachValueAsWearlabLifeDoes life_band
+    --wearlab $<TARGET_FILE:wearlab>)
 endif()

@@ -13,8 +13,8 @@ import os
 import subprocess
 import sys
 
-from script_test_support import (LOG_FIELDS, arguments, check, check_refused, finish, load, run,
-                                 write_csv)
+from script_test_support import (LOG_FIELDS, arguments, check, check_lines, check_refused, finish,
+                                 load, run, write_csv)
 
 
 def main():
@@ -28,12 +28,10 @@ def main():
     by_value = {"1": {"a": (300.0, "gear_fatigue"), "b": (120.4, "gear_fatigue")},
                 "2": {"a": (3000.0, "gear_wear"), "b": (1000.0, "bearing")}}
     lines = band.report("k", ["1", "2"], ["a", "b"], by_value, (300.0, 3000.0))
-    for want in ("| k | a [h] | b [h] | all inside 300–3000 h |",
-                 "| 1 | 300 (gear fatigue) | 120 (gear fatigue) | no |",
-                 "| 2 | 3000 (gear wear) | 1000 (bearing) | yes |",
-                 "inside the anchor for every gait: 2 (of 1, 2)"):
-        if want not in lines:
-            failures.append(f"no line {want!r} in {lines}")
+    check_lines(failures, lines, ("| k | a [h] | b [h] | all inside 300–3000 h |",
+                                  "| 1 | 300 (gear fatigue) | 120 (gear fatigue) | no |",
+                                  "| 2 | 3000 (gear wear) | 1000 (bearing) | yes |",
+                                  "inside the anchor for every gait: 2 (of 1, 2)"))
 
     # one gait at two values of the safety factor, one trial each: each row's hours are those of
     # `wearlab life` on the same edited table

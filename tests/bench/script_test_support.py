@@ -63,6 +63,13 @@ def check(failures, name, got, want, tol=1e-9):
         failures.append(f"{name}: got {got}, expected {want}")
 
 
+def check_lines(failures, lines, wanted, prefix=""):
+    """Adds a failure for each line of `wanted` that is not one of the printed `lines`."""
+    for want in wanted:
+        if want not in lines:
+            failures.append(f"{prefix}no line {want!r} in {lines}")
+
+
 def check_refused(failures, name, script, args, needle):
     """Runs the script with `args` and adds a failure unless it exits 2 with `needle` on
     stderr (bad input named)."""

@@ -13,7 +13,8 @@ import re
 import sys
 import tomllib
 
-from script_test_support import arguments, check, check_refused, finish, load, run, write_csv
+from script_test_support import (arguments, check, check_lines, check_refused, finish, load, run,
+                                 write_csv)
 
 LOWER_LEG = re.compile(r'<link name="leg(LF|RF|LH|RH)3_link">.*?</link>', re.S)
 
@@ -122,20 +123,19 @@ def main():
                    {"a": medians(34.0, 0.01, 0.003, 0.2, 0.10),
                     "b": medians(35.5, 0.02, 0.002, 0.4, 0.05)}]
     lines = band.band_report(["v=1", "v=2"], constructed)
-    for want in ("| a | 36.00 / 34.00 | 0.0200 / 0.0100 | 0.30 / 0.10 |",
-                 "| b | 35.00 / 35.50 | 0.0300 / 0.0200 | — / 0.05 |",
-                 "order by speed (fastest first) at v=2: b 35.50, a 34.00",
-                 "order by speed (fastest first): not the same across the band",
-                 "order by wear (least first) at v=1: a 0.02, b 0.03",
-                 "order by wear (least first): the same across the band",
-                 "order by wear at the servo table's least-damage end (least first) at v=2: "
-                 "b 0.002, a 0.003",
-                 "order by wear at the servo table's least-damage end (least first): not the same "
-                 "across the band",
-                 "order by wear at the servo table's most-damage end (least first): the same "
-                 "across the band"):
-        if want not in lines:
-            failures.append(f"no line {want!r} in {lines}")
+    check_lines(failures, lines, (
+        "| a | 36.00 / 34.00 | 0.0200 / 0.0100 | 0.30 / 0.10 |",
+        "| b | 35.00 / 35.50 | 0.0300 / 0.0200 | — / 0.05 |",
+        "order by speed (fastest first) at v=2: b 35.50, a 34.00",
+        "order by speed (fastest first): not the same across the band",
+        "order by wear (least first) at v=1: a 0.02, b 0.03",
+        "order by wear (least first): the same across the band",
+        "order by wear at the servo table's least-damage end (least first) at v=2: "
+        "b 0.002, a 0.003",
+        "order by wear at the servo table's least-damage end (least first): not the same across "
+        "the band",
+        "order by wear at the servo table's most-damage end (least first): the same across the "
+        "band"))
 
     # a study folder's medians: summary.csv's first row per learner (life as a fraction there,
     # in % here), runs.csv's band once per run (its rows repeat per target) and the median

@@ -13,8 +13,8 @@ import csv
 import os
 import sys
 
-from script_test_support import (arguments, check, check_refused, finish, load, run, trial_json,
-                                 write_csv)
+from script_test_support import (arguments, check, check_lines, check_refused, finish, load, run,
+                                 trial_json, write_csv)
 
 GENES = [f"g{i:02d}" for i in range(1, 21)]
 
@@ -64,12 +64,10 @@ def main():
     code, lines, err = run(script, study, "--log", os.path.join(args.tmp, "log.csv"))
     if code != 0:
         failures.append(f"exit {code}: {err}")
-    for want in ("| x | 1 | 32.50 | 2.900 (above) | 14.500 (above) |",
-                 "| y | 1 | 28.50 | 2.100 (below) | 12.000 (below) |",
-                 "| g09 | 2.2–2.6 | 1 / 1 | 33 % / 33 % |",
-                 "| g10 | 13–13.5 | 1 / 1 | 33 % / 33 % |"):
-        if want not in lines:
-            failures.append(f"no line {want!r} in {lines}")
+    check_lines(failures, lines, ("| x | 1 | 32.50 | 2.900 (above) | 14.500 (above) |",
+                                  "| y | 1 | 28.50 | 2.100 (below) | 12.000 (below) |",
+                                  "| g09 | 2.2–2.6 | 1 / 1 | 33 % / 33 % |",
+                                  "| g10 | 13–13.5 | 1 / 1 | 33 % / 33 % |"))
 
     # --plausibility: a log of thesis-gen002 alone and a study whose one incumbent walks
     # thesis-gen047's genes; each table cell is that gait's own `wearlab trial` key (the
@@ -101,9 +99,7 @@ def main():
                    f"{cell(logged['plausibility']['stance_contact_fraction_min'])}–"
                    f"{cell(logged['plausibility']['stance_contact_fraction_min'])} | "
                    f"{cell(contact_own)} [{cell(contact_own)}–{cell(contact_own)}] | 1 |")
-        for want in (speed, contact):
-            if want not in lines:
-                failures.append(f"no line {want!r} in {lines}")
+        check_lines(failures, lines, (speed, contact))
         # --urdf walks both on the robot description given: the shipped one gives the same table
         code, urdf_lines, err = run(script, walked, "--log", os.path.join(args.tmp, "gen002.csv"),
                                     "--plausibility", "--wearlab", args.wearlab, "--jobs", "1",
@@ -138,10 +134,10 @@ def main():
                            "--walked")
     if code != 0:
         failures.append(f"--walked exit {code}: {err}")
-    for want in ("| x | 2 | 100 % | 50 % | 50 % | 50 % | 50 % | 50 % | 50 % | 0.10 | 1 |",
-                 "| y | 1 | 100 % | 100 % | 100 % | 100 % | 100 % | 100 % | 0 % | 0.40 | 0 |"):
-        if want not in lines:
-            failures.append(f"--walked: no line {want!r} in {lines}")
+    check_lines(failures, lines,
+                ("| x | 2 | 100 % | 50 % | 50 % | 50 % | 50 % | 50 % | 50 % | 0.10 | 1 |",
+                 "| y | 1 | 100 % | 100 % | 100 % | 100 % | 100 % | 100 % | 0 % | 0.40 | 0 |"),
+                "--walked: ")
     check_refused(failures, "--walked without the keys", script,
                   [study, "--log", os.path.join(args.tmp, "log.csv"), "--walked"],
                   "no column 'stance_contact_fraction_min'")

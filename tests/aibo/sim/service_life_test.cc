@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -111,6 +114,33 @@ TEST(ServiceLife, ThesisGaitOnShippedRobotLastsHundredsToThousandsOfHours) {
   EXPECT_LT(nominal.mechanism, wear::kMechanismCount);
   ASSERT_EQ(run.life.hours.size(), static_cast<std::size_t>(wear::kServoCount));
   EXPECT_DOUBLE_EQ(run.life.hours[nominal.servo][kNominal][nominal.mechanism], nominal.hours);
+}
+
+// The anchor narrows the servo table's band (docs/servo-model.md §8, "The anchor narrows the
+// fatigue band"): with the tooth-strength safety factor at its band's low end (1.0 against the
+// nominal 1.25) the same gait wears out its teeth in under 300 h, shorter than real AIBOs lasted.
+TEST(ServiceLife, SafetyFactorAtItsBandsLowEndFallsShortOfTheAnchor) {
+  const std::filesystem::path dir =
+      std::filesystem::path(WEARLAB_DATA_DIR) / "robots" / "aibo_ers7";
+  std::ifstream in(dir / "servos.toml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string table = text.str();
+  const std::string nominal_line = "\nfatigue_safety_factor = 1.25 ";
+  const std::size_t at = table.find(nominal_line);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(table.find(nominal_line, at + 1), std::string::npos);
+  table.replace(at, nominal_line.size(), "\nfatigue_safety_factor = 1.0  ");
+  const std::filesystem::path tmp = std::filesystem::path(WEARLAB_TEST_TMP) / "service_life";
+  std::filesystem::create_directories(tmp);
+  std::ofstream(tmp / "servos_sf_low.toml") << table;
+
+  const SimulatedRobotModel robot(dir / "aibo_ers7.urdf", tmp / "servos_sf_low.toml");
+  const ServiceLifeRun run = walk_service_life(robot, gait_preset("thesis-gen002"), 2);
+  EXPECT_EQ(trial_end_reason_name(run.last.end_reason), "completed");
+  const EndOfLife& nominal = run.life.first[kNominal];
+  EXPECT_LT(nominal.hours, 300.0);
+  EXPECT_EQ(nominal.mechanism, kGearFatigue);
 }
 
 }  // namespace

@@ -33,6 +33,8 @@ import subprocess
 import sys
 import tomllib
 
+from trace_csv import fail, numbers
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 URDF = os.path.join(REPO, "robots/aibo_ers7/aibo_ers7.urdf")
 SERVOS = os.path.join(REPO, "robots/aibo_ers7/servos.toml")
@@ -40,12 +42,6 @@ LOWER_LEG_VARIANTS = ("shipped", "none", "long")
 LONG_BOX_EXTRA_M = 0.010  # `long`: each lower-leg box this much longer toward the paw [m]
 LOWER_LEG_LINK = re.compile(r'<link name="leg(?:LF|RF|LH|RH)3_link">.*?</link>', re.S)
 COLLISION = re.compile(r"\s*<collision>.*?</collision>", re.S)
-
-
-def fail(message):
-    """Exit code 2 with `study_band.py: MESSAGE` on stderr."""
-    print(f"study_band.py: {message}", file=sys.stderr)
-    sys.exit(2)
 
 
 def edit_lower_legs(urdf_text, edit):
@@ -128,21 +124,11 @@ def derived_spec(spec_text, name_suffix, seeds, robot):
     robot_table = ["[robot]"] + [f"{k} = {toml_value(v)}" for k, v in {**kept, **robot}.items()]
     first = next((i for i, l in enumerate(lines) if re.match(r"\s*\[", l)), len(lines))
     out = "\n".join(lines[:first] + robot_table + [""] + lines[first:]) + "\n"
-    check = tomllib.loads(out)
-    if check["study"]["name"] != study["name"] + name_suffix:
-        raise ValueError("the derived spec's name did not take")
+    check = tomllib.loads(out)["study"]
+    if check["name"] != study["name"] + name_suffix or (seeds is not None and
+                                                       check["seeds"] != int(seeds)):
+        raise ValueError("the derived spec's name or seeds did not take")
     return out
-
-
-def numbers(option, name, values):
-    """The comma-separated `values` of `option NAME VALUES`, each checked to be a number."""
-    values = values.split(",")
-    for value in values:
-        try:
-            float(value)
-        except ValueError:
-            fail(f"{option} {name}: '{value}' is not a number")
-    return values
 
 
 def servo_table_with(table_text, key, value):
@@ -156,12 +142,14 @@ def servo_table_with(table_text, key, value):
 
 def variants(args, work, spec_robot):
     """(value, label, [robot] table) for each variant of the band; writes the files they need.
-    `spec_robot` is the spec's own [robot] table (its servo table is the one --servos-param
-    edits; relative paths are the repository's, as wearlab reads them)."""
+    `spec_robot` is the spec's own [robot] table: its servo table is the one --servos-param
+    edits and its robot description the one --lower-legs edits (relative paths are the
+    repository's, as wearlab reads them)."""
     if args.param:
         name, values = args.param
+        numbers(f"--param {name}", values)
         out = []
-        for value in numbers("--param", name, values):
+        for value in values.split(","):
             path = os.path.join(work, f"params-{name}-{value}.toml")
             with open(path, "w") as f:
                 f.write(f"[simulator]\n{name} = {value}\n")
@@ -173,8 +161,8 @@ def variants(args, work, spec_robot):
         try:
             with open(source) as f:
                 table = f.read()
-            tables = [(v, servo_table_with(table, key, v))
-                      for v in numbers("--servos-param", key, values)]
+            numbers(f"--servos-param {key}", values)
+            tables = [(v, servo_table_with(table, key, v)) for v in values.split(",")]
         except (OSError, ValueError) as e:
             fail(f"--servos-param: {source}: {e}")
         out = []
@@ -184,23 +172,32 @@ def variants(args, work, spec_robot):
                 f.write(text)
             out.append((value, f"{key}={value}", {"servos": path}))
         return out
-    with open(URDF) as f:
-        shipped = f.read()
     names = args.lower_legs.split(",")
     for variant in names:
         if variant not in LOWER_LEG_VARIANTS:
             fail(f"--lower-legs: '{variant}'; expected some of {', '.join(LOWER_LEG_VARIANTS)}")
+    source = os.path.join(REPO, spec_robot.get("urdf", URDF))
+    try:
+        with open(source) as f:
+            urdf = f.read()
+        edited = {v: lower_leg_urdf(urdf, v) for v in names if v != "shipped"}
+    except (OSError, ValueError) as e:
+        fail(f"--lower-legs: {source}: {e}")
     out = []
     for variant in names:
-        folder = os.path.join(work, f"robot-lower-legs-{variant}")
-        os.makedirs(folder, exist_ok=True)
-        with open(os.path.join(folder, "aibo_ers7.urdf"), "w") as f:
-            f.write(lower_leg_urdf(shipped, variant))
-        meshes = os.path.join(folder, "meshes")
-        if not os.path.exists(meshes):
-            os.symlink(os.path.join(REPO, "robots/aibo_ers7/meshes"), meshes)
-        out.append((variant, f"lower-legs={variant}",
-                    {"urdf": os.path.join(folder, "aibo_ers7.urdf")}))
+        path = source
+        if variant in edited:
+            # the copy sits in its own folder beside a link to the meshes, which the URDF names
+            # relative to its own folder
+            folder = os.path.join(work, f"robot-lower-legs-{variant}")
+            os.makedirs(folder, exist_ok=True)
+            path = os.path.join(folder, os.path.basename(source))
+            with open(path, "w") as f:
+                f.write(edited[variant])
+            meshes = os.path.join(folder, "meshes")
+            if not os.path.exists(meshes):
+                os.symlink(os.path.join(os.path.dirname(source), "meshes"), meshes)
+        out.append((variant, f"lower-legs={variant}", {"urdf": path}))
     return out
 
 
@@ -331,7 +328,7 @@ def main():
     try:
         with open(args.spec) as f:
             spec_text = f.read()
-        tomllib.loads(spec_text)
+        spec_robot = tomllib.loads(spec_text).get("robot", {})
     except (OSError, tomllib.TOMLDecodeError) as e:
         fail(f"{args.spec}: {e}")
     if args.seeds is not None and args.seeds < 1:
@@ -344,7 +341,7 @@ def main():
             fail(f"--reuse '{item}'; expected VALUE=FOLDER")
         reuse[label] = folder
     labels, medians = [], []
-    for value, label, robot in variants(args, args.out, tomllib.loads(spec_text).get("robot", {})):
+    for value, label, robot in variants(args, args.out, spec_robot):
         suffix = "-" + label.replace("=", "-")
         try:
             text = derived_spec(spec_text, suffix, args.seeds, robot)

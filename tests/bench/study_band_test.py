@@ -214,7 +214,7 @@ def main():
                    "--reuse", "2=" + os.path.join(out, "torque_scale-1")], "names no variant")
     check_refused(failures, "a value that is no number", script,
                   [tiny, "--out", out, "--param", "torque_scale", "1,strong"],
-                  "'strong' is not a number")
+                  "'1,strong': expected comma-separated numbers")
     check_refused(failures, "an unknown lower-leg variant", script,
                   [tiny, "--out", out, "--lower-legs", "shipped,wide"], "'wide'")
     check_refused(failures, "a missing spec", script,
